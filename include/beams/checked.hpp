@@ -1,0 +1,37 @@
+// Overflow-checked integer arithmetic on 64- and 128-bit integers (never wraps).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "beams/error.hpp"
+
+namespace beams {
+
+using int128 = __int128;
+
+namespace detail {
+[[noreturn]] void throw_overflow(std::string_view what);
+}  // namespace detail
+
+/// a + b, a - b, a * b; each throws overflow_error instead of wrapping.
+template <class T>
+T checked_add(T a, T b) {
+  T r;
+  if (__builtin_add_overflow(a, b, &r)) detail::throw_overflow("addition");
+  return r;
+}
+template <class T>
+T checked_sub(T a, T b) {
+  T r;
+  if (__builtin_sub_overflow(a, b, &r)) detail::throw_overflow("subtraction");
+  return r;
+}
+template <class T>
+T checked_mul(T a, T b) {
+  T r;
+  if (__builtin_mul_overflow(a, b, &r)) detail::throw_overflow("multiplication");
+  return r;
+}
+
+}  // namespace beams

@@ -1,0 +1,26 @@
+// Exact rational numbers (unbounded, so they never overflow), parsing and printing.
+#pragma once
+
+#include <boost/multiprecision/cpp_int.hpp>
+#include <string>
+#include <string_view>
+
+namespace beams {
+
+using big_int = boost::multiprecision::cpp_int;
+using rational = boost::multiprecision::cpp_rational;
+
+/// Parses "p/q", an integer, or a decimal ("2.5", "-0.125", "1e-3" is refused) exactly.
+/// `what` names the input in the error message. Throws input_error on malformed text.
+rational parse_rational(std::string_view text, std::string_view what);
+
+/// Reduced "p/q", or "p" when the denominator is 1.
+std::string to_string(const rational& value);
+
+/// Nearest double; for display only.
+double to_double(const rational& value);
+
+/// The largest integer <= value.
+big_int floor(const rational& value);
+
+}  // namespace beams

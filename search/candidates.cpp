@@ -1,0 +1,2 @@
+// Placeholder until the search issue lands: candidate generation.
+namespace beams::search {}

@@ -1,0 +1,2 @@
+// Placeholder: the benchmark driver.
+int main() { return 0; }

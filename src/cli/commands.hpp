@@ -1,0 +1,18 @@
+// The subcommands of beams-design; each parses its options, calls the library, prints.
+#pragma once
+
+#include "cli/options.hpp"
+
+namespace beams::cli {
+
+int run_analyze(arguments args);
+int run_candidates(arguments args);
+int run_curve(arguments args);
+int run_plot(arguments args);
+int run_search(arguments args);
+int run_simulate(arguments args);
+int run_table(arguments args);
+int run_turret(arguments args);
+int run_verify(arguments args);
+
+}  // namespace beams::cli

@@ -1,0 +1,60 @@
+// Shared command-line plumbing: option parsing, code and window options, output formats.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "beams/code.hpp"
+#include "beams/exact_real.hpp"
+#include "beams/json.hpp"
+#include "beams/rational.hpp"
+
+namespace beams::cli {
+
+namespace po = boost::program_options;
+
+using arguments = std::span<const std::string>;
+
+/// Parses `args` against `options` (plus --help). Returns false when --help was printed and
+/// the command should exit 0. Unknown options and bad values throw input_error.
+bool parse(std::string_view command, std::string_view usage, const po::options_description& options,
+           arguments args, po::variables_map& values);
+
+enum class output_format { text, json, csv, md, header };
+
+/// Parses --format; `allowed` lists the formats this subcommand writes.
+output_format parse_format(std::string_view text, std::initializer_list<output_format> allowed);
+const char* format_name(output_format format);
+
+/// --code, --t1, --t0 shared by the subcommands that take one code.
+void add_code_options(po::options_description& options);
+code code_from(const po::variables_map& values);
+
+/// Reads a rational option (W in ticks and the like); `name` is the option, for messages.
+rational rational_option(const po::variables_map& values, const std::string& name);
+std::optional<rational> optional_rational(const po::variables_map& values, const std::string& name);
+
+/// Physical units: --tick-us and --turret-period-us turn ticks into microseconds and degrees.
+struct units {
+  std::optional<rational> tick_us;
+  std::optional<rational> turret_period_us;
+  /// Degrees per tick, when both are given: 360 * tick_us / turret_period_us (exact).
+  std::optional<rational> degrees_per_tick() const;
+};
+void add_unit_options(po::options_description& options);
+units units_from(const po::variables_map& values);
+
+/// Exact values as JSON strings ("p/q", or "a + b*sqrt(m)"), and as text with a float beside.
+json exact_json(const rational& value);
+json exact_json(const exact_real& value);
+std::string exact_text(const rational& value);
+std::string exact_text(const exact_real& value);
+
+/// Writes text to stdout; throws on a write error (a closed pipe is not a silent success).
+void print(std::string_view text);
+
+}  // namespace beams::cli

@@ -1,0 +1,310 @@
+// JSON writing and strict parsing for exports and tests.
+#include "beams/json.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace beams {
+
+json::json(double v) {
+  if (!std::isfinite(v)) return;  // JSON has no NaN/Inf: null
+  value_ = number{fmt::format("{}", v)};
+}
+
+json json::raw_number(std::string text) {
+  json value;
+  value.value_ = number{std::move(text)};
+  return value;
+}
+
+json& json::set(std::string key, json value) {
+  std::get<object>(value_).emplace_back(std::move(key), std::move(value));
+  return *this;
+}
+
+json& json::push(json value) {
+  std::get<array>(value_).push_back(std::move(value));
+  return *this;
+}
+
+namespace {
+[[noreturn]] void type_error(const char* wanted) {
+  throw std::runtime_error(fmt::format("json: value is not {}", wanted));
+}
+}  // namespace
+
+const json& json::at(std::string_view key) const {
+  if (!is_object()) type_error("an object");
+  for (const auto& [k, v] : std::get<object>(value_))
+    if (k == key) return v;
+  throw std::runtime_error(fmt::format("json: no key '{}'", key));
+}
+
+const json& json::at(std::size_t index) const {
+  if (!is_array()) type_error("an array");
+  return std::get<array>(value_).at(index);
+}
+
+bool json::contains(std::string_view key) const {
+  if (!is_object()) return false;
+  for (const auto& member : std::get<object>(value_))
+    if (member.first == key) return true;
+  return false;
+}
+
+std::size_t json::size() const {
+  if (is_array()) return std::get<array>(value_).size();
+  if (is_object()) return std::get<object>(value_).size();
+  type_error("an array or object");
+}
+
+const std::string& json::as_string() const {
+  if (!is_string()) type_error("a string");
+  return std::get<std::string>(value_);
+}
+
+const std::string& json::number_text() const {
+  if (!is_number()) type_error("a number");
+  return std::get<number>(value_).text;
+}
+
+double json::as_double() const { return std::stod(number_text()); }
+
+bool json::as_bool() const {
+  if (!is_bool()) type_error("a boolean");
+  return std::get<bool>(value_);
+}
+
+const json::array& json::items() const {
+  if (!is_array()) type_error("an array");
+  return std::get<array>(value_);
+}
+
+const json::object& json::members() const {
+  if (!is_object()) type_error("an object");
+  return std::get<object>(value_);
+}
+
+namespace {
+
+void write_string(std::string& out, const std::string& s) {
+  out += '"';
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20)
+          out += fmt::format("\\u{:04x}", c);
+        else
+          out += static_cast<char>(c);
+    }
+  }
+  out += '"';
+}
+
+}  // namespace
+
+void json::dump_to(std::string& out, int indent, int depth) const {
+  auto newline = [&](int d) {
+    if (indent < 0) return;
+    out += '\n';
+    out.append(static_cast<std::size_t>(indent * d), ' ');
+  };
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::monostate>) {
+          out += "null";
+        } else if constexpr (std::is_same_v<T, bool>) {
+          out += v ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, number>) {
+          out += v.text;
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          write_string(out, v);
+        } else if constexpr (std::is_same_v<T, array>) {
+          if (v.empty()) {
+            out += "[]";
+            return;
+          }
+          out += '[';
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            if (i) out += ',';
+            newline(depth + 1);
+            v[i].dump_to(out, indent, depth + 1);
+          }
+          newline(depth);
+          out += ']';
+        } else {
+          if (v.empty()) {
+            out += "{}";
+            return;
+          }
+          out += '{';
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            if (i) out += ',';
+            newline(depth + 1);
+            write_string(out, v[i].first);
+            out += indent < 0 ? ":" : ": ";
+            v[i].second.dump_to(out, indent, depth + 1);
+          }
+          newline(depth);
+          out += '}';
+        }
+      },
+      value_);
+}
+
+std::string json::dump(int indent) const {
+  std::string out;
+  dump_to(out, indent, 0);
+  return out;
+}
+
+namespace {
+
+class parser {
+ public:
+  explicit parser(std::string_view text) : text_(text) {}
+
+  json parse_document() {
+    json value = parse_value();
+    skip_space();
+    if (pos_ != text_.size()) fail("trailing characters");
+    return value;
+  }
+
+ private:
+  [[noreturn]] void fail(const char* why) {
+    throw std::runtime_error(fmt::format("json: {} at offset {}", why, pos_));
+  }
+  void skip_space() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\t' ||
+                                   text_[pos_] == '\r'))
+      ++pos_;
+  }
+  bool consume(std::string_view word) {
+    if (text_.substr(pos_, word.size()) != word) return false;
+    pos_ += word.size();
+    return true;
+  }
+  json parse_value() {
+    skip_space();
+    if (pos_ >= text_.size()) fail("unexpected end");
+    char c = text_[pos_];
+    if (c == '{') return parse_object();
+    if (c == '[') return parse_array();
+    if (c == '"') return json(parse_string());
+    if (consume("true")) return json(true);
+    if (consume("false")) return json(false);
+    if (consume("null")) return json();
+    return parse_number();
+  }
+  json parse_object() {
+    ++pos_;
+    json result = json::make_object();
+    skip_space();
+    if (consume("}")) return result;
+    while (true) {
+      skip_space();
+      if (pos_ >= text_.size() || text_[pos_] != '"') fail("expected a key");
+      std::string key = parse_string();
+      skip_space();
+      if (!consume(":")) fail("expected ':'");
+      result.set(std::move(key), parse_value());
+      skip_space();
+      if (consume("}")) return result;
+      if (!consume(",")) fail("expected ',' or '}'");
+    }
+  }
+  json parse_array() {
+    ++pos_;
+    json result = json::make_array();
+    skip_space();
+    if (consume("]")) return result;
+    while (true) {
+      result.push(parse_value());
+      skip_space();
+      if (consume("]")) return result;
+      if (!consume(",")) fail("expected ',' or ']'");
+    }
+  }
+  std::string parse_string() {
+    ++pos_;
+    std::string out;
+    while (pos_ < text_.size() && text_[pos_] != '"') {
+      char c = text_[pos_++];
+      if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      if (pos_ >= text_.size()) fail("unterminated escape");
+      char e = text_[pos_++];
+      switch (e) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          if (pos_ + 4 > text_.size()) fail("short \\u escape");
+          unsigned code = std::stoul(std::string(text_.substr(pos_, 4)), nullptr, 16);
+          pos_ += 4;
+          if (code < 0x80) {
+            out += static_cast<char>(code);
+          } else if (code < 0x800) {
+            out += static_cast<char>(0xC0 | (code >> 6));
+            out += static_cast<char>(0x80 | (code & 0x3F));
+          } else {
+            out += static_cast<char>(0xE0 | (code >> 12));
+            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+            out += static_cast<char>(0x80 | (code & 0x3F));
+          }
+          break;
+        }
+        default: fail("bad escape");
+      }
+    }
+    if (pos_ >= text_.size()) fail("unterminated string");
+    ++pos_;
+    return out;
+  }
+  json parse_number() {
+    std::size_t start = pos_;
+    if (pos_ < text_.size() && text_[pos_] == '-') ++pos_;
+    auto digits = [&] {
+      std::size_t before = pos_;
+      while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') ++pos_;
+      return pos_ > before;
+    };
+    if (!digits()) fail("expected a value");
+    if (pos_ < text_.size() && text_[pos_] == '.') {
+      ++pos_;
+      if (!digits()) fail("expected digits after '.'");
+    }
+    if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+      ++pos_;
+      if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
+      if (!digits()) fail("expected exponent digits");
+    }
+    return json::raw_number(std::string(text_.substr(start, pos_ - start)));
+  }
+
+  std::string_view text_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+json json::parse(std::string_view text) { return parser(text).parse_document(); }
+
+}  // namespace beams

@@ -1,0 +1,2 @@
+// Placeholder: filled by its issue.
+namespace beams {}

@@ -1,0 +1,78 @@
+// Exact rational parsing and formatting.
+#include "beams/rational.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+
+#include "beams/checked.hpp"
+#include "beams/error.hpp"
+
+namespace beams {
+
+namespace detail {
+void throw_overflow(std::string_view what) {
+  throw overflow_error(fmt::format("arithmetic overflow in exact integer {} (inputs too large)", what));
+}
+}  // namespace detail
+
+namespace {
+
+bool all_digits(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+constexpr std::size_t max_digits = 60;
+
+}  // namespace
+
+rational parse_rational(std::string_view text, std::string_view what) {
+  auto bad = [&](std::string_view why) {
+    return input_error(fmt::format("invalid {} '{}': {}", what, text, why));
+  };
+  std::string_view body = text;
+  bool negative = false;
+  if (!body.empty() && (body.front() == '-' || body.front() == '+')) {
+    negative = body.front() == '-';
+    body.remove_prefix(1);
+  }
+  if (body.size() > max_digits) throw bad("too many digits");
+  rational value;
+  if (auto slash = body.find('/'); slash != std::string_view::npos) {
+    auto num = body.substr(0, slash), den = body.substr(slash + 1);
+    if (!all_digits(num) || !all_digits(den)) throw bad("expected p/q with integers p and q");
+    big_int q{std::string(den)};
+    if (q == 0) throw bad("zero denominator");
+    value = rational(big_int(std::string(num)), q);
+  } else if (auto dot = body.find('.'); dot != std::string_view::npos) {
+    auto whole = body.substr(0, dot), frac = body.substr(dot + 1);
+    if ((!whole.empty() && !all_digits(whole)) || (!frac.empty() && !all_digits(frac)) ||
+        (whole.empty() && frac.empty()))
+      throw bad("expected a decimal number such as 2.5");
+    big_int scale = pow(big_int(10), static_cast<unsigned>(frac.size()));
+    big_int digits{std::string(whole.empty() ? "0" : whole) + std::string(frac)};
+    value = rational(digits, scale);
+  } else {
+    if (!all_digits(body)) throw bad("expected a number such as 5, 5/2 or 2.5");
+    value = rational(big_int(std::string(body)));
+  }
+  return negative ? rational(-value) : value;
+}
+
+std::string to_string(const rational& value) {
+  if (denominator(value) == 1) return numerator(value).str();
+  return numerator(value).str() + "/" + denominator(value).str();
+}
+
+double to_double(const rational& value) { return value.convert_to<double>(); }
+
+big_int floor(const rational& value) {
+  big_int q = numerator(value) / denominator(value);  // truncates toward zero
+  if (value < 0 && q * denominator(value) != numerator(value)) --q;
+  return q;
+}
+
+}  // namespace beams
