@@ -6,9 +6,10 @@
 // over windows that start in a gap i and end in a gap j. For one pair (i, j) whose starts
 // lie d apart, X gets -h(W - d), a bump supported on (-g_i, g_j):
 //   h(c) = integral of (g_i - s)(s + c) ds over s in [max(0, -c), min(g_i, g_j - c)],
-// a piecewise cubic in c. Every contribution is a polynomial on an interval of W with
-// integer ends, and 6 * numerator has integer coefficients, so the curve is assembled by one
-// sweep over sorted interval events in exact 128-bit arithmetic, overflow checked.
+// a piecewise cubic in c. So 6 * numerator is a sum of integer polynomials on intervals
+// with integer ends. One sweep over the interval ends, in increasing W, carries the sum in
+// coordinates local to the current end (y = W - x): adding a change is four additions, and
+// moving on is one Taylor shift per distinct end. All in 128-bit integers, overflow checked.
 #include "beams/curve.hpp"
 
 #include <fmt/format.h>
@@ -25,10 +26,11 @@ namespace beams {
 
 namespace {
 
-constexpr int label_kinds = 5;            // B, C, D, E, and "unequal gap lengths"
+constexpr int label_kinds = 5;  // B, C, D, E, and "unequal gap lengths"
 constexpr char label_letters[] = "BCDE?";
 
-/// One polynomial piece of the curve, sigma^2 = num6 / (12 (den0 + den1 W)).
+/// One polynomial piece of the curve on [from, to): with y = W - from,
+/// sigma^2 = num6(y) / (12 (den0 + den1 y)).
 struct raw_piece {
   ticks from, to;
   cubic num6;
@@ -36,26 +38,33 @@ struct raw_piece {
   std::array<int, label_kinds> active;  // slanted parts of each kind present inside
 };
 
-struct contribution {
+/// A change of the summed polynomials at some W = x, in local coordinates y = W - x.
+struct change {
   cubic num6;
   int128 den0 = 0, den1 = 0;
-  int label = -1;
 };
 
-struct event {
-  ticks at;
-  int sign;
-  std::uint32_t index;
+/// The changes of one bump shape (a pair of gap lengths) at its interval ends c.
+struct shape_point {
+  ticks c;
+  change delta;
+  int negative_kind = 0, positive_kind = 0;  // slanted parts starting (+1) or ending (-1)
 };
 
-/// 6 h(c) on the sub-intervals of (-g_i, g_j) where its integration limits are affine.
-struct bump_piece {
-  ticks c_from, c_to;
-  cubic six_h;
-  bool negative_c;
+struct bump_copy {
+  ticks d;
+  bool same_gap;
 };
 
-std::vector<bump_piece> bump_shape(ticks gi, ticks gj) {
+struct bump_shape {
+  ticks gi, gj;
+  std::vector<shape_point> points;
+  std::vector<bump_copy> copies;  // where this shape occurs in the range, sorted by d
+};
+
+/// 6 h(c) on the sub-intervals of (-g_i, g_j) where its integration limits are affine, turned
+/// into the changes at the sub-interval ends.
+std::vector<shape_point> bump_points(ticks gi, ticks gj) {
   std::array<ticks, 4> cuts{-gi, 0, gj - gi, gj};
   std::sort(cuts.begin(), cuts.end());
   const cubic c_var{{0, 1, 0, 0}}, gi_const{{gi, 0, 0, 0}};
@@ -63,94 +72,164 @@ std::vector<bump_piece> bump_shape(ticks gi, ticks gj) {
   auto antiderivative = [&](const cubic& s) {
     return int128(6 * gi) * (c_var * s) + 3 * ((gi_const - c_var) * s * s) - 2 * (s * s * s);
   };
-  std::vector<bump_piece> shape;
-  for (int k = 0; k + 1 < 4; ++k) {
-    ticks a = cuts[k], b = cuts[k + 1];
-    if (a == b) continue;
-    ticks twice_mid = a + b;
-    cubic lower = twice_mid < 0 ? cubic{{0, -1, 0, 0}} : cubic{};
-    cubic upper = twice_mid < 2 * (gj - gi) ? gi_const : cubic{{gj, -1, 0, 0}};
-    shape.push_back({a, b, antiderivative(upper) - antiderivative(lower), twice_mid < 0});
+  std::vector<shape_point> points;
+  cubic previous{};  // num6 contribution (-6h) on the sub-interval left of the current end
+  int previous_kind = 0;  // -1: c < 0 part, +1: c >= 0 part, 0: outside the support
+  for (int k = 0; k < 4; ++k) {
+    ticks a = cuts[k];
+    if (k + 1 < 4 && cuts[k + 1] == a) continue;
+    cubic next{};
+    int next_kind = 0;
+    if (k + 1 < 4) {
+      ticks b = cuts[k + 1], twice_mid = a + b;
+      cubic lower = twice_mid < 0 ? cubic{{0, -1, 0, 0}} : cubic{};
+      cubic upper = twice_mid < 2 * (gj - gi) ? gi_const : cubic{{gj, -1, 0, 0}};
+      next = cubic{} - (antiderivative(upper) - antiderivative(lower));
+      next_kind = twice_mid < 0 ? -1 : 1;
+    }
+    shape_point point{a, {shifted(next - previous, -a)}};
+    point.negative_kind = (next_kind < 0) - (previous_kind < 0);
+    point.positive_kind = (next_kind > 0) - (previous_kind > 0);
+    points.push_back(point);
+    previous = next;
+    previous_kind = next_kind;
   }
-  return shape;
+  return points;
+}
+
+/// bump_points, remembered per thread: a search scores many codes with the same gap lengths.
+const std::vector<shape_point>& cached_bump_points(ticks gi, ticks gj) {
+  thread_local std::vector<std::pair<std::pair<ticks, ticks>, std::vector<shape_point>>> cache;
+  for (const auto& [key, points] : cache)
+    if (key.first == gi && key.second == gj) return points;
+  if (cache.size() > 64) cache.clear();
+  cache.emplace_back(std::pair{gi, gj}, bump_points(gi, gj));
+  return cache.back().second;
 }
 
 ticks floor_div(ticks a, ticks b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+
+/// An explicit change at W = at (the gaps' own terms S3 and D).
+struct located_change {
+  ticks at;
+  change delta;
+};
+
+/// Sweeps the changes in increasing W and emits the pieces covering [lo, hi), lo < hi.
+class sweep {
+ public:
+  sweep(ticks lo, ticks period) : at_(lo) {
+    acc_.from = lo;
+    acc_.num6 = cubic{};
+    acc_.den0 = period;
+    acc_.den1 = 0;
+    acc_.active = {};
+  }
+
+  /// Applies `delta`, given in coordinates local to `x`, where x <= the current position
+  /// before the sweep starts, or x == the current position after moving there.
+  void apply(ticks x, const change& delta) {
+    const ticks back = x - at_;  // <= 0
+    if (back == 0) {
+      acc_.num6 += delta.num6;
+    } else {
+      acc_.num6 += shifted(delta.num6, back);
+    }
+    acc_.den0 = checked_add(acc_.den0, checked_add(delta.den0, checked_mul(delta.den1, int128(-back))));
+    acc_.den1 += delta.den1;
+  }
+  void count(int kind, int change) { acc_.active[kind] += change; }
+
+  /// Ends the current piece at x (> position) and moves there.
+  void move_to(ticks x, std::vector<raw_piece>& out) {
+    if (x == at_) return;
+    acc_.to = x;
+    out.push_back(acc_);
+    const ticks step = x - at_;
+    acc_.num6 = shifted(acc_.num6, -step);
+    acc_.den0 = checked_add(acc_.den0, checked_mul(acc_.den1, int128(step)));
+    acc_.from = x;
+    at_ = x;
+  }
+  ticks position() const { return at_; }
+
+ private:
+  ticks at_;
+  raw_piece acc_;
+};
 
 /// The curve's polynomial pieces covering [lo, hi), lo < hi.
 std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
   const ticks period = c.period();
   const auto& gaps = c.gaps();
-  std::vector<contribution> parts;
-  std::vector<event> events;
-  auto add = [&](ticks from, ticks to, contribution part) {
-    if (to <= lo || from >= hi) return;
-    auto index = static_cast<std::uint32_t>(parts.size());
-    parts.push_back(part);
-    events.push_back({std::max(from, lo), +1, index});
-    if (to < hi) events.push_back({to, -1, index});
-  };
 
-  const cubic w_cubed{{0, 0, 0, 2}};
+  // The gaps' own terms: 2 min(g, W)^3 in num6 and -(g - W)^+ in D change at W = 0 and W = g.
+  std::vector<located_change> explicit_changes;
   for (const gap& g : gaps) {
-    add(0, g.length, {w_cubed, -g.length, 1});
-    int128 g3 = checked_mul(checked_mul(int128(g.length), int128(g.length)), int128(g.length));
-    add(g.length, std::numeric_limits<ticks>::max(), {cubic{{2 * g3, 0, 0, 0}}});
+    const int128 len = g.length;
+    explicit_changes.push_back({0, {cubic{{0, 0, 0, 2}}, -len, 1}});
+    // At W = g: 2 W^3 becomes 2 g^3; in y = W - g that is a change of -(2 y^3 + 6 g y^2 + 6 g^2 y).
+    explicit_changes.push_back(
+        {g.length, {cubic{{0, checked_mul(int128(-6), checked_mul(len, len)), checked_mul(int128(-6), len), -2}}, 0, -1}});
   }
+  std::sort(explicit_changes.begin(), explicit_changes.end(),
+            [](const located_change& a, const located_change& b) { return a.at < b.at; });
 
+  // The bumps, grouped by shape (pair of gap lengths), with their copies meeting (lo, hi).
   const std::size_t blocks = c.runs().size() / c.primitive_runs();
-  const std::size_t block_gaps = blocks == 0 ? 1 : std::max<std::size_t>(1, gaps.size() / blocks);
-  std::vector<std::pair<std::pair<ticks, ticks>, std::vector<bump_piece>>> shapes;
-  auto shape_of = [&](ticks gi, ticks gj) -> const std::vector<bump_piece>& {
-    for (const auto& [key, shape] : shapes)
-      if (key == std::pair{gi, gj}) return shape;
-    shapes.emplace_back(std::pair{gi, gj}, bump_shape(gi, gj));
-    return shapes.back().second;
-  };
+  const std::size_t block_gaps = std::max<std::size_t>(1, blocks == 0 ? 1 : gaps.size() / blocks);
+  std::vector<bump_shape> shapes;
   for (std::size_t i = 0; i < gaps.size(); ++i) {
     for (std::size_t j = 0; j < gaps.size(); ++j) {
       const ticks gi = gaps[i].length, gj = gaps[j].length;
+      auto shape = std::find_if(shapes.begin(), shapes.end(),
+                                [&](const bump_shape& s) { return s.gi == gi && s.gj == gj; });
+      if (shape == shapes.end()) {
+        shapes.push_back({gi, gj, cached_bump_points(gi, gj), {}});
+        shape = shapes.end() - 1;
+      }
       const ticks first = ((gaps[j].start - gaps[i].start) % period + period) % period;
       const bool same_gap = i % block_gaps == j % block_gaps;
-      const auto& shape = shape_of(gi, gj);
       ticks k = std::max<ticks>(i == j ? 1 : 0, floor_div(lo - gj - first, period) + 1);
-      for (ticks d = first + k * period; d - gi < hi; d += period) {
-        for (const bump_piece& piece : shape) {
-          int label = gi != gj ? 4 : (same_gap ? 2 : 0) + (piece.negative_c ? 0 : 1);
-          contribution part{cubic{} - shifted(piece.six_h, d), 0, 0, label};
-          add(d + piece.c_from, d + piece.c_to, part);
-        }
+      for (ticks d = first + k * period; d - gi < hi; d += period) shape->copies.push_back({d, same_gap});
+    }
+  }
+  for (bump_shape& s : shapes)
+    std::sort(s.copies.begin(), s.copies.end(), [](const bump_copy& a, const bump_copy& b) { return a.d < b.d; });
+
+  // Merge the sorted streams: the explicit changes, and each (shape, point) over its copies.
+  struct stream {
+    const bump_shape* shape;
+    const shape_point* point;
+    std::size_t next;
+  };
+  std::vector<stream> streams;
+  for (const bump_shape& s : shapes)
+    for (const shape_point& p : s.points) streams.push_back({&s, &p, 0});
+  std::size_t next_explicit = 0;
+  const ticks none = std::numeric_limits<ticks>::max();
+  auto stream_at = [&](const stream& s) { return s.next < s.shape->copies.size() ? s.shape->copies[s.next].d + s.point->c : none; };
+
+  sweep state(lo, period);
+  std::vector<raw_piece> pieces;
+  while (true) {
+    ticks x = next_explicit < explicit_changes.size() ? explicit_changes[next_explicit].at : none;
+    for (const stream& s : streams) x = std::min(x, stream_at(s));
+    if (x >= hi) break;
+    if (x > state.position()) state.move_to(x, pieces);
+    for (; next_explicit < explicit_changes.size() && explicit_changes[next_explicit].at == x; ++next_explicit)
+      state.apply(x, explicit_changes[next_explicit].delta);
+    for (stream& s : streams) {
+      while (stream_at(s) == x) {
+        const bump_copy& copy = s.shape->copies[s.next++];
+        state.apply(x, s.point->delta);
+        const bool equal = s.shape->gi == s.shape->gj;
+        state.count(equal ? (copy.same_gap ? 2 : 0) : 4, s.point->negative_kind);
+        state.count(equal ? (copy.same_gap ? 3 : 1) : 4, s.point->positive_kind);
       }
     }
   }
-
-  std::sort(events.begin(), events.end(), [](const event& a, const event& b) { return a.at < b.at; });
-  raw_piece acc{lo, lo, cubic{}, period, 0, {}};
-  auto apply = [&](const event& e) {
-    const contribution& part = parts[e.index];
-    if (e.sign > 0) {
-      acc.num6 += part.num6;
-      acc.den0 = checked_add(acc.den0, part.den0);
-      acc.den1 += part.den1;
-    } else {
-      acc.num6 -= part.num6;
-      acc.den0 = checked_sub(acc.den0, part.den0);
-      acc.den1 -= part.den1;
-    }
-    if (part.label >= 0) acc.active[part.label] += e.sign;
-  };
-  std::vector<raw_piece> pieces;
-  std::size_t next = 0;
-  ticks at = lo;
-  while (true) {
-    while (next < events.size() && events[next].at == at) apply(events[next++]);
-    ticks until = next < events.size() ? events[next].at : hi;
-    if (at >= hi) break;
-    acc.from = at;
-    acc.to = until;
-    pieces.push_back(acc);
-    at = until;
-  }
+  state.move_to(hi, pieces);
   return pieces;
 }
 
@@ -166,22 +245,24 @@ std::string case_label(const raw_piece& piece) {
 
 // ---- worst case -------------------------------------------------------------------------
 
-rational value_at(const raw_piece& piece, const rational& w) {
-  return evaluate(piece.num6, w) / (12 * (to_rational(piece.den0) + to_rational(piece.den1) * w));
+/// sigma^2 at local coordinate y of a piece.
+rational value_at(const raw_piece& piece, const rational& y) {
+  return evaluate(piece.num6, y) / (12 * (to_rational(piece.den0) + to_rational(piece.den1) * y));
 }
 
-long double value_at(const raw_piece& piece, long double w) {
-  return evaluate(piece.num6, w) /
-         (12.0L * (static_cast<long double>(piece.den0) + static_cast<long double>(piece.den1) * w));
+long double value_at(const raw_piece& piece, long double y) {
+  return evaluate(piece.num6, y) /
+         (12.0L * (static_cast<long double>(piece.den0) + static_cast<long double>(piece.den1) * y));
 }
 
 /// A point where the maximum may be, known exactly or (cubic critical points) numerically.
+/// Positions are local to the piece (y = W - piece.from).
 struct candidate {
   enum class kind { rational_point, surd_point, numeric_point } type;
   long double approx;
-  long double where_approx;
+  long double y_approx;
   std::size_t piece;
-  rational at;  // rational_point
+  rational y;  // rational_point
 };
 
 /// The maximising root of num6' on a constant-denominator piece: (-c2 - sqrt(D)) / (3 c3).
@@ -200,65 +281,67 @@ exact_real evaluate_exact(const cubic& p, const exact_real& x) {
 /// Local maxima of num6/den inside (u, v) when den is not constant: roots of the cubic
 /// num6' den - num6 den' where its sign goes from + to -. Found numerically.
 void numeric_maxima(const raw_piece& piece, long double u, long double v, std::vector<long double>& out) {
-  const cubic& n = piece.num6;
   const long double d0 = static_cast<long double>(piece.den0), d1 = static_cast<long double>(piece.den1);
   std::array<long double, 4> nc;
-  for (int k = 0; k < 4; ++k) nc[k] = static_cast<long double>(n.c[k]);
-  auto slope = [&](long double w) {
-    long double num = nc[0] + w * (nc[1] + w * (nc[2] + w * nc[3]));
-    long double dnum = nc[1] + w * (2 * nc[2] + w * 3 * nc[3]);
-    return dnum * (d0 + d1 * w) - num * d1;
+  for (int k = 0; k < 4; ++k) nc[k] = static_cast<long double>(piece.num6.c[k]);
+  auto slope = [&](long double y) {
+    long double num = nc[0] + y * (nc[1] + y * (nc[2] + y * nc[3]));
+    long double dnum = nc[1] + y * (2 * nc[2] + y * 3 * nc[3]);
+    return dnum * (d0 + d1 * y) - num * d1;
   };
-  constexpr int samples = 64;
-  long double prev_w = u, prev_s = slope(u);
+  constexpr int samples = 64;  // the slope is a cubic: at most two sign changes to + -> -
+  long double prev_y = u, prev_s = slope(u);
   for (int k = 1; k <= samples; ++k) {
-    long double w = u + (v - u) * k / samples, s = slope(w);
+    long double y = u + (v - u) * k / samples, s = slope(y);
     if (prev_s > 0 && s < 0) {
-      long double a = prev_w, b = w;
+      long double a = prev_y, b = y;
       for (int it = 0; it < 200; ++it) {
         long double m = (a + b) / 2;
         (slope(m) > 0 ? a : b) = m;
       }
       out.push_back((a + b) / 2);
     }
-    prev_w = w;
+    prev_y = y;
     prev_s = s;
   }
 }
 
 curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& from, const rational& to) {
-  // Integer points of constant-denominator pieces compare by num6 alone (den = P): fast, exact.
+  // Piece ends with a constant denominator (every window detects, den = P) compare by num6
+  // alone, exactly, in 128-bit integers. Everything else is a candidate checked exactly later.
   bool have_integer = false;
   int128 best_num6 = 0;
   ticks best_at = 0;
   std::size_t best_piece = 0;
   std::vector<candidate> others;
   std::vector<long double> roots;
-  const long double from_ld = to_double(from), to_ld = to_double(to);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const raw_piece& p = pieces[k];
     const bool first = k == 0, last = k + 1 == pieces.size();
-    rational u = first ? from : rational(p.from), v = last ? to : rational(p.to);
-    // Endpoints: the left one of each piece, and the right one of the last piece.
-    auto consider_point = [&](const rational& w, bool integral, ticks w_int) {
-      if (w == 0) return;  // W = 0 detects nothing
-      if (integral && p.den1 == 0) {
-        int128 value = evaluate(p.num6, int128(w_int));
+    const bool clipped_lo = first && from != p.from, clipped_hi = last && to != p.to;
+    const ticks length = p.to - p.from;
+    auto consider_end = [&](bool clipped, const rational& clip, ticks local) {
+      const ticks at = p.from + local;
+      if (clipped ? clip == 0 : at == 0) return;  // W = 0 detects nothing
+      if (!clipped && p.den1 == 0) {
+        int128 value = local == 0 ? p.num6.c[0] : evaluate(p.num6, int128(local));
         if (!have_integer || value > best_num6) {
           have_integer = true;
           best_num6 = value;
-          best_at = w_int;
+          best_at = at;
           best_piece = k;
         }
         return;
       }
-      long double wl = to_double(w);
-      others.push_back({candidate::kind::rational_point, value_at(p, wl), wl, k, w});
+      rational y = clipped ? rational(clip - p.from) : rational(local);
+      long double yl = to_double(y);
+      others.push_back({candidate::kind::rational_point, value_at(p, yl), yl, k, y});
     };
-    consider_point(u, !first || from == p.from, p.from);
-    if (last) consider_point(v, to == p.to, p.to);
-    // Interior critical points.
-    const long double ul = first ? from_ld : p.from, vl = last ? to_ld : p.to;
+    consider_end(clipped_lo, from, 0);
+    if (last) consider_end(clipped_hi, to, length);
+    // Interior critical points, in local coordinates within (u, v).
+    const long double u = clipped_lo ? to_double(from - p.from) : 0.0L;
+    const long double v = clipped_hi ? to_double(to - p.from) : static_cast<long double>(length);
     const cubic& n = p.num6;
     if (p.den1 == 0) {
       if (n.c[3] != 0) {
@@ -266,15 +349,18 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
         if (disc > 0) {
           long double r = (-static_cast<long double>(n.c[2]) - std::sqrt(static_cast<long double>(disc))) /
                           (3.0L * static_cast<long double>(n.c[3]));
-          if (r > ul && r < vl) others.push_back({candidate::kind::surd_point, value_at(p, r), r, k, {}});
+          if (r > u && r < v) others.push_back({candidate::kind::surd_point, value_at(p, r), r, k, {}});
         }
       } else if (n.c[2] < 0) {
-        rational r = -to_rational(n.c[1]) / (2 * to_rational(n.c[2]));
-        if (r > u && r < v) others.push_back({candidate::kind::rational_point, value_at(p, to_double(r)), to_double(r), k, r});
+        long double r = -static_cast<long double>(n.c[1]) / (2.0L * static_cast<long double>(n.c[2]));
+        if (r > u - 1 && r < v + 1) {
+          rational ry = -to_rational(n.c[1]) / (2 * to_rational(n.c[2]));
+          others.push_back({candidate::kind::rational_point, value_at(p, r), r, k, ry});
+        }
       }
     } else {
       roots.clear();
-      numeric_maxima(p, ul, vl, roots);
+      numeric_maxima(p, u, v, roots);
       for (long double r : roots) others.push_back({candidate::kind::numeric_point, value_at(p, r), r, k, {}});
     }
   }
@@ -290,7 +376,7 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
     }
   };
   if (have_integer)
-    take(to_rational(best_num6) / (12 * to_rational(pieces[best_piece].den0)), rational(best_at));
+    take(rational(to_big_int(best_num6), 12 * to_big_int(pieces[best_piece].den0)), rational(best_at));
   long double best_approx = have_best ? static_cast<long double>(worst.value.to_double())
                                       : -std::numeric_limits<long double>::infinity();
   for (const candidate& cand : others) best_approx = std::max(best_approx, cand.approx);
@@ -299,20 +385,23 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
   for (const candidate& cand : others) {
     if (cand.approx < best_approx - tolerance) continue;
     const raw_piece& p = pieces[cand.piece];
+    // The exact local range of the piece, for checking that an interior point is inside.
+    const rational u = cand.piece == 0 ? rational(from - p.from) : rational(0);
+    const rational v = cand.piece + 1 == pieces.size() ? rational(to - p.from) : rational(p.to - p.from);
     switch (cand.type) {
-      case candidate::kind::rational_point: take(value_at(p, cand.at), cand.at); break;
+      case candidate::kind::rational_point:
+        if (cand.y >= u && cand.y <= v) take(value_at(p, cand.y), rational(cand.y + p.from));
+        break;
       case candidate::kind::surd_point: {
         exact_real r = surd_root(p.num6);
-        rational u = cand.piece == 0 ? from : rational(p.from);
-        rational v = cand.piece + 1 == pieces.size() ? to : rational(p.to);
         if (r <= exact_real(u) || r >= exact_real(v)) break;
-        take(evaluate_exact(p.num6, r) * exact_real(1 / (12 * to_rational(p.den0))), r);
+        take(evaluate_exact(p.num6, r) * exact_real(1 / (12 * to_rational(p.den0))), r + exact_real(rational(p.from)));
         break;
       }
       case candidate::kind::numeric_point:
         if (cand.approx > numeric_best) {
           numeric_best = cand.approx;
-          numeric_where = cand.where_approx;
+          numeric_where = cand.y_approx + p.from;
         }
         break;
     }
@@ -334,7 +423,7 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
 curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from, const rational& to) {
   curve_mean mean;
   if (from == to) {
-    mean.value = value_at(pieces.front(), from);
+    mean.value = value_at(pieces.front(), rational(from - pieces.front().from));
     mean.approx = to_double(mean.value);
     return mean;
   }
@@ -345,25 +434,24 @@ curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from,
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const raw_piece& p = pieces[k];
     const bool clipped_lo = k == 0 && from != p.from, clipped_hi = k + 1 == pieces.size() && to != p.to;
-    rational u = k == 0 ? from : rational(p.from), v = k + 1 == pieces.size() ? to : rational(p.to);
-    if (p.den1 == 0) {
-      if (!clipped_lo && !clipped_hi) {
-        assert(whole_den == 0 || whole_den == p.den0);
-        whole_den = p.den0;
-        whole_sum = checked_add(whole_sum, twelve_times_integral(p.num6, p.from, p.to));
-      } else {
-        exact_sum += integral(p.num6, u, v) / (12 * to_rational(p.den0));
-      }
+    if (p.den1 == 0 && !clipped_lo && !clipped_hi) {
+      assert(whole_den == 0 || whole_den == p.den0);
+      whole_den = p.den0;
+      whole_sum = checked_add(whole_sum, twelve_times_integral(p.num6, p.to - p.from));
       continue;
     }
-    // num6 / (12 (d0 + d1 W)): divide by the linear denominator, integrate, keep the log.
+    const rational u = clipped_lo ? rational(from - p.from) : rational(0);
+    const rational v = clipped_hi ? rational(to - p.from) : rational(p.to - p.from);
+    if (p.den1 == 0) {
+      exact_sum += integral(p.num6, u, v) / (12 * to_rational(p.den0));
+      continue;
+    }
+    // num6 / (12 (d0 + d1 y)): with t = y - a, a = -d0/d1, den = d1 t and num6 = sum q_j t^j.
     mean.exact = false;
     const long double d0 = static_cast<long double>(p.den0), d1 = static_cast<long double>(p.den1);
-    std::array<long double, 4> n;
-    for (int j = 0; j < 4; ++j) n[j] = static_cast<long double>(p.num6.c[j]);
-    // With t = W - a, a = -d0/d1: den = d1 t and num6 = sum q_j t^j (Taylor shift).
+    std::array<long double, 4> q;
+    for (int j = 0; j < 4; ++j) q[j] = static_cast<long double>(p.num6.c[j]);
     const long double a = -d0 / d1;
-    std::array<long double, 4> q = n;
     for (int i = 0; i < 3; ++i)
       for (int j = 2; j >= i; --j) q[j] += a * q[j + 1];
     const long double tu = to_double(u) - a, tv = to_double(v) - a;
@@ -371,13 +459,28 @@ curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from,
     for (int j = 1; j < 4; ++j) integral_t += q[j] * (std::pow(tv, j) - std::pow(tu, j)) / j;
     numeric_sum += integral_t / (12.0L * d1);
   }
-  if (whole_den != 0) exact_sum += to_rational(whole_sum) / (144 * to_rational(whole_den));
-  rational length = to - from;
+  const rational length = to - from;
+  if (mean.exact && exact_sum == 0 && denominator(length) == 1) {  // the search's case: one division
+    mean.value = rational(to_big_int(whole_sum), 144 * to_big_int(whole_den) * numerator(length));
+    mean.approx = to_double(mean.value);
+    return mean;
+  }
+  if (whole_den != 0) exact_sum += rational(to_big_int(whole_sum), 144 * to_big_int(whole_den));
   mean.value = exact_sum / length;
-  mean.approx = static_cast<double>((static_cast<long double>(to_double(exact_sum)) + numeric_sum) /
-                                    static_cast<long double>(to_double(length)));
-  if (mean.exact) mean.approx = to_double(mean.value);
+  mean.approx = mean.exact ? to_double(mean.value)
+                           : static_cast<double>((static_cast<long double>(to_double(exact_sum)) + numeric_sum) /
+                                                 static_cast<long double>(to_double(length)));
   return mean;
+}
+
+/// Coefficients of p(W - d) in W, exactly (the public pieces are written in W).
+std::array<rational, 4> in_window_coordinates(const cubic& p, const rational& d) {
+  std::array<rational, 4> q;
+  for (int k = 0; k < 4; ++k) q[k] = to_rational(p.c[k]);
+  // Horner-style Taylor shift by -d.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 2; j >= i; --j) q[j] -= d * q[j + 1];
+  return q;
 }
 
 }  // namespace
@@ -413,8 +516,9 @@ variance_curve compute_curve(const code& c, const rational& from, const rational
     curve_piece out;
     out.from = k == 0 ? from : rational(p.from);
     out.to = k + 1 == kept.size() ? to : rational(p.to);
-    for (int j = 0; j < 4; ++j) out.numerator[j] = to_rational(p.num6.c[j]) / 12;
-    out.denominator = {to_rational(p.den0), to_rational(p.den1)};
+    out.numerator = in_window_coordinates(p.num6, rational(p.from));
+    for (rational& k : out.numerator) k /= 12;
+    out.denominator = {to_rational(p.den0) - to_rational(p.den1) * p.from, to_rational(p.den1)};
     out.case_label = case_label(p);
     curve.pieces.push_back(std::move(out));
   }

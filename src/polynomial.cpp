@@ -17,13 +17,15 @@ cubic operator*(const cubic& p, const cubic& q) {
 }
 
 cubic shifted(const cubic& p, int128 d) {
-  // Horner on (x - d): r = ((p3 (x-d) + p2)(x-d) + p1)(x-d) + p0.
-  const cubic step{{-d, 1, 0, 0}};
-  cubic r{{p.c[3], 0, 0, 0}};
-  for (int k = 2; k >= 0; --k) {
-    r = r * step;
-    r.c[0] = checked_add(r.c[0], p.c[k]);
-  }
+  // Binomial expansion of p3 (x-d)^3 + p2 (x-d)^2 + p1 (x-d) + p0.
+  const int128 d2 = checked_mul(d, d), d3 = checked_mul(d2, d);
+  cubic r;
+  r.c[3] = p.c[3];
+  r.c[2] = checked_sub(p.c[2], checked_mul(checked_mul(int128(3), p.c[3]), d));
+  r.c[1] = checked_add(checked_sub(p.c[1], checked_mul(checked_mul(int128(2), p.c[2]), d)),
+                       checked_mul(checked_mul(int128(3), p.c[3]), d2));
+  r.c[0] = checked_sub(checked_add(checked_sub(p.c[0], checked_mul(p.c[1], d)), checked_mul(p.c[2], d2)),
+                       checked_mul(p.c[3], d3));
   return r;
 }
 
@@ -45,16 +47,13 @@ long double evaluate(const cubic& p, long double x) {
   return r;
 }
 
-int128 twelve_times_integral(const cubic& p, int128 u, int128 v) {
-  // 12 * sum_k c_k (v^(k+1) - u^(k+1)) / (k+1); 12/(k+1) is an integer for k <= 3.
-  int128 total = 0, pu = u, pv = v;
-  for (int k = 0; k < 4; ++k) {
-    int128 term = checked_mul(checked_mul(p.c[k], int128(12 / (k + 1))), checked_sub(pv, pu));
-    total = checked_add(total, term);
-    pu = checked_mul(pu, u);
-    pv = checked_mul(pv, v);
-  }
-  return total;
+int128 twelve_times_integral(const cubic& p, int128 length) {
+  // 12 * (c0 L + c1 L^2 / 2 + c2 L^3 / 3 + c3 L^4 / 4), in Horner form.
+  int128 r = checked_mul(int128(3), p.c[3]);
+  r = checked_add(checked_mul(r, length), checked_mul(int128(4), p.c[2]));
+  r = checked_add(checked_mul(r, length), checked_mul(int128(6), p.c[1]));
+  r = checked_add(checked_mul(r, length), checked_mul(int128(12), p.c[0]));
+  return checked_mul(r, length);
 }
 
 rational integral(const cubic& p, const rational& u, const rational& v) {

@@ -42,8 +42,8 @@ rational evaluate(const cubic& p, const rational& x);
 /// For locating candidates only.
 long double evaluate(const cubic& p, long double x);
 
-/// Exact integral of p over [u, v] times 12 (an integer for integer u, v).
-int128 twelve_times_integral(const cubic& p, int128 u, int128 v);
+/// Exact integral of p over [0, length] times 12 (an integer for an integer length).
+int128 twelve_times_integral(const cubic& p, int128 length);
 rational integral(const cubic& p, const rational& u, const rational& v);
 
 rational to_rational(int128 x);

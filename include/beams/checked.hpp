@@ -29,6 +29,11 @@ T checked_sub(T a, T b) {
 }
 template <class T>
 T checked_mul(T a, T b) {
+  if constexpr (sizeof(T) == 16) {
+    // Two factors that fit in 64 bits cannot overflow 128: skip the slow generic check.
+    constexpr T limit = T(1) << 62;
+    if (a > -limit && a < limit && b > -limit && b < limit) return a * b;
+  }
   T r;
   if (__builtin_mul_overflow(a, b, &r)) detail::throw_overflow("multiplication");
   return r;
