@@ -278,31 +278,40 @@ exact_real evaluate_exact(const cubic& p, const exact_real& x) {
   return r;
 }
 
-/// Local maxima of num6/den inside (u, v) when den is not constant: roots of the cubic
-/// num6' den - num6 den' where its sign goes from + to -. Found numerically.
+/// Local maxima of num6/den inside (u, v) when den is not constant: the roots where the
+/// cubic slope numerator S = num6' den - num6 den' goes from + to -. The roots of S' split
+/// (u, v) into intervals where S is monotone, so each sign change is found by bisection.
 void numeric_maxima(const raw_piece& piece, long double u, long double v, std::vector<long double>& out) {
   const long double d0 = static_cast<long double>(piece.den0), d1 = static_cast<long double>(piece.den1);
-  std::array<long double, 4> nc;
-  for (int k = 0; k < 4; ++k) nc[k] = static_cast<long double>(piece.num6.c[k]);
-  auto slope = [&](long double y) {
-    long double num = nc[0] + y * (nc[1] + y * (nc[2] + y * nc[3]));
-    long double dnum = nc[1] + y * (2 * nc[2] + y * 3 * nc[3]);
-    return dnum * (d0 + d1 * y) - num * d1;
-  };
-  constexpr int samples = 64;  // the slope is a cubic: at most two sign changes to + -> -
-  long double prev_y = u, prev_s = slope(u);
-  for (int k = 1; k <= samples; ++k) {
-    long double y = u + (v - u) * k / samples, s = slope(y);
-    if (prev_s > 0 && s < 0) {
-      long double a = prev_y, b = y;
-      for (int it = 0; it < 200; ++it) {
-        long double m = (a + b) / 2;
-        (slope(m) > 0 ? a : b) = m;
-      }
-      out.push_back((a + b) / 2);
+  std::array<long double, 4> n;
+  for (int k = 0; k < 4; ++k) n[k] = static_cast<long double>(piece.num6.c[k]);
+  const std::array<long double, 4> slope_c{n[1] * d0 - n[0] * d1, 2 * n[2] * d0, 3 * n[3] * d0 + n[2] * d1,
+                                           2 * n[3] * d1};
+  auto slope = [&](long double y) { return slope_c[0] + y * (slope_c[1] + y * (slope_c[2] + y * slope_c[3])); };
+  // S' = a y^2 + b y + c.
+  const long double a = 3 * slope_c[3], b = 2 * slope_c[2], c = slope_c[1];
+  std::vector<long double> ends{u};
+  if (a != 0) {
+    long double disc = b * b - 4 * a * c;
+    if (disc > 0) {
+      long double r1 = (-b - std::sqrt(disc)) / (2 * a), r2 = (-b + std::sqrt(disc)) / (2 * a);
+      for (long double r : {std::min(r1, r2), std::max(r1, r2)})
+        if (r > u && r < v) ends.push_back(r);
     }
-    prev_y = y;
-    prev_s = s;
+  } else if (b != 0) {
+    long double r = -c / b;
+    if (r > u && r < v) ends.push_back(r);
+  }
+  ends.push_back(v);
+  for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+    long double lo = ends[k], hi = ends[k + 1];
+    if (!(slope(lo) > 0 && slope(hi) < 0)) continue;
+    for (int it = 0; it < 200 && lo < hi; ++it) {
+      long double m = (lo + hi) / 2;
+      if (m == lo || m == hi) break;
+      (slope(m) > 0 ? lo : hi) = m;
+    }
+    out.push_back((lo + hi) / 2);
   }
 }
 
