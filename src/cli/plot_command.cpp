@@ -1,10 +1,89 @@
-// Placeholder: filled by its issue.
-#include <stdexcept>
+// beams-design plot curve|support: SVG pictures of the exact curve and of the joint support.
+#include <fmt/format.h>
 
+#include <fstream>
+
+#include "beams/error.hpp"
+#include "beams/plot.hpp"
 #include "cli/commands.hpp"
 
 namespace beams::cli {
 
-int run_plot(arguments) { throw std::runtime_error("plot: not built yet"); }
+namespace {
+
+constexpr const char* plot_usage =
+    "usage: beams-design plot curve --code C [--from A] [--to B] [--output FILE]\n"
+    "       beams-design plot support --code C --window W [--output FILE]\n\n"
+    "  curve    sigma^2(W) with the bound sum(g^3)/(6P) and the case bands (report Figures 14-18)\n"
+    "  support  the joint support of (er, ef) at one window (report Tables 2 and 4)\n\n"
+    "SVG goes to standard output unless --output is given. `beams-design plot curve --help` lists\n"
+    "the options of each picture.\n";
+
+void add_output_option(po::options_description& options) {
+  options.add_options()("output,o", po::value<std::string>(),
+                        "write the SVG to this file (default: stdout)");
+}
+
+void write_output(const po::variables_map& values, const std::string& svg) {
+  if (!values.count("output")) return print(svg);
+  const std::string& path = values["output"].as<std::string>();
+  std::ofstream file(path, std::ios::binary);
+  if (file) file << svg;
+  if (file) file.flush();
+  if (!file) throw std::runtime_error(fmt::format("cannot write --output '{}'", path));
+}
+
+int run_plot_curve(arguments args) {
+  po::options_description options("plot curve options");
+  add_code_options(options);
+  options.add_options()("from", po::value<std::string>(),
+                        "start of the W range in ticks (default 0)")(
+      "to", po::value<std::string>(), "end of the W range in ticks (default longest gap + period)");
+  add_output_option(options);
+  po::variables_map values;
+  if (!parse("plot curve", "--code C [--from A] [--to B] [--output FILE]", options, args, values))
+    return 0;
+  code c = code_from(values);
+  std::optional<rational> from = optional_rational(values, "from"),
+                          to = optional_rational(values, "to");
+  variance_curve curve =
+      compute_curve(c, from ? *from : rational(0), to ? *to : default_window_range(c).to);
+  curve_plot_options look;
+  look.code_name = values["code"].as<std::string>();
+  write_output(values, plot_curve_svg(c, curve, look));
+  return 0;
+}
+
+int run_plot_support(arguments args) {
+  po::options_description options("plot support options");
+  add_code_options(options);
+  options.add_options()("window", po::value<std::string>()->required(),
+                        "window width W in ticks: integer, p/q or decimal");
+  add_output_option(options);
+  po::variables_map values;
+  if (!parse("plot support", "--code C --window W [--output FILE]", options, args, values))
+    return 0;
+  code c = code_from(values);
+  window_analysis analysis = analyze_window(c, rational_option(values, "window"));
+  support_plot_options look;
+  look.code_name = values["code"].as<std::string>();
+  write_output(values, plot_support_svg(c, analysis, look));
+  return 0;
+}
+
+}  // namespace
+
+int run_plot(arguments args) {
+  if (args.empty())
+    throw input_error(fmt::format("plot: missing picture (curve or support)\n{}", plot_usage));
+  const std::string& what = args[0];
+  if (what == "--help" || what == "-h") {
+    print(plot_usage);
+    return 0;
+  }
+  if (what == "curve") return run_plot_curve(args.subspan(1));
+  if (what == "support") return run_plot_support(args.subspan(1));
+  throw input_error(fmt::format("plot: unknown picture '{}' (expected curve or support)", what));
+}
 
 }  // namespace beams::cli

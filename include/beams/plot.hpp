@@ -1,0 +1,55 @@
+// Pictures of the exact results as SVG text: the variance curve and the joint support.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "beams/analysis.hpp"
+#include "beams/code.hpp"
+#include "beams/curve.hpp"
+
+namespace beams {
+
+/// Extra points drawn on a curve plot as unconnected markers (a simulation's sigma^2 at
+/// sampled windows, for instance). W in ticks, sigma^2 in ticks^2, like the curve.
+struct point_series {
+  struct point {
+    double window = 0;
+    double variance = 0;
+  };
+  std::string label;
+  std::vector<point> points;
+  std::string colour;  ///< an SVG colour; empty picks one from a fixed palette
+};
+
+struct curve_plot_options {
+  std::string code_name;  ///< how the code is called in the title (default: its bits)
+  std::string title;      ///< replaces the generated title when not empty
+  double width = 1000, height = 580;
+  std::vector<point_series> series;
+};
+
+/// sigma^2(W) of `c` over the curve's range as an SVG document: the exact curve sampled
+/// densely from its pieces (every piece end included), the bound sum(g^3)/(6P) dashed, the
+/// report's case bands shaded and lettered along the bottom (adjacent pieces with the same
+/// label form one band), the worst point marked, and any extra point series. W in ticks.
+/// REQUIRES: `curve` was computed for `c`.
+std::string plot_curve_svg(const code& c, const variance_curve& curve,
+                           const curve_plot_options& options = {});
+
+struct support_plot_options {
+  std::string code_name;  ///< how the code is called in the title (default: its bits)
+  std::string title;      ///< replaces the generated title when not empty
+  double size = 560;      ///< side of the square plot area's frame, pixels (about)
+};
+
+/// The joint support of (er, ef) as an SVG document, like the report's Tables 2 and 4: er
+/// horizontal on [0, G], ef vertical on [-G, 0] (G the longest gap); the atom as a dot whose
+/// area grows with its probability; axis and slanted segments as lines whose width and
+/// opacity grow with their probability density (weight per tick of er or ef); every part
+/// annotated with its exact weight. Parts lying on the same line and overlapping are drawn
+/// as parallel strokes, as the report draws cases B and C. REQUIRES: `analysis` is of `c`.
+std::string plot_support_svg(const code& c, const window_analysis& analysis,
+                             const support_plot_options& options = {});
+
+}  // namespace beams
