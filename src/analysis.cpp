@@ -108,16 +108,18 @@ rational cauchy_schwarz_bound(const code& c) {
   return cubes / (3 * period) - mean * mean;
 }
 
-window_analysis analyze_window(const code& c, const rational& window) {
-  if (window < 0)
-    throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
-  window_analysis result;
-  result.window = window;
-  result.period = c.period();
-  result.bound = variance_bound(c);
-  result.case_label = "none";
-  if (window == 0) return result;  // a window of zero width contains no ON time
+namespace {
 
+/// One phase piece [lo, lo + length): where the window's two ends are, constant inside.
+struct phase_piece {
+  rational lo, length;
+  located_run start, end;
+  bool detected;
+};
+
+/// Enumerates the phase pieces of `c` at window width `window` > 0, in increasing tau.
+template <class Visit>
+void for_each_phase_piece(const code& c, const rational& window, Visit&& visit) {
   const rational period(c.period());
   auto wrap = [&](const rational& x) { return x - rational(floor(x / period)) * period; };
   std::vector<rational> cuts{rational(0), period};
@@ -129,26 +131,55 @@ window_analysis analyze_window(const code& c, const rational& window) {
   }
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-
   run_locator locator(c);
-  rational detected = 0, sum_er = 0, sum_ef = 0, sum_er2 = 0, sum_ef2 = 0, sum_cross = 0;
-  std::vector<support_piece> pieces;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    rational length = cuts[k + 1] - cuts[k];
+    rational mid = cuts[k] + length / 2;
+    located_run start = locator.locate(mid), end = locator.locate(mid + window);
+    bool inside_one_gap = !start.on && mid + window < start.end;
+    visit(phase_piece{cuts[k], length, start, end, !inside_one_gap});
+  }
+}
+
+/// The case label of the support at `window` (see the header for the rule).
+std::string support_case(const code& c, const rational& window) {
   bool undetected_somewhere = false;
   std::string slanted_labels;
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-    const rational& lo = cuts[k];
-    rational len = cuts[k + 1] - lo;
-    rational mid = lo + len / 2;
-    located_run start = locator.locate(mid);
-    located_run end = locator.locate(mid + window);
-    if (!start.on && mid + window < start.end) {  // the whole window lies inside one gap
+  for_each_phase_piece(c, window, [&](const phase_piece& p) {
+    if (!p.detected) {
       undetected_somewhere = true;
-      continue;
+    } else if (!p.start.on && !p.end.on) {
+      char label = slanted_case(c, p.start, p.end, window);
+      if (slanted_labels.find(label) == std::string::npos) slanted_labels += label;
     }
+  });
+  if (slanted_labels.empty()) return undetected_somewhere ? "0" : "A";
+  if (slanted_labels.size() == 1 && slanted_labels != "?" && !undetected_somewhere) return slanted_labels;
+  return "mixed";
+}
+
+}  // namespace
+
+window_analysis analyze_window(const code& c, const rational& window) {
+  if (window < 0)
+    throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
+  window_analysis result;
+  result.window = window;
+  result.period = c.period();
+  result.bound = variance_bound(c);
+  result.case_label = "none";
+  if (window == 0) return result;  // a window of zero width contains no ON time
+
+  rational detected = 0, sum_er = 0, sum_ef = 0, sum_er2 = 0, sum_ef2 = 0, sum_cross = 0;
+  std::vector<support_piece> pieces;
+  for_each_phase_piece(c, window, [&](const phase_piece& p) {
+    if (!p.detected) return;
+    const rational& lo = p.lo;
+    const rational& len = p.length;
     // Errors at tau = lo and their slopes in tau.
-    rational er0 = start.on ? rational(0) : rational(start.end - lo);
-    rational ef0 = end.on ? rational(0) : rational(end.start - (lo + window));
-    int er_slope = start.on ? 0 : -1, ef_slope = end.on ? 0 : -1;
+    rational er0 = p.start.on ? rational(0) : rational(p.start.end - lo);
+    rational ef0 = p.end.on ? rational(0) : rational(p.end.start - (lo + window));
+    int er_slope = p.start.on ? 0 : -1, ef_slope = p.end.on ? 0 : -1;
 
     detected += len;
     sum_er += integral_of_product(er0, er_slope, 1, 0, len);
@@ -163,21 +194,18 @@ window_analysis analyze_window(const code& c, const rational& window) {
     piece.ef_to = ef0;
     piece.er_from = er0 + er_slope * len;
     piece.ef_from = ef0 + ef_slope * len;
-    if (start.on && end.on) {
+    if (p.start.on && p.end.on)
       piece.kind = support_kind::atom;
-    } else if (end.on) {
+    else if (p.end.on)
       piece.kind = support_kind::entering;
-    } else if (start.on) {
+    else if (p.start.on)
       piece.kind = support_kind::leaving;
-    } else {
+    else
       piece.kind = support_kind::slanted;
-      char label = slanted_case(c, start, end, window);
-      if (slanted_labels.find(label) == std::string::npos) slanted_labels += label;
-    }
     pieces.push_back(piece);
-  }
+  });
   result.detected_length = detected;
-  result.p_detect = detected / period;
+  result.p_detect = detected / rational(c.period());
   if (detected == 0) return result;
 
   // Merge identical parts and normalise weights to probabilities given detection.
@@ -200,12 +228,10 @@ window_analysis analyze_window(const code& c, const rational& window) {
   m.covariance = sum_cross / detected - m.mean_entering * m.mean_leaving;
   m.var_error = (m.var_entering + m.var_leaving + 2 * m.covariance) / 4;
 
-  if (slanted_labels.empty())
-    result.case_label = undetected_somewhere ? "0" : "A";
-  else if (slanted_labels.size() == 1 && slanted_labels != "?" && !undetected_somewhere)
-    result.case_label = slanted_labels;
-  else
-    result.case_label = "mixed";
+  // Run durations are integers, so the support's shape only changes at integer W. At an
+  // integer W a part may have zero length; the label is then that of the unit interval
+  // starting there, the report's half-open case intervals [start, end).
+  result.case_label = support_case(c, denominator(window) == 1 ? rational(window + rational(1, 2)) : window);
   return result;
 }
 

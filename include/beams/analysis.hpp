@@ -37,7 +37,7 @@ struct window_analysis {
   rational period;
   rational detected_length;      ///< measure of phases tau in [0, P) whose window detects
   rational p_detect;             ///< detected_length / P
-  std::vector<support_piece> support;  ///< merged and sorted; empty when nothing is detected
+  std::vector<support_piece> support;  ///< identical parts merged, sorted; empty when nothing is detected
   error_moments moments;         ///< meaningful only when p_detect > 0
   rational bound;                ///< sum(g^3) / (6P), the generalised Theorem 1 bound
   std::string case_label;        ///< "0", "A".."E" or "mixed"; "none" when nothing is detected
@@ -54,7 +54,9 @@ struct window_analysis {
 /// "D"/"E" when it spans one gap and its copy a whole number of periods later, "B"/"D"
 /// when the end falls before the matching point of the second gap (c < 0), "C"/"E" when at
 /// or after it. Parts of different kinds, unequal gap lengths, or undetected windows
-/// together with slanted parts give "mixed".
+/// together with slanted parts give "mixed". The shape only changes at integer W; at an
+/// integer W the label is that of the interval [W, W + 1), as the report's half-open case
+/// intervals are (a part of zero length there does not change the label).
 window_analysis analyze_window(const code& c, const rational& window);
 
 /// The generalised Theorem 1 bound sum(g^3) / (6P) over the gaps g. Exact.
