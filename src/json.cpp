@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -257,6 +258,8 @@ class parser {
         case 't': out += '\t'; break;
         case 'u': {
           if (pos_ + 4 > text_.size()) fail("short \\u escape");
+          for (std::size_t k = pos_; k < pos_ + 4; ++k)
+            if (!std::isxdigit(static_cast<unsigned char>(text_[k]))) fail("bad \\u escape");
           unsigned code = std::stoul(std::string(text_.substr(pos_, 4)), nullptr, 16);
           pos_ += 4;
           if (code < 0x80) {
@@ -286,7 +289,9 @@ class parser {
       while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') ++pos_;
       return pos_ > before;
     };
+    const std::size_t integer_start = pos_;
     if (!digits()) fail("expected a value");
+    if (pos_ - integer_start > 1 && text_[integer_start] == '0') fail("leading zero in a number");
     if (pos_ < text_.size() && text_[pos_] == '.') {
       ++pos_;
       if (!digits()) fail("expected digits after '.'");

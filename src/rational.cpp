@@ -27,6 +27,13 @@ bool all_digits(std::string_view s) {
 
 constexpr std::size_t max_digits = 60;
 
+/// The integer written by decimal digits. Leading zeros are dropped first: big_int's string
+/// constructor reads "0125" as octal and refuses "08".
+big_int decimal_integer(std::string_view digits) {
+  auto first = digits.find_first_not_of('0');
+  return first == std::string_view::npos ? big_int(0) : big_int(std::string(digits.substr(first)));
+}
+
 }  // namespace
 
 rational parse_rational(std::string_view text, std::string_view what) {
@@ -44,20 +51,20 @@ rational parse_rational(std::string_view text, std::string_view what) {
   if (auto slash = body.find('/'); slash != std::string_view::npos) {
     auto num = body.substr(0, slash), den = body.substr(slash + 1);
     if (!all_digits(num) || !all_digits(den)) throw bad("expected p/q with integers p and q");
-    big_int q{std::string(den)};
+    big_int q = decimal_integer(den);
     if (q == 0) throw bad("zero denominator");
-    value = rational(big_int(std::string(num)), q);
+    value = rational(decimal_integer(num), q);
   } else if (auto dot = body.find('.'); dot != std::string_view::npos) {
     auto whole = body.substr(0, dot), frac = body.substr(dot + 1);
     if ((!whole.empty() && !all_digits(whole)) || (!frac.empty() && !all_digits(frac)) ||
         (whole.empty() && frac.empty()))
       throw bad("expected a decimal number such as 2.5");
     big_int scale = pow(big_int(10), static_cast<unsigned>(frac.size()));
-    big_int digits{std::string(whole.empty() ? "0" : whole) + std::string(frac)};
+    big_int digits = decimal_integer(std::string(whole) + std::string(frac));
     value = rational(digits, scale);
   } else {
     if (!all_digits(body)) throw bad("expected a number such as 5, 5/2 or 2.5");
-    value = rational(big_int(std::string(body)));
+    value = rational(decimal_integer(body));
   }
   return negative ? rational(-value) : value;
 }

@@ -18,10 +18,16 @@ bool parse(std::string_view command, std::string_view usage, const po::options_d
   all.add(options);
   std::vector<std::string> argv(args.begin(), args.end());
   try {
-    po::store(po::command_line_parser(argv).options(all).style(po::command_line_style::unix_style ^
-                                                                po::command_line_style::allow_guessing)
-                  .run(),
-              values);
+    po::parsed_options parsed = po::command_line_parser(argv)
+                                    .options(all)
+                                    .style(po::command_line_style::unix_style ^ po::command_line_style::allow_guessing)
+                                    .run();
+    // No subcommand takes positional arguments; program_options would silently drop them.
+    for (const po::option& o : parsed.options)
+      if (o.string_key.empty())
+        throw input_error(fmt::format("{}: unexpected argument '{}'", command,
+                                      o.original_tokens.empty() ? std::string() : o.original_tokens.front()));
+    po::store(parsed, values);
     if (values.count("help")) {
       print(fmt::format("usage: beams-design {} {}\n\n{}\n", command, usage, fmt::streamed(all)));
       return false;
