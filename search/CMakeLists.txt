@@ -1,6 +1,13 @@
 # The search engine: candidate necklaces under receiver constraints, scores, families.
 add_library(beams_search
   candidates.cpp
+  cliques.cpp
+  control.cpp
+  export.cpp
+  family.cpp
+  scoring.cpp
+  search.cpp
+  verify.cpp
 )
 add_library(beams::search ALIAS beams_search)
 target_compile_features(beams_search PUBLIC cxx_std_20)

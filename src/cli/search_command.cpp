@@ -1,10 +1,154 @@
-// Placeholder: filled by its issue.
-#include <stdexcept>
+// beams-design search: the best code families, ranked with exact scores, and the Pareto front.
+#include <fmt/format.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "beams/error.hpp"
+#include "beams_search/export.hpp"
+#include "beams_search/search.hpp"
 #include "cli/commands.hpp"
 
 namespace beams::cli {
 
-int run_search(arguments) { throw std::runtime_error("search: not built yet"); }
+// Defined in candidates_command.cpp.
+void add_limit_options(po::options_description& options);
+search::receiver_limits limits_from(const po::variables_map& values);
+
+// Long runs, shared with verify_command.cpp.
+search::run_control begin_long_run(int threads);
+void end_long_run();
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+bool progress_shown = false;
+
+extern "C" void on_interrupt(int) {
+  interrupted.store(true);
+}
+
+void show_progress(const search::progress& p) {
+  std::string eta;
+  if (p.total > 0 && p.done > 0 && p.done < p.total && p.elapsed_seconds >= 2)
+    eta = fmt::format(", ETA {:.0f} s", p.elapsed_seconds * static_cast<double>(p.total - p.done) /
+                                            static_cast<double>(p.done));
+  const std::string line =
+      p.total > 0
+          ? fmt::format("\rbeams-design: {} {}/{} ({:.1f}%){}\033[K", p.stage, p.done, p.total,
+                        100.0 * static_cast<double>(p.done) / static_cast<double>(p.total), eta)
+          : fmt::format("\rbeams-design: {} {}\033[K", p.stage, p.done);
+  std::fputs(line.c_str(), stderr);
+  progress_shown = true;
+}
+
+}  // namespace
+
+search::run_control begin_long_run(int threads) {
+  if (threads < 0)
+    throw input_error(fmt::format("invalid --threads {}: 0 (all cores) or more", threads));
+  interrupted.store(false);
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  action.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  search::run_control control;
+  control.stop = &interrupted;
+  control.threads = threads;
+  if (isatty(STDERR_FILENO)) control.on_progress = show_progress;
+  return control;
+}
+
+void end_long_run() {
+  std::signal(SIGINT, SIG_DFL);
+  if (progress_shown) std::fputs("\r\033[K", stderr);
+  progress_shown = false;
+  if (interrupted.load())
+    std::fputs("beams-design: interrupted: the output is a partial result\n", stderr);
+}
+
+int run_search(arguments args) {
+  po::options_description options("search options");
+  options.add_options()("ncodes", po::value<int>()->required(), "codes per family (N >= 1)")(
+      "length", po::value<long long>(),
+      "code length in bits (default: a range, see --length-range)")(
+      "length-range", po::value<std::string>(),
+      "lengths A:B in bits (default: shortest length with N candidates to 2N+2)")(
+      "constant-weight", po::bool_switch(), "every code of a family has the same number of ones")(
+      "min-distance", po::value<int>()->default_value(0),
+      "least cyclic Hamming distance between two codes")("top", po::value<int>()->default_value(10),
+                                                         "ranks to print")(
+      "window-range", po::value<std::string>(),
+      "window widths A:B in ticks (default: one period above each code's longest gap)")(
+      "threads", po::value<int>()->default_value(0),
+      "worker threads (0: all cores); results do not depend on it")(
+      "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header");
+  add_limit_options(options);
+  po::variables_map values;
+  if (!parse("search", "--ncodes N [--length L | --length-range A:B] [options]", options, args,
+             values))
+    return 0;
+  const output_format format =
+      parse_format(values["format"].as<std::string>(),
+                   {output_format::text, output_format::json, output_format::csv, output_format::md,
+                    output_format::header});
+  search::search_settings settings;
+  settings.limits = limits_from(values);
+  settings.query.ncodes = values["ncodes"].as<int>();
+  settings.query.constant_weight = values["constant-weight"].as<bool>();
+  settings.query.min_distance = values["min-distance"].as<int>();
+  settings.query.top = values["top"].as<int>();
+  if (values.count("length") && values.count("length-range"))
+    throw input_error("give --length or --length-range, not both");
+  if (values.count("length")) {
+    const int length = search::checked_length(values["length"].as<long long>(), "--length");
+    settings.lengths = search::length_range{length, length};
+  }
+  if (values.count("length-range"))
+    settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
+  if (values.count("window-range")) {
+    const std::string text = values["window-range"].as<std::string>();
+    const auto colon = text.find(':');
+    if (colon == std::string::npos)
+      throw input_error(fmt::format("invalid --window-range '{}': expected A:B in ticks", text));
+    settings.window =
+        search::window_option{parse_rational(text.substr(0, colon), "--window-range"),
+                              parse_rational(text.substr(colon + 1), "--window-range")};
+    if (settings.window->from > settings.window->to)
+      throw input_error(fmt::format("contradictory --window-range '{}': A is above B", text));
+  }
+  search::search_result result;
+  {
+    const search::run_control control = begin_long_run(values["threads"].as<int>());
+    try {
+      result = search::run_search(settings, control);
+    } catch (...) {
+      end_long_run();
+      throw;
+    }
+    end_long_run();
+  }
+  switch (format) {
+    case output_format::json:
+      print(search::search_json(result).dump() + "\n");
+      break;
+    case output_format::csv:
+      print(search::search_csv(result));
+      break;
+    case output_format::md:
+      print(search::search_markdown(result));
+      break;
+    case output_format::header:
+      print(search::search_c_header(result));
+      break;
+    default:
+      print(search::search_text(result));
+      break;
+  }
+  return result.partial ? 1 : 0;
+}
 
 }  // namespace beams::cli

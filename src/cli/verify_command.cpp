@@ -1,10 +1,46 @@
-// Placeholder: filled by its issue.
-#include <stdexcept>
+// beams-design verify: settle the report's optimality claim under named constraint sets.
+#include <fmt/format.h>
 
+#include "beams_search/export.hpp"
+#include "beams_search/verify.hpp"
 #include "cli/commands.hpp"
 
 namespace beams::cli {
 
-int run_verify(arguments) { throw std::runtime_error("verify: not built yet"); }
+// Defined in search_command.cpp.
+search::run_control begin_long_run(int threads);
+void end_long_run();
+
+int run_verify(arguments args) {
+  po::options_description options("verify options");
+  options.add_options()("ncodes", po::value<int>()->default_value(5),
+                        "the report's family size NC (codes of 2NC+2 bits)")(
+      "threads", po::value<int>()->default_value(0),
+      "worker threads (0: all cores); results do not depend on it")(
+      "format", po::value<std::string>()->default_value("text"), "text|json|md");
+  po::variables_map values;
+  if (!parse("verify", "[--ncodes NC] [--format text|json|md]", options, args, values)) return 0;
+  const output_format format =
+      parse_format(values["format"].as<std::string>(),
+                   {output_format::text, output_format::json, output_format::md});
+  search::verify_result result;
+  {
+    const search::run_control control = begin_long_run(values["threads"].as<int>());
+    try {
+      result = search::verify_report(values["ncodes"].as<int>(), control);
+    } catch (...) {
+      end_long_run();
+      throw;
+    }
+    end_long_run();
+  }
+  if (format == output_format::json)
+    print(search::verify_json(result).dump() + "\n");
+  else if (format == output_format::md)
+    print(search::verify_markdown(result));
+  else
+    print(search::verify_text(result));
+  return result.partial ? 1 : 0;
+}
 
 }  // namespace beams::cli

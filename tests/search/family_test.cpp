@@ -1,2 +1,422 @@
-// Placeholder: filled by its issue.
+// Tests for family ranking: brute force over all subsets (written here) against the streams.
+#include "beams_search/family.hpp"
+
 #include <doctest/doctest.h>
+
+#include <atomic>
+#include <map>
+#include <random>
+#include <tuple>
+
+#include "beams/error.hpp"
+#include "beams_search/export.hpp"
+#include "beams_search/search.hpp"
+#include "search/search_test_util.hpp"
+
+namespace {
+
+using namespace beams;
+using namespace beams::search;
+
+int string_distance(const std::string& a, const std::string& b) {
+  int best = static_cast<int>(a.size());
+  for (std::size_t r = 0; r < b.size(); ++r) {
+    const std::string rotated = b.substr(r) + b.substr(0, r);
+    int d = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) d += a[k] != rotated[k];
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+bool shown_order(const scored_code& a, const scored_code& b) {  // candidate order, as documented
+  if (a.mean != b.mean) return a.mean < b.mean;
+  if (a.worst != b.worst) return a.worst < b.worst;
+  return a.bits < b.bits;
+}
+
+struct brute_class {
+  exact_real worst;
+  rational mean;
+  int length = 0;
+  big_int ties = 0;
+  std::vector<scored_code> shown;
+};
+
+struct key_less {
+  bool operator()(const brute_class& a, const brute_class& b) const {
+    if (a.worst != b.worst) return a.worst < b.worst;
+    if (a.mean != b.mean) return a.mean < b.mean;
+    return a.length < b.length;
+  }
+};
+
+/// Exact scores as integers for the brute force: worst -> rank among the distinct worst
+/// values of all pools, mean -> numerator over one common denominator. Keys then compare
+/// exactly and fast; they are turned back into exact values at the end.
+struct integer_scores {
+  std::vector<exact_real> worsts;  // distinct, ascending
+  big_int denominator = 1;
+  int rank(const exact_real& w) const {
+    return static_cast<int>(std::lower_bound(worsts.begin(), worsts.end(), w) - worsts.begin());
+  }
+  __int128 scaled(const rational& m) const {
+    const rational v = m * denominator;
+    REQUIRE(boost::multiprecision::denominator(v) == 1);
+    return boost::multiprecision::numerator(v).convert_to<__int128>();
+  }
+};
+
+integer_scores integers_of(std::span<const scored_pool> pools) {
+  integer_scores out;
+  for (const scored_pool& p : pools)
+    for (const scored_code& c : p.codes) {
+      out.worsts.push_back(c.worst);
+      const big_int d = boost::multiprecision::denominator(c.mean);
+      out.denominator = out.denominator / boost::multiprecision::gcd(out.denominator, d) * d;
+    }
+  std::sort(out.worsts.begin(), out.worsts.end());
+  out.worsts.erase(std::unique(out.worsts.begin(), out.worsts.end()), out.worsts.end());
+  REQUIRE(out.denominator < big_int(1) << 96);
+  return out;
+}
+
+/// Every family of every pool, by listing all N-subsets.
+std::vector<brute_class> brute_families(std::span<const scored_pool> pools, const family_query& q) {
+  const integer_scores ints = integers_of(pools);
+  struct entry {
+    big_int ties = 0;
+    std::vector<int> shown;  // positions in candidate order, ascending
+  };
+  std::map<std::tuple<int, __int128, int>, entry> classes;
+  std::map<std::tuple<int, __int128, int>, const scored_pool*> pool_of;
+  std::map<const scored_pool*, std::vector<const scored_code*>> ordered;
+  for (const scored_pool& pool : pools) {
+    const std::size_t n = pool.codes.size(), k = static_cast<std::size_t>(q.ncodes);
+    if (n < k) continue;
+    std::vector<const scored_code*>& order = ordered[&pool];
+    for (const scored_code& c : pool.codes) order.push_back(&c);
+    std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return shown_order(*a, *b); });
+    std::vector<int> rank(n);
+    std::vector<__int128> mean(n);
+    std::vector<std::string> text(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      rank[i] = ints.rank(order[i]->worst);
+      mean[i] = ints.scaled(order[i]->mean);
+      text[i] = to_bits(order[i]->bits, pool.length);
+    }
+    std::vector<int> pick(k);
+    std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
+                                                               std::size_t from) {
+      if (depth == k) {
+        int worst = 0;
+        __int128 sum = 0;
+        for (std::size_t a = 0; a < k; ++a) {
+          const int i = pick[a];
+          worst = std::max(worst, rank[static_cast<std::size_t>(i)]);
+          sum += mean[static_cast<std::size_t>(i)];
+          for (std::size_t b = a + 1; b < k; ++b) {
+            const int j = pick[b];
+            if (q.constant_weight && order[static_cast<std::size_t>(i)]->weight() !=
+                                         order[static_cast<std::size_t>(j)]->weight())
+              return;
+            if (q.min_distance > 1 &&
+                string_distance(text[static_cast<std::size_t>(i)],
+                                text[static_cast<std::size_t>(j)]) < q.min_distance)
+              return;
+          }
+        }
+        const auto key = std::make_tuple(worst, sum, pool.length);
+        entry& e = classes[key];
+        pool_of[key] = &pool;
+        if (e.ties == 0 || pick < e.shown)
+          e.shown = pick;  // pick is ascending: lexicographic order
+        e.ties += 1;
+        return;
+      }
+      for (std::size_t i = from; i + (k - depth) <= n; ++i) {
+        pick[depth] = static_cast<int>(i);
+        choose(depth + 1, i + 1);
+      }
+    };
+    choose(0, 0);
+  }
+  std::vector<brute_class> out;
+  for (const auto& [key, e] : classes) {
+    brute_class c;
+    c.worst = ints.worsts[static_cast<std::size_t>(std::get<0>(key))];
+    c.mean = rational(big_int(std::get<1>(key))) / (ints.denominator * q.ncodes);
+    c.length = std::get<2>(key);
+    c.ties = e.ties;
+    for (int i : e.shown) c.shown.push_back(*ordered[pool_of[key]][static_cast<std::size_t>(i)]);
+    out.push_back(std::move(c));
+  }
+  std::sort(out.begin(), out.end(), key_less{});  // the integer keys already sort this way
+  return out;
+}
+
+/// The classes no other class dominates: with the classes sorted by (worst, mean, length),
+/// p is dominated exactly when an earlier class has mean <= p.mean and length <= p.length.
+std::vector<brute_class> brute_front(const std::vector<brute_class>& sorted) {
+  std::vector<brute_class> front;
+  std::map<int, rational> least_mean;  // over the classes seen so far, by length
+  for (const brute_class& p : sorted) {
+    bool dominated = false;
+    for (const auto& [length, mean] : least_mean)
+      if (length <= p.length && mean <= p.mean) dominated = true;
+    if (!dominated) front.push_back(p);
+    auto [it, fresh] = least_mean.emplace(p.length, p.mean);
+    if (!fresh && p.mean < it->second) it->second = p.mean;
+  }
+  return front;
+}
+
+void check_same(const std::vector<family>& got, const std::vector<brute_class>& expected) {
+  REQUIRE(got.size() == expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    CAPTURE(k);
+    CHECK(got[k].worst == expected[k].worst);
+    CHECK(got[k].mean == expected[k].mean);
+    CHECK(got[k].length == expected[k].length);
+    CHECK(got[k].ties == expected[k].ties);
+    REQUIRE(got[k].codes.size() == expected[k].shown.size());
+    for (std::size_t i = 0; i < got[k].codes.size(); ++i)
+      CHECK(got[k].codes[i].bits == expected[k].shown[i].bits);
+  }
+}
+
+void check_against_brute_force(std::span<const scored_pool> pools, const family_query& q) {
+  CAPTURE(q.ncodes);
+  CAPTURE(q.top);
+  CAPTURE(q.constant_weight);
+  CAPTURE(q.min_distance);
+  const std::vector<brute_class> all = brute_families(pools, q);
+  const family_ranking ranking = rank_families(pools, q, run_control{});
+  CHECK(ranking.complete);
+  std::vector<brute_class> top(all.begin(),
+                               all.begin() + std::min<std::ptrdiff_t>(q.top, std::ssize(all)));
+  check_same(ranking.ranked, top);
+  check_same(ranking.pareto, brute_front(all));
+  if (q.min_distance <= 1 && !all.empty()) {
+    // families_with_worst and best_mean, by counting the listed subsets.
+    const exact_real& w = all.front().worst;
+    big_int with_worst = 0;
+    rational least = all.front().mean;
+    for (const brute_class& c : all) least = std::min(least, c.mean);
+    big_int with_least = 0;
+    for (const brute_class& c : all) {
+      if (c.worst == w) with_worst += c.ties;
+      if (c.mean == least) with_least += c.ties;
+    }
+    CHECK(families_with_worst(pools, q, w) == with_worst);
+    const mean_optimum m = best_mean(pools, q);
+    CHECK(m.mean == least);
+    CHECK(m.ties == with_least);
+  }
+}
+
+scored_code synthetic(const char* bits, exact_real worst, rational mean) {
+  return {from_bits(bits), static_cast<int>(std::string_view(bits).size()), std::move(worst),
+          std::move(mean)};
+}
+
+}  // namespace
+
+TEST_SUITE("family") {
+  TEST_CASE("the best family by (worst, mean) is not the first N codes in (worst, mean) order") {
+    // A has the lowest worst but a high mean: {B, C} has the same worst as {A, B} and a lower mean.
+    scored_pool pool{
+        4,
+        {synthetic("0111", rational(1), rational(10)), synthetic("0101", rational(2), rational(1)),
+         synthetic("0011", rational(2), rational(1))}};
+    family_query q;
+    q.ncodes = 2;
+    q.top = 3;
+    const family_ranking r = rank_families(std::span(&pool, 1), q, run_control{});
+    REQUIRE(r.ranked.size() == 2);
+    CHECK(r.ranked[0].worst == exact_real(rational(2)));
+    CHECK(r.ranked[0].mean == 1);
+    CHECK(r.ranked[0].ties == 1);
+    CHECK(r.ranked[1].mean == rational(11, 2));
+    CHECK(r.ranked[1].ties == 2);  // {A, B} and {A, C} tie
+    check_against_brute_force(std::span(&pool, 1), q);
+  }
+
+  TEST_CASE("ties are counted with binomial coefficients, not listed") {
+    // 12 codes of one score: the only class has C(12, 5) = 792 families.
+    std::vector<scored_code> codes;
+    for (std::uint64_t bits : list_candidates(11, {1, 16, 1, 1}))
+      if (codes.size() < 12)
+        codes.push_back({bits, 11, exact_real(rational(7, 3)), rational(5, 2)});
+    REQUIRE(codes.size() == 12);
+    scored_pool pool{11, codes};
+    family_query q;
+    q.ncodes = 5;
+    const family_ranking r = rank_families(std::span(&pool, 1), q, run_control{});
+    REQUIRE(r.ranked.size() == 1);
+    CHECK(r.ranked[0].ties == 792);
+    CHECK(binomial(4000, 10) == big_int("285724311549297454912655319600"));  // no overflow
+  }
+
+  TEST_CASE(
+      "random scores on real necklaces: ranking, ties, front, weights, distances match brute "
+      "force") {
+    std::mt19937 random(20240611);  // fixed seed: the same cases every run
+    const std::vector<exact_real> worsts = {
+        exact_real(rational(1)), exact_real(rational(3, 2)), exact_real(rational(2)),
+        exact_real(rational(1), rational(1), 2), exact_real(rational(3))};
+    const std::vector<rational> means = {rational(1), rational(2), rational(5, 2), rational(3),
+                                         rational(7, 2)};
+    const std::vector<run_limits> limits = {{1, 16, 1, 1}, {1, 16, 1, 2}, {1, 3, 1, 3}};
+    for (int iteration = 0; iteration < 150; ++iteration) {
+      CAPTURE(iteration);
+      const run_limits lim = limits[random() % limits.size()];
+      std::vector<scored_pool> pools;
+      const int first = 7 + static_cast<int>(random() % 3),
+                count = 1 + static_cast<int>(random() % 2);
+      for (int length = first; length < first + count; ++length) {
+        scored_pool pool{length, {}};
+        for (std::uint64_t bits : list_candidates(length, lim)) {
+          if (pool.codes.size() >= 16) break;
+          pool.codes.push_back({bits, length, worsts[random() % 3 + (random() % 2) * 2],
+                                means[random() % means.size()]});
+        }
+        pools.push_back(std::move(pool));
+      }
+      family_query q;
+      q.ncodes = 1 + static_cast<int>(random() % 4);
+      q.top = 1 + static_cast<int>(random() % 8);
+      q.constant_weight = random() % 3 == 0;
+      q.min_distance = std::vector<int>{0, 0, 2, 3}[random() % 4];
+      check_against_brute_force(pools, q);
+    }
+  }
+
+  TEST_CASE(
+      "exact engine scores: ranking and front match brute force (t1 != t0, runs of two zeros)") {
+    search_settings s;
+    s.limits.t1_us = rational(3, 10);
+    s.limits.t0_us = rational(1, 5);
+    s.limits.tick_us = rational(1, 10);
+    s.limits.burst_us = {};
+    s.limits.gap_us = {};
+    s.limits.max_zero_run = 2;
+    bool complete = false;
+    const std::vector<scored_pool> pools = score_pools(
+        {6, 9}, to_run_limits(s.limits), to_ticks(s.limits), std::nullopt, run_control{}, complete);
+    CHECK(complete);
+    for (int n : {1, 2, 3, 4}) {
+      family_query q;
+      q.ncodes = n;
+      q.top = 12;
+      check_against_brute_force(pools, q);
+      q.constant_weight = true;
+      check_against_brute_force(pools, q);
+      q.constant_weight = false;
+      q.min_distance = 2;
+      check_against_brute_force(pools, q);
+    }
+  }
+
+  TEST_CASE("the default BeAMS pools: ranking and front match brute force") {
+    bool complete = false;
+    const receiver_limits beams_limits;
+    const std::vector<scored_pool> pools =
+        score_pools({8, 12}, to_run_limits(beams_limits), to_ticks(beams_limits), std::nullopt,
+                    run_control{}, complete);
+    for (int n : {2, 3, 5}) {
+      family_query q;
+      q.ncodes = n;
+      q.top = 15;
+      check_against_brute_force(pools, q);
+    }
+  }
+
+  TEST_CASE("search results are identical for any thread count") {
+    search_settings s;
+    s.query.ncodes = 4;
+    s.query.top = 20;
+    s.lengths = length_range{8, 16};
+    run_control one, two;
+    one.threads = 1;
+    two.threads = 2;
+    CHECK(search_json(run_search(s, one)).dump() == search_json(run_search(s, two)).dump());
+    s.query.min_distance = 3;
+    s.lengths = length_range{10, 14};
+    CHECK(search_json(run_search(s, one)).dump() == search_json(run_search(s, two)).dump());
+  }
+
+  TEST_CASE("the default length range runs from the shortest length with N candidates to 2N+2") {
+    const run_limits runs = to_run_limits(receiver_limits{});
+    family_query q;
+    q.ncodes = 6;
+    CHECK(default_lengths(q, runs).from == 8);  // 7 has 4 candidates, 8 has 7
+    CHECK(default_lengths(q, runs).to == 14);
+    q.constant_weight = true;
+    CHECK(default_lengths(q, runs).from > 8);
+  }
+
+  TEST_CASE("a stop request or an exhausted clique budget gives a partial result, said so") {
+    std::atomic<bool> stop{true};
+    run_control control;
+    control.stop = &stop;
+    search_settings s;
+    s.query.ncodes = 3;
+    const search_result r = run_search(s, control);
+    CHECK(r.partial);
+    CHECK(r.partial_reason.find("interrupted") != std::string::npos);
+    s.query.min_distance = 2;
+    s.query.clique_budget = 10;
+    const search_result b = run_search(s, run_control{});
+    CHECK(b.partial);
+    CHECK(b.partial_reason.find("clique search stopped") != std::string::npos);
+  }
+
+  TEST_CASE("bad search input is refused with one line naming it") {
+    search_settings s;
+    s.query.ncodes = 0;
+    CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("--ncodes 0"),
+                         input_error);
+    s.query.ncodes = 40;
+    s.lengths = length_range{12, 12};
+    CHECK_THROWS_WITH_AS(run_search(s, run_control{}),
+                         doctest::Contains("only 30 candidates exist at length 12"), input_error);
+    CHECK_THROWS_WITH_AS(parse_length_range("14:8"),
+                         doctest::Contains("contradictory --length-range '14:8'"), input_error);
+    CHECK_THROWS_AS(parse_length_range("8:65"), input_error);
+    s.query.ncodes = 3;
+    s.lengths = length_range{40, 44};
+    CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("narrow"), input_error);
+    s.lengths = length_range{8, 8};
+    s.query.min_distance = 7;
+    CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("no family of 3 codes"),
+                         input_error);
+  }
+
+  TEST_CASE("beams-design search answers --ncodes 6 and refuses bad input with exit status 2") {
+    using beams::search::testing::run_cli;
+    auto r = run_cli("search --ncodes 6 --format json");
+    REQUIRE(r.status == 0);
+    const json doc = json::parse(r.out);
+    const json& first = doc.at("ranked").at(0);
+    CHECK(first.at("length").number_text() == "14");
+    CHECK(first.at("worst").as_string() == "6776/3");
+    CHECK(first.at("mean").as_string() == "66913/36");
+    CHECK(first.at("ties").number_text() == "6");
+    CHECK(first.at("codes").size() == 6);
+    CHECK(run_cli("search --ncodes 6 --threads 1").out ==
+          run_cli("search --ncodes 6 --threads 2").out);
+    for (const char* bad :
+         {"search --ncodes 0", "search --ncodes 40 --length 12",
+          "search --ncodes 3 --length-range 14:8", "search --ncodes 3 --format xml",
+          "search --ncodes 3 --length 65", "search --ncodes 3 --length 12 --length-range 8:12",
+          "search --ncodes 3 --burst-us 40:50", "search --ncodes 3 --t1-us 30.85"}) {
+      CAPTURE(bad);
+      r = run_cli(bad);
+      CHECK(r.status == 2);
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+    CHECK(run_cli("search --ncodes 40 --length 12").err.find("only 30 candidates") !=
+          std::string::npos);
+  }
+}

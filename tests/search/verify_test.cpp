@@ -1,2 +1,280 @@
-// Placeholder: filled by its issue.
+// Tests for the verdicts: values derived here (gap formulas, window analysis, subsets).
+#include "beams_search/verify.hpp"
+
 #include <doctest/doctest.h>
+
+#include <functional>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "beams/analysis.hpp"
+#include "beams/curve.hpp"
+#include "beams/error.hpp"
+#include "beams_search/export.hpp"
+#include "search/search_test_util.hpp"
+
+namespace {
+
+using namespace beams;
+using namespace beams::search;
+using beams::search::testing::brute_candidates;
+
+/// Everything about the N-subsets of some lengths, by listing them (engine scores per code).
+struct subset_facts {
+  exact_real least_worst;
+  big_int least_worst_count = 0;
+  rational least_mean;
+  big_int least_mean_count = 0;
+  exact_real best_worst;  // rank 1 by (worst, mean, length)
+  rational best_mean;
+  int best_length = 0;
+  big_int best_count = 0;
+  bool any = false;
+  std::set<std::tuple<exact_real, rational, int>> all;  // distinct (worst, mean, length)
+};
+
+int string_distance(const std::string& a, const std::string& b) {
+  int best = static_cast<int>(a.size());
+  for (std::size_t r = 0; r < b.size(); ++r) {
+    const std::string rotated = b.substr(r) + b.substr(0, r);
+    int d = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) d += a[k] != rotated[k];
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+subset_facts list_subsets(int n, int from, int to, bool constant_weight, int min_distance = 0) {
+  subset_facts f;
+  const receiver_limits limits;
+  const run_limits runs = to_run_limits(limits);
+  struct scored {
+    std::string bits;
+    int weight;
+    code_score score;
+  };
+  std::vector<std::vector<scored>> by_length;
+  std::vector<exact_real> worsts;
+  big_int denominator = 1;
+  for (int length = from; length <= to; ++length) {
+    by_length.emplace_back();
+    for (const std::string& c : brute_candidates(length, runs)) {
+      code_score s = score_code(code::from_bits(c, 308, 308));
+      worsts.push_back(s.worst);
+      const big_int d = boost::multiprecision::denominator(s.mean);
+      denominator = denominator / boost::multiprecision::gcd(denominator, d) * d;
+      by_length.back().push_back(
+          {c, static_cast<int>(std::count(c.begin(), c.end(), '1')), std::move(s)});
+    }
+  }
+  std::sort(worsts.begin(), worsts.end());
+  worsts.erase(std::unique(worsts.begin(), worsts.end()), worsts.end());
+  REQUIRE(denominator < big_int(1) << 80);
+  // Integer keys: worst rank, mean numerator over the common denominator (exact, fast).
+  std::map<std::tuple<int, __int128, int>, big_int> classes;
+  for (int length = from; length <= to; ++length) {
+    const std::vector<scored>& codes = by_length[static_cast<std::size_t>(length - from)];
+    std::vector<int> rank;
+    std::vector<__int128> mean;
+    for (const scored& c : codes) {
+      rank.push_back(static_cast<int>(
+          std::lower_bound(worsts.begin(), worsts.end(), c.score.worst) - worsts.begin()));
+      const rational scaled = c.score.mean * denominator;
+      mean.push_back(boost::multiprecision::numerator(scaled).convert_to<__int128>());
+    }
+    std::vector<std::size_t> pick;
+    std::function<void(std::size_t)> choose = [&](std::size_t from_index) {
+      if (static_cast<int>(pick.size()) == n) {
+        int worst = 0;
+        __int128 sum = 0;
+        for (std::size_t i : pick) {
+          if (constant_weight && codes[i].weight != codes[pick[0]].weight) return;
+          for (std::size_t j : pick)
+            if (j > i && min_distance > 1 &&
+                string_distance(codes[i].bits, codes[j].bits) < min_distance)
+              return;
+          worst = std::max(worst, rank[i]);
+          sum += mean[i];
+        }
+        ++classes[{worst, sum, length}];
+        return;
+      }
+      for (std::size_t i = from_index; i < codes.size(); ++i) {
+        pick.push_back(i);
+        choose(i + 1);
+        pick.pop_back();
+      }
+    };
+    choose(0);
+  }
+  auto mean_of = [&](__int128 sum) { return rational(big_int(sum)) / (denominator * n); };
+  for (const auto& [key, count] : classes) {
+    const auto& [worst_rank, sum, length] = key;
+    const exact_real worst = worsts[static_cast<std::size_t>(worst_rank)];
+    const rational mean = mean_of(sum);
+    if (!f.any) {  // the first key is rank 1 by (worst, mean, length)
+      f.best_worst = worst, f.best_mean = mean, f.best_length = length, f.best_count = count;
+      f.least_worst = worst;
+      f.least_mean = mean;
+    }
+    f.any = true;
+    if (worst == f.least_worst) f.least_worst_count += count;
+    if (mean < f.least_mean) f.least_mean = mean, f.least_mean_count = 0;
+    if (mean == f.least_mean) f.least_mean_count += count;
+    f.all.emplace(worst, mean, length);
+  }
+  return f;
+}
+
+bool dominated(const subset_facts& f, const exact_real& w, const rational& m, int length) {
+  for (const auto& [qw, qm, ql] : f.all)
+    if (qw <= w && qm <= m && ql <= length && !(qw == w && qm == m && ql == length)) return true;
+  return false;
+}
+
+void check_verdict(const verify_result& r, const constraint_verdict& v, const subset_facts& f) {
+  CAPTURE(v.name);
+  REQUIRE(v.best.has_value() == f.any);
+  CHECK(v.best_worst == f.least_worst);
+  if (v.min_distance <= 1) {
+    REQUIRE(v.worst_ties.has_value());
+    REQUIRE(v.mean_ties.has_value());
+    CHECK(*v.worst_ties == f.least_worst_count);
+    CHECK(*v.mean_ties == f.least_mean_count);
+  }
+  CHECK(v.best_mean == f.least_mean);
+  CHECK(v.best->worst == f.best_worst);
+  CHECK(v.best->mean == f.best_mean);
+  CHECK(v.best->length == f.best_length);
+  CHECK(v.best->ties == f.best_count);
+  bool far_apart = true;
+  for (const report_code& a : r.codes)
+    for (const report_code& b : r.codes)
+      if (a.index < b.index && string_distance(a.written, b.written) < v.min_distance)
+        far_apart = false;
+  const bool admissible =
+      r.within_limits && v.lengths.from <= r.length && r.length <= v.lengths.to && far_apart;
+  CHECK(v.report_admissible == admissible);
+  CHECK(v.optimal_worst == (admissible && r.worst == f.least_worst));
+  CHECK(v.optimal_mean == (admissible && r.mean == f.least_mean));
+  const bool first =
+      admissible && r.worst == f.best_worst && r.mean == f.best_mean && r.length == f.best_length;
+  CHECK(v.optimal == first);
+  CHECK(v.unique == (first && f.best_count == 1));
+  CHECK(v.on_front == (admissible && !dominated(f, r.worst, r.mean, r.length)));
+  for (const better_family& b : v.better) {
+    CHECK(b.on_worst == (b.f.worst < r.worst));
+    CHECK(b.on_mean == (b.f.mean < r.mean));
+    CHECK((b.on_worst || b.on_mean));
+    CHECK(!dominated(f, b.f.worst, b.f.mean, b.f.length));
+  }
+}
+
+}  // namespace
+
+TEST_SUITE("verify") {
+  TEST_CASE("the report family's scores match the gap formulas and the window analysis") {
+    for (int nc : {3, 5, 9}) {
+      CAPTURE(nc);
+      const verify_result r = verify_report(nc, run_control{});
+      REQUIRE(r.codes.size() == static_cast<std::size_t>(nc));
+      // Two isolated one-bit gaps g = 308 in P = (2nc+2) * 308: the bound sum(g^3)/(6P) and the
+      // one-period mean sum(g^3)/(6P) - (sum g^2)^2/(8P^2) (DESIGN.md facts 4 and 5).
+      const rational g = 308, period = rational(2 * nc + 2) * 308;
+      const rational bound = 2 * g * g * g / (6 * period);
+      const rational mean = bound - (2 * g * g) * (2 * g * g) / (8 * period * period);
+      CHECK(r.mean == mean);
+      CHECK(r.worst == exact_real(bound));
+      for (const report_code& c : r.codes) {
+        const code written = code::from_bits(c.written, 308, 308);
+        CHECK(c.bound == bound);
+        // At W = one gap no window starts and ends in gaps (no 00): sigma^2 is the bound there,
+        // and a few other widths of the range stay below it.
+        CHECK(analyze_window(written, rational(308)).moments.var_error == bound);
+        for (int k = 1; k <= 8; ++k)
+          CHECK(analyze_window(written, rational(308) + period * k / 9).moments.var_error <= bound);
+      }
+    }
+  }
+
+  TEST_CASE("verdicts for Nc = 3 and 4 agree with listing every family, all four constraint sets") {
+    for (int nc : {3, 4}) {
+      CAPTURE(nc);
+      const verify_result r = verify_report(nc, run_control{});
+      REQUIRE(r.sets.size() == 5);
+      const int length = 2 * nc + 2, from = r.sets[3].lengths.from;
+      check_verdict(r, r.sets[0], list_subsets(nc, length, length, false));
+      check_verdict(r, r.sets[1], list_subsets(nc, length, length, true));
+      check_verdict(r, r.sets[2], list_subsets(nc, length, length, false, 2));
+      check_verdict(r, r.sets[3], list_subsets(nc, from, length, false));
+      check_verdict(r, r.sets[4], list_subsets(nc, from, length + 4, false));
+    }
+  }
+
+  TEST_CASE(
+      "the verdict for Nc = 5: optimal on worst in a tie, beaten on mean, unique with constant "
+      "weight") {
+    const verify_result r = verify_report(5, run_control{});
+    CHECK(r.within_limits);
+    check_verdict(r, r.sets[0], list_subsets(5, 12, 12, false));
+    check_verdict(r, r.sets[1], list_subsets(5, 12, 12, true));
+    check_verdict(r, r.sets[2], list_subsets(5, 12, 12, false, 2));
+    const constraint_verdict& plain = r.sets[0];
+    CHECK(plain.optimal_worst);
+    CHECK(*plain.worst_ties == 6);  // 1^11 0 and the five codes with two zeros: C(6, 5)
+    CHECK(!plain.optimal_mean);
+    CHECK(!plain.unique);
+    CHECK(plain.best->ties == 5);  // 1^11 0 with four of the five report codes
+    const constraint_verdict& checksum = r.sets[1];
+    CHECK(checksum.unique);
+    CHECK(r.sets[2].unique);     // 1^11 0 is one bit away from every two-zero code
+    CHECK(!r.sets[4].on_front);  // longer codes with fewer zeros per bit dominate
+  }
+
+  TEST_CASE("from Nc = 9 the report family breaks the 500 us burst limit, and verify says so") {
+    for (int nc : {8, 9}) {
+      CAPTURE(nc);
+      const verify_result r = verify_report(nc, run_control{});
+      CHECK(r.within_limits == (nc < 9));
+      if (nc == 9) {
+        REQUIRE(r.violations.size() == 1);
+        CHECK(r.violations[0].find("C_1") != std::string::npos);
+        CHECK(r.violations[0].find("17 bits") != std::string::npos);
+        CHECK(r.violations[0].find("523.6 us") != std::string::npos);
+        for (const constraint_verdict& v : r.sets) {
+          CHECK(!v.report_admissible);
+          CHECK(!v.optimal);
+          CHECK(!v.unique);
+          CHECK(v.best->worst > r.worst);  // every admissible family needs a third zero somewhere
+        }
+      }
+    }
+  }
+
+  TEST_CASE("bad verify input is refused") {
+    CHECK_THROWS_WITH_AS(verify_report(0, run_control{}), doctest::Contains("--ncodes 0"),
+                         input_error);
+    CHECK_THROWS_AS(verify_report(30, run_control{}), input_error);
+    const auto r = beams::search::testing::run_cli("verify --ncodes 0");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--ncodes 0") != std::string::npos);
+  }
+
+  TEST_CASE("beams-design verify --format json carries the verdict fields") {
+    const auto r = beams::search::testing::run_cli("verify --ncodes 5 --format json");
+    REQUIRE(r.status == 0);
+    const json doc = json::parse(r.out);
+    const json& first = doc.at("sets").at(0);
+    CHECK(first.at("name").as_string() == "report-length");
+    CHECK(first.at("worst").as_string() == "23716/9");
+    CHECK(first.at("mean").as_string() == "41503/18");
+    CHECK(first.at("optimal_worst").as_bool());
+    CHECK(!first.at("optimal_mean").as_bool());
+    CHECK(!first.at("unique").as_bool());
+    CHECK(first.at("better").size() >= 1);
+    CHECK(doc.at("sets").at(1).at("unique").as_bool());
+    CHECK(doc.at("sets").at(2).at("unique").as_bool());
+    CHECK(doc.at("sets").at(2).at("worst_ties").is_null());
+  }
+}

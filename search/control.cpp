@@ -1,0 +1,28 @@
+// Throttled progress reports for long searches.
+#include "beams_search/control.hpp"
+
+namespace beams::search {
+
+namespace {
+constexpr std::int64_t report_interval_ns = 200'000'000;
+constexpr std::int64_t first_report_ns = 500'000'000;  // short runs print nothing
+}  // namespace
+
+progress_meter::progress_meter(const run_control& control, const char* stage, std::uint64_t total)
+    : control_(control), stage_(stage), total_(total) {
+  next_report_ns_.store(first_report_ns, std::memory_order_relaxed);
+}
+
+void progress_meter::add(std::uint64_t n) {
+  const std::uint64_t done = done_.fetch_add(n, std::memory_order_relaxed) + n;
+  if (!control_.on_progress) return;
+  const auto elapsed = std::chrono::steady_clock::now() - start_;
+  const std::int64_t ns = std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count();
+  if (ns < next_report_ns_.load(std::memory_order_relaxed)) return;
+  std::unique_lock lock(report_, std::try_to_lock);
+  if (!lock.owns_lock() || ns < next_report_ns_.load(std::memory_order_relaxed)) return;
+  next_report_ns_.store(ns + report_interval_ns, std::memory_order_relaxed);
+  control_.on_progress({stage_, done, total_, static_cast<double>(ns) * 1e-9});
+}
+
+}  // namespace beams::search

@@ -1,0 +1,544 @@
+// Writers for ranked families and verdicts: text, JSON, CSV, Markdown, C header.
+#include "beams_search/export.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "beams/analysis.hpp"
+
+namespace beams::search {
+
+namespace {
+
+std::string exact(const rational& v) {
+  return to_string(v);
+}
+std::string exact(const exact_real& v) {
+  return v.to_string();
+}
+double approx(const rational& v) {
+  return to_double(v);
+}
+double approx(const exact_real& v) {
+  return v.to_double();
+}
+std::string readable(const rational& v) {
+  return denominator(v) == 1 ? exact(v) : fmt::format("{} (~{:.6g})", exact(v), approx(v));
+}
+std::string readable(const exact_real& v) {
+  return v.is_rational() ? readable(v.rational_part())
+                         : fmt::format("{} (~{:.6g})", exact(v), approx(v));
+}
+
+std::string typed(const rational& v) {
+  return to_decimal(v);
+}
+
+std::string range_text(const us_range& r) {
+  return fmt::format("{}:{}", r.min ? typed(*r.min) : "", r.max ? typed(*r.max) : "");
+}
+
+std::string bits_range(int lo, int hi) {
+  return hi >= max_length ? fmt::format("{}.. bits", lo) : fmt::format("{}..{} bits", lo, hi);
+}
+
+std::string mask_text(std::uint64_t bits) {
+  return fmt::format("0x{:X}", bits);
+}
+
+/// sigma in microseconds for a variance in ticks^2 (for reading only).
+double sigma_us(const exact_real& variance, const rational& tick_us) {
+  return std::sqrt(std::max(0.0, approx(variance))) * approx(tick_us);
+}
+
+rational code_bound(const scored_code& c, symbol_ticks durations) {
+  return variance_bound(to_code(c.bits, c.length, durations));
+}
+
+std::string join(const std::vector<std::string>& parts, std::string_view sep) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : std::string(sep)) + p;
+  return out;
+}
+
+std::vector<std::string> code_bits(const family& f) {
+  std::vector<std::string> out;
+  for (const scored_code& c : f.codes) out.push_back(to_bits(c.bits, c.length));
+  return out;
+}
+std::vector<std::string> code_masks(const family& f) {
+  std::vector<std::string> out;
+  for (const scored_code& c : f.codes) out.push_back(mask_text(c.bits));
+  return out;
+}
+
+json family_json(const family& f, int rank, symbol_ticks durations, const rational& tick_us) {
+  json out = json::make_object();
+  if (rank > 0) out.set("rank", rank);
+  out.set("length", f.length).set("ties", json::raw_number(f.ties.str()));
+  out.set("worst", exact(f.worst)).set("worst_approx", approx(f.worst));
+  out.set("mean", exact(f.mean)).set("mean_approx", approx(f.mean));
+  out.set("worst_sigma_us_approx", sigma_us(f.worst, tick_us));
+  json codes = json::make_array(), masks = json::make_array(), per_code = json::make_array();
+  for (const scored_code& c : f.codes) {
+    codes.push(to_bits(c.bits, c.length));
+    masks.push(mask_text(c.bits));
+    const rational bound = code_bound(c, durations);
+    per_code.push(json::make_object()
+                      .set("bits", to_bits(c.bits, c.length))
+                      .set("weight", c.weight())
+                      .set("worst", exact(c.worst))
+                      .set("mean", exact(c.mean))
+                      .set("bound", exact(bound))
+                      .set("worst_approx", approx(c.worst))
+                      .set("mean_approx", approx(c.mean))
+                      .set("bound_approx", approx(bound)));
+  }
+  out.set("codes", std::move(codes))
+      .set("masks", std::move(masks))
+      .set("code_scores", std::move(per_code));
+  return out;
+}
+
+std::string family_row_text(const family& f, const std::string& first) {
+  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>6}  {}\n", first, f.length, readable(f.worst),
+                     readable(f.mean), f.ties.str(), join(code_bits(f), " "));
+}
+
+std::string md_row(const family& f, const std::string& first) {
+  return fmt::format("| {}{} | {} | {} | {} | {} |\n", first, f.length, readable(f.worst),
+                     readable(f.mean), f.ties.str(), join(code_bits(f), " "));
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> parameters(const search_result& r) {
+  const search_settings& s = r.settings;
+  const receiver_limits& l = s.limits;
+  std::vector<std::pair<std::string, std::string>> p;
+  p.emplace_back("ncodes", std::to_string(s.query.ncodes));
+  p.emplace_back(
+      "lengths",
+      fmt::format("{}..{}{}", r.lengths.from, r.lengths.to,
+                  s.lengths ? "" : " (default: shortest length with ncodes candidates to 2N+2)"));
+  p.emplace_back("t1_us", typed(l.t1_us));
+  p.emplace_back("t0_us", typed(l.t0_us));
+  p.emplace_back("tick_us", typed(l.tick_us));
+  p.emplace_back("t1_ticks", std::to_string(r.durations.t1));
+  p.emplace_back("t0_ticks", std::to_string(r.durations.t0));
+  p.emplace_back("burst_us", range_text(l.burst_us));
+  p.emplace_back("gap_us", range_text(l.gap_us));
+  p.emplace_back("max_zero_run", l.max_zero_run ? std::to_string(*l.max_zero_run) : "none");
+  p.emplace_back("on_runs", bits_range(r.runs.min_on, r.runs.max_on));
+  p.emplace_back("off_runs", bits_range(r.runs.min_off, r.runs.max_off));
+  p.emplace_back("constant_weight", s.query.constant_weight ? "yes" : "no");
+  p.emplace_back("min_distance", std::to_string(s.query.min_distance));
+  p.emplace_back("top", std::to_string(s.query.top));
+  p.emplace_back("window_range",
+                 s.window ? fmt::format("{}:{} ticks", exact(s.window->from), exact(s.window->to))
+                          : "one period of W above each code's longest gap");
+  p.emplace_back("units", "sigma^2 in ticks^2");
+  p.emplace_back("ranking", "by (worst, mean, length)");
+  p.emplace_back("tie_break", tie_break_rule);
+  p.emplace_back("periodic_necklaces", "included (each is a distinct necklace)");
+  return p;
+}
+
+std::string command_line(const search_result& r) {
+  const search_settings& s = r.settings;
+  const receiver_limits& l = s.limits;
+  std::string cmd = fmt::format("beams-design search --ncodes {} --length-range {}:{}",
+                                s.query.ncodes, r.lengths.from, r.lengths.to);
+  cmd += fmt::format(" --t1-us {} --t0-us {} --tick-us {}", typed(l.t1_us), typed(l.t0_us),
+                     typed(l.tick_us));
+  cmd +=
+      fmt::format(" --burst-us {} --gap-us {} --max-zero-run {}", range_text(l.burst_us),
+                  range_text(l.gap_us), l.max_zero_run ? std::to_string(*l.max_zero_run) : "none");
+  if (s.query.constant_weight) cmd += " --constant-weight";
+  if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
+  if (s.window)
+    cmd += fmt::format(" --window-range {}:{}", exact(s.window->from), exact(s.window->to));
+  cmd += fmt::format(" --top {}", s.query.top);
+  return cmd;
+}
+
+std::string search_text(const search_result& r) {
+  const search_settings& s = r.settings;
+  std::string out = fmt::format(
+      "search: families of {} code{}, lengths {}..{}{}{}\n", s.query.ncodes,
+      s.query.ncodes == 1 ? "" : "s", r.lengths.from, r.lengths.to,
+      s.query.constant_weight ? ", constant weight" : "",
+      s.query.min_distance > 1 ? fmt::format(", cyclic distance >= {}", s.query.min_distance) : "");
+  out += fmt::format("symbols: 1 = {} us ({} ticks), 0 = {} us ({} ticks), tick {} us\n",
+                     typed(s.limits.t1_us), r.durations.t1, typed(s.limits.t0_us), r.durations.t0,
+                     typed(s.limits.tick_us));
+  out +=
+      fmt::format("limits: ON runs {} (bursts {} us), OFF runs {} (gaps {} us, max zero run {})\n",
+                  bits_range(r.runs.min_on, r.runs.max_on), range_text(s.limits.burst_us),
+                  bits_range(r.runs.min_off, r.runs.max_off), range_text(s.limits.gap_us),
+                  s.limits.max_zero_run ? std::to_string(*s.limits.max_zero_run) : "none");
+  out += fmt::format(
+      "scores: exact sigma^2 in ticks^2 over {}\n",
+      s.window ? fmt::format("W in [{}, {}] ticks", exact(s.window->from), exact(s.window->to))
+               : "one period of W above each code's longest gap");
+  std::vector<std::string> counts;
+  for (const length_summary& l : r.per_length)
+    counts.push_back(l.searched && l.scored < l.candidates
+                         ? fmt::format("{}:{} (scored {})", l.length, l.candidates, l.scored)
+                         : fmt::format("{}:{}{}", l.length, l.candidates, l.searched ? "" : "*"));
+  bool skipped = false;
+  for (const length_summary& l : r.per_length) skipped = skipped || !l.searched;
+  out += fmt::format(
+      "candidates per length: {}{}\n", join(counts, " "),
+      skipped ? fmt::format("   (* fewer than {} usable: not searched)", s.query.ncodes) : "");
+  if (r.partial) out += fmt::format("PARTIAL RESULT: {}\n", r.partial_reason);
+  out += fmt::format("\n{:>4}  {:>6}  {:<26}  {:<26}  {:>6}  {}\n", "rank", "length",
+                     "worst sigma^2", "mean sigma^2", "ties", "codes");
+  int rank = 0;
+  for (const family& f : r.families.ranked)
+    out += family_row_text(f, fmt::format("{:>4}  ", ++rank));
+  out += fmt::format("ties: {}\n", tie_break_rule);
+  out += "\nPareto front over (worst, mean, length):\n";
+  out += fmt::format("{:>6}  {:<26}  {:<26}  {:>6}  {}\n", "length", "worst sigma^2",
+                     "mean sigma^2", "ties", "codes");
+  for (const family& f : r.families.pareto) out += family_row_text(f, "");
+  return out;
+}
+
+json search_json(const search_result& r) {
+  json params = json::make_object();
+  for (auto& [k, v] : parameters(r)) params.set(k, v);
+  params.set("command", command_line(r));
+  json counts = json::make_array();
+  for (const length_summary& l : r.per_length)
+    counts.push(json::make_object()
+                    .set("length", l.length)
+                    .set("count", l.candidates)
+                    .set("scored", l.scored)
+                    .set("searched", l.searched));
+  json ranked = json::make_array(), pareto = json::make_array();
+  int rank = 0;
+  for (const family& f : r.families.ranked)
+    ranked.push(family_json(f, ++rank, r.durations, r.settings.limits.tick_us));
+  for (const family& f : r.families.pareto)
+    pareto.push(family_json(f, 0, r.durations, r.settings.limits.tick_us));
+  json out = json::make_object();
+  out.set("parameters", std::move(params)).set("candidates", std::move(counts));
+  out.set("tie_break", tie_break_rule);
+  out.set("ranked", std::move(ranked)).set("pareto", std::move(pareto));
+  out.set("partial", r.partial);
+  if (r.partial) out.set("partial_reason", r.partial_reason);
+  return out;
+}
+
+std::string search_csv(const search_result& r) {
+  std::string out;
+  for (auto& [k, v] : parameters(r)) out += fmt::format("# {}: {}\n", k, v);
+  out += fmt::format("# command: {}\n", command_line(r));
+  if (r.partial) out += fmt::format("# partial: {}\n", r.partial_reason);
+  out +=
+      "table,rank,length,ties,worst,worst_approx,mean,mean_approx,worst_sigma_us_approx,codes,"
+      "masks\n";
+  auto row = [&](const char* table, int rank, const family& f) {
+    out += fmt::format("{},{},{},{},{},{:.17g},{},{:.17g},{:.6g},{},{}\n", table, rank, f.length,
+                       f.ties.str(), exact(f.worst), approx(f.worst), exact(f.mean), approx(f.mean),
+                       sigma_us(f.worst, r.settings.limits.tick_us), join(code_bits(f), " "),
+                       join(code_masks(f), " "));
+  };
+  int rank = 0;
+  for (const family& f : r.families.ranked) row("ranked", ++rank, f);
+  for (const family& f : r.families.pareto) row("pareto", 0, f);
+  return out;
+}
+
+std::string search_markdown(const search_result& r) {
+  std::string out = fmt::format("# Code families of {} codes\n\nGenerated by `{}`.\n\n",
+                                r.settings.query.ncodes, command_line(r));
+  if (r.partial) out += fmt::format("**Partial result**: {}.\n\n", r.partial_reason);
+  out += "| parameter | value |\n|---|---|\n";
+  for (auto& [k, v] : parameters(r)) out += fmt::format("| {} | {} |\n", k, v);
+  std::vector<std::string> counts;
+  for (const length_summary& l : r.per_length)
+    counts.push_back(fmt::format("{}: {}", l.length, l.candidates));
+  out += fmt::format("\nCandidates per length: {}.\n\n## Ranked families\n\n", join(counts, ", "));
+  out +=
+      "| rank | length | worst sigma^2 (ticks^2) | mean sigma^2 (ticks^2) | ties | codes "
+      "|\n|---|---|---|---|---|---|\n";
+  int rank = 0;
+  for (const family& f : r.families.ranked) out += md_row(f, fmt::format("{} | ", ++rank));
+  out +=
+      fmt::format("\nTies: {}.\n\n## Pareto front over (worst, mean, length)\n\n", tie_break_rule);
+  out +=
+      "| length | worst sigma^2 (ticks^2) | mean sigma^2 (ticks^2) | ties | codes "
+      "|\n|---|---|---|---|---|\n";
+  for (const family& f : r.families.pareto) out += md_row(f, "");
+  return out;
+}
+
+std::string search_c_header(const search_result& r) {
+  const std::size_t ncodes = static_cast<std::size_t>(r.settings.query.ncodes);
+  std::string out = "/* Code families from beams-design search (generated; do not edit).\n";
+  out += fmt::format(" * command: {}\n * parameters:\n", command_line(r));
+  for (auto& [k, v] : parameters(r)) out += fmt::format(" *   {}: {}\n", k, v);
+  if (r.partial) out += fmt::format(" * PARTIAL RESULT: {}\n", r.partial_reason);
+  out +=
+      " * sigma^2 is the variance of the angle error in ticks^2; exact values are strings, "
+      "doubles\n"
+      " * beside them. mask: bit (length - 1) is the first symbol sent; bits: the same, as text.\n"
+      " * bound: sum(g^3)/(6P) over the gaps g, the generalised Theorem 1 bound. */\n";
+  out +=
+      "#ifndef BEAMS_SEARCH_FAMILIES_H\n#define BEAMS_SEARCH_FAMILIES_H\n\n#include <stdint.h>\n\n";
+  out += fmt::format(
+      "#define BEAMS_TICK_US {}\n#define BEAMS_T1_TICKS {}\n#define BEAMS_T0_TICKS {}\n",
+      typed(r.settings.limits.tick_us), r.durations.t1, r.durations.t0);
+  out +=
+      fmt::format("#define BEAMS_NCODES {}\n#define BEAMS_NRANKED {}\n#define BEAMS_NPARETO {}\n\n",
+                  ncodes, r.families.ranked.size(), r.families.pareto.size());
+  out +=
+      "typedef struct {\n  const char *bits;\n  uint64_t mask;\n  int weight;\n"
+      "  const char *worst;\n  double worst_ticks2;\n  const char *mean;\n  double mean_ticks2;\n"
+      "  const char *bound;\n  double bound_ticks2;\n} beams_code;\n\n";
+  out +=
+      "typedef struct {\n  int rank; /* 0 on the Pareto front */\n  int length;\n"
+      "  const char *ties; /* families with the same (worst, mean, length) */\n"
+      "  const char *worst;\n  double worst_ticks2;\n  const char *mean;\n  double mean_ticks2;\n"
+      "  beams_code codes[BEAMS_NCODES];\n} beams_family;\n\n";
+  auto families = [&](const char* name, const std::vector<family>& list, bool ranked) {
+    if (list.empty()) return;
+    out += fmt::format("static const beams_family {}[{}] = {{\n", name, list.size());
+    int rank = 0;
+    for (const family& f : list) {
+      out += fmt::format("  {{{}, {}, \"{}\", \"{}\", {:.17g}, \"{}\", {:.17g}, {{\n",
+                         ranked ? ++rank : 0, f.length, f.ties.str(), exact(f.worst),
+                         approx(f.worst), exact(f.mean), approx(f.mean));
+      for (const scored_code& c : f.codes) {
+        const rational bound = code_bound(c, r.durations);
+        out += fmt::format(
+            "    {{\"{}\", UINT64_C({}), {}, \"{}\", {:.17g}, \"{}\", {:.17g}, \"{}\", "
+            "{:.17g}}},\n",
+            to_bits(c.bits, c.length), mask_text(c.bits), c.weight(), exact(c.worst),
+            approx(c.worst), exact(c.mean), approx(c.mean), exact(bound), approx(bound));
+      }
+      out += "  }},\n";
+    }
+    out += "};\n\n";
+  };
+  families("beams_ranked", r.families.ranked, true);
+  families("beams_pareto", r.families.pareto, false);
+  out += "#endif /* BEAMS_SEARCH_FAMILIES_H */\n";
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Verdicts.
+
+namespace {
+
+/// "1 family", "5 families".
+std::string count_text(const big_int& n, std::string_view what) {
+  std::string noun(what);
+  if (n != 1) noun = noun.ends_with('y') ? noun.substr(0, noun.size() - 1) + "ies" : noun + "s";
+  return fmt::format("{} {}", n.str(), noun);
+}
+
+/// "worst"/"mean": how the report's value compares with the best of the set.
+template <class T>
+std::string score_line(const char* what, const T& report, const T& best,
+                       const std::optional<big_int>& ties, bool admissible) {
+  const std::string reached = ties ? count_text(*ties, "family") + " reach it"
+                                   : "families reaching it are not counted under a distance";
+  if (report < best)
+    return fmt::format(
+        "{}: {} is below every family here (best {}, {}), only because the report's "
+        "family breaks the limits",
+        what, readable(report), readable(best), reached);
+  if (report == best) {
+    if (admissible && ties && *ties == 1)
+      return fmt::format("{}: optimal, uniquely: {}", what, readable(report));
+    return ties ? fmt::format("{}: optimal, {}, tied: {}", what, readable(report), reached)
+                : fmt::format("{}: optimal, {} ({})", what, readable(report), reached);
+  }
+  return fmt::format("{}: NOT optimal, {} > best {} ({})", what, readable(report), readable(best),
+                     reached);
+}
+
+/// One line per score: what the report's family achieves against the best here.
+std::vector<std::string> verdict_lines(const verify_result& r, const constraint_verdict& v) {
+  std::vector<std::string> lines;
+  if (!v.best) {
+    lines.push_back("no family of these codes exists here");
+    return lines;
+  }
+  if (!v.report_admissible)
+    lines.push_back(
+        r.within_limits
+            ? "the report's family is not one of these families"
+            : "the report's family breaks the receiver limits, so it is not a candidate here; "
+              "it is compared with the families that meet them");
+  if (v.min_distance > 1 && r.within_limits && !v.report_admissible)
+    lines.back() = fmt::format("the report's family has two codes closer than cyclic distance {}",
+                               v.min_distance);
+  lines.push_back(score_line("worst", r.worst, v.best_worst, v.worst_ties, v.report_admissible));
+  lines.push_back(score_line("mean", r.mean, v.best_mean, v.mean_ties, v.report_admissible));
+  if (v.unique)
+    lines.push_back("rank 1 by (worst, mean, length), uniquely");
+  else if (v.optimal)
+    lines.push_back(fmt::format("rank 1 by (worst, mean, length), tied with {}",
+                                count_text(v.best->ties - 1, "other family")));
+  else
+    lines.push_back(fmt::format("not rank 1: rank 1 is length {}, worst {}, mean {} ({}): {}",
+                                v.best->length, readable(v.best->worst), readable(v.best->mean),
+                                count_text(v.best->ties, "family"), join(code_bits(*v.best), " ")));
+  lines.push_back(v.on_front ? "on the Pareto front (worst, mean, length)"
+                             : (v.report_admissible
+                                    ? "dominated: not on the Pareto front (worst, mean, length)"
+                                    : "not on the Pareto front (not a candidate)"));
+  return lines;
+}
+
+std::string beats_text(const better_family& b) {
+  return b.on_worst && b.on_mean ? "worst and mean" : (b.on_worst ? "worst" : "mean");
+}
+
+}  // namespace
+
+std::string verify_text(const verify_result& r) {
+  std::string out = fmt::format(
+      "verify: the report's family C_i = 1^i 0 1^(2Nc-i) 0, Nc = {} (length {}), 1 = {} us, 0 = {} "
+      "us, tick {} us\n",
+      r.ncodes, r.length, typed(r.limits.t1_us), typed(r.limits.t0_us), typed(r.limits.tick_us));
+  for (const report_code& c : r.codes)
+    out += fmt::format("  C_{:<2} = {}   necklace {}   worst {}   mean {}   bound {}\n", c.index,
+                       c.written, to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
+                       readable(c.scores.mean), readable(c.bound));
+  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2\n", readable(r.worst),
+                     readable(r.mean));
+  if (r.within_limits)
+    out += fmt::format("  receiver limits: met (ON runs {}, OFF runs {})\n",
+                       bits_range(r.runs.min_on, r.runs.max_on),
+                       bits_range(r.runs.min_off, r.runs.max_off));
+  else
+    for (const std::string& v : r.violations)
+      out += fmt::format("  receiver limits BROKEN: {}\n", v);
+  if (r.partial) out += fmt::format("PARTIAL RESULT: {}\n", r.partial_reason);
+  for (const constraint_verdict& v : r.sets) {
+    out += fmt::format("\n[{}] {}\n", v.name, v.description);
+    for (const std::string& line : verdict_lines(r, v)) out += fmt::format("  {}\n", line);
+    for (const better_family& b : v.better)
+      out += fmt::format("  beaten on {} by: length {}, worst {}, mean {} ({}): {}\n",
+                         beats_text(b), b.f.length, readable(b.f.worst), readable(b.f.mean),
+                         count_text(b.f.ties, "family"), join(code_bits(b.f), " "));
+  }
+  return out;
+}
+
+json verify_json(const verify_result& r) {
+  const rational& tick = r.limits.tick_us;
+  json codes = json::make_array();
+  for (const report_code& c : r.codes)
+    codes.push(json::make_object()
+                   .set("index", c.index)
+                   .set("written", c.written)
+                   .set("necklace", to_bits(c.scores.bits, c.scores.length))
+                   .set("worst", exact(c.scores.worst))
+                   .set("mean", exact(c.scores.mean))
+                   .set("bound", exact(c.bound)));
+  json violations = json::make_array();
+  for (const std::string& v : r.violations) violations.push(v);
+  json sets = json::make_array();
+  for (const constraint_verdict& v : r.sets) {
+    json better = json::make_array(), front = json::make_array();
+    for (const better_family& b : v.better) {
+      json beaten_on = json::make_array();
+      if (b.on_worst) beaten_on.push("worst");
+      if (b.on_mean) beaten_on.push("mean");
+      better.push(family_json(b.f, 0, r.durations, tick).set("beats_on", std::move(beaten_on)));
+    }
+    for (const family& f : v.front) front.push(family_json(f, 0, r.durations, tick));
+    json set = json::make_object();
+    set.set("name", v.name).set("description", v.description);
+    set.set("lengths", json::make_array().push(v.lengths.from).push(v.lengths.to));
+    set.set("constant_weight", v.constant_weight).set("min_distance", v.min_distance);
+    set.set("report_admissible", v.report_admissible);
+    set.set("worst", exact(r.worst)).set("mean", exact(r.mean));
+    set.set("optimal_worst", v.optimal_worst).set("optimal_mean", v.optimal_mean);
+    set.set("optimal", v.optimal).set("unique", v.unique).set("on_front", v.on_front);
+    if (v.best) {
+      set.set("best", family_json(*v.best, 1, r.durations, tick));
+      auto count = [](const std::optional<big_int>& n) {
+        return n ? json::raw_number(n->str()) : json(nullptr);
+      };
+      set.set("best_worst", exact(v.best_worst)).set("worst_ties", count(v.worst_ties));
+      set.set("best_mean", exact(v.best_mean)).set("mean_ties", count(v.mean_ties));
+    } else {
+      set.set("best", nullptr);
+    }
+    set.set("better", std::move(better)).set("front", std::move(front));
+    sets.push(std::move(set));
+  }
+  json out = json::make_object();
+  out.set("ncodes", r.ncodes).set("length", r.length);
+  out.set("parameters",
+          json::make_object()
+              .set("t1_us", typed(r.limits.t1_us))
+              .set("t0_us", typed(r.limits.t0_us))
+              .set("tick_us", typed(r.limits.tick_us))
+              .set("t1_ticks", r.durations.t1)
+              .set("t0_ticks", r.durations.t0)
+              .set("burst_us", range_text(r.limits.burst_us))
+              .set("gap_us", range_text(r.limits.gap_us))
+              .set("max_zero_run",
+                   r.limits.max_zero_run ? std::to_string(*r.limits.max_zero_run) : "none")
+              .set("units", "sigma^2 in ticks^2")
+              .set("command", fmt::format("beams-design verify --ncodes {}", r.ncodes)));
+  out.set("report_family", json::make_object()
+                               .set("codes", std::move(codes))
+                               .set("worst", exact(r.worst))
+                               .set("mean", exact(r.mean))
+                               .set("within_limits", r.within_limits)
+                               .set("violations", std::move(violations)));
+  out.set("sets", std::move(sets)).set("partial", r.partial);
+  if (r.partial) out.set("partial_reason", r.partial_reason);
+  return out;
+}
+
+std::string verify_markdown(const verify_result& r) {
+  std::string out = fmt::format(
+      "## Nc = {} (length {})\n\nGenerated by `beams-design verify --ncodes {} --format md`; "
+      "1 = {} us, 0 = {} us, tick {} us, bursts {} us, gaps {} us, max zero run {}; "
+      "sigma^2 in ticks^2.\n\n",
+      r.ncodes, r.length, r.ncodes, typed(r.limits.t1_us), typed(r.limits.t0_us),
+      typed(r.limits.tick_us), range_text(r.limits.burst_us), range_text(r.limits.gap_us),
+      r.limits.max_zero_run ? std::to_string(*r.limits.max_zero_run) : "none");
+  if (r.partial) out += fmt::format("**Partial result**: {}.\n\n", r.partial_reason);
+  out += "| code | as written | necklace | worst | mean | bound |\n|---|---|---|---|---|---|\n";
+  for (const report_code& c : r.codes)
+    out += fmt::format("| C_{} | {} | {} | {} | {} | {} |\n", c.index, c.written,
+                       to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
+                       readable(c.scores.mean), readable(c.bound));
+  out += fmt::format("\nFamily: worst {}, mean {}. ", readable(r.worst), readable(r.mean));
+  out += r.within_limits ? "Receiver limits: met.\n" : "Receiver limits: **broken**:\n";
+  for (const std::string& v : r.violations) out += fmt::format("- {}\n", v);
+  out +=
+      "\n| set | lengths | optimal worst | optimal mean | rank 1 | unique | on front "
+      "|\n|---|---|---|---|---|---|---|\n";
+  auto yes = [](bool b) { return b ? "yes" : "no"; };
+  for (const constraint_verdict& v : r.sets)
+    out += fmt::format("| {} | {}..{}{}{} | {} | {} | {} | {} | {} |\n", v.name, v.lengths.from,
+                       v.lengths.to, v.constant_weight ? ", constant weight" : "",
+                       v.min_distance > 1 ? fmt::format(", distance >= {}", v.min_distance) : "",
+                       yes(v.optimal_worst), yes(v.optimal_mean), yes(v.optimal), yes(v.unique),
+                       yes(v.on_front));
+  for (const constraint_verdict& v : r.sets) {
+    out += fmt::format("\n**{}**: {}.\n\n", v.name, v.description);
+    for (const std::string& line : verdict_lines(r, v)) out += fmt::format("- {}\n", line);
+    for (const better_family& b : v.better)
+      out += fmt::format("- beaten on {} by length {}, worst {}, mean {} ({}): `{}`\n",
+                         beats_text(b), b.f.length, readable(b.f.worst), readable(b.f.mean),
+                         count_text(b.f.ties, "family"), join(code_bits(b.f), " "));
+  }
+  return out;
+}
+
+}  // namespace beams::search

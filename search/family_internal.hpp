@@ -1,0 +1,44 @@
+// Shared by family.cpp and cliques.cpp: one pool of codes in candidate order, with worst levels.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "beams_search/family.hpp"
+
+namespace beams::search::detail {
+
+/// Exact rational comparison by cross-multiplication: cpp_rational's own == and < go
+/// through boost::rational's division-based comparison, which dominated the ranking time.
+int compare_exact(const rational& a, const rational& b);
+inline bool same_value(const rational& a, const rational& b) {
+  return numerator(a) == numerator(b) && denominator(a) == denominator(b);  // both reduced
+}
+
+/// Candidate order: (mean, worst, bit string). Families are shown and tie-broken by it.
+bool candidate_less(const scored_code& a, const scored_code& b);
+
+/// Codes of one length (and one weight class under --constant-weight) in candidate order,
+/// with the distinct worst values ascending and each code's index among them.
+struct ordered_pool {
+  int length = 0;
+  std::vector<const scored_code*> codes;
+  std::vector<exact_real> levels;
+  std::vector<int> level_of;
+};
+ordered_pool order_pool(int length, std::vector<const scored_code*> codes);
+
+/// Builds the family taking codes[k] for k in `members` (positions in candidate order).
+family make_family(const ordered_pool& pool, const std::vector<int>& members, int level,
+                   const rational& mean, const big_int& ties);
+
+/// Ranks cliques of the compatibility graph (cyclic Hamming distance >= min_distance) by
+/// branch and bound: fills the best `top` classes and the Pareto front of one pool.
+void rank_cliques(const ordered_pool& pool, const family_query& query, const run_control& control,
+                  std::vector<family>& ranked, std::vector<family>& pareto, bool& complete,
+                  std::string& reason);
+
+/// min over rotations r of popcount(a ^ rot(b, r)), both of `length` bits.
+int cyclic_distance(std::uint64_t a, std::uint64_t b, int length);
+
+}  // namespace beams::search::detail

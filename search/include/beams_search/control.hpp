@@ -1,0 +1,48 @@
+// Long runs: a stop flag checked inside the parallel loops, and throttled progress reports.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+
+namespace beams::search {
+
+/// One progress report. `total` is exact when known (candidate counts come from Burnside's
+/// lemma before anything is enumerated), 0 when the stage has no known size.
+struct progress {
+  const char* stage;
+  std::uint64_t done = 0, total = 0;
+  double elapsed_seconds = 0;
+};
+
+/// How a caller steers a long computation. The library never prints: it reports through
+/// `on_progress` (called from any thread, one call at a time, at most about 5 times a
+/// second) and stops early, keeping what it found, once `*stop` becomes true.
+struct run_control {
+  const std::atomic<bool>* stop = nullptr;
+  std::function<void(const progress&)> on_progress;
+  int threads = 0;  ///< oneTBB worker limit; 0: oneTBB's default. Results never depend on it.
+  bool stopped() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
+};
+
+/// Counts work done by any thread and forwards throttled reports to run_control.
+class progress_meter {
+ public:
+  progress_meter(const run_control& control, const char* stage, std::uint64_t total);
+  /// Thread-safe.
+  void add(std::uint64_t n = 1);
+  std::uint64_t done() const { return done_.load(std::memory_order_relaxed); }
+
+ private:
+  const run_control& control_;
+  const char* stage_;
+  std::uint64_t total_;
+  std::atomic<std::uint64_t> done_{0};
+  std::atomic<std::int64_t> next_report_ns_{0};
+  std::mutex report_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace beams::search

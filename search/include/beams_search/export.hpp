@@ -1,0 +1,37 @@
+// Ranked tables and verdicts as text, JSON, CSV, Markdown and a C header, with their parameters.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "beams/json.hpp"
+#include "beams_search/search.hpp"
+#include "beams_search/verify.hpp"
+
+namespace beams::search {
+
+/// The settings that produced a result, as (name, value) pairs, and as the equivalent
+/// command line (every file records them so it can be regenerated).
+std::vector<std::pair<std::string, std::string>> parameters(const search_result& result);
+std::string command_line(const search_result& result);
+
+/// Search results. Exact values are "p/q" (or "a + b*sqrt(m)") strings in ticks^2, with
+/// floats beside them for reading. JSON: `parameters`, `candidates` (per length),
+/// `ranked` and `pareto` (families with `length`, `codes`, `masks`, `worst`, `mean`, `ties`,
+/// per-code scores and bounds), `partial`. CSV: `# name: value` parameter lines, then one
+/// row per family (table = ranked | pareto). The C header defines one struct per family
+/// (codes as bit strings and MSB-first masks, durations, exact and float scores, bounds).
+std::string search_text(const search_result& result);
+json search_json(const search_result& result);
+std::string search_csv(const search_result& result);
+std::string search_markdown(const search_result& result);
+std::string search_c_header(const search_result& result);
+
+/// Verdicts. JSON per constraint set: `name`, the report family's `worst` and `mean`,
+/// `optimal_worst`, `optimal_mean`, `optimal`, `unique`, `on_front`, `best`, `better`...
+std::string verify_text(const verify_result& result);
+json verify_json(const verify_result& result);
+std::string verify_markdown(const verify_result& result);
+
+}  // namespace beams::search

@@ -1,0 +1,74 @@
+// Verdicts on the report's claim that C_i = 1^i 0 1^(2Nc-i) 0 is the best family.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "beams_search/family.hpp"
+#include "beams_search/search.hpp"
+
+namespace beams::search {
+
+/// One code of the report's family: C_i as the report writes it, its necklace and scores.
+struct report_code {
+  int index = 0;
+  std::string written;  ///< 1^i 0 1^(2NC-i) 0
+  scored_code scores;   ///< bits: the canonical rotation
+  rational bound;       ///< sum(g^3) / (6P), the generalised Theorem 1 bound
+};
+
+/// A family that beats the report's family on at least one score.
+struct better_family {
+  family f;
+  bool on_worst = false, on_mean = false;
+};
+
+/// The verdict under one named constraint set (all use the report's receiver limits).
+struct constraint_verdict {
+  std::string name;  ///< e.g. report-length, report-length-constant-weight, pareto-up-to-2nc+6
+  std::string description;  ///< one sentence
+  length_range lengths;
+  bool constant_weight = false;
+  int min_distance = 0;               ///< least cyclic Hamming distance between codes (<= 1: none)
+  bool report_admissible = false;     ///< the report's family is one of this set's families
+  std::optional<family> best;         ///< rank 1 by (worst, mean, length); none if no family exists
+  exact_real best_worst;              ///< the least worst of any family here
+  std::optional<big_int> worst_ties;  ///< families reaching it (not counted under a distance)
+  rational best_mean;                 ///< the least mean of any family here, whatever its worst
+  std::optional<big_int> mean_ties;   ///< families reaching it (not counted under a distance)
+  bool optimal_worst = false;         ///< admissible, and no family here has a smaller worst
+  bool optimal_mean = false;          ///< admissible, and no family here has a smaller mean
+  bool optimal = false;               ///< admissible, and its (worst, mean, length) is rank 1
+  bool unique = false;                ///< optimal and the only family of rank 1
+  bool on_front = false;              ///< admissible and not dominated in (worst, mean, length)
+  std::vector<family> front;          ///< the Pareto front of this set
+  std::vector<better_family> better;  ///< front families beating the report on worst or mean
+};
+
+struct verify_result {
+  int ncodes = 0;
+  int length = 0;  ///< 2 NC + 2
+  receiver_limits limits;
+  symbol_ticks durations;
+  run_limits runs;
+  std::vector<report_code> codes;
+  exact_real worst;  ///< the report family's worst (ticks^2)
+  rational mean;     ///< the report family's mean
+  bool within_limits = true;
+  std::vector<std::string> violations;  ///< one line per broken limit, naming the code
+  std::vector<constraint_verdict> sets;
+  bool partial = false;
+  std::string partial_reason;
+};
+
+/// Scores the report's family for `ncodes` and rules on it under five constraint sets:
+/// its stated requirements at its length 2NC+2; the same with constant weight (its
+/// checksum); the same with noise immunity as a cyclic distance >= 2 between codes (which
+/// constant weight implies); any single length up to 2NC+2; and the Pareto front of lengths
+/// up to 2NC+6. Exact throughout.
+/// Throws input_error when ncodes < 1 or the lengths needed are beyond the search's limits.
+verify_result verify_report(int ncodes, const run_control& control,
+                            const receiver_limits& limits = {});
+
+}  // namespace beams::search

@@ -1,0 +1,62 @@
+// Parallel exact scoring: score_code (or compute_curve on a given range) per candidate.
+#include "beams_search/scoring.hpp"
+
+#include <fmt/format.h>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include "beams/error.hpp"
+
+namespace beams::search {
+
+code to_code(std::uint64_t bits, int length, symbol_ticks durations) {
+  return code::from_bits(to_bits(bits, length), durations.t1, durations.t0);
+}
+
+code_score score(std::uint64_t bits, int length, symbol_ticks durations,
+                 const std::optional<window_option>& window) {
+  const code c = to_code(bits, length, durations);
+  if (!window) return score_code(c);
+  if (window->from < c.longest_gap())
+    throw input_error(fmt::format(
+        "invalid --window-range {}:{}: candidate {} has a {}-tick gap, and below the longest gap "
+        "sigma^2 has no exact mean; start the range at {} or above",
+        to_string(window->from), to_string(window->to), to_bits(bits, length), c.longest_gap(),
+        c.longest_gap()));
+  variance_curve curve = compute_curve(c, window->from, window->to);
+  return {curve.worst.value, curve.mean.value};
+}
+
+std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& candidates, int length,
+                                          symbol_ticks durations,
+                                          const std::optional<window_option>& window,
+                                          const run_control& control, progress_meter* meter,
+                                          bool& complete) {
+  std::vector<scored_code> scored(candidates.size());
+  std::vector<char> done(candidates.size(), 0);
+  auto body = [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k != range.end(); ++k) {
+      if (control.stopped()) return;
+      code_score s = score(candidates[k], length, durations, window);
+      scored[k] = {candidates[k], length, std::move(s.worst), std::move(s.mean)};
+      done[k] = 1;
+      if (meter) meter->add();
+    }
+  };
+  const tbb::blocked_range<std::size_t> all(0, candidates.size(), 16);
+  if (control.threads > 0) {
+    tbb::task_arena arena(control.threads);
+    arena.execute([&] { tbb::parallel_for(all, body); });
+  } else {
+    tbb::parallel_for(all, body);
+  }
+  std::vector<scored_code> out;
+  out.reserve(scored.size());
+  for (std::size_t k = 0; k < scored.size(); ++k)
+    if (done[k]) out.push_back(std::move(scored[k]));
+  complete = out.size() == candidates.size();
+  return out;
+}
+
+}  // namespace beams::search

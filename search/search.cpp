@@ -1,0 +1,181 @@
+// The search pipeline: lengths, exact candidate counts, enumeration, parallel scoring, families.
+#include "beams_search/search.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <map>
+
+#include "beams/error.hpp"
+
+namespace beams::search {
+
+namespace {
+
+/// The largest weight class among the candidates of one length (enumerates them: used only
+/// for the short lengths where the default range starts).
+std::uint64_t largest_weight_class(int length, const run_limits& runs) {
+  std::map<int, std::uint64_t> classes;
+  for_each_candidate(length, runs, [&](std::uint64_t bits) {
+    ++classes[weight(bits)];
+    return true;
+  });
+  std::uint64_t best = 0;
+  for (const auto& [w, n] : classes) best = std::max(best, n);
+  return best;
+}
+
+std::uint64_t usable(int length, const family_query& query, const run_limits& runs) {
+  return query.constant_weight ? largest_weight_class(length, runs)
+                               : count_candidates(length, runs);
+}
+
+void check_query(const family_query& query) {
+  if (query.ncodes < 1)
+    throw input_error(fmt::format("invalid --ncodes {}: at least 1 code", query.ncodes));
+  if (query.top < 1) throw input_error(fmt::format("invalid --top {}: at least 1 rank", query.top));
+  if (query.min_distance < 0)
+    throw input_error(
+        fmt::format("invalid --min-distance {}: a distance is >= 0", query.min_distance));
+}
+
+}  // namespace
+
+length_range parse_length_range(std::string_view text) {
+  auto colon = text.find(':');
+  auto read = [&](std::string_view part) {
+    long long value = 0;
+    auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || ec != std::errc() || ptr != part.data() + part.size())
+      throw input_error(fmt::format("invalid --length-range '{}': expected A:B in bits", text));
+    return checked_length(value, "--length-range");
+  };
+  if (colon == std::string_view::npos)
+    throw input_error(fmt::format("invalid --length-range '{}': expected A:B in bits", text));
+  length_range r{read(text.substr(0, colon)), read(text.substr(colon + 1))};
+  if (r.from > r.to)
+    throw input_error(
+        fmt::format("contradictory --length-range '{}': {} is above {}", text, r.from, r.to));
+  return r;
+}
+
+length_range default_lengths(const family_query& query, const run_limits& runs) {
+  check_query(query);
+  const int upper = std::min(2 * query.ncodes + 2, max_length);
+  std::uint64_t most = 0;
+  int most_at = 1;
+  for (int length = 1; length <= upper; ++length) {
+    const std::uint64_t n = usable(length, query, runs);
+    if (n >= static_cast<std::uint64_t>(query.ncodes)) return {length, upper};
+    if (n > most) most = n, most_at = length;
+  }
+  throw input_error(fmt::format(
+      "--ncodes {}: no length up to 2N+2 = {} has {} candidates{} (at most {}, at length {}); "
+      "give --length or --length-range",
+      query.ncodes, upper, query.ncodes, query.constant_weight ? " of one weight" : "", most,
+      most_at));
+}
+
+std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
+                                     symbol_ticks durations,
+                                     const std::optional<window_option>& window,
+                                     const run_control& control, bool& complete) {
+  std::uint64_t total = 0;
+  for (int length = lengths.from; length <= lengths.to; ++length)
+    total += count_candidates(length, runs);
+  progress_meter meter(control, "scoring candidates", total);
+  std::vector<scored_pool> pools;
+  complete = true;
+  for (int length = lengths.from; length <= lengths.to && complete; ++length) {
+    std::vector<std::uint64_t> candidates;
+    for_each_candidate(length, runs, [&](std::uint64_t bits) {
+      candidates.push_back(bits);
+      return !control.stopped();
+    });
+    if (control.stopped()) {
+      complete = false;
+      break;
+    }
+    bool scored_all = true;
+    pools.push_back({length, score_candidates(candidates, length, durations, window, control,
+                                              &meter, scored_all)});
+    complete = scored_all;
+  }
+  return pools;
+}
+
+search_result run_search(const search_settings& settings, const run_control& control) {
+  check_query(settings.query);
+  search_result result;
+  result.settings = settings;
+  result.durations = to_ticks(settings.limits);
+  result.runs = to_run_limits(settings.limits);
+  const family_query& query = settings.query;
+  result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs);
+
+  std::uint64_t total = 0, most = 0;
+  int most_at = result.lengths.from;
+  length_range searched{0, 0};
+  for (int length = result.lengths.from; length <= result.lengths.to; ++length) {
+    const std::uint64_t count = count_candidates(length, result.runs);
+    const std::uint64_t fit =
+        query.constant_weight && count >= static_cast<std::uint64_t>(query.ncodes)
+            ? largest_weight_class(length, result.runs)
+            : count;
+    const bool enough = fit >= static_cast<std::uint64_t>(query.ncodes);
+    result.per_length.push_back({length, count, 0, enough});
+    total += count;
+    if (fit > most) most = fit, most_at = length;
+    if (enough) {
+      if (searched.from == 0) searched.from = length;
+      searched.to = length;
+    }
+  }
+  if (searched.from == 0) {
+    const char* kind = query.constant_weight ? " of one weight" : "";
+    if (result.lengths.from == result.lengths.to)
+      throw input_error(
+          fmt::format("--ncodes {}: only {} candidate{}{} exist at length {} under these limits",
+                      query.ncodes, most, most == 1 ? "" : "s", kind, result.lengths.from));
+    throw input_error(fmt::format(
+        "--ncodes {}: at most {} candidate{}{} exist at one length in {}..{} (at length {}) "
+        "under these limits",
+        query.ncodes, most, most == 1 ? "" : "s", kind, result.lengths.from, result.lengths.to,
+        most_at));
+  }
+  if (total > max_search_candidates)
+    throw input_error(
+        fmt::format("lengths {}..{} have {} candidates, more than the {} one search scores; narrow "
+                    "--length-range or the limits",
+                    result.lengths.from, result.lengths.to, total, max_search_candidates));
+
+  bool complete = true;
+  std::vector<scored_pool> pools =
+      score_pools(searched, result.runs, result.durations, settings.window, control, complete);
+  // Lengths with too few codes are skipped by rank_families; keep only the searched ones.
+  if (!complete) {
+    result.partial = true;
+    result.partial_reason =
+        "interrupted while scoring: the families are the best among the candidates scored";
+  }
+  // After an interrupted scoring, still rank what was scored: without the stop flag (the
+  // tie-free ranking is fast; the clique search keeps its node budget).
+  run_control ranking_control = control;
+  if (!complete) ranking_control.stop = nullptr;
+  result.families = rank_families(pools, query, ranking_control);
+  if (!result.families.complete && !result.partial) {
+    result.partial = true;
+    result.partial_reason = result.families.incomplete_reason;
+  }
+  for (length_summary& s : result.per_length)
+    for (const scored_pool& p : pools)
+      if (p.length == s.length) s.scored = p.codes.size();
+  if (result.families.ranked.empty() && !result.partial)
+    throw input_error(fmt::format(
+        "no family of {} codes meets these constraints at lengths {}..{}{}", query.ncodes,
+        result.lengths.from, result.lengths.to,
+        query.min_distance > 1 ? fmt::format(" with --min-distance {}", query.min_distance) : ""));
+  return result;
+}
+
+}  // namespace beams::search

@@ -1,0 +1,220 @@
+// The verdicts: the report's family against exhaustive searches under named constraint sets.
+#include "beams_search/verify.hpp"
+
+#include <fmt/format.h>
+
+#include "beams/analysis.hpp"
+#include "beams/error.hpp"
+#include "family_internal.hpp"
+
+namespace beams::search {
+
+namespace {
+
+int detail_cyclic_distance(std::uint64_t a, std::uint64_t b, int length) {
+  return detail::cyclic_distance(a, b, length);
+}
+
+std::string us_text(const rational& value) {
+  return fmt::format("{:g}", to_double(value));
+}
+
+/// Lines naming each run of the report's code that breaks a receiver limit.
+std::vector<std::string> violations_of(const report_code& c, const receiver_limits& limits,
+                                       const run_limits& runs) {
+  std::vector<std::string> out;
+  const std::string& bits = c.written;
+  // Cyclic runs of the written code, starting after its last symbol's run ends.
+  std::size_t start = 0;
+  while (start < bits.size() && bits[start] == bits.back()) ++start;
+  std::size_t k = start;
+  const std::size_t n = bits.size();
+  bool reported_on = false, reported_off = false;
+  for (std::size_t done = 0; done < n;) {
+    const char level = bits[k % n];
+    int run = 0;
+    while (done < n && bits[k % n] == level) ++run, ++k, ++done;
+    const bool on = level == '1';
+    const int lo = on ? runs.min_on : runs.min_off, hi = on ? runs.max_on : runs.max_off;
+    if ((run < lo || run > hi) && !(on ? reported_on : reported_off)) {
+      const rational us = run * (on ? limits.t1_us : limits.t0_us);
+      const us_range& range = on ? limits.burst_us : limits.gap_us;
+      std::string why;
+      if (run > hi && on && range.max && us > *range.max)
+        why = fmt::format("above the {} us burst limit", us_text(*range.max));
+      else if (run > hi && !on && limits.max_zero_run && run > *limits.max_zero_run)
+        why = fmt::format("more than {} zero{} in a row", *limits.max_zero_run,
+                          *limits.max_zero_run == 1 ? "" : "s");
+      else if (run > hi)
+        why = fmt::format("above the {} us gap limit", range.max ? us_text(*range.max) : "?");
+      else
+        why = fmt::format("below the {} us {} minimum", range.min ? us_text(*range.min) : "?",
+                          on ? "burst" : "gap");
+      out.push_back(fmt::format("C_{} = {}: an {} run of {} bits lasts {} us, {}", c.index, bits,
+                                on ? "ON" : "OFF", run, us_text(us), why));
+      (on ? reported_on : reported_off) = true;
+    }
+  }
+  return out;
+}
+
+std::vector<scored_pool> pools_in(const std::vector<scored_pool>& pools, length_range lengths) {
+  std::vector<scored_pool> out;
+  for (const scored_pool& p : pools)
+    if (p.length >= lengths.from && p.length <= lengths.to) out.push_back(p);
+  return out;
+}
+
+constraint_verdict judge(const verify_result& report, const std::vector<scored_pool>& all_pools,
+                         std::string name, std::string description, length_range lengths,
+                         bool constant_weight, int min_distance, const run_control& control,
+                         bool& complete) {
+  constraint_verdict v;
+  v.name = std::move(name);
+  v.description = std::move(description);
+  v.lengths = lengths;
+  v.constant_weight = constant_weight;
+  v.min_distance = min_distance;
+  bool same_weight = true;
+  for (const report_code& c : report.codes)
+    same_weight = same_weight && c.scores.weight() == report.codes[0].scores.weight();
+  bool far_apart = true;
+  for (std::size_t a = 0; a < report.codes.size(); ++a)
+    for (std::size_t b = a + 1; b < report.codes.size(); ++b)
+      far_apart = far_apart &&
+                  detail_cyclic_distance(report.codes[a].scores.bits, report.codes[b].scores.bits,
+                                         report.length) >= min_distance;
+  v.report_admissible = report.within_limits && lengths.from <= report.length &&
+                        report.length <= lengths.to && (!constant_weight || same_weight) &&
+                        far_apart;
+  const std::vector<scored_pool> pools = pools_in(all_pools, lengths);
+  family_query query;
+  query.ncodes = report.ncodes;
+  query.constant_weight = constant_weight;
+  query.min_distance = min_distance;
+  query.top = 1;
+  family_ranking ranking = rank_families(pools, query, control);
+  if (!ranking.complete) complete = false;
+  v.front = ranking.pareto;
+  if (ranking.ranked.empty()) {
+    return v;  // no family at all here (then the report's family is not admissible either)
+  }
+  v.best = ranking.ranked.front();
+  v.best_worst = v.best->worst;
+  if (min_distance <= 1) {
+    v.worst_ties = families_with_worst(pools, query, v.best_worst);
+    const mean_optimum m = best_mean(pools, query);
+    v.best_mean = m.mean;
+    v.mean_ties = m.ties;
+  } else {
+    // The front holds the least mean (with the least worst among such families); families
+    // reaching the optimal worst or mean are not counted under a distance constraint.
+    v.best_mean = v.front.front().mean;
+    for (const family& f : v.front) v.best_mean = std::min(v.best_mean, f.mean);
+  }
+  v.optimal_worst = v.report_admissible && !(v.best_worst < report.worst);
+  v.optimal_mean = v.report_admissible && !(v.best_mean < report.mean);
+  v.optimal = v.report_admissible && v.best->worst == report.worst && v.best->mean == report.mean &&
+              v.best->length == report.length;
+  v.unique = v.optimal && v.best->ties == 1;
+  bool dominated = false;
+  for (const family& q : v.front) {
+    const bool not_worse =
+        q.worst <= report.worst && q.mean <= report.mean && q.length <= report.length;
+    const bool same = q.worst == report.worst && q.mean == report.mean && q.length == report.length;
+    if (not_worse && !same) dominated = true;
+    const bool on_worst = q.worst < report.worst, on_mean = q.mean < report.mean;
+    if (on_worst || on_mean) v.better.push_back({q, on_worst, on_mean});
+  }
+  v.on_front = v.report_admissible && !dominated;
+  return v;
+}
+
+}  // namespace
+
+verify_result verify_report(int ncodes, const run_control& control, const receiver_limits& limits) {
+  if (ncodes < 1)
+    throw input_error(
+        fmt::format("invalid --ncodes {}: the report's family has NC >= 1 codes", ncodes));
+  if (2 * ncodes + 6 > max_length)
+    throw input_error(
+        fmt::format("invalid --ncodes {}: the Pareto set reaches length 2NC+6 = {}, beyond {} bits",
+                    ncodes, 2 * ncodes + 6, max_length));
+  verify_result r;
+  r.ncodes = ncodes;
+  r.length = 2 * ncodes + 2;
+  r.limits = limits;
+  r.durations = to_ticks(limits);
+  r.runs = to_run_limits(limits);
+  r.mean = 0;
+  for (int i = 1; i <= ncodes; ++i) {
+    report_code c;
+    c.index = i;
+    c.written = std::string(static_cast<std::size_t>(i), '1') + "0" +
+                std::string(static_cast<std::size_t>(2 * ncodes - i), '1') + "0";
+    const std::uint64_t canonical = canonical_rotation(from_bits(c.written), r.length);
+    code_score s = score(canonical, r.length, r.durations, std::nullopt);
+    c.scores = {canonical, r.length, s.worst, s.mean};
+    c.bound = variance_bound(code::from_bits(c.written, r.durations.t1, r.durations.t0));
+    if (i == 1 || c.scores.worst > r.worst) r.worst = c.scores.worst;
+    r.mean += c.scores.mean;
+    if (!meets_limits(canonical, r.length, r.runs)) {
+      r.within_limits = false;
+      for (std::string& line : violations_of(c, limits, r.runs))
+        r.violations.push_back(std::move(line));
+    }
+    r.codes.push_back(std::move(c));
+  }
+  r.mean /= ncodes;
+
+  family_query query;
+  query.ncodes = ncodes;
+  const int shortest = default_lengths(query, r.runs).from;
+  const length_range widest{std::min(shortest, r.length), r.length + 4};
+  std::uint64_t total = 0;
+  for (int length = widest.from; length <= widest.to; ++length)
+    total += count_candidates(length, r.runs);
+  if (total > max_search_candidates)
+    throw input_error(fmt::format(
+        "verify --ncodes {}: lengths {}..{} have {} candidates, more than the {} a search scores",
+        ncodes, widest.from, widest.to, total, max_search_candidates));
+  bool complete = true;
+  const std::vector<scored_pool> pools =
+      score_pools(widest, r.runs, r.durations, std::nullopt, control, complete);
+  const int L = r.length;
+  r.sets.push_back(
+      judge(r, pools, "report-length",
+            fmt::format("the report's requirements at its length {}: distinct necklaces, no 00, "
+                        "bursts 22..500 us, gaps >= 26 us, 30.8 us bits",
+                        L),
+            {L, L}, false, 0, control, complete));
+  r.sets.push_back(
+      judge(r, pools, "report-length-constant-weight",
+            fmt::format("the same at length {}, every code with the same number of ones "
+                        "(the report's checksum)",
+                        L),
+            {L, L}, true, 0, control, complete));
+  r.sets.push_back(
+      judge(r, pools, "report-length-min-distance-2",
+            fmt::format("the same at length {}, any two codes at cyclic Hamming distance >= 2 "
+                        "(noise immunity; implied by constant weight)",
+                        L),
+            {L, L}, false, 2, control, complete));
+  r.sets.push_back(
+      judge(r, pools, "lengths-up-to-report",
+            fmt::format("the report's requirements, one length per family, any length {}..{}",
+                        widest.from, L),
+            {widest.from, L}, false, 0, control, complete));
+  r.sets.push_back(
+      judge(r, pools, "pareto-up-to-2nc+6",
+            fmt::format("the Pareto front in (worst, mean, length) over lengths {}..{}",
+                        widest.from, widest.to),
+            widest, false, 0, control, complete));
+  if (!complete) {
+    r.partial = true;
+    r.partial_reason = "interrupted: the verdicts cover only the candidates scored";
+  }
+  return r;
+}
+
+}  // namespace beams::search

@@ -1,0 +1,93 @@
+// Helpers shared by the search tests: running the executable, independent brute force.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "beams_search/candidates.hpp"
+
+namespace beams::search::testing {
+
+struct cli_result {
+  int status = -1;
+  std::string out, err;
+};
+
+/// Runs beams-design with `args` (shell words), capturing stdout, stderr and the exit status.
+inline cli_result run_cli(const std::string& args) {
+  static int serial = 0;
+  const std::string err_path = "/tmp/beams_search_test_" + std::to_string(::getpid()) + "_" +
+                               std::to_string(serial++) + ".err";
+  const std::string command = std::string(BEAMS_CLI) + " " + args + " 2>" + err_path;
+  cli_result r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  std::stringstream text;
+  text << err.rdbuf();
+  r.err = text.str();
+  std::remove(err_path.c_str());
+  return r;
+}
+
+/// Cyclic runs of a 0/1 string as (symbol, length), starting after a run boundary. Written
+/// on strings, independently of the library's bit tricks. Empty for a constant string.
+inline std::vector<std::pair<char, int>> cyclic_runs(const std::string& s) {
+  std::vector<std::pair<char, int>> runs;
+  const std::size_t n = s.size();
+  std::size_t start = 0;
+  while (start < n && s[start] == s[(start + n - 1) % n]) ++start;
+  if (start == n) return runs;
+  for (std::size_t k = 0; k < n; ++k) {
+    const char c = s[(start + k) % n];
+    if (!runs.empty() && runs.back().first == c)
+      ++runs.back().second;
+    else
+      runs.push_back({c, 1});
+  }
+  return runs;
+}
+
+inline bool brute_meets(const std::string& s, const run_limits& limits) {
+  const auto runs = cyclic_runs(s);
+  if (runs.empty()) return false;
+  for (auto [c, len] : runs) {
+    if (c == '1' && (len < limits.min_on || len > limits.max_on)) return false;
+    if (c == '0' && (len < limits.min_off || len > limits.max_off)) return false;
+  }
+  return true;
+}
+
+/// Every necklace of `length` bits meeting `limits`, by filtering all 2^L strings: the
+/// string is kept when it is the least of its rotations (as text).
+inline std::vector<std::string> brute_candidates(int length, const run_limits& limits) {
+  std::vector<std::string> out;
+  for (unsigned long long x = 0; x < (1ull << length); ++x) {
+    std::string s;
+    for (int k = length - 1; k >= 0; --k) s += ((x >> k) & 1) ? '1' : '0';
+    if (!brute_meets(s, limits)) continue;
+    bool least = true;
+    for (int r = 1; r < length && least; ++r)
+      if (s.substr(static_cast<std::size_t>(r)) + s.substr(0, static_cast<std::size_t>(r)) < s)
+        least = false;
+    if (least) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace beams::search::testing
