@@ -3,57 +3,9 @@
 
 #include "beams_search/candidates.hpp"
 #include "cli/commands.hpp"
+#include "cli/search_options.hpp"
 
 namespace beams::cli {
-
-// The receiver-limit options, shared with search_command.cpp (declared there too: the
-// shared option helpers in cli/options.hpp belong to another owner).
-void add_limit_options(po::options_description& options);
-search::receiver_limits limits_from(const po::variables_map& values);
-json limits_json(const search::receiver_limits& limits, const search::run_limits& runs);
-
-void add_limit_options(po::options_description& options) {
-  options.add_options()("t1-us", po::value<std::string>()->default_value("30.8"),
-                        "duration of a 1 symbol, us")(
-      "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
-      "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
-      "burst-us", po::value<std::string>()->default_value("22:500"),
-      "ON run duration MIN:MAX in us; an empty end is no limit (22: lifts the maximum)")(
-      "gap-us", po::value<std::string>()->default_value("26:"), "OFF run duration MIN:MAX in us")(
-      "max-zero-run", po::value<std::string>()->default_value("1"),
-      "most zeros in a row (bits), or none");
-}
-
-search::receiver_limits limits_from(const po::variables_map& values) {
-  search::receiver_limits limits;
-  limits.t1_us = parse_rational(values["t1-us"].as<std::string>(), "--t1-us");
-  limits.t0_us = values.count("t0-us")
-                     ? parse_rational(values["t0-us"].as<std::string>(), "--t0-us")
-                     : limits.t1_us;
-  limits.tick_us = parse_rational(values["tick-us"].as<std::string>(), "--tick-us");
-  limits.burst_us = search::parse_us_range(values["burst-us"].as<std::string>(), "--burst-us");
-  limits.gap_us = search::parse_us_range(values["gap-us"].as<std::string>(), "--gap-us");
-  limits.max_zero_run = search::parse_max_zero_run(values["max-zero-run"].as<std::string>());
-  search::to_ticks(limits);  // refuse durations that are not whole ticks
-  return limits;
-}
-
-json limits_json(const search::receiver_limits& limits, const search::run_limits& runs) {
-  auto range = [](const search::us_range& r) {
-    return fmt::format("{}:{}", r.min ? search::to_decimal(*r.min) : "",
-                       r.max ? search::to_decimal(*r.max) : "");
-  };
-  auto bits = [](int hi) { return hi >= search::max_length ? json(nullptr) : json(hi); };
-  return json::make_object()
-      .set("t1_us", search::to_decimal(limits.t1_us))
-      .set("t0_us", search::to_decimal(limits.t0_us))
-      .set("tick_us", search::to_decimal(limits.tick_us))
-      .set("burst_us", range(limits.burst_us))
-      .set("gap_us", range(limits.gap_us))
-      .set("max_zero_run", limits.max_zero_run ? json(*limits.max_zero_run) : json(nullptr))
-      .set("on_run_bits", json::make_array().push(runs.min_on).push(bits(runs.max_on)))
-      .set("off_run_bits", json::make_array().push(runs.min_off).push(bits(runs.max_off)));
-}
 
 int run_candidates(arguments args) {
   po::options_description options("candidates options");

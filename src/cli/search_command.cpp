@@ -1,74 +1,15 @@
 // beams-design search: the best code families, ranked with exact scores, and the Pareto front.
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 
 #include "beams/error.hpp"
 #include "beams_search/export.hpp"
 #include "beams_search/search.hpp"
 #include "cli/commands.hpp"
+#include "cli/search_options.hpp"
 
 namespace beams::cli {
-
-// Defined in candidates_command.cpp.
-void add_limit_options(po::options_description& options);
-search::receiver_limits limits_from(const po::variables_map& values);
-
-// Long runs, shared with verify_command.cpp.
-search::run_control begin_long_run(int threads);
-void end_long_run();
-
-namespace {
-
-std::atomic<bool> interrupted{false};
-bool progress_shown = false;
-
-extern "C" void on_interrupt(int) {
-  interrupted.store(true);
-}
-
-void show_progress(const search::progress& p) {
-  std::string eta;
-  if (p.total > 0 && p.done > 0 && p.done < p.total && p.elapsed_seconds >= 2)
-    eta = fmt::format(", ETA {:.0f} s", p.elapsed_seconds * static_cast<double>(p.total - p.done) /
-                                            static_cast<double>(p.done));
-  const std::string line =
-      p.total > 0
-          ? fmt::format("\rbeams-design: {} {}/{} ({:.1f}%){}\033[K", p.stage, p.done, p.total,
-                        100.0 * static_cast<double>(p.done) / static_cast<double>(p.total), eta)
-          : fmt::format("\rbeams-design: {} {}\033[K", p.stage, p.done);
-  std::fputs(line.c_str(), stderr);
-  progress_shown = true;
-}
-
-}  // namespace
-
-search::run_control begin_long_run(int threads) {
-  if (threads < 0)
-    throw input_error(fmt::format("invalid --threads {}: 0 (all cores) or more", threads));
-  interrupted.store(false);
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  action.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  search::run_control control;
-  control.stop = &interrupted;
-  control.threads = threads;
-  if (isatty(STDERR_FILENO)) control.on_progress = show_progress;
-  return control;
-}
-
-void end_long_run() {
-  std::signal(SIGINT, SIG_DFL);
-  if (progress_shown) std::fputs("\r\033[K", stderr);
-  progress_shown = false;
-  if (interrupted.load())
-    std::fputs("beams-design: interrupted: the output is a partial result\n", stderr);
-}
 
 int run_search(arguments args) {
   po::options_description options("search options");

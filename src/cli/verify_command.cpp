@@ -4,12 +4,9 @@
 #include "beams_search/export.hpp"
 #include "beams_search/verify.hpp"
 #include "cli/commands.hpp"
+#include "cli/search_options.hpp"
 
 namespace beams::cli {
-
-// Defined in search_command.cpp.
-search::run_control begin_long_run(int threads);
-void end_long_run();
 
 int run_verify(arguments args) {
   po::options_description options("verify options");

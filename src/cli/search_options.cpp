@@ -1,0 +1,107 @@
+// Options and plumbing shared by the search subcommands: receiver limits, long runs.
+#include "cli/search_options.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "beams/error.hpp"
+
+namespace beams::cli {
+
+void add_limit_options(po::options_description& options) {
+  options.add_options()("t1-us", po::value<std::string>()->default_value("30.8"),
+                        "duration of a 1 symbol, us")(
+      "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
+      "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
+      "burst-us", po::value<std::string>()->default_value("22:500"),
+      "ON run duration MIN:MAX in us; an empty end is no limit (22: lifts the maximum)")(
+      "gap-us", po::value<std::string>()->default_value("26:"), "OFF run duration MIN:MAX in us")(
+      "max-zero-run", po::value<std::string>()->default_value("1"),
+      "most zeros in a row (bits), or none");
+}
+
+search::receiver_limits limits_from(const po::variables_map& values) {
+  search::receiver_limits limits;
+  limits.t1_us = parse_rational(values["t1-us"].as<std::string>(), "--t1-us");
+  limits.t0_us = values.count("t0-us")
+                     ? parse_rational(values["t0-us"].as<std::string>(), "--t0-us")
+                     : limits.t1_us;
+  limits.tick_us = parse_rational(values["tick-us"].as<std::string>(), "--tick-us");
+  limits.burst_us = search::parse_us_range(values["burst-us"].as<std::string>(), "--burst-us");
+  limits.gap_us = search::parse_us_range(values["gap-us"].as<std::string>(), "--gap-us");
+  limits.max_zero_run = search::parse_max_zero_run(values["max-zero-run"].as<std::string>());
+  search::to_ticks(limits);  // refuse durations that are not whole ticks
+  return limits;
+}
+
+json limits_json(const search::receiver_limits& limits, const search::run_limits& runs) {
+  auto range = [](const search::us_range& r) {
+    return fmt::format("{}:{}", r.min ? search::to_decimal(*r.min) : "",
+                       r.max ? search::to_decimal(*r.max) : "");
+  };
+  auto bits = [](int hi) { return hi >= search::max_length ? json(nullptr) : json(hi); };
+  return json::make_object()
+      .set("t1_us", search::to_decimal(limits.t1_us))
+      .set("t0_us", search::to_decimal(limits.t0_us))
+      .set("tick_us", search::to_decimal(limits.tick_us))
+      .set("burst_us", range(limits.burst_us))
+      .set("gap_us", range(limits.gap_us))
+      .set("max_zero_run", limits.max_zero_run ? json(*limits.max_zero_run) : json(nullptr))
+      .set("on_run_bits", json::make_array().push(runs.min_on).push(bits(runs.max_on)))
+      .set("off_run_bits", json::make_array().push(runs.min_off).push(bits(runs.max_off)));
+}
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+bool progress_shown = false;
+
+extern "C" void on_interrupt(int) {
+  interrupted.store(true);
+}
+
+void show_progress(const search::progress& p) {
+  std::string eta;
+  if (p.total > 0 && p.done > 0 && p.done < p.total && p.elapsed_seconds >= 2)
+    eta = fmt::format(", ETA {:.0f} s", p.elapsed_seconds * static_cast<double>(p.total - p.done) /
+                                            static_cast<double>(p.done));
+  const std::string line =
+      p.total > 0
+          ? fmt::format("\rbeams-design: {} {}/{} ({:.1f}%){}\033[K", p.stage, p.done, p.total,
+                        100.0 * static_cast<double>(p.done) / static_cast<double>(p.total), eta)
+          : fmt::format("\rbeams-design: {} {}\033[K", p.stage, p.done);
+  std::fputs(line.c_str(), stderr);
+  progress_shown = true;
+}
+
+}  // namespace
+
+search::run_control begin_long_run(int threads) {
+  if (threads < 0)
+    throw input_error(fmt::format("invalid --threads {}: 0 (all cores) or more", threads));
+  interrupted.store(false);
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  action.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  search::run_control control;
+  control.stop = &interrupted;
+  control.threads = threads;
+  if (isatty(STDERR_FILENO)) control.on_progress = show_progress;
+  return control;
+}
+
+void end_long_run() {
+  std::signal(SIGINT, SIG_DFL);
+  if (progress_shown) std::fputs("\r\033[K", stderr);
+  progress_shown = false;
+  if (interrupted.load())
+    std::fputs("beams-design: interrupted: the output is a partial result\n", stderr);
+}
+
+}  // namespace beams::cli

@@ -1,0 +1,23 @@
+// Options and plumbing shared by the search subcommands: receiver limits, long runs.
+#pragma once
+
+#include "beams_search/candidates.hpp"
+#include "beams_search/control.hpp"
+#include "cli/options.hpp"
+
+namespace beams::cli {
+
+/// --t1-us, --t0-us, --tick-us, --burst-us, --gap-us, --max-zero-run.
+void add_limit_options(po::options_description& options);
+/// The limits given on the command line; durations must be whole ticks (input_error).
+search::receiver_limits limits_from(const po::variables_map& values);
+/// The limits as recorded in JSON outputs.
+json limits_json(const search::receiver_limits& limits, const search::run_limits& runs);
+
+/// Starts a long run: Ctrl-C requests a clean stop, progress shows on a terminal.
+/// REQUIRES: threads >= 0 (input_error otherwise; 0 means all cores).
+search::run_control begin_long_run(int threads);
+/// Ends it: restores Ctrl-C, clears the progress line, says when the result is partial.
+void end_long_run();
+
+}  // namespace beams::cli
