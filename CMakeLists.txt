@@ -69,7 +69,7 @@ target_compile_options(beams-design PRIVATE -Wall -Wextra)
 target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
-add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/search_bench.cpp)
+add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp)
 target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(beams-bench PRIVATE beams::beams beams::search)
 

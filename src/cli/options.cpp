@@ -56,7 +56,7 @@ output_format parse_format(std::string_view text, std::initializer_list<output_f
   for (output_format f : allowed) {
     if (text == format_name(f) || (f == output_format::text && text == "table")) return f;
     choices += choices.empty() ? "" : "|";
-    choices += format_name(f);
+    choices += f == output_format::text ? "text|table" : format_name(f);
   }
   throw input_error(fmt::format("invalid --format '{}': expected {}", text, choices));
 }
