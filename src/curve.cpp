@@ -423,6 +423,10 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
     worst.exact = false;
     worst.approx = static_cast<double>(numeric_best);
     worst.where_approx = static_cast<double>(numeric_where);
+    // As the header says: value and where are then the rationals nearest the numeric maximum
+    // (the doubles' exact values), not the best exact candidate found elsewhere.
+    worst.value = rational(worst.approx);
+    worst.where = rational(worst.where_approx);
   }
   return worst;
 }
@@ -469,7 +473,7 @@ curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from,
     numeric_sum += integral_t / (12.0L * d1);
   }
   const rational length = to - from;
-  if (mean.exact && exact_sum == 0 && denominator(length) == 1) {  // the search's case: one division
+  if (mean.exact && exact_sum == 0 && whole_den != 0 && denominator(length) == 1) {  // the search's case: one division
     mean.value = rational(to_big_int(whole_sum), 144 * to_big_int(whole_den) * numerator(length));
     mean.approx = to_double(mean.value);
     return mean;
@@ -503,6 +507,10 @@ variance_curve compute_curve(const code& c, const rational& from, const rational
   if (to < from)
     throw input_error(fmt::format("invalid range: --from {} is above --to {}", to_string(from), to_string(to)));
   if (to == 0) throw input_error("invalid range: --to 0 contains only W = 0, which detects nothing");
+  // The sweep works on integer tick positions: keep floor(to) + 1 far from the ticks limit.
+  if (to > rational(std::numeric_limits<ticks>::max() / 4))
+    throw input_error(fmt::format("invalid --to '{}': windows above {} ticks are not supported", to_string(to),
+                                  std::numeric_limits<ticks>::max() / 4));
   if (to - from > rational(max_curve_periods) * c.period())
     throw input_error(fmt::format("invalid range [{}, {}]: longer than {} code periods ({} ticks each); "
                                   "sigma^2 repeats with period P above the longest gap",
