@@ -2,6 +2,8 @@
 #include "beams/plot.hpp"
 
 #include <doctest/doctest.h>
+
+#include "cli_runner.hpp"
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -227,22 +229,8 @@ rational from_double(double value) {
   return rational(value);
 }
 
-struct run_result {
-  int status;
-  std::string output;
-};
-
-run_result run_cli(const std::string& arguments) {
-  std::string command = fmt::format("'{}' {} 2>&1", BEAMS_CLI, arguments);
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-    output.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using run_result = beams::testing::cli_outcome;
+using beams::testing::run_cli;
 
 // Coordinates are written with two decimals; a value read back through the axes carries the
 // rounding of the point and of the tick positions that define the axis map.

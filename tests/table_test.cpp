@@ -2,6 +2,8 @@
 #include "beams/table.hpp"
 
 #include <doctest/doctest.h>
+
+#include "cli_runner.hpp"
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -63,22 +65,8 @@ std::string random_bits(std::mt19937& rng) {
   return bits;
 }
 
-struct run_result {
-  int status;
-  std::string output;
-};
-
-run_result run_cli(const std::string& arguments) {
-  std::string command = fmt::format("'{}' {} 2>&1", BEAMS_CLI, arguments);
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-    output.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using run_result = beams::testing::cli_outcome;
+using beams::testing::run_cli;
 
 /// The arrays of a generated header: name -> values, with the declared length checked.
 std::map<std::string, std::vector<double>> header_arrays(const std::string& header) {

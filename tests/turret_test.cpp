@@ -3,6 +3,8 @@
 #include "beams/turret.hpp"
 
 #include <doctest/doctest.h>
+
+#include "cli_runner.hpp"
 #include <sys/wait.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -27,48 +29,8 @@ namespace {
 using beams::code;
 using beams::rational;
 
-struct outcome {
-  std::string out, err;
-  int status = -1;
-};
-
-std::string slurp(int fd) {
-  std::string text;
-  char buffer[4096];
-  lseek(fd, 0, SEEK_SET);
-  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;)
-    text.append(buffer, static_cast<std::size_t>(n));
-  return text;
-}
-
-outcome run_cli(const std::vector<std::string>& args) {
-  char out_name[] = "/tmp/beams_tur_out_XXXXXX", err_name[] = "/tmp/beams_tur_err_XXXXXX";
-  const int out_fd = mkstemp(out_name), err_fd = mkstemp(err_name);
-  REQUIRE(out_fd >= 0);
-  REQUIRE(err_fd >= 0);
-  unlink(out_name);
-  unlink(err_name);
-  std::vector<std::string> storage{BEAMS_CLI};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : storage) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    dup2(out_fd, 1);
-    dup2(err_fd, 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  outcome o{slurp(out_fd), slurp(err_fd), WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-  close(out_fd);
-  close(err_fd);
-  return o;
-}
+using outcome = beams::testing::cli_outcome;
+using beams::testing::run_cli;
 
 std::vector<code> paper_codes(long bit) {
   std::vector<code> codes;

@@ -14,36 +14,12 @@
 #include <vector>
 
 #include "beams_search/candidates.hpp"
+#include "cli_runner.hpp"
 
 namespace beams::search::testing {
 
-struct cli_result {
-  int status = -1;
-  std::string out, err;
-};
-
-/// Runs beams-design with `args` (shell words), capturing stdout, stderr and the exit status.
-inline cli_result run_cli(const std::string& args) {
-  static int serial = 0;
-  const std::string err_path = "/tmp/beams_search_test_" + std::to_string(::getpid()) + "_" +
-                               std::to_string(serial++) + ".err";
-  const std::string command = std::string(BEAMS_CLI) + " " + args + " 2>" + err_path;
-  cli_result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::stringstream text;
-  text << err.rdbuf();
-  r.err = text.str();
-  std::remove(err_path.c_str());
-  return r;
-}
+using cli_result = beams::testing::cli_outcome;
+using beams::testing::run_cli;
 
 /// Cyclic runs of a 0/1 string as (symbol, length), starting after a run boundary. Written
 /// on strings, independently of the library's bit tricks. Empty for a constant string.
