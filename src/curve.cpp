@@ -545,7 +545,9 @@ variance_curve compute_curve(const code& c, const rational& from, const rational
 }
 
 rational curve_value(const variance_curve& curve, const rational& window) {
-  assert(window >= curve.from && window <= curve.to && window > 0);
+  if (window < curve.from || window > curve.to || window <= 0)
+    throw input_error(fmt::format("window {} is outside the curve's range [{}, {}] (or detects nothing)",
+                                  to_string(window), to_string(curve.from), to_string(curve.to)));
   for (const curve_piece& p : curve.pieces) {
     if (window < p.to || &p == &curve.pieces.back()) {
       rational num = 0;

@@ -66,15 +66,5 @@ rational integral(const cubic& p, const rational& u, const rational& v) {
   return total;
 }
 
-big_int to_big_int(int128 x) {
-  bool negative = x < 0;
-  unsigned __int128 magnitude = negative ? -static_cast<unsigned __int128>(x) : x;
-  big_int r = static_cast<std::uint64_t>(magnitude >> 64);
-  r <<= 64;
-  r += static_cast<std::uint64_t>(magnitude);
-  return negative ? big_int(-r) : r;
-}
-
-rational to_rational(int128 x) { return rational(to_big_int(x)); }
 
 }  // namespace beams

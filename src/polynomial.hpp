@@ -46,7 +46,5 @@ long double evaluate(const cubic& p, long double x);
 int128 twelve_times_integral(const cubic& p, int128 length);
 rational integral(const cubic& p, const rational& u, const rational& v);
 
-rational to_rational(int128 x);
-big_int to_big_int(int128 x);
 
 }  // namespace beams

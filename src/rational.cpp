@@ -76,6 +76,17 @@ std::string to_string(const rational& value) {
 
 double to_double(const rational& value) { return value.convert_to<double>(); }
 
+big_int to_big_int(int128 value) {
+  bool negative = value < 0;
+  unsigned __int128 magnitude = negative ? -static_cast<unsigned __int128>(value) : static_cast<unsigned __int128>(value);
+  big_int r = static_cast<std::uint64_t>(magnitude >> 64);
+  r <<= 64;
+  r += static_cast<std::uint64_t>(magnitude);
+  return negative ? big_int(-r) : r;
+}
+
+rational to_rational(int128 value) { return rational(to_big_int(value)); }
+
 big_int floor(const rational& value) {
   big_int q = numerator(value) / denominator(value);  // truncates toward zero
   if (value < 0 && q * denominator(value) != numerator(value)) --q;

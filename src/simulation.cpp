@@ -27,16 +27,6 @@ namespace beams {
 
 namespace {
 
-big_int to_big(int128 x) {
-  bool negative = x < 0;
-  unsigned __int128 magnitude =
-      negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
-  big_int result = static_cast<std::uint64_t>(magnitude >> 64);
-  result <<= 64;
-  result += static_cast<std::uint64_t>(magnitude);
-  return negative ? big_int(-result) : result;
-}
-
 /// An integer that must fit comfortably in 128 bits for the exact fast arithmetic.
 int128 to_int128(const big_int& value, std::string_view what) {
   if (msb(abs(value == 0 ? big_int(1) : value)) > 100)
@@ -206,9 +196,9 @@ lattice_statistics lattice_at(const code& c, const tick_code& tc, const turret_l
   s.stationary = stationary;
   if (total.count == 0) return s;
   // x = 2 den e: mean e = sum / (2 den n), E[e^2] = sum_squares / (4 den^2 n).
-  const big_int n = total.count, den = to_big(w.den);
-  s.bias = rational(to_big(total.sum), 2 * den * n);
-  s.mean_square = rational(to_big(total.sum_squares), 4 * den * den * n);
+  const big_int n = total.count, den = to_big_int(w.den);
+  s.bias = rational(to_big_int(total.sum), 2 * den * n);
+  s.mean_square = rational(to_big_int(total.sum_squares), 4 * den * den * n);
   s.variance = s.mean_square - s.bias * s.bias;
   if (bound > 0) s.ratio_to_bound = s.variance / bound;
   if (stationary && *stationary > 0) s.ratio_to_stationary = s.variance / *stationary;
@@ -257,7 +247,7 @@ random_statistics random_at(const code& c, const tick_code& tc, const random_pha
   s.p_detect = static_cast<double>(detections) / static_cast<double>(phases.samples);
   if (detections == 0) return s;
   const big_int n = detections;
-  const big_int scale = 2 * to_big(d);  // e = x / scale
+  const big_int scale = 2 * to_big_int(d);  // e = x / scale
   const rational m1(s1.convert_to<big_int>(), n);
   const rational r2(s2.convert_to<big_int>(), n), r3(s3.convert_to<big_int>(), n),
       r4(s4.convert_to<big_int>(), n);
@@ -310,8 +300,8 @@ observation observe(const code& c, const rational& tau, const rational& window) 
   observation result;
   result.detected = o.detected;
   if (o.detected) {
-    result.entering_error = rational(to_big(o.entering), den);
-    result.leaving_error = rational(to_big(o.leaving), den);
+    result.entering_error = rational(to_big_int(o.entering), den);
+    result.leaving_error = rational(to_big_int(o.leaving), den);
   }
   return result;
 }

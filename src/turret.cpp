@@ -40,16 +40,6 @@ constexpr std::int64_t max_window_denominator = 1'000'000;
 /// Windows per parallel chunk.
 constexpr std::size_t windows_per_chunk = 32;
 
-big_int to_big(int128 x) {
-  bool negative = x < 0;
-  unsigned __int128 m =
-      negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
-  big_int result = static_cast<std::uint64_t>(m >> 64);
-  result <<= 64;
-  result += static_cast<std::uint64_t>(m);
-  return negative ? big_int(-result) : result;
-}
-
 /// a / b > c / d for b, d > 0, exactly (128-bit products, big integers when they overflow).
 bool greater(int128 a, int128 b, int128 c, int128 d) {
   constexpr int128 small = int128(1) << 62;
@@ -58,7 +48,7 @@ bool greater(int128 a, int128 b, int128 c, int128 d) {
   int128 left, right;
   if (!__builtin_mul_overflow(a, d, &left) && !__builtin_mul_overflow(c, b, &right))
     return left > right;
-  return to_big(a) * to_big(d) > to_big(c) * to_big(b);
+  return to_big_int(a) * to_big_int(d) > to_big_int(c) * to_big_int(b);
 }
 
 /// Per-tick tables of one code on [0, P).
@@ -404,11 +394,11 @@ lattice_worst worst_of_class(const code& c, const code_tables& t, ticks g,
     result.excess = -1;
     return result;
   }
-  result.value = rational(to_big(best.num), 4 * to_big(best.den));
+  result.value = rational(to_big_int(best.num), 4 * to_big_int(best.den));
   result.excess = bound > 0 ? rational(result.value / bound - 1) : rational(0);
   result.window = windows[best.window_index];
   result.offset = best.offset;
-  result.worst_bias = rational(to_big(best.bias_num), 2 * to_big(best.bias_den));
+  result.worst_bias = rational(to_big_int(best.bias_num), 2 * to_big_int(best.bias_den));
   return result;
 }
 

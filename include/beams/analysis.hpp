@@ -63,7 +63,8 @@ window_analysis analyze_window(const code& c, const rational& window);
 rational variance_bound(const code& c);
 
 /// The report's earlier bound (its eq. 20), var(er) for W >= longest gap:
-/// sum(g^3)/(3P) - (sum(g^2)/(2P))^2. Exact; never below variance_bound().
+/// sum(g^3)/(3P) - (sum(g^2)/(2P))^2. Exact. For codes that are mostly ON it is above
+/// variance_bound() (the report's 0.0245 vs 0.0185 deg); for mostly-OFF codes it can be below.
 rational cauchy_schwarz_bound(const code& c);
 
 /// Printable name of a support kind ("atom", "entering", "leaving", "slanted").

@@ -64,7 +64,8 @@ struct window_range {
 };
 window_range default_window_range(const code& c);
 
-/// sigma^2 at W from the curve's pieces, exactly. REQUIRES: from <= W <= to, W > 0.
+/// sigma^2 at W from the curve's pieces, exactly. REQUIRES: from <= W <= to and W > 0
+/// (input_error otherwise: the pieces say nothing outside their range).
 rational curve_value(const variance_curve& curve, const rational& window);
 
 /// Worst-case and mean sigma^2 of a code over default_window_range(c), exactly.

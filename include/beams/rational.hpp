@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "beams/checked.hpp"
+
 namespace beams {
 
 using big_int = boost::multiprecision::cpp_int;
@@ -19,6 +21,10 @@ std::string to_string(const rational& value);
 
 /// Nearest double; for display only.
 double to_double(const rational& value);
+
+/// Exact conversions from 128-bit integers.
+big_int to_big_int(int128 value);
+rational to_rational(int128 value);
 
 /// The largest integer <= value.
 big_int floor(const rational& value);

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <boost/multiprecision/cpp_int.hpp>
-
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -71,13 +70,14 @@ inline statistics analyze(const std::vector<bool>& on, const rational& window) {
   const long period = static_cast<long>(on.size());
   const long scale = static_cast<long>(denominator(window));  // cells per tick
   const long w_cells = static_cast<long>(numerator(window));  // W in cells
-  const long cells = period * scale;                           // cells per period
+  const long cells = period * scale;                          // cells per period
   // Cell j is ON when its tick is; tabulate far enough for every window end.
   const long span = cells + w_cells + 2;
   std::vector<char> cell_on(static_cast<std::size_t>(span));
   for (long j = 0; j < span; ++j) cell_on[j] = on[(j / scale) % period];
   // next_on[j]: smallest ON cell >= j (or span); prev_on[j]: largest ON cell <= j (or -1).
-  std::vector<long> next_on(static_cast<std::size_t>(span + 1), span), prev_on(static_cast<std::size_t>(span), -1);
+  std::vector<long> next_on(static_cast<std::size_t>(span + 1), span),
+      prev_on(static_cast<std::size_t>(span), -1);
   for (long j = span - 1; j >= 0; --j) next_on[j] = cell_on[j] ? j : next_on[j + 1];
   for (long j = 0; j < span; ++j) prev_on[j] = cell_on[j] ? j : (j > 0 ? prev_on[j - 1] : -1);
 
@@ -90,17 +90,22 @@ inline statistics analyze(const std::vector<bool>& on, const rational& window) {
     const bool start_on = cell_on[k], end_on = cell_on[end_cell];
     if (!start_on && next_on[k + 1] > end_cell) continue;  // no ON time inside the window
     ++detected_cells;
-    if (start_on && end_on) ++atom;
-    else if (end_on) ++entering;
-    else if (start_on) ++leaving;
-    else ++slanted;
+    if (start_on && end_on)
+      ++atom;
+    else if (end_on)
+      ++entering;
+    else if (start_on)
+      ++leaving;
+    else
+      ++slanted;
     std::int64_t s_er = 0, s_ef = 0, s_er2 = 0, s_ef2 = 0, s_cross = 0;
     for (int m = 1; m <= 3; ++m) {
       const std::int64_t tau4 = 4 * std::int64_t(k) + m;  // 4 * tau, in quarter cells
       // er: first ON instant at or after tau; ef: last ON instant at or before tau + W.
       const std::int64_t er4 = start_on ? 0 : 4 * std::int64_t(next_on[k + 1]) - tau4;
-      const std::int64_t ef4 =
-          end_on ? 0 : 4 * (std::int64_t(prev_on[end_cell - 1]) + 1) - (tau4 + 4 * std::int64_t(w_cells));
+      const std::int64_t ef4 = end_on ? 0
+                                      : 4 * (std::int64_t(prev_on[end_cell - 1]) + 1) -
+                                            (tau4 + 4 * std::int64_t(w_cells));
       const std::int64_t w = milne[m - 1];
       s_er += w * er4;
       s_ef += w * ef4;
@@ -122,7 +127,8 @@ inline statistics analyze(const std::vector<bool>& on, const rational& window) {
   const integer n = detected_cells;
   const integer unit1 = 3 * 4 * integer(scale), unit2 = 3 * 16 * integer(scale) * scale;
   const rational e_er(sum_er, unit1 * n), e_ef(sum_ef, unit1 * n);
-  const rational e_er2(sum_er2, unit2 * n), e_ef2(sum_ef2, unit2 * n), e_cross(sum_cross, unit2 * n);
+  const rational e_er2(sum_er2, unit2 * n), e_ef2(sum_ef2, unit2 * n),
+      e_cross(sum_cross, unit2 * n);
   out.mean_entering = e_er;
   out.mean_leaving = e_ef;
   out.mean_error = (e_er + e_ef) / 2;

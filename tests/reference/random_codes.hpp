@@ -1,9 +1,8 @@
 // Deterministic random codes and windows for the property tests (same cases on every machine).
 #pragma once
 
-#include <boost/multiprecision/cpp_int.hpp>
-
 #include <algorithm>
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstdint>
 #include <string>
 
@@ -20,7 +19,9 @@ class random_source {
     return z ^ (z >> 31);
   }
   /// Uniform integer in [lo, hi].
-  long uniform(long lo, long hi) { return lo + static_cast<long>(next() % static_cast<std::uint64_t>(hi - lo + 1)); }
+  long uniform(long lo, long hi) {
+    return lo + static_cast<long>(next() % static_cast<std::uint64_t>(hi - lo + 1));
+  }
   bool chance(int percent) { return uniform(1, 100) <= percent; }
 
  private:
@@ -43,7 +44,8 @@ inline std::string random_bits(random_source& rng, long min_len = 2, long max_le
 }
 
 /// A random rational in (lo, hi] with denominator 1..max_den (lo, hi integers, lo < hi).
-inline boost::multiprecision::cpp_rational random_window(random_source& rng, long lo, long hi, long max_den = 6) {
+inline boost::multiprecision::cpp_rational random_window(random_source& rng, long lo, long hi,
+                                                         long max_den = 6) {
   const long den = rng.uniform(1, max_den);
   const long num = rng.uniform(lo * den + 1, hi * den);
   return boost::multiprecision::cpp_rational(num, den);

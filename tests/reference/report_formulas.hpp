@@ -11,7 +11,6 @@
 #pragma once
 
 #include <boost/multiprecision/cpp_int.hpp>
-
 #include <stdexcept>
 
 namespace beams_test::report {
@@ -22,12 +21,24 @@ inline const rational p0{1, 6};
 inline const rational p1{5, 6};
 
 // Eqs. (108)-(113).
-inline rational P_0(const rational& l) { return l * l * l / (p1 + p0 * l); }
-inline rational P_A(const rational&) { return 1; }
-inline rational P_B(const rational& l) { return 1 - l * l * l / 4; }
-inline rational P_C(const rational& l) { return (3 - 3 * l + 3 * l * l + l * l * l) / 4; }
-inline rational P_D(const rational& l) { return 1 - l * l * l / 2; }
-inline rational P_E(const rational& l) { return (1 - 3 * l + 3 * l * l + l * l * l) / 2; }
+inline rational P_0(const rational& l) {
+  return l * l * l / (p1 + p0 * l);
+}
+inline rational P_A(const rational&) {
+  return 1;
+}
+inline rational P_B(const rational& l) {
+  return 1 - l * l * l / 4;
+}
+inline rational P_C(const rational& l) {
+  return (3 - 3 * l + 3 * l * l + l * l * l) / 4;
+}
+inline rational P_D(const rational& l) {
+  return 1 - l * l * l / 2;
+}
+inline rational P_E(const rational& l) {
+  return (1 - 3 * l + 3 * l * l + l * l * l) / 2;
+}
 
 /// The case of eq. (114) / (115) at W and its lambda.
 struct report_case {
@@ -69,12 +80,18 @@ inline rational variance(int i, const rational& w) {
   const report_case c = case_of(i, w);
   const rational unit = p0 / 6;  // p0 phi0^2 / 6
   switch (c.label) {
-    case '0': return unit * P_0(c.lambda);
-    case 'A': return unit * P_A(c.lambda);
-    case 'B': return unit * P_B(c.lambda);
-    case 'C': return unit * P_C(c.lambda);
-    case 'D': return unit * P_D(c.lambda);
-    default: return unit * P_E(c.lambda);
+    case '0':
+      return unit * P_0(c.lambda);
+    case 'A':
+      return unit * P_A(c.lambda);
+    case 'B':
+      return unit * P_B(c.lambda);
+    case 'C':
+      return unit * P_C(c.lambda);
+    case 'D':
+      return unit * P_D(c.lambda);
+    default:
+      return unit * P_E(c.lambda);
   }
 }
 
