@@ -502,7 +502,21 @@ window_range default_window_range(const code& c) {
   return {rational(c.longest_gap()), rational(c.longest_gap() + c.period())};
 }
 
-variance_curve compute_curve(const code& c, const rational& from, const rational& to) {
+namespace {
+
+/// Runs `work`, naming the code and range in an overflow error (the exact integers of the
+/// fast engine have a limit; the message must say which input reached it).
+template <class Work>
+auto naming_overflow(const code& c, const rational& from, const rational& to, Work&& work) {
+  try {
+    return work();
+  } catch (const overflow_error& e) {
+    throw overflow_error(fmt::format("code '{}' on W in [{}, {}]: {}", c.label(), to_string(from), to_string(to),
+                                     e.what()));
+  }
+}
+
+variance_curve compute_curve_unchecked(const code& c, const rational& from, const rational& to) {
   if (from < 0) throw input_error(fmt::format("invalid --from '{}': must be >= 0", to_string(from)));
   if (to < from)
     throw input_error(fmt::format("invalid range: --from {} is above --to {}", to_string(from), to_string(to)));
@@ -544,6 +558,12 @@ variance_curve compute_curve(const code& c, const rational& from, const rational
   return curve;
 }
 
+}  // namespace
+
+variance_curve compute_curve(const code& c, const rational& from, const rational& to) {
+  return naming_overflow(c, from, to, [&] { return compute_curve_unchecked(c, from, to); });
+}
+
 rational curve_value(const variance_curve& curve, const rational& window) {
   if (window < curve.from || window > curve.to || window <= 0)
     throw input_error(fmt::format("window {} is outside the curve's range [{}, {}] (or detects nothing)",
@@ -560,11 +580,13 @@ rational curve_value(const variance_curve& curve, const rational& window) {
 
 code_score score_code(const code& c) {
   const ticks lo = c.longest_gap(), hi = c.longest_gap() + c.period();
-  std::vector<raw_piece> pieces = build_pieces(c, lo, hi);
-  code_score score;
-  score.worst = find_worst(pieces, rational(lo), rational(hi)).value;
-  score.mean = find_mean(pieces, rational(lo), rational(hi)).value;
-  return score;
+  return naming_overflow(c, lo, hi, [&] {
+    std::vector<raw_piece> pieces = build_pieces(c, lo, hi);
+    code_score score;
+    score.worst = find_worst(pieces, rational(lo), rational(hi)).value;
+    score.mean = find_mean(pieces, rational(lo), rational(hi)).value;
+    return score;
+  });
 }
 
 }  // namespace beams

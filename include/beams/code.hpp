@@ -11,7 +11,8 @@ namespace beams {
 using ticks = std::int64_t;
 
 /// Largest accepted symbol duration and code period, in ticks. Larger inputs are refused
-/// (input_error) so that the exact fast engine cannot overflow on accepted inputs.
+/// (input_error). The exact fast engine can still reach its 128-bit limit for windows far
+/// above the period; it then raises overflow_error naming the code and range, never wraps.
 inline constexpr ticks max_symbol_ticks = 1'000'000;
 inline constexpr ticks max_period_ticks = 100'000'000;
 
