@@ -10,18 +10,7 @@
 #   results/tables/paper_codes.h     the same as a C header for a Kalman filter
 set -euo pipefail
 
-if [[ $# -ne 1 ]]; then
-  echo "usage: $0 path/to/beams-design" >&2
-  exit 2
-fi
-bin=$1
-if [[ $bin == */* ]]; then bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin"); fi
-if ! command -v "$bin" >/dev/null; then
-  echo "$0: no beams-design executable at '$1'" >&2
-  exit 2
-fi
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cd "$root"
+source "$(dirname "${BASH_SOURCE[0]}")/results_common.sh"
 mkdir -p results/curves results/supports results/tables
 
 codes=()

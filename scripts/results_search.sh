@@ -3,8 +3,9 @@
 # usage: scripts/results_search.sh path/to/beams-design
 set -euo pipefail
 
-cli=${1:?usage: scripts/results_search.sh path/to/beams-design}
-root=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "${BASH_SOURCE[0]}")/results_common.sh"
+cli=$bin
+root=$(pwd)
 out="$root/results/search"
 mkdir -p "$out"
 
