@@ -21,10 +21,6 @@
 #include "beams/error.hpp"
 #include "beams/json.hpp"
 
-#ifndef BEAMS_CLI
-#error "BEAMS_CLI must name the beams-design executable"
-#endif
-
 namespace {
 
 using beams::code;

@@ -20,10 +20,6 @@
 #include "beams/json.hpp"
 #include "beams/simulation.hpp"
 
-#ifndef BEAMS_CLI
-#error "BEAMS_CLI must name the beams-design executable"
-#endif
-
 namespace {
 
 using beams::code;

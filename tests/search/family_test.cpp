@@ -17,17 +17,7 @@ namespace {
 
 using namespace beams;
 using namespace beams::search;
-
-int string_distance(const std::string& a, const std::string& b) {
-  int best = static_cast<int>(a.size());
-  for (std::size_t r = 0; r < b.size(); ++r) {
-    const std::string rotated = b.substr(r) + b.substr(0, r);
-    int d = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) d += a[k] != rotated[k];
-    best = std::min(best, d);
-  }
-  return best;
-}
+using beams::search::testing::string_distance;
 
 bool shown_order(const scored_code& a, const scored_code& b) {  // candidate order, as documented
   if (a.mean != b.mean) return a.mean < b.mean;

@@ -21,6 +21,19 @@ namespace beams::search::testing {
 using cli_result = beams::testing::cli_outcome;
 using beams::testing::run_cli;
 
+/// Minimum Hamming distance between a and any rotation of b, on strings (independent of
+/// the library's bit tricks).
+inline int string_distance(const std::string& a, const std::string& b) {
+  int best = static_cast<int>(a.size());
+  for (std::size_t r = 0; r < b.size(); ++r) {
+    const std::string rotated = b.substr(r) + b.substr(0, r);
+    int d = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) d += a[k] != rotated[k];
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 /// Cyclic runs of a 0/1 string as (symbol, length), starting after a run boundary. Written
 /// on strings, independently of the library's bit tricks. Empty for a constant string.
 inline std::vector<std::pair<char, int>> cyclic_runs(const std::string& s) {

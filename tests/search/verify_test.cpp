@@ -18,6 +18,7 @@ namespace {
 
 using namespace beams;
 using namespace beams::search;
+using beams::search::testing::string_distance;
 using beams::search::testing::brute_candidates;
 
 /// Everything about the N-subsets of some lengths, by listing them (engine scores per code).
@@ -33,17 +34,6 @@ struct subset_facts {
   bool any = false;
   std::set<std::tuple<exact_real, rational, int>> all;  // distinct (worst, mean, length)
 };
-
-int string_distance(const std::string& a, const std::string& b) {
-  int best = static_cast<int>(a.size());
-  for (std::size_t r = 0; r < b.size(); ++r) {
-    const std::string rotated = b.substr(r) + b.substr(0, r);
-    int d = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) d += a[k] != rotated[k];
-    best = std::min(best, d);
-  }
-  return best;
-}
 
 subset_facts list_subsets(int n, int from, int to, bool constant_weight, int min_distance = 0) {
   subset_facts f;
