@@ -83,10 +83,14 @@ auto piece_key(const support_piece& p) {
 
 const char* to_string(support_kind kind) {
   switch (kind) {
-    case support_kind::atom: return "atom";
-    case support_kind::entering: return "entering";
-    case support_kind::leaving: return "leaving";
-    case support_kind::slanted: return "slanted";
+    case support_kind::atom:
+      return "atom";
+    case support_kind::entering:
+      return "entering";
+    case support_kind::leaving:
+      return "leaving";
+    case support_kind::slanted:
+      return "slanted";
   }
   return "?";
 }
@@ -154,7 +158,8 @@ std::string support_case(const code& c, const rational& window) {
     }
   });
   if (slanted_labels.empty()) return undetected_somewhere ? "0" : "A";
-  if (slanted_labels.size() == 1 && slanted_labels != "?" && !undetected_somewhere) return slanted_labels;
+  if (slanted_labels.size() == 1 && slanted_labels != "?" && !undetected_somewhere)
+    return slanted_labels;
   return "mixed";
 }
 
@@ -209,8 +214,9 @@ window_analysis analyze_window(const code& c, const rational& window) {
   if (detected == 0) return result;
 
   // Merge identical parts and normalise weights to probabilities given detection.
-  std::sort(pieces.begin(), pieces.end(),
-            [](const support_piece& a, const support_piece& b) { return piece_key(a) < piece_key(b); });
+  std::sort(pieces.begin(), pieces.end(), [](const support_piece& a, const support_piece& b) {
+    return piece_key(a) < piece_key(b);
+  });
   for (support_piece& p : pieces) {
     if (!result.support.empty() && piece_key(result.support.back()) == piece_key(p))
       result.support.back().weight += p.weight;
@@ -231,7 +237,8 @@ window_analysis analyze_window(const code& c, const rational& window) {
   // Run durations are integers, so the support's shape only changes at integer W. At an
   // integer W a part may have zero length; the label is then that of the unit interval
   // starting there, the report's half-open case intervals [start, end).
-  result.case_label = support_case(c, denominator(window) == 1 ? rational(window + rational(1, 2)) : window);
+  result.case_label =
+      support_case(c, denominator(window) == 1 ? rational(window + rational(1, 2)) : window);
   return result;
 }
 

@@ -12,21 +12,23 @@ namespace beams {
 
 ticks checked_symbol_ticks(long long value, std::string_view what) {
   if (value < 1 || value > max_symbol_ticks)
-    throw input_error(fmt::format("invalid {} '{}': a symbol lasts 1..{} ticks", what, value,
-                                  max_symbol_ticks));
+    throw input_error(
+        fmt::format("invalid {} '{}': a symbol lasts 1..{} ticks", what, value, max_symbol_ticks));
   return value;
 }
 
 code code::from_bits(std::string_view bits, ticks t1, ticks t0) {
   if (bits.empty()) throw input_error("invalid code '': empty bit string");
   if (auto bad = bits.find_first_not_of("01"); bad != std::string_view::npos)
-    throw input_error(fmt::format("invalid code '{}': character '{}' is not 0 or 1", bits, bits[bad]));
+    throw input_error(
+        fmt::format("invalid code '{}': character '{}' is not 0 or 1", bits, bits[bad]));
   if (bits.find('1') == std::string_view::npos)
     throw input_error(fmt::format("invalid code '{}': no 1, the beacon is never seen", bits));
   checked_symbol_ticks(t1, "t1");
   checked_symbol_ticks(t0, "t0");
   if (bits.size() > static_cast<std::size_t>(max_period_ticks / std::max(t1, t0)))
-    throw input_error(fmt::format("invalid code '{}': period exceeds {} ticks", bits, max_period_ticks));
+    throw input_error(
+        fmt::format("invalid code '{}': period exceeds {} ticks", bits, max_period_ticks));
   std::vector<run> runs;
   for (char c : bits) runs.push_back({c == '1', c == '1' ? t1 : t0});
   code result = from_runs(std::move(runs), 0);
@@ -94,7 +96,8 @@ code code::paper(int i, int nc, ticks t1, ticks t0) {
   if (nc < 1 || nc > 1000)
     throw input_error(fmt::format("invalid report family size NC={}: expected 1..1000", nc));
   if (i < 1 || i > nc)
-    throw input_error(fmt::format("invalid report code index {} for NC={}: expected 1..{}", i, nc, nc));
+    throw input_error(
+        fmt::format("invalid report code index {} for NC={}: expected 1..{}", i, nc, nc));
   std::string bits = std::string(i, '1') + "0" + std::string(2 * nc - i, '1') + "0";
   return from_bits(bits, t1, t0);
 }
@@ -122,7 +125,8 @@ std::string code::label() const {
     return fmt::format("{} (t1={}, t0={})", bits_, t1_, t0_);
   }
   std::string out;
-  for (const run& r : runs_) out += fmt::format("{}{}{}", out.empty() ? "" : " ", r.on ? "ON" : "OFF", r.duration);
+  for (const run& r : runs_)
+    out += fmt::format("{}{}{}", out.empty() ? "" : " ", r.on ? "ON" : "OFF", r.duration);
   return out;
 }
 

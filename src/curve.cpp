@@ -73,7 +73,7 @@ std::vector<shape_point> bump_points(ticks gi, ticks gj) {
     return int128(6 * gi) * (c_var * s) + 3 * ((gi_const - c_var) * s * s) - 2 * (s * s * s);
   };
   std::vector<shape_point> points;
-  cubic previous{};  // num6 contribution (-6h) on the sub-interval left of the current end
+  cubic previous{};       // num6 contribution (-6h) on the sub-interval left of the current end
   int previous_kind = 0;  // -1: c < 0 part, +1: c >= 0 part, 0: outside the support
   for (int k = 0; k < 4; ++k) {
     ticks a = cuts[k];
@@ -107,7 +107,9 @@ const std::vector<shape_point>& cached_bump_points(ticks gi, ticks gj) {
   return cache.back().second;
 }
 
-ticks floor_div(ticks a, ticks b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+ticks floor_div(ticks a, ticks b) {
+  return a / b - ((a % b != 0) && ((a < 0) != (b < 0)));
+}
 
 /// An explicit change at W = at (the gaps' own terms S3 and D).
 struct located_change {
@@ -135,7 +137,8 @@ class sweep {
     } else {
       acc_.num6 += shifted(delta.num6, back);
     }
-    acc_.den0 = checked_add(acc_.den0, checked_add(delta.den0, checked_mul(delta.den1, int128(-back))));
+    acc_.den0 =
+        checked_add(acc_.den0, checked_add(delta.den0, checked_mul(delta.den1, int128(-back))));
     acc_.den1 += delta.den1;
   }
   void count(int kind, int change) { acc_.active[kind] += change; }
@@ -169,8 +172,10 @@ std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
     const int128 len = g.length;
     explicit_changes.push_back({0, {cubic{{0, 0, 0, 2}}, -len, 1}});
     // At W = g: 2 W^3 becomes 2 g^3; in y = W - g that is a change of -(2 y^3 + 6 g y^2 + 6 g^2 y).
-    explicit_changes.push_back(
-        {g.length, {cubic{{0, checked_mul(int128(-6), checked_mul(len, len)), checked_mul(int128(-6), len), -2}}, 0, -1}});
+    explicit_changes.push_back({g.length,
+                                {cubic{{0, checked_mul(int128(-6), checked_mul(len, len)),
+                                        checked_mul(int128(-6), len), -2}},
+                                 0, -1}});
   }
   std::sort(explicit_changes.begin(), explicit_changes.end(),
             [](const located_change& a, const located_change& b) { return a.at < b.at; });
@@ -191,11 +196,13 @@ std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
       const ticks first = ((gaps[j].start - gaps[i].start) % period + period) % period;
       const bool same_gap = i % block_gaps == j % block_gaps;
       ticks k = std::max<ticks>(i == j ? 1 : 0, floor_div(lo - gj - first, period) + 1);
-      for (ticks d = first + k * period; d - gi < hi; d += period) shape->copies.push_back({d, same_gap});
+      for (ticks d = first + k * period; d - gi < hi; d += period)
+        shape->copies.push_back({d, same_gap});
     }
   }
   for (bump_shape& s : shapes)
-    std::sort(s.copies.begin(), s.copies.end(), [](const bump_copy& a, const bump_copy& b) { return a.d < b.d; });
+    std::sort(s.copies.begin(), s.copies.end(),
+              [](const bump_copy& a, const bump_copy& b) { return a.d < b.d; });
 
   // Merge the sorted streams: the explicit changes, and each (shape, point) over its copies.
   struct stream {
@@ -208,7 +215,9 @@ std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
     for (const shape_point& p : s.points) streams.push_back({&s, &p, 0});
   std::size_t next_explicit = 0;
   const ticks none = std::numeric_limits<ticks>::max();
-  auto stream_at = [&](const stream& s) { return s.next < s.shape->copies.size() ? s.shape->copies[s.next].d + s.point->c : none; };
+  auto stream_at = [&](const stream& s) {
+    return s.next < s.shape->copies.size() ? s.shape->copies[s.next].d + s.point->c : none;
+  };
 
   sweep state(lo, period);
   std::vector<raw_piece> pieces;
@@ -217,7 +226,8 @@ std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
     for (const stream& s : streams) x = std::min(x, stream_at(s));
     if (x >= hi) break;
     if (x > state.position()) state.move_to(x, pieces);
-    for (; next_explicit < explicit_changes.size() && explicit_changes[next_explicit].at == x; ++next_explicit)
+    for (; next_explicit < explicit_changes.size() && explicit_changes[next_explicit].at == x;
+         ++next_explicit)
       state.apply(x, explicit_changes[next_explicit].delta);
     for (stream& s : streams) {
       while (stream_at(s) == x) {
@@ -251,8 +261,8 @@ rational value_at(const raw_piece& piece, const rational& y) {
 }
 
 long double value_at(const raw_piece& piece, long double y) {
-  return evaluate(piece.num6, y) /
-         (12.0L * (static_cast<long double>(piece.den0) + static_cast<long double>(piece.den1) * y));
+  return evaluate(piece.num6, y) / (12.0L * (static_cast<long double>(piece.den0) +
+                                             static_cast<long double>(piece.den1) * y));
 }
 
 /// A point where the maximum may be, known exactly or (cubic critical points) numerically.
@@ -267,7 +277,8 @@ struct candidate {
 
 /// The maximising root of num6' on a constant-denominator piece: (-c2 - sqrt(D)) / (3 c3).
 exact_real surd_root(const cubic& p) {
-  big_int disc = to_big_int(p.c[2]) * to_big_int(p.c[2]) - 3 * to_big_int(p.c[3]) * to_big_int(p.c[1]);
+  big_int disc =
+      to_big_int(p.c[2]) * to_big_int(p.c[2]) - 3 * to_big_int(p.c[3]) * to_big_int(p.c[1]);
   rational scale = rational(-1) / (3 * to_rational(p.c[3]));
   return exact_real(scale * to_rational(p.c[2]), scale, disc);
 }
@@ -281,13 +292,17 @@ exact_real evaluate_exact(const cubic& p, const exact_real& x) {
 /// Local maxima of num6/den inside (u, v) when den is not constant: the roots where the
 /// cubic slope numerator S = num6' den - num6 den' goes from + to -. The roots of S' split
 /// (u, v) into intervals where S is monotone, so each sign change is found by bisection.
-void numeric_maxima(const raw_piece& piece, long double u, long double v, std::vector<long double>& out) {
-  const long double d0 = static_cast<long double>(piece.den0), d1 = static_cast<long double>(piece.den1);
+void numeric_maxima(const raw_piece& piece, long double u, long double v,
+                    std::vector<long double>& out) {
+  const long double d0 = static_cast<long double>(piece.den0),
+                    d1 = static_cast<long double>(piece.den1);
   std::array<long double, 4> n;
   for (int k = 0; k < 4; ++k) n[k] = static_cast<long double>(piece.num6.c[k]);
-  const std::array<long double, 4> slope_c{n[1] * d0 - n[0] * d1, 2 * n[2] * d0, 3 * n[3] * d0 + n[2] * d1,
-                                           2 * n[3] * d1};
-  auto slope = [&](long double y) { return slope_c[0] + y * (slope_c[1] + y * (slope_c[2] + y * slope_c[3])); };
+  const std::array<long double, 4> slope_c{n[1] * d0 - n[0] * d1, 2 * n[2] * d0,
+                                           3 * n[3] * d0 + n[2] * d1, 2 * n[3] * d1};
+  auto slope = [&](long double y) {
+    return slope_c[0] + y * (slope_c[1] + y * (slope_c[2] + y * slope_c[3]));
+  };
   // S' = a y^2 + b y + c.
   const long double a = 3 * slope_c[3], b = 2 * slope_c[2], c = slope_c[1];
   std::vector<long double> ends{u};
@@ -315,7 +330,8 @@ void numeric_maxima(const raw_piece& piece, long double u, long double v, std::v
   }
 }
 
-curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& from, const rational& to) {
+curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& from,
+                         const rational& to) {
   // Piece ends with a constant denominator (every window detects, den = P) compare by num6
   // alone, exactly, in 128-bit integers. Everything else is a candidate checked exactly later.
   bool have_integer = false;
@@ -356,12 +372,15 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
       if (n.c[3] != 0) {
         int128 disc = checked_sub(checked_mul(n.c[2], n.c[2]), checked_mul(3 * n.c[3], n.c[1]));
         if (disc > 0) {
-          long double r = (-static_cast<long double>(n.c[2]) - std::sqrt(static_cast<long double>(disc))) /
-                          (3.0L * static_cast<long double>(n.c[3]));
-          if (r > u && r < v) others.push_back({candidate::kind::surd_point, value_at(p, r), r, k, {}});
+          long double r =
+              (-static_cast<long double>(n.c[2]) - std::sqrt(static_cast<long double>(disc))) /
+              (3.0L * static_cast<long double>(n.c[3]));
+          if (r > u && r < v)
+            others.push_back({candidate::kind::surd_point, value_at(p, r), r, k, {}});
         }
       } else if (n.c[2] < 0) {
-        long double r = -static_cast<long double>(n.c[1]) / (2.0L * static_cast<long double>(n.c[2]));
+        long double r =
+            -static_cast<long double>(n.c[1]) / (2.0L * static_cast<long double>(n.c[2]));
         if (r > u - 1 && r < v + 1) {
           rational ry = -to_rational(n.c[1]) / (2 * to_rational(n.c[2]));
           others.push_back({candidate::kind::rational_point, value_at(p, r), r, k, ry});
@@ -370,7 +389,8 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
     } else {
       roots.clear();
       numeric_maxima(p, u, v, roots);
-      for (long double r : roots) others.push_back({candidate::kind::numeric_point, value_at(p, r), r, k, {}});
+      for (long double r : roots)
+        others.push_back({candidate::kind::numeric_point, value_at(p, r), r, k, {}});
     }
   }
 
@@ -385,7 +405,8 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
     }
   };
   if (have_integer)
-    take(rational(to_big_int(best_num6), 12 * to_big_int(pieces[best_piece].den0)), rational(best_at));
+    take(rational(to_big_int(best_num6), 12 * to_big_int(pieces[best_piece].den0)),
+         rational(best_at));
   long double best_approx = have_best ? static_cast<long double>(worst.value.to_double())
                                       : -std::numeric_limits<long double>::infinity();
   for (const candidate& cand : others) best_approx = std::max(best_approx, cand.approx);
@@ -396,7 +417,8 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
     const raw_piece& p = pieces[cand.piece];
     // The exact local range of the piece, for checking that an interior point is inside.
     const rational u = cand.piece == 0 ? rational(from - p.from) : rational(0);
-    const rational v = cand.piece + 1 == pieces.size() ? rational(to - p.from) : rational(p.to - p.from);
+    const rational v =
+        cand.piece + 1 == pieces.size() ? rational(to - p.from) : rational(p.to - p.from);
     switch (cand.type) {
       case candidate::kind::rational_point:
         if (cand.y >= u && cand.y <= v) take(value_at(p, cand.y), rational(cand.y + p.from));
@@ -404,7 +426,8 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
       case candidate::kind::surd_point: {
         exact_real r = surd_root(p.num6);
         if (r <= exact_real(u) || r >= exact_real(v)) break;
-        take(evaluate_exact(p.num6, r) * exact_real(1 / (12 * to_rational(p.den0))), r + exact_real(rational(p.from)));
+        take(evaluate_exact(p.num6, r) * exact_real(1 / (12 * to_rational(p.den0))),
+             r + exact_real(rational(p.from)));
         break;
       }
       case candidate::kind::numeric_point:
@@ -433,7 +456,8 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
 
 // ---- mean -------------------------------------------------------------------------------
 
-curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from, const rational& to) {
+curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from,
+                     const rational& to) {
   curve_mean mean;
   if (from == to) {
     mean.value = value_at(pieces.front(), rational(from - pieces.front().from));
@@ -446,7 +470,8 @@ curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from,
   long double numeric_sum = 0;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const raw_piece& p = pieces[k];
-    const bool clipped_lo = k == 0 && from != p.from, clipped_hi = k + 1 == pieces.size() && to != p.to;
+    const bool clipped_lo = k == 0 && from != p.from,
+               clipped_hi = k + 1 == pieces.size() && to != p.to;
     if (p.den1 == 0 && !clipped_lo && !clipped_hi) {
       assert(whole_den == 0 || whole_den == p.den0);
       whole_den = p.den0;
@@ -473,16 +498,19 @@ curve_mean find_mean(const std::vector<raw_piece>& pieces, const rational& from,
     numeric_sum += integral_t / (12.0L * d1);
   }
   const rational length = to - from;
-  if (mean.exact && exact_sum == 0 && whole_den != 0 && denominator(length) == 1) {  // the search's case: one division
+  if (mean.exact && exact_sum == 0 && whole_den != 0 &&
+      denominator(length) == 1) {  // the search's case: one division
     mean.value = rational(to_big_int(whole_sum), 144 * to_big_int(whole_den) * numerator(length));
     mean.approx = to_double(mean.value);
     return mean;
   }
   if (whole_den != 0) exact_sum += rational(to_big_int(whole_sum), 144 * to_big_int(whole_den));
   mean.value = exact_sum / length;
-  mean.approx = mean.exact ? to_double(mean.value)
-                           : static_cast<double>((static_cast<long double>(to_double(exact_sum)) + numeric_sum) /
-                                                 static_cast<long double>(to_double(length)));
+  mean.approx =
+      mean.exact
+          ? to_double(mean.value)
+          : static_cast<double>((static_cast<long double>(to_double(exact_sum)) + numeric_sum) /
+                                static_cast<long double>(to_double(length)));
   return mean;
 }
 
@@ -511,24 +539,28 @@ auto naming_overflow(const code& c, const rational& from, const rational& to, Wo
   try {
     return work();
   } catch (const overflow_error& e) {
-    throw overflow_error(fmt::format("code '{}' on W in [{}, {}]: {}", c.label(), to_string(from), to_string(to),
-                                     e.what()));
+    throw overflow_error(fmt::format("code '{}' on W in [{}, {}]: {}", c.label(), to_string(from),
+                                     to_string(to), e.what()));
   }
 }
 
 variance_curve compute_curve_unchecked(const code& c, const rational& from, const rational& to) {
-  if (from < 0) throw input_error(fmt::format("invalid --from '{}': must be >= 0", to_string(from)));
+  if (from < 0)
+    throw input_error(fmt::format("invalid --from '{}': must be >= 0", to_string(from)));
   if (to < from)
-    throw input_error(fmt::format("invalid range: --from {} is above --to {}", to_string(from), to_string(to)));
-  if (to == 0) throw input_error("invalid range: --to 0 contains only W = 0, which detects nothing");
+    throw input_error(
+        fmt::format("invalid range: --from {} is above --to {}", to_string(from), to_string(to)));
+  if (to == 0)
+    throw input_error("invalid range: --to 0 contains only W = 0, which detects nothing");
   // The sweep works on integer tick positions: keep floor(to) + 1 far from the ticks limit.
   if (to > rational(std::numeric_limits<ticks>::max() / 4))
-    throw input_error(fmt::format("invalid --to '{}': windows above {} ticks are not supported", to_string(to),
-                                  std::numeric_limits<ticks>::max() / 4));
+    throw input_error(fmt::format("invalid --to '{}': windows above {} ticks are not supported",
+                                  to_string(to), std::numeric_limits<ticks>::max() / 4));
   if (to - from > rational(max_curve_periods) * c.period())
-    throw input_error(fmt::format("invalid range [{}, {}]: longer than {} code periods ({} ticks each); "
-                                  "sigma^2 repeats with period P above the longest gap",
-                                  to_string(from), to_string(to), max_curve_periods, c.period()));
+    throw input_error(
+        fmt::format("invalid range [{}, {}]: longer than {} code periods ({} ticks each); "
+                    "sigma^2 repeats with period P above the longest gap",
+                    to_string(from), to_string(to), max_curve_periods, c.period()));
   const ticks lo = static_cast<ticks>(floor(from));
   ticks hi = static_cast<ticks>(floor(to));
   if (rational(hi) != to || hi == lo) ++hi;
@@ -566,8 +598,9 @@ variance_curve compute_curve(const code& c, const rational& from, const rational
 
 rational curve_value(const variance_curve& curve, const rational& window) {
   if (window < curve.from || window > curve.to || window <= 0)
-    throw input_error(fmt::format("window {} is outside the curve's range [{}, {}] (or detects nothing)",
-                                  to_string(window), to_string(curve.from), to_string(curve.to)));
+    throw input_error(
+        fmt::format("window {} is outside the curve's range [{}, {}] (or detects nothing)",
+                    to_string(window), to_string(curve.from), to_string(curve.to)));
   for (const curve_piece& p : curve.pieces) {
     if (window < p.to || &p == &curve.pieces.back()) {
       rational num = 0;

@@ -10,7 +10,9 @@ namespace beams {
 
 namespace {
 
-int sign_of(const rational& x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
+int sign_of(const rational& x) {
+  return x > 0 ? 1 : (x < 0 ? -1 : 0);
+}
 
 /// sign(u + v*sqrt(m)) for m > 0.
 int sign_of(const rational& u, const rational& v, const big_int& m) {
@@ -46,7 +48,9 @@ exact_real::exact_real(const rational& a, const rational& b, const big_int& m) :
   m_ = m;
 }
 
-int exact_real::sign() const { return is_rational() ? sign_of(a_) : sign_of(a_, b_, m_); }
+int exact_real::sign() const {
+  return is_rational() ? sign_of(a_) : sign_of(a_, b_, m_);
+}
 
 double exact_real::to_double() const {
   double value = beams::to_double(a_);
@@ -56,7 +60,8 @@ double exact_real::to_double() const {
 
 std::string exact_real::to_string() const {
   if (is_rational()) return beams::to_string(a_);
-  std::string surd = fmt::format("{}*sqrt({})", beams::to_string(b_ < 0 ? rational(-b_) : b_), m_.str());
+  std::string surd =
+      fmt::format("{}*sqrt({})", beams::to_string(b_ < 0 ? rational(-b_) : b_), m_.str());
   if (a_ == 0) return b_ < 0 ? "-" + surd : surd;
   return fmt::format("{} {} {}", beams::to_string(a_), b_ < 0 ? '-' : '+', surd);
 }
@@ -77,11 +82,12 @@ int compare(const exact_real& x, const exact_real& y) {
 }
 
 exact_real operator+(const exact_real& x, const exact_real& y) {
-  if (y.is_rational()) return exact_real(x.rational_part() + y.rational_part(), x.surd_coefficient(), x.radicand());
+  if (y.is_rational())
+    return exact_real(x.rational_part() + y.rational_part(), x.surd_coefficient(), x.radicand());
   if (x.is_rational()) return y + x;
   assert(x.radicand() == y.radicand());
-  return exact_real(x.rational_part() + y.rational_part(), x.surd_coefficient() + y.surd_coefficient(),
-                    x.radicand());
+  return exact_real(x.rational_part() + y.rational_part(),
+                    x.surd_coefficient() + y.surd_coefficient(), x.radicand());
 }
 
 exact_real operator*(const exact_real& x, const exact_real& y) {

@@ -71,7 +71,9 @@ const std::string& json::number_text() const {
   return std::get<number>(value_).text;
 }
 
-double json::as_double() const { return std::stod(number_text()); }
+double json::as_double() const {
+  return std::stod(number_text());
+}
 
 bool json::as_bool() const {
   if (!is_bool()) type_error("a boolean");
@@ -94,11 +96,21 @@ void write_string(std::string& out, const std::string& s) {
   out += '"';
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20)
           out += fmt::format("\\u{:04x}", c);
@@ -185,8 +197,8 @@ class parser {
     throw std::runtime_error(fmt::format("json: {} at offset {}", why, pos_));
   }
   void skip_space() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\t' ||
-                                   text_[pos_] == '\r'))
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' ||
+                                   text_[pos_] == '\t' || text_[pos_] == '\r'))
       ++pos_;
   }
   bool consume(std::string_view word) {
@@ -248,14 +260,30 @@ class parser {
       if (pos_ >= text_.size()) fail("unterminated escape");
       char e = text_[pos_++];
       switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           if (pos_ + 4 > text_.size()) fail("short \\u escape");
           for (std::size_t k = pos_; k < pos_ + 4; ++k)
@@ -274,7 +302,8 @@ class parser {
           }
           break;
         }
-        default: fail("bad escape");
+        default:
+          fail("bad escape");
       }
     }
     if (pos_ >= text_.size()) fail("unterminated string");
@@ -310,6 +339,8 @@ class parser {
 
 }  // namespace
 
-json json::parse(std::string_view text) { return parser(text).parse_document(); }
+json json::parse(std::string_view text) {
+  return parser(text).parse_document();
+}
 
 }  // namespace beams

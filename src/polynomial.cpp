@@ -24,8 +24,9 @@ cubic shifted(const cubic& p, int128 d) {
   r.c[2] = checked_sub(p.c[2], checked_mul(checked_mul(int128(3), p.c[3]), d));
   r.c[1] = checked_add(checked_sub(p.c[1], checked_mul(checked_mul(int128(2), p.c[2]), d)),
                        checked_mul(checked_mul(int128(3), p.c[3]), d2));
-  r.c[0] = checked_sub(checked_add(checked_sub(p.c[0], checked_mul(p.c[1], d)), checked_mul(p.c[2], d2)),
-                       checked_mul(p.c[3], d3));
+  r.c[0] =
+      checked_sub(checked_add(checked_sub(p.c[0], checked_mul(p.c[1], d)), checked_mul(p.c[2], d2)),
+                  checked_mul(p.c[3], d3));
   return r;
 }
 
@@ -65,6 +66,5 @@ rational integral(const cubic& p, const rational& u, const rational& v) {
   }
   return total;
 }
-
 
 }  // namespace beams

@@ -46,5 +46,4 @@ long double evaluate(const cubic& p, long double x);
 int128 twelve_times_integral(const cubic& p, int128 length);
 rational integral(const cubic& p, const rational& u, const rational& v);
 
-
 }  // namespace beams

@@ -12,7 +12,8 @@ namespace beams {
 
 namespace detail {
 void throw_overflow(std::string_view what) {
-  throw overflow_error(fmt::format("arithmetic overflow in exact integer {} (inputs too large)", what));
+  throw overflow_error(
+      fmt::format("arithmetic overflow in exact integer {} (inputs too large)", what));
 }
 }  // namespace detail
 
@@ -74,18 +75,23 @@ std::string to_string(const rational& value) {
   return numerator(value).str() + "/" + denominator(value).str();
 }
 
-double to_double(const rational& value) { return value.convert_to<double>(); }
+double to_double(const rational& value) {
+  return value.convert_to<double>();
+}
 
 big_int to_big_int(int128 value) {
   bool negative = value < 0;
-  unsigned __int128 magnitude = negative ? -static_cast<unsigned __int128>(value) : static_cast<unsigned __int128>(value);
+  unsigned __int128 magnitude =
+      negative ? -static_cast<unsigned __int128>(value) : static_cast<unsigned __int128>(value);
   big_int r = static_cast<std::uint64_t>(magnitude >> 64);
   r <<= 64;
   r += static_cast<std::uint64_t>(magnitude);
   return negative ? big_int(-r) : r;
 }
 
-rational to_rational(int128 value) { return rational(to_big_int(value)); }
+rational to_rational(int128 value) {
+  return rational(to_big_int(value));
+}
 
 big_int floor(const rational& value) {
   big_int q = numerator(value) / denominator(value);  // truncates toward zero

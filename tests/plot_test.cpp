@@ -2,8 +2,6 @@
 #include "beams/plot.hpp"
 
 #include <doctest/doctest.h>
-
-#include "cli_runner.hpp"
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -17,6 +15,7 @@
 #include <stdexcept>
 
 #include "beams/svg.hpp"
+#include "cli_runner.hpp"
 
 using namespace beams;
 

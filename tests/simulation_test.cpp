@@ -3,8 +3,6 @@
 #include "beams/simulation.hpp"
 
 #include <doctest/doctest.h>
-
-#include "cli_runner.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +18,7 @@
 #include "beams/code.hpp"
 #include "beams/error.hpp"
 #include "beams/json.hpp"
+#include "cli_runner.hpp"
 
 namespace {
 

@@ -2,8 +2,6 @@
 #include "beams/table.hpp"
 
 #include <doctest/doctest.h>
-
-#include "cli_runner.hpp"
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -16,6 +14,7 @@
 
 #include "beams/analysis.hpp"
 #include "beams/error.hpp"
+#include "cli_runner.hpp"
 
 using namespace beams;
 

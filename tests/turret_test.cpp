@@ -3,8 +3,6 @@
 #include "beams/turret.hpp"
 
 #include <doctest/doctest.h>
-
-#include "cli_runner.hpp"
 #include <sys/wait.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -19,6 +17,7 @@
 #include "beams/error.hpp"
 #include "beams/json.hpp"
 #include "beams/simulation.hpp"
+#include "cli_runner.hpp"
 
 namespace {
 

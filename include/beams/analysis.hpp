@@ -35,12 +35,13 @@ struct error_moments {
 struct window_analysis {
   rational window;
   rational period;
-  rational detected_length;      ///< measure of phases tau in [0, P) whose window detects
-  rational p_detect;             ///< detected_length / P
-  std::vector<support_piece> support;  ///< identical parts merged, sorted; empty when nothing is detected
-  error_moments moments;         ///< meaningful only when p_detect > 0
-  rational bound;                ///< sum(g^3) / (6P), the generalised Theorem 1 bound
-  std::string case_label;        ///< "0", "A".."E" or "mixed"; "none" when nothing is detected
+  rational detected_length;  ///< measure of phases tau in [0, P) whose window detects
+  rational p_detect;         ///< detected_length / P
+  std::vector<support_piece>
+      support;             ///< identical parts merged, sorted; empty when nothing is detected
+  error_moments moments;   ///< meaningful only when p_detect > 0
+  rational bound;          ///< sum(g^3) / (6P), the generalised Theorem 1 bound
+  std::string case_label;  ///< "0", "A".."E" or "mixed"; "none" when nothing is detected
   bool detected() const { return p_detect > 0; }
 };
 

@@ -38,7 +38,7 @@ double simulated_variance(const std::vector<std::uint8_t>& on, ticks window) {
   ticks detected = 0;
   for (ticks tau = 0; tau < period; ++tau) {
     ticks er = next_on[tau];
-    if (er >= window) continue;  // no ON tick inside the window
+    if (er >= window) continue;               // no ON tick inside the window
     ticks end = (tau + window - 1) % period;  // last tick inside the window
     ticks ef = -last_on[end];
     double e = 0.5 * static_cast<double>(er + ef);
@@ -72,13 +72,16 @@ std::string random_code_without_double_zero(std::mt19937_64& rng, int length) {
 section engine_bench() {
   constexpr ticks bit = 308;
   std::string body =
-      "Method: the five report codes with 308-tick bits (P = 3696 ticks). *Exact* is `compute_curve` "
+      "Method: the five report codes with 308-tick bits (P = 3696 ticks). *Exact* is "
+      "`compute_curve` "
       "on W in [0, G + P] = [0, 4004] ticks: every piece, exact worst case and mean. *Phase "
       "simulation* is the report's own method (section 4.4) at the same tick resolution: for each "
       "integer W in [1, 4004], every integer phase (3696 of them, as a coprime turret visits), the "
-      "variance of the observed errors; a tight loop over a precomputed tick table, not a strawman. "
+      "variance of the observed errors; a tight loop over a precomputed tick table, not a "
+      "strawman. "
       "Both run in this process; medians of repeated runs.\n\n"
-      "| code | exact curve (us) | pieces | phase simulation (ms) | ratio |\n|---|---|---|---|---|\n";
+      "| code | exact curve (us) | pieces | phase simulation (ms) | ratio "
+      "|\n|---|---|---|---|---|\n";
   for (int i = 1; i <= 5; ++i) {
     code c = code::paper(i, 5, bit, bit);
     const rational to(c.longest_gap() + c.period());
@@ -94,25 +97,29 @@ section engine_bench() {
     double simulated = median_seconds(
         [&] {
           double acc = 0;
-          for (ticks w = 1; w <= c.longest_gap() + c.period(); ++w) acc += simulated_variance(on, w);
+          for (ticks w = 1; w <= c.longest_gap() + c.period(); ++w)
+            acc += simulated_variance(on, w);
           keep(acc);
         },
         3);
-    body += fmt::format("| C_{} | {:.1f} | {} | {:.1f} | {:.0f}x |\n", i, exact * 1e6, pieces, simulated * 1e3,
-                        simulated / exact);
+    body += fmt::format("| C_{} | {:.1f} | {} | {:.1f} | {:.0f}x |\n", i, exact * 1e6, pieces,
+                        simulated * 1e3, simulated / exact);
   }
 
   std::mt19937_64 rng(20261212);
   std::vector<code> codes;
-  for (int k = 0; k < 20000; ++k) codes.push_back(code::from_bits(random_code_without_double_zero(rng, 24), bit, bit));
+  for (int k = 0; k < 20000; ++k)
+    codes.push_back(code::from_bits(random_code_without_double_zero(rng, 24), bit, bit));
   double scoring = median_seconds(
       [&] {
         for (const code& c : codes) keep(score_code(c));
       },
       5);
   body += fmt::format(
-      "\nScoring (worst + mean over one period of W above the longest gap, exact), one core: {} random "
-      "24-bit codes without `00` (308-tick bits, seed 20261212) in {:.3f} s median: **{:.0f} codes/s**.\n",
+      "\nScoring (worst + mean over one period of W above the longest gap, exact), one core: {} "
+      "random "
+      "24-bit codes without `00` (308-tick bits, seed 20261212) in {:.3f} s median: **{:.0f} "
+      "codes/s**.\n",
       codes.size(), scoring, static_cast<double>(codes.size()) / scoring);
   return {"Exact engine", body};
 }

@@ -55,37 +55,42 @@ json analysis_json(const code& c, const window_analysis& a, const units& u) {
                          .set("variance_deg2", exact_json(m.var_error * deg2))
                          .set("sigma_deg_approx", std::sqrt(to_double(m.var_error * deg2)))
                          .set("bound_sigma_deg_approx", std::sqrt(to_double(a.bound * deg2)))
-                         .set("old_bound_sigma_deg_approx", std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2))));
+                         .set("old_bound_sigma_deg_approx",
+                              std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2))));
   }
   return out;
 }
 
 std::string analysis_text(const code& c, const window_analysis& a, const units& u) {
-  std::string out = fmt::format("code      {}  (period {} ticks, longest gap {})\n", c.label(), c.period(),
-                                c.longest_gap());
+  std::string out = fmt::format("code      {}  (period {} ticks, longest gap {})\n", c.label(),
+                                c.period(), c.longest_gap());
   out += fmt::format("window    W = {} ticks\n", exact_text(a.window));
   out += fmt::format("detected  p = {}\n", exact_text(a.p_detect));
   if (!a.detected()) return out + "nothing is detected at this width: no error statistics\n";
   const error_moments& m = a.moments;
   out += fmt::format("case      {}\n", a.case_label);
   out += fmt::format("bias      E[e] = {}\n", exact_text(m.mean_error));
-  out += fmt::format("variance  sigma^2 = {} ticks^2   sigma ~ {:.6g} ticks\n", exact_text(m.var_error),
-                     std::sqrt(to_double(m.var_error)));
+  out += fmt::format("variance  sigma^2 = {} ticks^2   sigma ~ {:.6g} ticks\n",
+                     exact_text(m.var_error), std::sqrt(to_double(m.var_error)));
   out += fmt::format("bound     sum(g^3)/(6P) = {}   (old bound {})\n", exact_text(a.bound),
                      exact_text(cauchy_schwarz_bound(c)));
-  out += fmt::format("er        mean {}  var {}\n", exact_text(m.mean_entering), exact_text(m.var_entering));
-  out += fmt::format("ef        mean {}  var {}\n", exact_text(m.mean_leaving), exact_text(m.var_leaving));
+  out += fmt::format("er        mean {}  var {}\n", exact_text(m.mean_entering),
+                     exact_text(m.var_entering));
+  out += fmt::format("ef        mean {}  var {}\n", exact_text(m.mean_leaving),
+                     exact_text(m.var_leaving));
   out += fmt::format("cov       {}\n", exact_text(m.covariance));
   if (auto deg = u.degrees_per_tick()) {
     rational deg2 = *deg * *deg;
-    out += fmt::format("degrees   sigma ~ {:.4g} deg, bound {:.4g} deg, old bound {:.4g} deg\n",
-                       std::sqrt(to_double(m.var_error * deg2)), std::sqrt(to_double(a.bound * deg2)),
-                       std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2)));
+    out +=
+        fmt::format("degrees   sigma ~ {:.4g} deg, bound {:.4g} deg, old bound {:.4g} deg\n",
+                    std::sqrt(to_double(m.var_error * deg2)), std::sqrt(to_double(a.bound * deg2)),
+                    std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2)));
   }
   out += "support   kind      (er, ef) from -> to                weight\n";
   for (const support_piece& p : a.support)
-    out += fmt::format("          {:<9} ({}, {}) -> ({}, {})   {}\n", to_string(p.kind), to_string(p.er_from),
-                       to_string(p.ef_from), to_string(p.er_to), to_string(p.ef_to), exact_text(p.weight));
+    out += fmt::format("          {:<9} ({}, {}) -> ({}, {})   {}\n", to_string(p.kind),
+                       to_string(p.er_from), to_string(p.ef_from), to_string(p.er_to),
+                       to_string(p.ef_to), exact_text(p.weight));
   return out;
 }
 
@@ -100,12 +105,14 @@ int run_analyze(arguments args) {
   add_unit_options(options);
   po::variables_map values;
   if (!parse("analyze", "--code BITS --window W [options]", options, args, values)) return 0;
-  output_format format = parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
+  output_format format =
+      parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
   code c = code_from(values);
   rational window = rational_option(values, "window");
   units u = units_from(values);
   window_analysis a = analyze_window(c, window);
-  print(format == output_format::json ? analysis_json(c, a, u).dump() + "\n" : analysis_text(c, a, u));
+  print(format == output_format::json ? analysis_json(c, a, u).dump() + "\n"
+                                      : analysis_text(c, a, u));
   return 0;
 }
 

@@ -32,7 +32,8 @@ json curve_json(const code& c, const variance_curve& curve) {
                     .set("denominator", denominator));
   }
   json mean = json::make_object().set("exact", curve.mean.exact);
-  mean.set("value", curve.mean.exact ? exact_json(curve.mean.value) : json()).set("value_approx", curve.mean.approx);
+  mean.set("value", curve.mean.exact ? exact_json(curve.mean.value) : json())
+      .set("value_approx", curve.mean.approx);
   return json::make_object()
       .set("code", c.label())
       .set("bits", c.bits())
@@ -41,7 +42,8 @@ json curve_json(const code& c, const variance_curve& curve) {
       .set("from", exact_json(curve.from))
       .set("to", exact_json(curve.to))
       .set("bound", exact_json(variance_bound(c)))
-      .set("formula", "sigma^2(W) = (n0 + n1 W + n2 W^2 + n3 W^3) / (d0 + d1 W), W in ticks, [from, to)")
+      .set("formula",
+           "sigma^2(W) = (n0 + n1 W + n2 W^2 + n3 W^3) / (d0 + d1 W), W in ticks, [from, to)")
       .set("pieces", pieces)
       .set("worst", extreme_json(curve.worst))
       .set("mean", mean);
@@ -52,40 +54,52 @@ std::string polynomial_text(const curve_piece& p) {
   for (int k = 3; k >= 0; --k) {
     if (p.numerator[k] == 0) continue;
     rational magnitude = p.numerator[k] < 0 ? rational(-p.numerator[k]) : p.numerator[k];
-    const char* sign = p.numerator[k] < 0 ? (num.empty() ? "-" : " - ") : (num.empty() ? "" : " + ");
-    num += fmt::format("{}{}{}", sign, to_string(magnitude), k == 0 ? "" : (k == 1 ? " W" : fmt::format(" W^{}", k)));
+    const char* sign =
+        p.numerator[k] < 0 ? (num.empty() ? "-" : " - ") : (num.empty() ? "" : " + ");
+    num += fmt::format("{}{}{}", sign, to_string(magnitude),
+                       k == 0 ? "" : (k == 1 ? " W" : fmt::format(" W^{}", k)));
   }
   if (num.empty()) num = "0";
-  if (p.denominator[1] == 0) return p.denominator[0] == 1 ? num : fmt::format("({}) / {}", num, to_string(p.denominator[0]));
-  return fmt::format("({}) / ({} + {} W)", num, to_string(p.denominator[0]), to_string(p.denominator[1]));
+  if (p.denominator[1] == 0)
+    return p.denominator[0] == 1 ? num : fmt::format("({}) / {}", num, to_string(p.denominator[0]));
+  return fmt::format("({}) / ({} + {} W)", num, to_string(p.denominator[0]),
+                     to_string(p.denominator[1]));
 }
 
 std::string curve_text(const code& c, const variance_curve& curve) {
-  std::string out = fmt::format("code   {}  (period {} ticks, longest gap {}, bound {})\n", c.label(), c.period(),
-                                c.longest_gap(), exact_text(variance_bound(c)));
-  out += fmt::format("range  W in [{}, {}] ticks, {} pieces\n", to_string(curve.from), to_string(curve.to),
-                     curve.pieces.size());
-  out += fmt::format("worst  sigma^2 = {} at W = {}{}\n", exact_text(curve.worst.value), exact_text(curve.worst.where),
-                     curve.worst.exact ? "" : fmt::format("  (numeric maximum {:.12g} at W ~ {:.9g}: a root of a cubic, not exact)",
-                                                          curve.worst.approx, curve.worst.where_approx));
+  std::string out =
+      fmt::format("code   {}  (period {} ticks, longest gap {}, bound {})\n", c.label(), c.period(),
+                  c.longest_gap(), exact_text(variance_bound(c)));
+  out += fmt::format("range  W in [{}, {}] ticks, {} pieces\n", to_string(curve.from),
+                     to_string(curve.to), curve.pieces.size());
+  out += fmt::format(
+      "worst  sigma^2 = {} at W = {}{}\n", exact_text(curve.worst.value),
+      exact_text(curve.worst.where),
+      curve.worst.exact
+          ? ""
+          : fmt::format("  (numeric maximum {:.12g} at W ~ {:.9g}: a root of a cubic, not exact)",
+                        curve.worst.approx, curve.worst.where_approx));
   if (curve.mean.exact)
     out += fmt::format("mean   {}\n", exact_text(curve.mean.value));
   else
-    out += fmt::format("mean   ~ {:.12g}  (floating point: the range reaches below the longest gap, where a logarithm appears)\n",
-                       curve.mean.approx);
+    out += fmt::format(
+        "mean   ~ {:.12g}  (floating point: the range reaches below the longest gap, where a "
+        "logarithm appears)\n",
+        curve.mean.approx);
   out += "pieces  from        to          case   sigma^2(W)\n";
   for (const curve_piece& p : curve.pieces)
-    out += fmt::format("        {:<11} {:<11} {:<6} {}\n", to_string(p.from), to_string(p.to), p.case_label,
-                       polynomial_text(p));
+    out += fmt::format("        {:<11} {:<11} {:<6} {}\n", to_string(p.from), to_string(p.to),
+                       p.case_label, polynomial_text(p));
   return out;
 }
 
 std::string curve_csv(const variance_curve& curve) {
   std::string out = "from,to,case,n0,n1,n2,n3,d0,d1\n";
   for (const curve_piece& p : curve.pieces)
-    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", to_string(p.from), to_string(p.to), p.case_label,
-                       to_string(p.numerator[0]), to_string(p.numerator[1]), to_string(p.numerator[2]),
-                       to_string(p.numerator[3]), to_string(p.denominator[0]), to_string(p.denominator[1]));
+    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", to_string(p.from), to_string(p.to),
+                       p.case_label, to_string(p.numerator[0]), to_string(p.numerator[1]),
+                       to_string(p.numerator[2]), to_string(p.numerator[3]),
+                       to_string(p.denominator[0]), to_string(p.denominator[1]));
   return out;
 }
 
@@ -94,21 +108,28 @@ std::string curve_csv(const variance_curve& curve) {
 int run_curve(arguments args) {
   po::options_description options("curve options");
   add_code_options(options);
-  options.add_options()("from", po::value<std::string>(), "start of the W range in ticks (default 0)")(
+  options.add_options()("from", po::value<std::string>(),
+                        "start of the W range in ticks (default 0)")(
       "to", po::value<std::string>(), "end of the W range in ticks (default longest gap + period)")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv");
   po::variables_map values;
   if (!parse("curve", "--code BITS [--from A] [--to B] [options]", options, args, values)) return 0;
-  output_format format = parse_format(values["format"].as<std::string>(),
-                                      {output_format::text, output_format::json, output_format::csv});
+  output_format format =
+      parse_format(values["format"].as<std::string>(),
+                   {output_format::text, output_format::json, output_format::csv});
   code c = code_from(values);
   rational from = optional_rational(values, "from").value_or(rational(0));
   rational to = optional_rational(values, "to").value_or(default_window_range(c).to);
   variance_curve curve = compute_curve(c, from, to);
   switch (format) {
-    case output_format::json: print(curve_json(c, curve).dump() + "\n"); break;
-    case output_format::csv: print(curve_csv(curve)); break;
-    default: print(curve_text(c, curve));
+    case output_format::json:
+      print(curve_json(c, curve).dump() + "\n");
+      break;
+    case output_format::csv:
+      print(curve_csv(curve));
+      break;
+    default:
+      print(curve_text(c, curve));
   }
   return 0;
 }

@@ -18,15 +18,23 @@ struct command {
 };
 
 constexpr command commands[] = {
-    {"analyze", "exact joint (er, ef) distribution and variance for one code and window", beams::cli::run_analyze},
-    {"curve", "exact piecewise sigma^2(W) on a window range, its worst case and mean", beams::cli::run_curve},
-    {"table", "sigma and sigma^2 sampled against W, as CSV or a C header for a Kalman filter", beams::cli::run_table},
+    {"analyze", "exact joint (er, ef) distribution and variance for one code and window",
+     beams::cli::run_analyze},
+    {"curve", "exact piecewise sigma^2(W) on a window range, its worst case and mean",
+     beams::cli::run_curve},
+    {"table", "sigma and sigma^2 sampled against W, as CSV or a C header for a Kalman filter",
+     beams::cli::run_table},
     {"plot", "SVG pictures: the variance curve, the joint support", beams::cli::run_plot},
-    {"simulate", "what a real turret with a fixed period observes (lattice, Monte Carlo)", beams::cli::run_simulate},
-    {"turret", "rank turret periods by the worst excess of the variance over the bound", beams::cli::run_turret},
-    {"candidates", "list or count the codes allowed by the receiver constraints", beams::cli::run_candidates},
-    {"search", "exhaustive search for the best code families, exact scores", beams::cli::run_search},
-    {"verify", "settle the report's optimality claim under named constraint sets", beams::cli::run_verify},
+    {"simulate", "what a real turret with a fixed period observes (lattice, Monte Carlo)",
+     beams::cli::run_simulate},
+    {"turret", "rank turret periods by the worst excess of the variance over the bound",
+     beams::cli::run_turret},
+    {"candidates", "list or count the codes allowed by the receiver constraints",
+     beams::cli::run_candidates},
+    {"search", "exhaustive search for the best code families, exact scores",
+     beams::cli::run_search},
+    {"verify", "settle the report's optimality claim under named constraint sets",
+     beams::cli::run_verify},
 };
 
 void print_usage(std::FILE* out) {
@@ -54,8 +62,10 @@ int main(int argc, char** argv) {
     for (const command& c : commands)
       if (args[0] == c.name) return c.run(beams::cli::arguments(args).subspan(1));
     std::string names;
-    for (const command& c : commands) names += fmt::format("{}{}", names.empty() ? "" : ", ", c.name);
-    throw beams::input_error(fmt::format("unknown subcommand '{}' (expected one of: {})", args[0], names));
+    for (const command& c : commands)
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", c.name);
+    throw beams::input_error(
+        fmt::format("unknown subcommand '{}' (expected one of: {})", args[0], names));
   } catch (const beams::input_error& e) {
     std::fprintf(stderr, "beams-design: error: %s\n", e.what());
     return 2;

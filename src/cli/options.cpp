@@ -18,15 +18,17 @@ bool parse(std::string_view command, std::string_view usage, const po::options_d
   all.add(options);
   std::vector<std::string> argv(args.begin(), args.end());
   try {
-    po::parsed_options parsed = po::command_line_parser(argv)
-                                    .options(all)
-                                    .style(po::command_line_style::unix_style ^ po::command_line_style::allow_guessing)
-                                    .run();
+    po::parsed_options parsed =
+        po::command_line_parser(argv)
+            .options(all)
+            .style(po::command_line_style::unix_style ^ po::command_line_style::allow_guessing)
+            .run();
     // No subcommand takes positional arguments; program_options would silently drop them.
     for (const po::option& o : parsed.options)
       if (o.string_key.empty())
-        throw input_error(fmt::format("{}: unexpected argument '{}'", command,
-                                      o.original_tokens.empty() ? std::string() : o.original_tokens.front()));
+        throw input_error(
+            fmt::format("{}: unexpected argument '{}'", command,
+                        o.original_tokens.empty() ? std::string() : o.original_tokens.front()));
     po::store(parsed, values);
     if (values.count("help")) {
       print(fmt::format("usage: beams-design {} {}\n\n{}\n", command, usage, fmt::streamed(all)));
@@ -41,8 +43,11 @@ bool parse(std::string_view command, std::string_view usage, const po::options_d
 
 namespace {
 constexpr std::pair<output_format, const char*> format_names[] = {
-    {output_format::text, "text"}, {output_format::json, "json"}, {output_format::csv, "csv"},
-    {output_format::md, "md"},     {output_format::header, "header"}};
+    {output_format::text, "text"},
+    {output_format::json, "json"},
+    {output_format::csv, "csv"},
+    {output_format::md, "md"},
+    {output_format::header, "header"}};
 }  // namespace
 
 const char* format_name(output_format format) {
@@ -62,8 +67,9 @@ output_format parse_format(std::string_view text, std::initializer_list<output_f
 }
 
 void add_code_options(po::options_description& options) {
-  options.add_options()("code", po::value<std::string>()->required(),
-                        "the code: bits such as 111101111110, or paper:I / paper:I/NC for the report's C_I")(
+  options.add_options()(
+      "code", po::value<std::string>()->required(),
+      "the code: bits such as 111101111110, or paper:I / paper:I/NC for the report's C_I")(
       "t1", po::value<long long>()->default_value(1), "duration of a 1 symbol, ticks")(
       "t0", po::value<long long>()->default_value(1), "duration of a 0 symbol, ticks");
 }
@@ -78,13 +84,15 @@ rational rational_option(const po::variables_map& values, const std::string& nam
   return parse_rational(values[name].as<std::string>(), "--" + name);
 }
 
-std::optional<rational> optional_rational(const po::variables_map& values, const std::string& name) {
+std::optional<rational> optional_rational(const po::variables_map& values,
+                                          const std::string& name) {
   if (!values.count(name)) return std::nullopt;
   return rational_option(values, name);
 }
 
 void add_unit_options(po::options_description& options) {
-  options.add_options()("tick-us", po::value<std::string>(), "duration of one tick in microseconds (BeAMS: 0.1)")(
+  options.add_options()("tick-us", po::value<std::string>(),
+                        "duration of one tick in microseconds (BeAMS: 0.1)")(
       "turret-period-us", po::value<std::string>(),
       "turret revolution time in microseconds (BeAMS: 99840); with --tick-us, angles in degrees");
 }
@@ -96,8 +104,8 @@ units units_from(const po::variables_map& values) {
   if (u.tick_us && *u.tick_us <= 0)
     throw input_error(fmt::format("invalid --tick-us '{}': must be > 0", to_string(*u.tick_us)));
   if (u.turret_period_us && *u.turret_period_us <= 0)
-    throw input_error(
-        fmt::format("invalid --turret-period-us '{}': must be > 0", to_string(*u.turret_period_us)));
+    throw input_error(fmt::format("invalid --turret-period-us '{}': must be > 0",
+                                  to_string(*u.turret_period_us)));
   if (u.turret_period_us && !u.tick_us)
     throw input_error("--turret-period-us needs --tick-us to turn ticks into degrees");
   return u;
@@ -108,8 +116,12 @@ std::optional<rational> units::degrees_per_tick() const {
   return 360 * *tick_us / *turret_period_us;
 }
 
-json exact_json(const rational& value) { return json(to_string(value)); }
-json exact_json(const exact_real& value) { return json(value.to_string()); }
+json exact_json(const rational& value) {
+  return json(to_string(value));
+}
+json exact_json(const exact_real& value) {
+  return json(value.to_string());
+}
 
 std::string exact_text(const rational& value) {
   if (denominator(value) == 1) return to_string(value);
@@ -123,7 +135,8 @@ std::string exact_text(const exact_real& value) {
 
 void print(std::string_view text) {
   std::fwrite(text.data(), 1, text.size(), stdout);
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw std::runtime_error("cannot write to standard output");
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw std::runtime_error("cannot write to standard output");
 }
 
 }  // namespace beams::cli

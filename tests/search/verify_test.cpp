@@ -18,8 +18,8 @@ namespace {
 
 using namespace beams;
 using namespace beams::search;
-using beams::search::testing::string_distance;
 using beams::search::testing::brute_candidates;
+using beams::search::testing::string_distance;
 
 /// Everything about the N-subsets of some lengths, by listing them (engine scores per code).
 struct subset_facts {
