@@ -9,7 +9,7 @@
 // is fixed, and every run is checked when it closes. A prefix is abandoned as soon as it
 // breaks a limit, which is monotone, so nothing valid is lost. The count uses Burnside's
 // lemma instead, so that `--count` answers for L up to 64 without enumerating.
-#include "beams_search/candidates.hpp"
+#include "beams/search/candidates.hpp"
 
 #include <fmt/format.h>
 

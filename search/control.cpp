@@ -1,5 +1,5 @@
 // Throttled progress reports for long searches.
-#include "beams_search/control.hpp"
+#include "beams/search/control.hpp"
 
 namespace beams::search {
 

@@ -1,5 +1,5 @@
 // Writers for ranked families and verdicts: text, JSON, CSV, Markdown, C header.
-#include "beams_search/export.hpp"
+#include "beams/search/export.hpp"
 
 #include <fmt/format.h>
 

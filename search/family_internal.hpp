@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "beams_search/family.hpp"
+#include "beams/search/family.hpp"
 
 namespace beams::search::detail {
 

@@ -1,5 +1,5 @@
 // Parallel exact scoring: score_code (or compute_curve on a given range) per candidate.
-#include "beams_search/scoring.hpp"
+#include "beams/search/scoring.hpp"
 
 #include <fmt/format.h>
 #include <oneapi/tbb/blocked_range.h>

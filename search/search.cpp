@@ -1,5 +1,5 @@
 // The search pipeline: lengths, exact candidate counts, enumeration, parallel scoring, families.
-#include "beams_search/search.hpp"
+#include "beams/search/search.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,5 @@
 // The verdicts: the report's family against exhaustive searches under named constraint sets.
-#include "beams_search/verify.hpp"
+#include "beams/search/verify.hpp"
 
 #include <fmt/format.h>
 

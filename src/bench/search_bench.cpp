@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "beams_search/candidates.hpp"
-#include "beams_search/search.hpp"
+#include "beams/search/candidates.hpp"
+#include "beams/search/search.hpp"
 #include "bench/bench.hpp"
 
 extern char** environ;

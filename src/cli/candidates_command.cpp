@@ -1,7 +1,7 @@
 // beams-design candidates: list or count the necklaces allowed by the receiver limits.
 #include <fmt/format.h>
 
-#include "beams_search/candidates.hpp"
+#include "beams/search/candidates.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
 

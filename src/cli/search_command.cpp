@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "beams/error.hpp"
-#include "beams_search/export.hpp"
-#include "beams_search/search.hpp"
+#include "beams/search/export.hpp"
+#include "beams/search/search.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
 

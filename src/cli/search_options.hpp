@@ -1,8 +1,8 @@
 // Options and plumbing shared by the search subcommands: receiver limits, long runs.
 #pragma once
 
-#include "beams_search/candidates.hpp"
-#include "beams_search/control.hpp"
+#include "beams/search/candidates.hpp"
+#include "beams/search/control.hpp"
 #include "cli/options.hpp"
 
 namespace beams::cli {

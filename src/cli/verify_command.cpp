@@ -1,8 +1,8 @@
 // beams-design verify: settle the report's optimality claim under named constraint sets.
 #include <fmt/format.h>
 
-#include "beams_search/export.hpp"
-#include "beams_search/verify.hpp"
+#include "beams/search/export.hpp"
+#include "beams/search/verify.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
 

@@ -1,5 +1,5 @@
 // Tests for candidate generation: counts against Burnside/Lucas and brute force, limits, CLI.
-#include "beams_search/candidates.hpp"
+#include "beams/search/candidates.hpp"
 
 #include <doctest/doctest.h>
 

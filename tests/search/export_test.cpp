@@ -1,5 +1,5 @@
 // Tests for the exports: every format parses back to the same exact numbers and parameters.
-#include "beams_search/export.hpp"
+#include "beams/search/export.hpp"
 
 #include <doctest/doctest.h>
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 // Tests for family ranking: brute force over all subsets (written here) against the streams.
-#include "beams_search/family.hpp"
+#include "beams/search/family.hpp"
 
 #include <doctest/doctest.h>
 
@@ -9,8 +9,8 @@
 #include <tuple>
 
 #include "beams/error.hpp"
-#include "beams_search/export.hpp"
-#include "beams_search/search.hpp"
+#include "beams/search/export.hpp"
+#include "beams/search/search.hpp"
 #include "search/search_test_util.hpp"
 
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "beams_search/candidates.hpp"
+#include "beams/search/candidates.hpp"
 #include "cli_runner.hpp"
 
 namespace beams::search::testing {

@@ -1,5 +1,5 @@
 // Tests for the verdicts: values derived here (gap formulas, window analysis, subsets).
-#include "beams_search/verify.hpp"
+#include "beams/search/verify.hpp"
 
 #include <doctest/doctest.h>
 
@@ -11,7 +11,7 @@
 #include "beams/analysis.hpp"
 #include "beams/curve.hpp"
 #include "beams/error.hpp"
-#include "beams_search/export.hpp"
+#include "beams/search/export.hpp"
 #include "search/search_test_util.hpp"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "beams_search/family.hpp"
-#include "beams_search/search.hpp"
+#include "beams/search/family.hpp"
+#include "beams/search/search.hpp"
 
 namespace beams::search {
 

@@ -7,8 +7,8 @@
 
 #include "beams/exact_real.hpp"
 #include "beams/rational.hpp"
-#include "beams_search/control.hpp"
-#include "beams_search/scoring.hpp"
+#include "beams/search/control.hpp"
+#include "beams/search/scoring.hpp"
 
 namespace beams::search {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "beams/json.hpp"
-#include "beams_search/search.hpp"
-#include "beams_search/verify.hpp"
+#include "beams/search/search.hpp"
+#include "beams/search/verify.hpp"
 
 namespace beams::search {
 

@@ -7,8 +7,8 @@
 
 #include "beams/code.hpp"
 #include "beams/curve.hpp"
-#include "beams_search/candidates.hpp"
-#include "beams_search/control.hpp"
+#include "beams/search/candidates.hpp"
+#include "beams/search/control.hpp"
 
 namespace beams::search {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "beams_search/candidates.hpp"
-#include "beams_search/control.hpp"
-#include "beams_search/family.hpp"
-#include "beams_search/scoring.hpp"
+#include "beams/search/candidates.hpp"
+#include "beams/search/control.hpp"
+#include "beams/search/family.hpp"
+#include "beams/search/scoring.hpp"
 
 namespace beams::search {
 
