@@ -33,6 +33,7 @@ add_library(beams
   src/plot.cpp
   src/polynomial.cpp
   src/rational.cpp
+  src/run_control.cpp
   src/simulation.cpp
   src/svg.cpp
   src/table.cpp

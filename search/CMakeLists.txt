@@ -2,7 +2,6 @@
 add_library(beams_search
   candidates.cpp
   cliques.cpp
-  control.cpp
   export.cpp
   family.cpp
   scoring.cpp

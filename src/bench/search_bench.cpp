@@ -98,7 +98,7 @@ measured time_search(const std::vector<std::string>& args, const search::search_
     }
   }
   m.seconds =
-      median_seconds([&] { keep(search::run_search(settings, search::run_control{})); }, repeats);
+      median_seconds([&] { keep(search::run_search(settings, run_control{})); }, repeats);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   m.peak_kb = usage.ru_maxrss;

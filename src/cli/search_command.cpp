@@ -63,7 +63,7 @@ int run_search(arguments args) {
   }
   search::search_result result;
   {
-    const search::run_control control = begin_long_run(values["threads"].as<int>());
+    const run_control control = begin_long_run(values["threads"].as<int>());
     try {
       result = search::run_search(settings, control);
     } catch (...) {

@@ -64,7 +64,7 @@ extern "C" void on_interrupt(int) {
   interrupted.store(true);
 }
 
-void show_progress(const search::progress& p) {
+void show_progress(const progress& p) {
   std::string eta;
   if (p.total > 0 && p.done > 0 && p.done < p.total && p.elapsed_seconds >= 2)
     eta = fmt::format(", ETA {:.0f} s", p.elapsed_seconds * static_cast<double>(p.total - p.done) /
@@ -80,7 +80,7 @@ void show_progress(const search::progress& p) {
 
 }  // namespace
 
-search::run_control begin_long_run(int threads) {
+run_control begin_long_run(int threads) {
   if (threads < 0)
     throw input_error(fmt::format("invalid --threads {}: 0 (all cores) or more", threads));
   interrupted.store(false);
@@ -89,7 +89,7 @@ search::run_control begin_long_run(int threads) {
   action.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
-  search::run_control control;
+  run_control control;
   control.stop = &interrupted;
   control.threads = threads;
   if (isatty(STDERR_FILENO)) control.on_progress = show_progress;

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "beams/search/candidates.hpp"
-#include "beams/search/control.hpp"
+#include "beams/run_control.hpp"
 #include "cli/options.hpp"
 
 namespace beams::cli {
@@ -16,7 +16,7 @@ json limits_json(const search::receiver_limits& limits, const search::run_limits
 
 /// Starts a long run: Ctrl-C requests a clean stop, progress shows on a terminal.
 /// REQUIRES: threads >= 0 (input_error otherwise; 0 means all cores).
-search::run_control begin_long_run(int threads);
+run_control begin_long_run(int threads);
 /// Ends it: restores Ctrl-C, clears the progress line, says when the result is partial.
 void end_long_run();
 

@@ -22,7 +22,7 @@ int run_verify(arguments args) {
                    {output_format::text, output_format::json, output_format::md});
   search::verify_result result;
   {
-    const search::run_control control = begin_long_run(values["threads"].as<int>());
+    const run_control control = begin_long_run(values["threads"].as<int>());
     try {
       result = search::verify_report(values["ncodes"].as<int>(), control);
     } catch (...) {

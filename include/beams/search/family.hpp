@@ -7,7 +7,7 @@
 
 #include "beams/exact_real.hpp"
 #include "beams/rational.hpp"
-#include "beams/search/control.hpp"
+#include "beams/run_control.hpp"
 #include "beams/search/scoring.hpp"
 
 namespace beams::search {

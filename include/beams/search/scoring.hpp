@@ -8,7 +8,7 @@
 #include "beams/code.hpp"
 #include "beams/curve.hpp"
 #include "beams/search/candidates.hpp"
-#include "beams/search/control.hpp"
+#include "beams/run_control.hpp"
 
 namespace beams::search {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "beams/search/candidates.hpp"
-#include "beams/search/control.hpp"
+#include "beams/run_control.hpp"
 #include "beams/search/family.hpp"
 #include "beams/search/scoring.hpp"
 

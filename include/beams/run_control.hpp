@@ -1,4 +1,5 @@
-// Long runs: a stop flag checked inside the parallel loops, and throttled progress reports.
+// Long runs (search, verify, turret sweeps): a stop flag checked inside the parallel loops, a
+// thread limit, and throttled progress reports.
 #pragma once
 
 #include <atomic>
@@ -7,7 +8,7 @@
 #include <functional>
 #include <mutex>
 
-namespace beams::search {
+namespace beams {
 
 /// One progress report. `total` is exact when known (candidate counts come from Burnside's
 /// lemma before anything is enumerated), 0 when the stage has no known size.
@@ -45,4 +46,4 @@ class progress_meter {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace beams::search
+}  // namespace beams

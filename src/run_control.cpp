@@ -1,7 +1,7 @@
-// Throttled progress reports for long searches.
-#include "beams/search/control.hpp"
+// Throttled progress reports for long runs.
+#include "beams/run_control.hpp"
 
-namespace beams::search {
+namespace beams {
 
 namespace {
 constexpr std::int64_t report_interval_ns = 200'000'000;
@@ -25,4 +25,4 @@ void progress_meter::add(std::uint64_t n) {
   control_.on_progress({stage_, done, total_, static_cast<double>(ns) * 1e-9});
 }
 
-}  // namespace beams::search
+}  // namespace beams
