@@ -50,6 +50,9 @@ target_link_libraries(beams PUBLIC Boost::headers fmt::fmt TBB::tbb)
 # The code-family search engine (candidates, scores, families, verification, exports).
 add_subdirectory(search)
 
+# The output layer of the command line (src/output/, included as "output/<name>.hpp").
+add_subdirectory(src/output)
+
 # The command line: a thin shell, one small file per subcommand.
 add_executable(beams-design
   src/cli/main.cpp
@@ -67,7 +70,10 @@ add_executable(beams-design
 )
 target_include_directories(beams-design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(beams-design PRIVATE -Wall -Wextra)
-target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options)
+# --version prints the version of project() above, the one place it is written.
+target_compile_definitions(beams-design PRIVATE BEAMS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(beams-design PRIVATE beams::beams beams::search beams::output
+  Boost::program_options)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
 add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp)
@@ -94,10 +100,15 @@ if(BEAMS_TESTS)
     tests/search/family_test.cpp
     tests/search/verify_test.cpp
     tests/search/export_test.cpp
+    tests/output/atomic_file_test.cpp
+    tests/output/printable_test.cpp
+    tests/cli_hostile_test.cpp
+    tests/cli_usage_test.cpp
   )
   target_include_directories(beams_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  target_compile_definitions(beams_test PRIVATE BEAMS_CLI="$<TARGET_FILE:beams-design>")
-  target_link_libraries(beams_test PRIVATE beams::beams beams::search doctest::doctest)
+  target_compile_definitions(beams_test PRIVATE BEAMS_CLI="$<TARGET_FILE:beams-design>"
+    BEAMS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(beams_test PRIVATE beams::beams beams::search beams::output doctest::doctest)
   add_dependencies(beams_test beams-design)
   add_test(NAME beams_test COMMAND beams_test)
 endif()

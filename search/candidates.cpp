@@ -209,8 +209,9 @@ symbol_ticks to_ticks(const receiver_limits& limits) {
     throw input_error(
         fmt::format("invalid --tick-us '{}': must be > 0", to_string(limits.tick_us)));
   auto whole = [&](const rational& us, std::string_view what) {
+    if (us <= 0) throw input_error(fmt::format("invalid {} '{}': must be > 0", what, us_text(us)));
     rational q = us / limits.tick_us;
-    if (us <= 0 || denominator(q) != 1)
+    if (denominator(q) != 1)
       throw input_error(fmt::format("invalid {} '{}': not a whole number of {} us ticks ({} ticks)",
                                     what, us_text(us), us_text(limits.tick_us), to_string(q)));
     if (q > max_symbol_ticks)

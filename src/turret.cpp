@@ -517,7 +517,9 @@ turret_ranking rank_turret_periods(const turret_options& options) {
       }
       g.excess = ranking.classes[g.worst_class].excess;
       g.first_period = periods[pi];
+      // A period passes only when every code is detected at all: "no detection" is no pass.
       g.passes = g.excess < options.threshold;
+      for (std::size_t k : tuple) g.passes = g.passes && ranking.classes[k].detected;
       ranking.groups.push_back(std::move(g));
     }
     ++ranking.groups[it->second].periods;

@@ -66,7 +66,7 @@ struct turret_period_result {
   rational excess;              ///< worst over codes, windows and offsets
   std::size_t worst_class = 0;  ///< index into turret_ranking::classes of the worst code's class
   std::size_t group = 0;        ///< index into turret_ranking::groups
-  bool passes = false;          ///< excess < threshold
+  bool passes = false;          ///< excess < threshold, and every code detected
 };
 
 /// Periods that share every code's class, hence the whole result (with codes of one period

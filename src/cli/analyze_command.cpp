@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "beams/analysis.hpp"
+#include "beams/error.hpp"
 #include "cli/commands.hpp"
 
 namespace beams::cli {
@@ -110,6 +111,9 @@ int run_analyze(arguments args) {
   code c = code_from(values);
   rational window = rational_option(values, "window");
   units u = units_from(values);
+  if (u.tick_us && !u.turret_period_us)
+    throw input_error(
+        "--tick-us needs --turret-period-us here (analyze uses them together, for degrees)");
   window_analysis a = analyze_window(c, window);
   print(format == output_format::json ? analysis_json(c, a, u).dump() + "\n"
                                       : analysis_text(c, a, u));

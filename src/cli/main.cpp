@@ -2,12 +2,20 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "beams/error.hpp"
 #include "cli/commands.hpp"
+#include "output/printable.hpp"
+
+#ifndef BEAMS_VERSION
+#error "BEAMS_VERSION must hold the project version (CMake project(VERSION))"
+#endif
 
 namespace {
 
@@ -37,40 +45,81 @@ constexpr command commands[] = {
      beams::cli::run_verify},
 };
 
-void print_usage(std::FILE* out) {
+void print_usage() {
   std::string text =
-      "usage: beams-design <subcommand> [options]   (beams-design <subcommand> --help)\n\n"
+      "usage: beams-design <subcommand> [options]   (beams-design <subcommand> --help)\n"
+      "       beams-design --version\n\n"
       "Exact angle-error analysis and code design for beacon-based angle measurement (BeAMS).\n\n"
       "subcommands:\n";
   for (const command& c : commands) text += fmt::format("  {:<10} {}\n", c.name, c.summary);
-  std::fputs(text.c_str(), out);
+  beams::cli::print(text);
+}
+
+int run(const std::vector<std::string>& args) {
+  if (args.empty())
+    throw beams::cli::hinted_error("missing subcommand",
+                                   "run 'beams-design --help' for the list of subcommands");
+  const std::string& first = args[0];
+  if (first == "--help" || first == "-h" || first == "help") {
+    print_usage();
+    return 0;
+  }
+  if (first == "--version") {
+    if (args.size() > 1)
+      throw beams::input_error(fmt::format("--version takes no argument, got '{}'", args[1]));
+    beams::cli::print("beams-design " BEAMS_VERSION "\n");
+    return 0;
+  }
+  std::vector<std::string> names;
+  for (const command& c : commands) {
+    if (first == c.name) return c.run(beams::cli::arguments(args).subspan(1));
+    names.emplace_back(c.name);
+  }
+  if (first.starts_with("-"))
+    throw beams::input_error(fmt::format(
+        "unknown option '{}' (before the subcommand only --help and --version)", first));
+  throw beams::input_error(
+      fmt::format("unknown subcommand '{}'{}", first,
+                  beams::cli::did_you_mean(first, names, "run 'beams-design --help'")));
+}
+
+/// The one error line (and the hint of a usage error) on stderr.
+void report(std::string_view message, std::string_view hint = {}) {
+  std::string text = "beams-design: error: " + beams::output::printable_line(message) + "\n";
+  if (!hint.empty()) text += "beams-design: hint: " + beams::output::printable_line(hint) + "\n";
+  std::fputs(text.c_str(), stderr);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) {
-    print_usage(stderr);
-    return 2;
-  }
-  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    print_usage(stdout);
-    return 0;
-  }
+  // An exception escaping where it cannot be caught (a noexcept function, a thread) is a bug,
+  // but the user still gets one line rather than an abort message and a core dump.
+  std::set_terminate([] {
+    std::fputs("beams-design: error: internal error: unhandled exception (please report)\n",
+               stderr);
+    std::_Exit(1);
+  });
+  // Exit statuses: 0 done, 1 the computation or the output failed (or was partial), 2 bad input.
   try {
-    for (const command& c : commands)
-      if (args[0] == c.name) return c.run(beams::cli::arguments(args).subspan(1));
-    std::string names;
-    for (const command& c : commands)
-      names += fmt::format("{}{}", names.empty() ? "" : ", ", c.name);
-    throw beams::input_error(
-        fmt::format("unknown subcommand '{}' (expected one of: {})", args[0], names));
-  } catch (const beams::input_error& e) {
-    std::fprintf(stderr, "beams-design: error: %s\n", e.what());
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const beams::cli::hinted_error& e) {
+    report(e.what(), e.hint());
     return 2;
+  } catch (const beams::input_error& e) {
+    report(e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    report("out of memory: the input asks for more memory than this machine has");
+    return 1;
+  } catch (const std::length_error&) {
+    report("out of memory: the input asks for a container larger than the implementation allows");
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "beams-design: error: %s\n", e.what());
+    report(e.what());
+    return 1;
+  } catch (...) {
+    report("internal error: unknown exception (please report)");
     return 1;
   }
 }

@@ -4,12 +4,53 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "beams/error.hpp"
+#include "output/atomic_file.hpp"
 
 namespace beams::cli {
+
+namespace {
+
+/// Optimal string alignment distance: insertions, deletions, substitutions, adjacent swaps.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string did_you_mean(std::string_view typed, const std::vector<std::string>& names,
+                         std::string_view fallback) {
+  const std::string none = fallback.empty() ? "" : fmt::format(" ({})", fallback);
+  if (typed.empty() || typed.size() > 64) return none;  // nothing to compare, or not a typo
+  std::vector<std::string> prefixed;
+  for (const std::string& name : names)
+    if (name.size() > typed.size() && name.starts_with(typed)) prefixed.push_back(name);
+  if (prefixed.size() == 1) return fmt::format(" (did you mean '{}'?)", prefixed.front());
+  const std::string* best = nullptr;
+  std::size_t best_distance = std::max<std::size_t>(1, typed.size() / 3) + 1;
+  for (const std::string& name : names) {
+    const std::size_t distance = edit_distance(typed, name);
+    if (distance < best_distance) best = &name, best_distance = distance;
+  }
+  return best ? fmt::format(" (did you mean '{}'?)", *best) : none;
+}
 
 bool parse(std::string_view command, std::string_view usage, const po::options_description& options,
            arguments args, po::variables_map& values) {
@@ -35,6 +76,14 @@ bool parse(std::string_view command, std::string_view usage, const po::options_d
       return false;
     }
     po::notify(values);
+  } catch (const po::unknown_option& e) {
+    std::vector<std::string> names;
+    for (const auto& option : all.options()) names.push_back("--" + option->long_name());
+    const std::string typed = e.get_option_name();
+    throw input_error(
+        fmt::format("{}: unknown option '{}'{}", command, typed,
+                    did_you_mean(typed.substr(0, typed.find('=')), names,
+                                 fmt::format("see beams-design {} --help", command))));
   } catch (const po::error& e) {
     throw input_error(fmt::format("{}: {}", command, e.what()));
   }
@@ -90,6 +139,17 @@ std::optional<rational> optional_rational(const po::variables_map& values,
   return rational_option(values, name);
 }
 
+std::uint64_t unsigned_option(const po::variables_map& values, const std::string& name) {
+  const std::string& text = values[name].as<std::string>();
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text.front())) ||
+      error != std::errc() || end != text.data() + text.size())
+    throw input_error(fmt::format("invalid --{} '{}': expected a whole number 0..{}", name, text,
+                                  std::numeric_limits<std::uint64_t>::max()));
+  return value;
+}
+
 void add_unit_options(po::options_description& options) {
   options.add_options()("tick-us", po::value<std::string>(),
                         "duration of one tick in microseconds (BeAMS: 0.1)")(
@@ -137,6 +197,13 @@ void print(std::string_view text) {
   std::fwrite(text.data(), 1, text.size(), stdout);
   if (std::fflush(stdout) != 0 || std::ferror(stdout))
     throw std::runtime_error("cannot write to standard output");
+}
+
+void write_output_file(const std::string& what, const std::string& path, std::string_view text) {
+  if (path == "-") return print(text);
+  if (path.empty())
+    throw input_error(fmt::format("invalid {} '': expected a file name or -", what));
+  output::write_file_atomically(path, text, what);
 }
 
 }  // namespace beams::cli

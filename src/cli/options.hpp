@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "beams/code.hpp"
+#include "beams/error.hpp"
 #include "beams/exact_real.hpp"
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
@@ -18,6 +20,24 @@ namespace beams::cli {
 namespace po = boost::program_options;
 
 using arguments = std::span<const std::string>;
+
+/// A usage error whose one line is followed by one hint line (a bare `beams-design`, a `plot`
+/// without its picture): still exit status 2.
+class hinted_error : public input_error {
+ public:
+  hinted_error(const std::string& message, std::string hint)
+      : input_error(message), hint_(std::move(hint)) {}
+  const std::string& hint() const { return hint_; }
+
+ private:
+  std::string hint_;
+};
+
+/// " (did you mean 'x'?)" for the name in `names` closest to the misspelt `typed` (edit
+/// distance with transpositions, at most a third of the length; or the only name `typed` begins),
+/// else " (" + fallback + ")" when a fallback is given, else "".
+std::string did_you_mean(std::string_view typed, const std::vector<std::string>& names,
+                         std::string_view fallback = {});
 
 /// Parses `args` against `options` (plus --help). Returns false when --help was printed and
 /// the command should exit 0. Unknown options and bad values throw input_error.
@@ -38,6 +58,9 @@ code code_from(const po::variables_map& values);
 rational rational_option(const po::variables_map& values, const std::string& name);
 std::optional<rational> optional_rational(const po::variables_map& values, const std::string& name);
 
+/// Reads a whole number 0..2^64-1 written in decimal digits only (no sign: "-1" does not wrap).
+std::uint64_t unsigned_option(const po::variables_map& values, const std::string& name);
+
 /// Physical units: --tick-us and --turret-period-us turn ticks into microseconds and degrees.
 struct units {
   std::optional<rational> tick_us;
@@ -56,5 +79,10 @@ std::string exact_text(const exact_real& value);
 
 /// Writes text to stdout; throws on a write error (a closed pipe is not a silent success).
 void print(std::string_view text);
+
+/// Writes `text` to the file `path` given to the option `what` (e.g. "--output"), atomically
+/// (output/atomic_file.hpp: a failed or interrupted write leaves the previous file); "-" means
+/// standard output.
+void write_output_file(const std::string& what, const std::string& path, std::string_view text);
 
 }  // namespace beams::cli

@@ -1,8 +1,6 @@
 // beams-design plot curve|support: SVG pictures of the exact curve and of the joint support.
 #include <fmt/format.h>
 
-#include <fstream>
-
 #include "beams/error.hpp"
 #include "beams/plot.hpp"
 #include "cli/commands.hpp"
@@ -21,16 +19,12 @@ constexpr const char* plot_usage =
 
 void add_output_option(po::options_description& options) {
   options.add_options()("output,o", po::value<std::string>(),
-                        "write the SVG to this file (default: stdout)");
+                        "write the SVG to this file, replaced atomically (default or -: stdout)");
 }
 
 void write_output(const po::variables_map& values, const std::string& svg) {
   if (!values.count("output")) return print(svg);
-  const std::string& path = values["output"].as<std::string>();
-  std::ofstream file(path, std::ios::binary);
-  if (file) file << svg;
-  if (file) file.flush();
-  if (!file) throw std::runtime_error(fmt::format("cannot write --output '{}'", path));
+  write_output_file("--output", values["output"].as<std::string>(), svg);
 }
 
 int run_plot_curve(arguments args) {
@@ -75,7 +69,8 @@ int run_plot_support(arguments args) {
 
 int run_plot(arguments args) {
   if (args.empty())
-    throw input_error(fmt::format("plot: missing picture (curve or support)\n{}", plot_usage));
+    throw hinted_error("plot: missing picture (curve or support)",
+                       "run 'beams-design plot --help' for the pictures and their options");
   const std::string& what = args[0];
   if (what == "--help" || what == "-h") {
     print(plot_usage);
@@ -83,7 +78,9 @@ int run_plot(arguments args) {
   }
   if (what == "curve") return run_plot_curve(args.subspan(1));
   if (what == "support") return run_plot_support(args.subspan(1));
-  throw input_error(fmt::format("plot: unknown picture '{}' (expected curve or support)", what));
+  throw input_error(
+      fmt::format("plot: unknown picture '{}'{}", what,
+                  did_you_mean(what, {"curve", "support"}, "expected curve or support")));
 }
 
 }  // namespace beams::cli

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "beams/error.hpp"
 #include "beams/search/export.hpp"
@@ -60,6 +61,12 @@ int run_search(arguments args) {
                               parse_rational(text.substr(colon + 1), "--window-range")};
     if (settings.window->from > settings.window->to)
       throw input_error(fmt::format("contradictory --window-range '{}': A is above B", text));
+    // The curve engine's own limit, checked here so that the message names this option.
+    constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
+    if (settings.window->to > rational(widest))
+      throw input_error(fmt::format(
+          "invalid --window-range '{}': B is above {} ticks, the widest window supported", text,
+          widest));
   }
   search::search_result result;
   {

@@ -1,7 +1,6 @@
 // beams-design simulate: what a turret of fixed period observes (lattice), and Monte Carlo.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <numeric>
 #include <optional>
 
@@ -324,13 +323,6 @@ std::string sweep_svg(const simulate_request& q, const std::vector<row>& rows,
   return plot_curve_svg(q.c, curve, options);
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  if (file) file << text;
-  if (file) file.flush();
-  if (!file) throw std::runtime_error(fmt::format("cannot write --plot '{}'", path));
-}
-
 }  // namespace
 
 int run_simulate(arguments args) {
@@ -346,7 +338,7 @@ int run_simulate(arguments args) {
       "to", po::value<std::string>(), "sweep: last W in ticks (default longest gap + period)")(
       "step", po::value<std::string>(), "sweep: step of W in ticks (default 1)")(
       "random", po::value<long long>(), "Monte Carlo: N continuous uniform phases")(
-      "seed", po::value<unsigned long long>()->default_value(1), "Monte Carlo: generator seed")(
+      "seed", po::value<std::string>(), "Monte Carlo: generator seed 0..2^64-1 (default 1)")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv")(
       "plot", po::value<std::string>(),
       "sweep: also write an SVG of the exact curve with the simulated points")(
@@ -371,8 +363,14 @@ int run_simulate(arguments args) {
     throw input_error("--turns and --offset need --turret-period T");
   }
   if (values.count("random"))
-    q.random =
-        random_phases{values["random"].as<long long>(), values["seed"].as<unsigned long long>()};
+    q.random = random_phases{values["random"].as<long long>(),
+                             values.count("seed") ? unsigned_option(values, "seed") : 1};
+  else if (values.count("seed"))
+    throw input_error("--seed needs --random N (it seeds the Monte Carlo phases)");
+  if (values.count("title") && !values.count("plot"))
+    throw input_error("--title needs --plot FILE (it titles the picture)");
+  if (values.count("plot") && values["plot"].as<std::string>() == "-")
+    throw input_error("invalid --plot '-': the table goes to standard output; name a file");
   if (!q.lattice && !q.random)
     throw input_error("simulate needs --turret-period T (lattice) or --random N (Monte Carlo)");
 
@@ -416,8 +414,8 @@ int run_simulate(arguments args) {
   if (values.count("plot")) {
     if (!q.sweep) throw input_error("--plot needs a sweep (--from/--to/--step)");
     if (rows.back().window == 0) throw input_error("--plot needs a sweep reaching above W = 0");
-    write_file(
-        values["plot"].as<std::string>(),
+    write_output_file(
+        "--plot", values["plot"].as<std::string>(),
         sweep_svg(q, rows,
                   values.count("title") ? values["title"].as<std::string>() : std::string()));
   }

@@ -44,6 +44,8 @@ int run_table(arguments args) {
     return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(), {output_format::csv, output_format::header});
+  if (!values["prefix"].defaulted() && format != output_format::header)
+    throw input_error("--prefix needs --format header (it names the C identifiers)");
   std::vector<table_code> codes = codes_from(values);
   units u = units_from(values);
 

@@ -61,10 +61,12 @@ std::vector<std::string> split_list(const std::vector<std::string>& tokens) {
 
 ticks parse_ticks(const std::string& text, std::string_view what) {
   rational value = parse_rational(text, what);
-  if (denominator(value) != 1 || value < 1 ||
-      value > rational(std::numeric_limits<ticks>::max() / 2))
-    throw input_error(
-        fmt::format("invalid {} '{}': expected a whole number of ticks >= 1", what, text));
+  constexpr ticks most = std::numeric_limits<ticks>::max() / 2;
+  if (denominator(value) != 1)
+    throw input_error(fmt::format("invalid {} '{}': not a whole number of ticks", what, text));
+  if (value < 1) throw input_error(fmt::format("invalid {} '{}': must be >= 1 tick", what, text));
+  if (value > rational(most))
+    throw input_error(fmt::format("invalid {} '{}': at most {} ticks", what, text, most));
   return static_cast<ticks>(numerator(value));
 }
 
@@ -304,8 +306,16 @@ int run_turret(arguments args) {
     o.windows =
         window_sweep{rational_option(values, "window-from"), rational_option(values, "window-to"),
                      optional_rational(values, "window-step").value_or(rational(1))};
+    if (o.windows->to <= 0)
+      throw input_error(
+          fmt::format("invalid --window-to '{}': must be > 0 (a window of width 0 detects nothing)",
+                      values["window-to"].as<std::string>()));
   }
   o.threshold = rational_option(values, "threshold");
+  if (o.threshold <= -1)
+    throw input_error(fmt::format(
+        "invalid --threshold '{}': must be > -1 (the excess is at least -1, nothing could pass)",
+        values["threshold"].as<std::string>()));
   const std::string metric = values["metric"].as<std::string>();
   if (metric == "variance")
     o.metric = turret_metric::variance;
@@ -315,6 +325,8 @@ int run_turret(arguments args) {
     throw input_error(fmt::format("invalid --metric '{}': expected variance|mse", metric));
   const long long top = values["top"].as<long long>();
   if (top < 0) throw input_error(fmt::format("invalid --top '{}': must be >= 0", top));
+  if (!values["top"].defaulted() && format == output_format::csv)
+    throw input_error("--top has no effect with --format csv (every period is a row): drop it");
   const long long threads = values["threads"].as<long long>();
   if (threads < 0 || threads > 1024)
     throw input_error(fmt::format("invalid --threads '{}': expected 0..1024", threads));
