@@ -27,18 +27,15 @@ namespace beams {
 
 namespace {
 
-/// An integer that must fit comfortably in 128 bits for the exact fast arithmetic.
-int128 to_int128(const big_int& value, std::string_view what) {
-  if (msb(abs(value == 0 ? big_int(1) : value)) > 100)
-    throw overflow_error(fmt::format("{} is too large for exact simulation", what));
-  big_int magnitude = abs(value);
-  unsigned __int128 m = static_cast<std::uint64_t>(magnitude >> 64);
-  m = (m << 64) | static_cast<std::uint64_t>(magnitude & big_int(~std::uint64_t(0)));
-  return value < 0 ? -static_cast<int128>(m) : static_cast<int128>(m);
+/// An integer the caller knows to lie in [0, 2P), as ticks.
+template <class Int>
+ticks narrow(const Int& value) {
+  return static_cast<ticks>(value);
 }
 
-int128 floor_div(int128 a, int128 d) {
-  int128 q = a / d;
+template <class Int>
+Int floor_div(const Int& a, const Int& d) {
+  Int q = a / d;
   if (a % d != 0 && (a < 0) != (d < 0)) --q;
   return q;
 }
@@ -52,23 +49,27 @@ class tick_code {
       starts_.push_back(t);
       durations_.push_back(r.duration);
       on_.push_back(r.on);
-      t += r.duration;
+      t += r.duration;  // <= period <= max_period_ticks
     }
   }
 
+  template <class Int>
   struct located {
     bool on;
-    int128 start, end;  // absolute ticks of the run holding the tick
+    Int start, end;  // absolute ticks of the run holding the tick
   };
 
-  /// The run holding tick [t, t + 1).
-  located locate(int128 t) const {
-    int128 shifted = t - origin_;
-    ticks phase = static_cast<ticks>(shifted - floor_div(shifted, period_) * period_);
+  /// The run holding tick [t, t + 1). Int is ticks, int128 or big_int; the result's
+  /// magnitudes are below |t| + 2 P, which the caller bounds.
+  template <class Int>
+  located<Int> locate(const Int& t) const {
+    const Int shifted = t - Int(origin_);
+    const ticks phase = narrow(Int(shifted - floor_div(shifted, Int(period_)) * Int(period_)));
     auto it = std::upper_bound(starts_.begin(), starts_.end(), phase);
     std::size_t k = static_cast<std::size_t>(it - starts_.begin()) - 1;
-    int128 start = t - (phase - starts_[k]);
-    return {static_cast<bool>(on_[k]), start, start + durations_[k]};
+    Int start = t - Int(phase - starts_[k]);  // phase - starts_[k] in [0, P)
+    Int end = start + Int(durations_[k]);
+    return {static_cast<bool>(on_[k]), std::move(start), std::move(end)};
   }
 
   ticks period() const { return period_; }
@@ -80,32 +81,30 @@ class tick_code {
 };
 
 /// One observation in units of 1/D tick: phase tau_u = tau D, window w_u = W D (both >= 0).
+template <class Int>
 struct scaled_observation {
   bool detected;
-  int128 entering, leaving;  // er D and ef D
+  Int entering, leaving;  // er D and ef D
 };
 
-scaled_observation observe_scaled(const tick_code& tc, int128 tau_u, int128 w_u, int128 d) {
-  tick_code::located first = tc.locate(floor_div(tau_u, d));
-  int128 entering = first.on ? 0 : first.end * d - tau_u;
-  if (entering >= w_u) return {false, 0, 0};  // no ON time of positive length inside
-  int128 end_u = tau_u + w_u;
-  tick_code::located last = tc.locate(floor_div(end_u - 1, d));  // the tick just before the end
-  int128 leaving = last.on ? 0 : -(end_u - last.start * d);
-  return {true, entering, leaving};
+/// Int is int128 only where the caller has proven (2 P + W + 1) D < 2^126 (so every product
+/// below stays under 2^127); otherwise big_int, which cannot overflow.
+template <class Int>
+scaled_observation<Int> observe_scaled(const tick_code& tc, const Int& tau_u, const Int& w_u,
+                                       const Int& d) {
+  auto first = tc.locate(floor_div(tau_u, d));
+  // first.end < tau + 2P: first.end * d < (tau + 2P) D, bounded by the caller.
+  Int entering = first.on ? Int(0) : Int(first.end * d - tau_u);
+  if (entering >= w_u) return {false, Int(0), Int(0)};  // no ON time of positive length inside
+  const Int end_u = tau_u + w_u;                        // (tau + W) D, bounded by the caller
+  auto last = tc.locate(floor_div(Int(end_u - 1), d));  // the tick just before the end
+  Int leaving = last.on ? Int(0) : Int(last.start * d - end_u);  // last.start * d <= end_u
+  return {true, std::move(entering), std::move(leaving)};
 }
 
-/// A window width as numerator / denominator in 128 bits.
-struct scaled_window {
-  int128 num, den;
-};
-
-scaled_window scale_window(const rational& window) {
+void check_window(const rational& window) {
   if (window < 0)
     throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
-  std::string text = to_string(window);
-  return {to_int128(numerator(window), fmt::format("window '{}'", text)),
-          to_int128(denominator(window), fmt::format("window '{}'", text))};
 }
 
 void check_lattice(const code& c, const turret_lattice& lattice) {
@@ -120,19 +119,70 @@ void check_lattice(const code& c, const turret_lattice& lattice) {
         fmt::format("invalid --turns '{}': expected 1..{}", *lattice.turns, max_turns));
 }
 
-/// Exact sums over a set of turns, in units of 1/(2 den) tick for x = 2 den e.
+/// A window W = whole + frac / den (0 <= frac < den) as the lattice sees it. With an integer
+/// phase tau, every edge and tau are whole ticks, so er is a whole number of ticks and ef is
+/// whole too, minus frac / den when the window ends inside an OFF tick. The observation
+/// depends on W only through (tau + W) mod P and whether W >= P (then every window
+/// detects: er <= longest gap < P), so `whole` keeps floor(W) below P and is P + floor(W) mod P
+/// above: no product ever involves the size of W or of its denominator.
+struct lattice_window {
+  big_int den, frac;
+  ticks whole = 0;  ///< < 2P
+  bool fractional = false;
+};
+
+lattice_window split_window(const rational& window, ticks period) {
+  lattice_window w;
+  w.den = denominator(window);
+  const big_int whole = numerator(window) / w.den;  // W >= 0: truncation is the floor
+  w.frac = numerator(window) - whole * w.den;
+  w.fractional = w.frac != 0;
+  w.whole = whole < period ? narrow(whole) : period + narrow(big_int(whole % period));
+  return w;
+}
+
+/// One turn at integer phase tau: detected, and x = 2 den e = den a - frac b, with a a whole
+/// number of ticks (|a| <= longest gap < P) and b = 1 when the window ends inside an OFF tick.
+struct lattice_turn {
+  bool detected = false;
+  ticks a = 0;
+  bool b = false;
+};
+
+lattice_turn observe_lattice(const tick_code& tc, ticks tau, const lattice_window& w) {
+  // tau < P and whole < 2P, so every position below is under 3P <= 3 * 10^8: int64 suffices.
+  const auto first = tc.locate(tau);
+  const ticks er = first.on ? 0 : first.end - tau;                  // in [0, longest gap]
+  if (er > w.whole || (er == w.whole && !w.fractional)) return {};  // er >= W: nothing seen
+  const ticks end = tau + w.whole;                            // the window ends at end + frac / den
+  const auto last = tc.locate(w.fractional ? end : end - 1);  // the tick holding the end
+  if (last.on) return {true, er, false};
+  // ef = last.start - (end + frac / den); end - last.start is in [0, longest gap].
+  return {true, er - (end - last.start), w.fractional};
+}
+
+/// Exact sums over a set of turns of the parts of x = den a - frac b: n, sum a, sum a^2,
+/// sum a b, sum b. Per turn |a| < P <= 2^27 and at most max(P, max_turns) <= 2^27 turns are
+/// summed, so |sum a|, |sum a b| < 2^54 and sum a^2 < 2^81: int64 and int128 never overflow.
 struct turn_sums {
-  std::int64_t count = 0;
-  int128 sum = 0, sum_squares = 0;
-  void add(int128 x) {
+  std::int64_t count = 0, sum_a = 0, sum_ab = 0, sum_b = 0;
+  int128 sum_a2 = 0;
+  void add(const lattice_turn& t) {
     ++count;
-    sum = checked_add(sum, x);
-    sum_squares = checked_add(sum_squares, checked_mul(x, x));
+    sum_a += t.a;
+    sum_a2 += int128(t.a) * t.a;  // < 2^54
+    if (t.b) {
+      sum_ab += t.a;
+      ++sum_b;
+    }
   }
+  /// `times` copies of `other`: checked, as the bound above covers only the product's result.
   void add(const turn_sums& other, std::int64_t times) {
     count = checked_add(count, checked_mul(other.count, times));
-    sum = checked_add(sum, checked_mul(other.sum, int128(times)));
-    sum_squares = checked_add(sum_squares, checked_mul(other.sum_squares, int128(times)));
+    sum_a = checked_add(sum_a, checked_mul(other.sum_a, times));
+    sum_ab = checked_add(sum_ab, checked_mul(other.sum_ab, times));
+    sum_b = checked_add(sum_b, checked_mul(other.sum_b, times));
+    sum_a2 = checked_add(sum_a2, checked_mul(other.sum_a2, int128(times)));
   }
 };
 
@@ -162,8 +212,9 @@ std::vector<std::optional<rational>> stationary_values(const code& c,
 lattice_statistics lattice_at(const code& c, const tick_code& tc, const turret_lattice& lattice,
                               const rational& window, const std::optional<rational>& stationary,
                               const rational& bound) {
-  scaled_window w = scale_window(window);
+  check_window(window);
   const ticks period = c.period();
+  const lattice_window w = split_window(window, period);
   const std::int64_t cycle = full_cycle_turns(period, lattice.turret_period);
   const std::int64_t turns = lattice.turns.value_or(cycle);
   const std::int64_t passes = std::min(turns, cycle);
@@ -174,9 +225,9 @@ lattice_statistics lattice_at(const code& c, const tick_code& tc, const turret_l
   ticks tau = lattice.offset;
   for (std::int64_t k = 0; k < passes; ++k) {
     if (k == rest) partial = all;
-    scaled_observation o = observe_scaled(tc, int128(tau) * w.den, w.num, w.den);
-    if (o.detected) all.add(o.entering + o.leaving);
-    tau += step;
+    const lattice_turn t = observe_lattice(tc, tau, w);
+    if (t.detected) all.add(t);
+    tau += step;  // tau, step < P: no overflow
     if (tau >= period) tau -= period;
   }
   turn_sums total;
@@ -195,47 +246,95 @@ lattice_statistics lattice_at(const code& c, const tick_code& tc, const turret_l
   s.bound = bound;
   s.stationary = stationary;
   if (total.count == 0) return s;
-  // x = 2 den e: mean e = sum / (2 den n), E[e^2] = sum_squares / (4 den^2 n).
-  const big_int n = total.count, den = to_big_int(w.den);
-  s.bias = rational(to_big_int(total.sum), 2 * den * n);
-  s.mean_square = rational(to_big_int(total.sum_squares), 4 * den * den * n);
+  // With x = den a - frac b (b^2 = b): sum x = den sum a - frac sum b and
+  // sum x^2 = den^2 sum a^2 - 2 den frac sum a b + frac^2 sum b, in big integers.
+  // mean e = sum x / (2 den n), E[e^2] = sum x^2 / (4 den^2 n).
+  const big_int n = total.count;
+  const big_int sum_a = total.sum_a, sum_ab = total.sum_ab, sum_b = total.sum_b;
+  const big_int sum_x = w.den * sum_a - w.frac * sum_b;
+  const big_int sum_x2 = w.den * w.den * to_big_int(total.sum_a2) - 2 * w.den * w.frac * sum_ab +
+                         w.frac * w.frac * sum_b;
+  s.bias = rational(sum_x, 2 * w.den * n);
+  s.mean_square = rational(sum_x2, 4 * w.den * w.den * n);
   s.variance = s.mean_square - s.bias * s.bias;
   if (bound > 0) s.ratio_to_bound = s.variance / bound;
   if (stationary && *stationary > 0) s.ratio_to_stationary = s.variance / *stationary;
   return s;
 }
 
-/// Sums of x^k for k = 1..4 over the samples, exact (checked: overflow throws).
+/// A big integer known to be below 2^126 in magnitude, as int128.
+int128 to_int128(const big_int& value) {
+  assert(msb(abs(value == 0 ? big_int(1) : value)) < 126);
+  const big_int magnitude = abs(value);
+  unsigned __int128 m = static_cast<std::uint64_t>(magnitude >> 64);
+  m = (m << 64) | static_cast<std::uint64_t>(magnitude & big_int(~std::uint64_t(0)));
+  return value < 0 ? -static_cast<int128>(m) : static_cast<int128>(m);
+}
+
+/// Sums of x^k for k = 1..4 over the detected samples (x = 2 d e), exact.
+struct moment_sums {
+  std::int64_t detections = 0;
+  big_int s1, s2, s3, s4;
+};
+
+/// The Monte Carlo loop. Pos holds positions in units of 1/d tick and Sum the power sums;
+/// the caller picks the 128- and 512-bit types only where it has proven they cannot overflow,
+/// big_int elsewhere.
+template <class Pos, class Sum>
+moment_sums sample_moments(const tick_code& tc, const random_phases& phases, const Pos& den,
+                           const Pos& w_u, const Pos& d) {
+  // P <= 10^8 < 2^27, so P 2^32 < 2^59 fits in 64 bits.
+  const std::uint64_t phase_count = static_cast<std::uint64_t>(tc.period()) << random_phase_bits;
+  random_generator rng(phases.seed);
+  moment_sums out;
+  Sum s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+  for (std::int64_t i = 0; i < phases.samples; ++i) {
+    const Pos tau_u = Pos(rng.below(phase_count)) * den;  // < P d, bounded by the caller
+    const auto o = observe_scaled(tc, tau_u, w_u, d);
+    if (!o.detected) continue;
+    ++out.detections;
+    const Sum x = Sum(Pos(o.entering + o.leaving));  // |x| <= longest gap * d
+    const Sum x2 = x * x;
+    s1 += x;
+    s2 += x2;
+    s3 += x2 * x;
+    s4 += x2 * x2;
+  }
+  out.s1 = s1.template convert_to<big_int>();
+  out.s2 = s2.template convert_to<big_int>();
+  out.s3 = s3.template convert_to<big_int>();
+  out.s4 = s4.template convert_to<big_int>();
+  return out;
+}
+
+/// Power sums in 512 bits (checked anyway: an overflow would throw, never wrap).
 using wide_int = boost::multiprecision::checked_int512_t;
 
 random_statistics random_at(const code& c, const tick_code& tc, const random_phases& phases,
                             const rational& window, const std::optional<rational>& stationary,
                             const rational& bound) {
-  scaled_window w = scale_window(window);
-  const int128 grid = int128(1) << random_phase_bits;
-  const int128 d = checked_mul(w.den, grid);  // positions in units of 1/(den 2^32) tick
-  const int128 w_u = checked_mul(w.num, grid);
-  const std::uint64_t phase_count = static_cast<std::uint64_t>(c.period()) << random_phase_bits;
-  random_generator rng(phases.seed);
-  std::int64_t detections = 0;
-  wide_int s1 = 0, s2 = 0, s3 = 0, s4 = 0;
-  try {
-    for (std::int64_t i = 0; i < phases.samples; ++i) {
-      int128 tau_u = checked_mul(int128(rng.below(phase_count)), w.den);
-      scaled_observation o = observe_scaled(tc, tau_u, w_u, d);
-      if (!o.detected) continue;
-      ++detections;
-      const wide_int x = o.entering + o.leaving;  // 2 d e
-      wide_int x2 = x * x;
-      s1 += x;
-      s2 += x2;
-      s3 += x2 * x;
-      s4 += x2 * x2;
-    }
-  } catch (const std::overflow_error&) {
-    throw overflow_error(fmt::format(
-        "window '{}': Monte Carlo sums overflow (denominator too large)", to_string(window)));
+  check_window(window);
+  // Positions in units of 1/d tick, d = den 2^32: phases are k / 2^32 ticks, W = num / den.
+  const big_int den = denominator(window);
+  const big_int d = den << random_phase_bits;
+  const big_int w_u = numerator(window) << random_phase_bits;
+  // observe_scaled's largest magnitudes are below (2P + W + 1) d; the power sums below
+  // N (G d)^4 (G the longest gap). Each fast type is used only under its bound.
+  const big_int ceil_w = (numerator(window) + den - 1) / den;
+  const bool fast_positions = msb((2 * big_int(c.period()) + ceil_w + 2) * d) < 125;
+  const big_int x_max = big_int(std::max<ticks>(c.longest_gap(), 1)) * d;
+  const bool fast_sums = msb(big_int(phases.samples) * x_max * x_max * x_max * x_max) < 509;
+  moment_sums m;
+  if (fast_positions) {
+    const int128 den_f = to_int128(den), w_f = to_int128(w_u), d_f = to_int128(d);
+    m = fast_sums ? sample_moments<int128, wide_int>(tc, phases, den_f, w_f, d_f)
+                  : sample_moments<int128, big_int>(tc, phases, den_f, w_f, d_f);
+  } else {
+    m = fast_sums ? sample_moments<big_int, wide_int>(tc, phases, den, w_u, d)
+                  : sample_moments<big_int, big_int>(tc, phases, den, w_u, d);
   }
+  const std::int64_t detections = m.detections;
+  const big_int &s1 = m.s1, &s2 = m.s2, &s3 = m.s3, &s4 = m.s4;
 
   random_statistics s;
   s.window = window;
@@ -247,10 +346,9 @@ random_statistics random_at(const code& c, const tick_code& tc, const random_pha
   s.p_detect = static_cast<double>(detections) / static_cast<double>(phases.samples);
   if (detections == 0) return s;
   const big_int n = detections;
-  const big_int scale = 2 * to_big_int(d);  // e = x / scale
-  const rational m1(s1.convert_to<big_int>(), n);
-  const rational r2(s2.convert_to<big_int>(), n), r3(s3.convert_to<big_int>(), n),
-      r4(s4.convert_to<big_int>(), n);
+  const big_int scale = 2 * d;  // e = x / scale
+  const rational m1(s1, n);
+  const rational r2(s2, n), r3(s3, n), r4(s4, n);
   const rational m2 = r2 - m1 * m1;  // biased central
   const rational m4 = r4 - 4 * m1 * r3 + 6 * m1 * m1 * r2 - 3 * m1 * m1 * m1 * m1;  // central
   const rational scale2 = rational(scale * scale);
@@ -286,22 +384,18 @@ void check_random(const random_phases& phases) {
 }  // namespace
 
 observation observe(const code& c, const rational& tau, const rational& window) {
-  if (window < 0)
-    throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
-  big_int den = boost::multiprecision::lcm(denominator(tau), denominator(window));
+  check_window(window);
+  // One observation: big integers throughout, so no size of tau or W can overflow.
+  const big_int den = boost::multiprecision::lcm(denominator(tau), denominator(window));
   const rational period(c.period());
-  rational phase = tau - rational(floor(tau / period)) * period;
-  int128 d = to_int128(den, "phase and window denominator");
-  int128 tau_u =
-      to_int128(numerator(phase * rational(den)), fmt::format("phase '{}'", to_string(tau)));
-  int128 w_u =
-      to_int128(numerator(window * rational(den)), fmt::format("window '{}'", to_string(window)));
-  scaled_observation o = observe_scaled(tick_code(c), tau_u, w_u, d);
+  const rational phase = tau - rational(floor(tau / period)) * period;
+  const big_int tau_u = numerator(phase * rational(den)), w_u = numerator(window * rational(den));
+  const auto o = observe_scaled(tick_code(c), tau_u, w_u, den);
   observation result;
   result.detected = o.detected;
   if (o.detected) {
-    result.entering_error = rational(to_big_int(o.entering), den);
-    result.leaving_error = rational(to_big_int(o.leaving), den);
+    result.entering_error = rational(o.entering, den);
+    result.leaving_error = rational(o.leaving, den);
   }
   return result;
 }
@@ -335,7 +429,7 @@ std::vector<rational> sweep_windows(const window_sweep& sweep, std::string_view 
 lattice_statistics simulate_lattice(const code& c, const turret_lattice& lattice,
                                     const rational& window) {
   check_lattice(c, lattice);
-  scale_window(window);
+  check_window(window);
   return lattice_at(c, tick_code(c), lattice, window, stationary_values(c, {window})[0],
                     variance_bound(c));
 }
@@ -372,7 +466,7 @@ std::vector<lattice_statistics> simulate_lattice(const code& c, const turret_lat
 random_statistics simulate_random(const code& c, const random_phases& phases,
                                   const rational& window) {
   check_random(phases);
-  scale_window(window);
+  check_window(window);
   return random_at(c, tick_code(c), phases, window, stationary_values(c, {window})[0],
                    variance_bound(c));
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -88,6 +89,37 @@ direct_stats direct_lattice(const std::vector<bool>& ticks, long turret_period, 
     s.variance = sum2 / s.detections - s.bias * s.bias;
   }
   return s;
+}
+
+/// The receiver by hand at any rational phase: the ticks the window [tau, tau + W] overlaps
+/// with positive length, walked one by one (shares nothing with src/).
+direct_turn direct_observe_at(const std::vector<bool>& ticks, const rational& tau,
+                              const rational& w) {
+  const long p = static_cast<long>(ticks.size());
+  const rational end = tau + w;
+  direct_turn out;
+  bool seen = false;
+  rational first_instant, last_instant;
+  for (long t = static_cast<long>(beams::floor(tau)); rational(t) < end; ++t) {
+    if (!ticks[static_cast<std::size_t>(((t % p) + p) % p)]) continue;
+    const rational lo = std::max(rational(t), tau), hi = std::min(rational(t + 1), end);
+    if (!(lo < hi)) continue;
+    if (!seen) first_instant = lo;
+    seen = true;
+    last_instant = hi;
+  }
+  if (!seen) return out;
+  out.detected = true;
+  out.er = first_instant - tau;
+  out.ef = last_instant - end;
+  return out;
+}
+
+/// A random big integer with exactly `bits` bits.
+beams::big_int random_big(std::mt19937_64& rng, unsigned bits) {
+  beams::big_int v = 1;
+  for (unsigned k = 1; k < bits; ++k) v = 2 * v + static_cast<int>(rng() & 1);
+  return v;
 }
 
 using outcome = beams::testing::cli_outcome;
@@ -172,6 +204,114 @@ TEST_SUITE("simulation") {
             }
           }
         }
+      }
+    }
+  }
+
+  TEST_CASE("issue 7: a window inside an ON run is detected whatever its denominator") {
+    // The reproduction: 0^50 1^50 with 10^6-tick symbols, phase 9 * 10^7 in the ON half,
+    // W = 1 / (2 * 10^30 + 1). 128-bit products tau * den wrapped and printed 0 detections.
+    const std::string bits = std::string(50, '0') + std::string(50, '1');
+    const code c = code::from_bits(bits, 1'000'000, 1'000'000);
+    const rational w(beams::big_int(1), beams::big_int("2000000000000000000000000000001"));
+    beams::lattice_statistics s =
+        beams::simulate_lattice(c, beams::turret_lattice{1, 90'000'000, 1}, w);
+    CHECK(s.detections == 1);
+    CHECK(s.bias == 0);
+    CHECK(s.variance == 0);
+    beams::observation o = beams::observe(c, 90'000'000, w);
+    CHECK(o.detected);
+    CHECK(o.entering_error == 0);
+    CHECK(o.leaving_error == 0);
+    const outcome r =
+        run_cli({"simulate", "--code", bits, "--t1", "1000000", "--t0", "1000000",
+                 "--turret-period", "1", "--turns", "1", "--offset", "90000000", "--window",
+                 "1/2000000000000000000000000000001", "--format", "json"});
+    REQUIRE(r.status == 0);
+    CHECK(beams::json::parse(r.out).at("detections").number_text() == "1");
+  }
+
+  TEST_CASE("the lattice is exact for window denominators far beyond 128 bits") {
+    // Differential test against the tick walker, with denominators across 2^60..2^140 (the
+    // old engine was wrong from about 1.7e30 on) and integer parts up to three periods.
+    std::mt19937_64 rng(7);
+    for (int trial = 0; trial < 120; ++trial) {
+      std::string bits;
+      const int length = 2 + static_cast<int>(rng() % 10);
+      for (int k = 0; k < length; ++k) bits += (rng() % 3 == 0) ? '0' : '1';
+      if (bits.find('1') == std::string::npos) bits[0] = '1';
+      const long t1 = 1 + static_cast<long>(rng() % 40), t0 = 1 + static_cast<long>(rng() % 40);
+      const code c = code::from_bits(bits, t1, t0);
+      const std::vector<bool> ticks = expand(bits, t1, t0);
+      const long p = static_cast<long>(ticks.size());
+      const beams::big_int den = random_big(rng, 60 + static_cast<unsigned>(rng() % 81));
+      const beams::big_int whole = static_cast<long>(rng() % static_cast<unsigned long>(3 * p + 2));
+      const beams::big_int frac = trial % 5 == 0 ? beams::big_int(0) : random_big(rng, 40) % den;
+      const rational w(whole * den + frac, den);
+      const long turret_period = 1 + static_cast<long>(rng() % 50);
+      const long offset = static_cast<long>(rng() % static_cast<unsigned long>(p));
+      const long turns = 1 + static_cast<long>(rng() % 6);
+      CAPTURE(bits);
+      CAPTURE(t1);
+      CAPTURE(t0);
+      CAPTURE(beams::to_string(w));
+      CAPTURE(turret_period);
+      CAPTURE(offset);
+      const beams::lattice_statistics got =
+          beams::simulate_lattice(c, beams::turret_lattice{turret_period, offset, turns}, w);
+      const direct_stats want = direct_lattice(ticks, turret_period, offset, turns, w);
+      CHECK(got.detections == want.detections);
+      if (want.detections > 0) {
+        CHECK(got.bias == want.bias);
+        CHECK(got.variance == want.variance);
+      }
+      // One observation at a rational phase with a huge denominator too.
+      const rational tau(random_big(rng, 30) % (beams::big_int(p) * den), den);
+      const beams::observation o = beams::observe(c, tau, w);
+      const direct_turn d = direct_observe_at(ticks, tau, w);
+      CHECK(o.detected == d.detected);
+      if (d.detected) {
+        CHECK(o.entering_error == d.er);
+        CHECK(o.leaving_error == d.ef);
+      }
+    }
+  }
+
+  TEST_CASE("Monte Carlo with huge window denominators matches the same draws observed by hand") {
+    // The phases are k / 2^32 with k from the documented generator, so the test draws them
+    // itself and observes each with the tick walker; detections and moments must agree.
+    std::mt19937_64 rng(11);
+    for (int trial = 0; trial < 12; ++trial) {
+      const std::string bits = trial % 2 ? "1101110" : "1011";
+      const long t1 = 3, t0 = 2 + trial % 3;
+      const code c = code::from_bits(bits, t1, t0);
+      const std::vector<bool> ticks = expand(bits, t1, t0);
+      const long p = static_cast<long>(ticks.size());
+      const beams::big_int den = random_big(rng, 40 + static_cast<unsigned>(trial * 12));
+      const rational w(beams::big_int(static_cast<long>(rng() % 8)) * den + random_big(rng, 20),
+                       den);
+      const beams::random_phases phases{60, static_cast<std::uint64_t>(trial)};
+      CAPTURE(beams::to_string(w));
+      const beams::random_statistics got = beams::simulate_random(c, phases, w);
+      beams::random_generator draws(phases.seed);
+      long detections = 0;
+      rational sum = 0, sum2 = 0;
+      for (long i = 0; i < phases.samples; ++i) {
+        const rational tau(beams::big_int(draws.below(static_cast<std::uint64_t>(p) << 32)),
+                           beams::big_int(1) << 32);
+        const direct_turn t = direct_observe_at(ticks, tau, w);
+        if (!t.detected) continue;
+        ++detections;
+        const rational e = (t.er + t.ef) / 2;
+        sum += e;
+        sum2 += e * e;
+      }
+      CHECK(got.detections == detections);
+      if (detections > 1) {
+        const rational mean = sum / detections;
+        const rational variance = (sum2 - detections * mean * mean) / (detections - 1);
+        CHECK(got.bias == doctest::Approx(beams::to_double(mean)).epsilon(1e-12));
+        CHECK(got.variance == doctest::Approx(beams::to_double(variance)).epsilon(1e-9));
       }
     }
   }
