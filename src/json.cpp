@@ -218,7 +218,18 @@ class parser {
     if (consume("null")) return json();
     return parse_number();
   }
+  /// Counts one level of nesting for the lifetime of a container being parsed.
+  struct nesting {
+    explicit nesting(parser& p) : p_(p) {
+      if (++p_.depth_ > json::max_parse_depth)
+        throw std::runtime_error(fmt::format("json: nesting deeper than {} levels at offset {}",
+                                             json::max_parse_depth, p_.pos_));
+    }
+    ~nesting() { --p_.depth_; }
+    parser& p_;
+  };
   json parse_object() {
+    const nesting level(*this);
     ++pos_;
     json result = json::make_object();
     skip_space();
@@ -236,6 +247,7 @@ class parser {
     }
   }
   json parse_array() {
+    const nesting level(*this);
     ++pos_;
     json result = json::make_array();
     skip_space();
@@ -335,6 +347,7 @@ class parser {
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  int depth_ = 0;  // arrays and objects open around pos_
 };
 
 }  // namespace

@@ -136,4 +136,24 @@ TEST_SUITE("json") {
     }
   }
 
+  TEST_CASE("deep nesting is refused with a clear error instead of exhausting the stack") {
+    // 100,000 nested '[' overflowed the stack of the recursive parser (issue 7).
+    const std::string deep(100'000, '[');
+    try {
+      json::parse(deep);
+      FAIL("parsed 100,000 nested arrays");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()).find("nesting deeper than 256 levels") != std::string::npos);
+    }
+    CHECK_THROWS_AS(json::parse(std::string(257, '{')), std::runtime_error);
+    // The limit itself is accepted, arrays and objects alike.
+    const int n = json::max_parse_depth;
+    const std::string arrays = std::string(n, '[') + std::string(n, ']');
+    CHECK(json::parse(arrays).dump(-1) == arrays);
+    std::string objects;
+    for (int k = 0; k < n - 1; ++k) objects += "{\"a\":";
+    objects += "{}" + std::string(n - 1, '}');
+    CHECK(json::parse(objects).dump(-1) == objects);
+    CHECK_THROWS_AS(json::parse("[" + objects + "]"), std::runtime_error);
+  }
 }  // TEST_SUITE

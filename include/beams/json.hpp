@@ -68,7 +68,11 @@ class json {
 
   /// Pretty-printed with two-space indentation (indent < 0: one line).
   std::string dump(int indent = 2) const;
-  /// Strict RFC 8259 parser. Throws std::runtime_error naming the offset on bad text.
+  /// Deepest nesting of arrays and objects json::parse accepts (the parser recurses, so a
+  /// deeper document would exhaust the stack; no document this tool writes comes close).
+  static constexpr int max_parse_depth = 256;
+  /// Strict RFC 8259 parser. Throws std::runtime_error naming the offset on bad text, and
+  /// on nesting deeper than max_parse_depth.
   static json parse(std::string_view text);
 
  private:
