@@ -69,6 +69,7 @@ std::vector<shape_point> bump_points(ticks gi, ticks gj) {
   std::sort(cuts.begin(), cuts.end());
   const cubic c_var{{0, 1, 0, 0}}, gi_const{{gi, 0, 0, 0}};
   // F(s, c) = 6 * antiderivative in s of (g_i - s)(s + c) = 6 g_i c s + 3 (g_i - c) s^2 - 2 s^3.
+  // gi <= 10^8, so 6 gi fits in ticks; the cubic arithmetic itself is checked.
   auto antiderivative = [&](const cubic& s) {
     return int128(6 * gi) * (c_var * s) + 3 * ((gi_const - c_var) * s * s) - 2 * (s * s * s);
   };
@@ -161,8 +162,24 @@ class sweep {
   raw_piece acc_;
 };
 
+/// Refuses, before any work, a curve that would combine more than max_curve_gap_pairs gap
+/// pairs: pair (i, j) has a copy for each period its bump meets [lo, hi), at most
+/// (hi - lo + g_i + g_j) / P + 1 <= (hi - lo) / P + 3 of them.
+void check_curve_size(const code& c, ticks lo, ticks hi) {
+  // gaps <= P / 2 <= 5 * 10^7 and (hi - lo) / P + 3 <= max_curve_periods + 4: the product
+  // is below 2.5 * 10^15 * 1004 < 2^62.
+  const std::int64_t gaps = static_cast<std::int64_t>(c.gaps().size());
+  const std::int64_t copies = (hi - lo) / c.period() + 3;
+  if (gaps > 0 && gaps * gaps > max_curve_gap_pairs / copies)
+    throw input_error(fmt::format(
+        "code of {} runs with {} gaps is too long for an exact curve over {} period(s): "
+        "{} gap pairs x {} copies, at most {} allowed (cost grows as gaps^2)",
+        c.runs().size(), gaps, copies - 2, gaps * gaps, copies, max_curve_gap_pairs));
+}
+
 /// The curve's polynomial pieces covering [lo, hi), lo < hi.
 std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
+  check_curve_size(c, lo, hi);
   const ticks period = c.period();
   const auto& gaps = c.gaps();
 
@@ -193,6 +210,8 @@ std::vector<raw_piece> build_pieces(const code& c, ticks lo, ticks hi) {
         shapes.push_back({gi, gj, cached_bump_points(gi, gj), {}});
         shape = shapes.end() - 1;
       }
+      // Gap starts lie in [0, P) and lo <= to < 2^61 (checked by the caller), so every tick
+      // position below (first + k P, d - gi, d + c) stays below 2^62.
       const ticks first = ((gaps[j].start - gaps[i].start) % period + period) % period;
       const bool same_gap = i % block_gaps == j % block_gaps;
       ticks k = std::max<ticks>(i == j ? 1 : 0, floor_div(lo - gj - first, period) + 1);
@@ -370,7 +389,8 @@ curve_extreme find_worst(const std::vector<raw_piece>& pieces, const rational& f
     const cubic& n = p.num6;
     if (p.den1 == 0) {
       if (n.c[3] != 0) {
-        int128 disc = checked_sub(checked_mul(n.c[2], n.c[2]), checked_mul(3 * n.c[3], n.c[1]));
+        int128 disc = checked_sub(checked_mul(n.c[2], n.c[2]),
+                                  checked_mul(checked_mul(int128(3), n.c[3]), n.c[1]));
         if (disc > 0) {
           long double r =
               (-static_cast<long double>(n.c[2]) - std::sqrt(static_cast<long double>(disc))) /

@@ -583,4 +583,28 @@ TEST_SUITE("curve") {
     CHECK_THROWS_WITH(compute_curve(c, huge, huge + 1), doctest::Contains("90000000000000000001"));
   }
 
+  TEST_CASE("a code with too many gaps for an exact curve is refused before any work") {
+    // Issue 7: a 20,000-bit code took 57 s and 2.1 GB, 40,000 bits ran out of memory. The
+    // cost is G^2 (K + 2) gap pairs; 2 * 10^4 gaps over one period is 1.2 * 10^9 of them.
+    std::string bits;
+    for (int k = 0; k < 20'000; ++k) bits += "10";
+    const beams::code c = beams::code::from_bits(bits);
+    const beams::window_range r = beams::default_window_range(c);
+    try {
+      beams::compute_curve(c, r.from, r.to);
+      FAIL("the curve of a 40,000-bit code was computed");
+    } catch (const beams::input_error& e) {
+      const std::string m = e.what();
+      CHECK(m.find("20000 gaps") != std::string::npos);
+      CHECK(m.find("at most 2000000") != std::string::npos);
+      CHECK(m.size() < 300);  // the message does not quote the 40,000 bits
+    }
+    CHECK_THROWS_AS(beams::score_code(c), beams::input_error);
+    // Well inside the limit the curve is computed.
+    bits.clear();
+    for (int k = 0; k < 200; ++k) bits += "110";
+    const beams::code ok = beams::code::from_bits(bits);
+    const beams::window_range ok_range = beams::default_window_range(ok);
+    CHECK_NOTHROW(beams::compute_curve(ok, ok_range.from, ok_range.to));
+  }
 }  // TEST_SUITE

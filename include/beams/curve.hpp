@@ -52,8 +52,16 @@ struct variance_curve {
 /// above the longest gap, so longer ranges add nothing).
 inline constexpr int max_curve_periods = 1000;
 
-/// The exact curve of `c` on [from, to]. REQUIRES: 0 <= from <= to and to - from at most
-/// max_curve_periods periods (input_error otherwise). W = 0 itself detects nothing and is
+/// Most gap pairs (bump copies) one exact curve may combine: G^2 (K + 2) for a code with G
+/// gaps over a range of K periods. Cost grows with this count (about 16 bytes and a few
+/// operations each: a 20,000-bit code over one period needed 57 s and 2.1 GB), so a larger
+/// request is refused up front (input_error) instead of running out of memory. Over one
+/// period this allows about 800 gaps.
+inline constexpr std::int64_t max_curve_gap_pairs = 2'000'000;
+
+/// The exact curve of `c` on [from, to]. REQUIRES: 0 <= from <= to, to - from at most
+/// max_curve_periods periods, and at most max_curve_gap_pairs gap pairs (input_error
+/// otherwise). W = 0 itself detects nothing and is
 /// excluded from the worst case.
 variance_curve compute_curve(const code& c, const rational& from, const rational& to);
 

@@ -113,7 +113,12 @@ int run_curve(arguments args) {
       "to", po::value<std::string>(), "end of the W range in ticks (default longest gap + period)")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv");
   po::variables_map values;
-  if (!parse("curve", "--code BITS [--from A] [--to B] [options]", options, args, values)) return 0;
+  const std::string usage = fmt::format(
+      "--code BITS [--from A] [--to B] [options]\n\nsize limit: a code with G gaps over a range "
+      "of K periods needs G^2 (K + 2) <= {} gap pairs\n(about 800 gaps over one period); a longer "
+      "code is refused before any work",
+      max_curve_gap_pairs);
+  if (!parse("curve", usage, options, args, values)) return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
