@@ -89,6 +89,7 @@ if(BEAMS_TESTS)
     tests/rational_test.cpp
     tests/simulation_test.cpp
     tests/table_test.cpp
+    tests/run_control_test.cpp
     tests/turret_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp

@@ -133,7 +133,7 @@ class clique_search {
       });
     };
     if (control_.threads > 0)
-      tbb::task_arena(control_.threads).execute(fill);
+      tbb::task_arena(control_.arena_threads()).execute(fill);
     else
       fill();
     using graph = boost::adjacency_matrix<boost::undirectedS>;

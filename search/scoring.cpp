@@ -46,7 +46,7 @@ std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& cand
   };
   const tbb::blocked_range<std::size_t> all(0, candidates.size(), 16);
   if (control.threads > 0) {
-    tbb::task_arena arena(control.threads);
+    tbb::task_arena arena(control.arena_threads());
     arena.execute([&] { tbb::parallel_for(all, body); });
   } else {
     tbb::parallel_for(all, body);

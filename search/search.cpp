@@ -33,10 +33,22 @@ std::uint64_t usable(int length, const family_query& query, const run_limits& ru
 void check_query(const family_query& query) {
   if (query.ncodes < 1)
     throw input_error(fmt::format("invalid --ncodes {}: at least 1 code", query.ncodes));
+  // A family holds distinct candidates, and a search scores at most max_search_candidates:
+  // this also keeps 2N + 2 and every count below far inside int.
+  if (static_cast<std::uint64_t>(query.ncodes) > max_search_candidates)
+    throw input_error(fmt::format(
+        "invalid --ncodes {}: at most {} codes (a search scores at most that many candidates)",
+        query.ncodes, max_search_candidates));
   if (query.top < 1) throw input_error(fmt::format("invalid --top {}: at least 1 rank", query.top));
+  if (query.top > max_top)
+    throw input_error(fmt::format("invalid --top {}: at most {} ranks", query.top, max_top));
   if (query.min_distance < 0)
     throw input_error(
         fmt::format("invalid --min-distance {}: a distance is >= 0", query.min_distance));
+  if (query.min_distance > max_length)
+    throw input_error(fmt::format(
+        "invalid --min-distance {}: codes have at most {} bits, so no two codes are that far apart",
+        query.min_distance, max_length));
 }
 
 }  // namespace
@@ -61,7 +73,7 @@ length_range parse_length_range(std::string_view text) {
 
 length_range default_lengths(const family_query& query, const run_limits& runs) {
   check_query(query);
-  const int upper = std::min(2 * query.ncodes + 2, max_length);
+  const int upper = std::min(2 * query.ncodes + 2, max_length);  // ncodes <= 5 * 10^6 (checked)
   std::uint64_t most = 0;
   int most_at = 1;
   for (int length = 1; length <= upper; ++length) {
@@ -80,6 +92,7 @@ std::vector<scored_pool> score_pools(length_range lengths, const run_limits& run
                                      symbol_ticks durations,
                                      const std::optional<window_option>& window,
                                      const run_control& control, bool& complete) {
+  // At most 2^L / L + 2^(L/2) necklaces of length L: over L <= 64 the sum stays below 2^60.
   std::uint64_t total = 0;
   for (int length = lengths.from; length <= lengths.to; ++length)
     total += count_candidates(length, runs);
@@ -124,7 +137,7 @@ search_result run_search(const search_settings& settings, const run_control& con
             : count;
     const bool enough = fit >= static_cast<std::uint64_t>(query.ncodes);
     result.per_length.push_back({length, count, 0, enough});
-    total += count;
+    total += count;  // below 2^60 over every length <= 64 (see score_pools)
     if (fit > most) most = fit, most_at = length;
     if (enough) {
       if (searched.from == 0) searched.from = length;

@@ -136,10 +136,10 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
   if (ncodes < 1)
     throw input_error(
         fmt::format("invalid --ncodes {}: the report's family has NC >= 1 codes", ncodes));
-  if (2 * ncodes + 6 > max_length)
+  if (ncodes > (max_length - 6) / 2)  // no 2 NC + 6 in int before NC is known small
     throw input_error(
         fmt::format("invalid --ncodes {}: the Pareto set reaches length 2NC+6 = {}, beyond {} bits",
-                    ncodes, 2 * ncodes + 6, max_length));
+                    ncodes, 2 * static_cast<long long>(ncodes) + 6, max_length));
   verify_result r;
   r.ncodes = ncodes;
   r.length = 2 * ncodes + 2;
@@ -173,7 +173,7 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
   const length_range widest{std::min(shortest, r.length), r.length + 4};
   std::uint64_t total = 0;
   for (int length = widest.from; length <= widest.to; ++length)
-    total += count_candidates(length, r.runs);
+    total += count_candidates(length, r.runs);  // below 2^60 for lengths <= 64
   if (total > max_search_candidates)
     throw input_error(fmt::format(
         "verify --ncodes {}: lengths {}..{} have {} candidates, more than the {} a search scores",

@@ -1,6 +1,13 @@
 // Throttled progress reports for long runs.
 #include "beams/run_control.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <thread>
+
+#include "beams/error.hpp"
+
 namespace beams {
 
 namespace {
@@ -23,6 +30,23 @@ void progress_meter::add(std::uint64_t n) {
   if (!lock.owns_lock() || ns < next_report_ns_.load(std::memory_order_relaxed)) return;
   next_report_ns_.store(ns + report_interval_ns, std::memory_order_relaxed);
   control_.on_progress({stage_, done, total_, static_cast<double>(ns) * 1e-9});
+}
+
+int hardware_threads() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+thread_count checked_threads(long long requested, std::string_view what) {
+  if (requested < 0)
+    throw input_error(
+        fmt::format("invalid {} {}: 0 (all cores) or a positive count", what, requested));
+  const int hardware = hardware_threads();
+  if (requested > hardware) return {hardware, true};
+  return {static_cast<int>(requested), false};
+}
+
+int run_control::arena_threads() const {
+  return std::clamp(threads, 1, hardware_threads());
 }
 
 }  // namespace beams

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <string_view>
 
 namespace beams {
 
@@ -26,7 +27,21 @@ struct run_control {
   std::function<void(const progress&)> on_progress;
   int threads = 0;  ///< oneTBB worker limit; 0: oneTBB's default. Results never depend on it.
   bool stopped() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
+  /// `threads` as a tbb::task_arena may take it: in [1, hardware threads], whatever was set.
+  int arena_threads() const;
 };
+
+/// A worker count checked for oneTBB. `threads` is 0 (oneTBB's default: every core) or in
+/// [1, hardware_threads()]; `capped` says the request was above the hardware and lowered.
+struct thread_count {
+  int threads = 0;
+  bool capped = false;
+};
+/// std::thread::hardware_concurrency(), at least 1.
+int hardware_threads();
+/// The one checked path for a requested number of worker threads. Throws input_error naming
+/// `what` when requested < 0; caps values above hardware_threads().
+thread_count checked_threads(long long requested, std::string_view what);
 
 /// Counts work done by any thread and forwards throttled reports to run_control.
 class progress_meter {

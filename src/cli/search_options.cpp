@@ -80,9 +80,19 @@ void show_progress(const progress& p) {
 
 }  // namespace
 
-run_control begin_long_run(int threads) {
-  if (threads < 0)
-    throw input_error(fmt::format("invalid --threads {}: 0 (all cores) or more", threads));
+int threads_option(long long requested) {
+  const thread_count count = checked_threads(requested, "--threads");
+  if (count.capped)
+    std::fputs(fmt::format("beams-design: note: --threads {} is above the {} hardware threads; "
+                           "using {}\n",
+                           requested, count.threads, count.threads)
+                   .c_str(),
+               stderr);
+  return count.threads;
+}
+
+run_control begin_long_run(long long requested_threads) {
+  const int threads = threads_option(requested_threads);
   interrupted.store(false);
   struct sigaction action {};
   action.sa_handler = on_interrupt;

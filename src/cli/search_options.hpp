@@ -14,9 +14,14 @@ search::receiver_limits limits_from(const po::variables_map& values);
 /// The limits as recorded in JSON outputs.
 json limits_json(const search::receiver_limits& limits, const search::run_limits& runs);
 
+/// The value of a --threads option, through the library's one check (checked_threads):
+/// negative is an input_error, above the hardware threads it is capped with one note on
+/// stderr. 0 means all cores.
+int threads_option(long long requested);
+
 /// Starts a long run: Ctrl-C requests a clean stop, progress shows on a terminal.
-/// REQUIRES: threads >= 0 (input_error otherwise; 0 means all cores).
-run_control begin_long_run(int threads);
+/// The thread count goes through threads_option.
+run_control begin_long_run(long long requested_threads);
 /// Ends it: restores Ctrl-C, clears the progress line, says when the result is partial.
 void end_long_run();
 

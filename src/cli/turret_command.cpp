@@ -15,6 +15,7 @@
 #include "beams/error.hpp"
 #include "beams/turret.hpp"
 #include "cli/commands.hpp"
+#include "cli/search_options.hpp"
 
 namespace beams::cli {
 
@@ -315,9 +316,7 @@ int run_turret(arguments args) {
     throw input_error(fmt::format("invalid --metric '{}': expected variance|mse", metric));
   const long long top = values["top"].as<long long>();
   if (top < 0) throw input_error(fmt::format("invalid --top '{}': must be >= 0", top));
-  const long long threads = values["threads"].as<long long>();
-  if (threads < 0 || threads > 1024)
-    throw input_error(fmt::format("invalid --threads '{}': expected 0..1024", threads));
+  const int threads = threads_option(values["threads"].as<long long>());
 
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)

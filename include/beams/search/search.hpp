@@ -14,6 +14,8 @@ namespace beams::search {
 
 /// Most candidates one search scores (over all its lengths), as counted before enumerating.
 inline constexpr std::uint64_t max_search_candidates = 5'000'000;
+/// Most ranks a search prints (--top); more would only list ties of ties.
+inline constexpr int max_top = 1'000'000;
 
 /// An inclusive range of code lengths in bits.
 struct length_range {
