@@ -319,6 +319,8 @@ std::vector<std::uint64_t> list_candidates(int length, const run_limits& limits)
 
 std::uint64_t count_candidates(int length, const run_limits& limits) {
   const int n = checked_length(length, "--length");
+  // cyclic_strings(d) <= 2^d <= 2^64 and euler_phi(n / d) <= 64, summed over <= 64 divisors:
+  // below 2^77, so unsigned 128 bits never wrap; the necklace count itself is < 2^64.
   unsigned __int128 sum = 0;
   for (int d = 1; d <= n; ++d)
     if (n % d == 0)

@@ -44,7 +44,7 @@ code code::from_runs(std::vector<run> runs, ticks origin) {
   for (const run& r : runs) {
     if (r.duration < 1 || r.duration > max_period_ticks)
       throw input_error(fmt::format("invalid code: run duration {} ticks", r.duration));
-    period += r.duration;
+    period += r.duration;  // both <= max_period_ticks = 10^8 here: no overflow
     if (period > max_period_ticks)
       throw input_error(fmt::format("invalid code: period exceeds {} ticks", max_period_ticks));
   }
@@ -58,6 +58,8 @@ code code::from_runs(std::vector<run> runs, ticks origin) {
     else
       merged.push_back(r);
   }
+  // Any int64 origin: reduce it first, so origin - duration below cannot overflow.
+  origin %= period;
   if (merged.size() > 1 && merged.front().on == merged.back().on) {
     origin -= merged.back().duration;
     merged.front().duration += merged.back().duration;
@@ -74,7 +76,7 @@ code code::from_runs(std::vector<run> runs, ticks origin) {
 void code::finish() {
   gaps_.clear();
   longest_gap_ = 0;
-  ticks t = origin_;
+  ticks t = origin_;  // origin + period < 2 * 10^8 below
   for (const run& r : runs_) {
     if (!r.on) {
       gaps_.push_back({t % period_, r.duration});
@@ -131,7 +133,8 @@ std::string code::label() const {
 }
 
 bool code::on_at(ticks t) const {
-  ticks phase = (((t - origin_) % period_) + period_) % period_;
+  // t % P and origin are in (-P, P): their difference cannot overflow for any int64 t.
+  ticks phase = (((t % period_ - origin_) % period_) + period_) % period_;
   for (const run& r : runs_) {
     if (phase < r.duration) return r.on;
     phase -= r.duration;

@@ -110,6 +110,7 @@ window_position position_of(const rational& w, ticks period) {
   p.a = static_cast<std::int64_t>(numerator(w));
   p.q = static_cast<std::int64_t>(denominator(w));
   if (p.a == 0) return p;
+  // a = W q <= 1000 P q <= 10^15 (positions_of's limits): int64 throughout.
   std::int64_t whole = (p.a - 1) / p.q;
   p.shift = whole % period;
   p.phi = p.a - p.q * whole;
@@ -187,6 +188,7 @@ class_layout make_layout(const code_tables& t, ticks g) {
     l.tick[k] = m;
     l.entering[k] = t.entering[i];
     l.longest_gap = std::max<std::int64_t>(l.longest_gap, t.entering[i]);
+    // into_gap < P <= 10^6 over <= 10^6 ticks: sums below 10^12 and 10^18, in int128.
     l.sum_into[m % g] += t.into_gap[m];
     l.sum_into2[m % g] += int128(t.into_gap[m]) * t.into_gap[m];
     l.sum_off[m % g] += 1;
@@ -226,6 +228,8 @@ running_worst evaluate_chunk(const code_tables& t, const class_layout& l,
       ends.phi = phi;
       ends.first.resize(g);
       ends.second.resize(g);
+      // q, phi <= 10^6, sum_into <= 10^12, sum_into2 <= 10^18: each int128 product is below
+      // 10^30; the results are sums of B and B^2 over a coset, n X and n X^2, which fit Int.
       for (ticks s = 0; s < g; ++s) {
         ends.first[s] = static_cast<Int>(q * l.sum_into[s] + int128(phi) * l.sum_off[s]);
         ends.second[s] =
@@ -238,6 +242,7 @@ running_worst evaluate_chunk(const code_tables& t, const class_layout& l,
     // The sums of coset r: n detected turns, s1 = sum x, s2 = sum x^2 (A = q er, B = q |ef|,
     // x = A - B), from the end-tick sums corrected by the coset's gap ticks.
     auto coset = [&](ticks r, auto all_detected, auto whole_window) {
+      // c1 sums at most n <= 10^6 terms of at most X = q G <= 10^12: below 10^18 < 2^63.
       std::int64_t c1 = 0, undetected = 0;
       Int c2 = 0;
       for (std::size_t k = l.begin[r]; k < l.begin[r + 1]; ++k) {
@@ -264,9 +269,11 @@ running_worst evaluate_chunk(const code_tables& t, const class_layout& l,
       return std::tuple<std::int64_t, Int, Int>{l.coset_size - undetected, c1 - ends.first[s],
                                                 c2 + ends.second[s]};
     };
+    // n s2 and s1^2 are at most n^2 X^2 <= 10^36 < 2^127 (int64 only when 4 n^2 X^2 < 2^62).
     auto numerator_of = [&](Int n, Int s1, Int s2) {
       return metric == turret_metric::variance ? n * s2 - s1 * s1 : s2;
     };
+    // n^2 q^2 <= 10^24.
     auto denominator_of = [&](Int n) {
       return metric == turret_metric::variance ? n * n * q2 : n * q2;
     };
@@ -287,7 +294,7 @@ running_worst evaluate_chunk(const code_tables& t, const class_layout& l,
         best.bias_approx = approximate(bias_num) / approximate(bias_den);
       }
     };
-    if (a > q * l.longest_gap) {
+    if (a > q * l.longest_gap) {  // q G <= 10^12
       // Every turn detects, so every coset has the same n and denominator: the best coset
       // of this window is the largest numerator (the first one on ties).
       const Int n = l.coset_size;
