@@ -7,6 +7,7 @@ if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 endif()
 option(BEAMS_TESTS "Build the doctest suite" ${BEAMS_MASTER_PROJECT})
 option(BEAMS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BEAMS_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang++)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -16,6 +17,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options graph)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
+
+if(BEAMS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BEAMS_FUZZ=ON needs clang++: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library is instrumented for coverage and checked by ASan + UBSan; the harnesses
+  # link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(BEAMS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -101,4 +113,8 @@ if(BEAMS_TESTS)
   target_link_libraries(beams_test PRIVATE beams::beams beams::search doctest::doctest)
   add_dependencies(beams_test beams-design)
   add_test(NAME beams_test COMMAND beams_test)
+endif()
+
+if(BEAMS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
