@@ -15,6 +15,7 @@
 #include "beams/error.hpp"
 #include "beams/turret.hpp"
 #include "cli/commands.hpp"
+#include "cli/search_options.hpp"
 
 namespace beams::cli {
 
@@ -327,9 +328,7 @@ int run_turret(arguments args) {
   if (top < 0) throw input_error(fmt::format("invalid --top '{}': must be >= 0", top));
   if (!values["top"].defaulted() && format == output_format::csv)
     throw input_error("--top has no effect with --format csv (every period is a row): drop it");
-  const long long threads = values["threads"].as<long long>();
-  if (threads < 0 || threads > 1024)
-    throw input_error(fmt::format("invalid --threads '{}': expected 0..1024", threads));
+  const int threads = threads_option(values["threads"].as<long long>());
 
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
