@@ -118,6 +118,12 @@ code code::parse(std::string_view spec, ticks t1, ticks t0) {
   auto slash = rest.find('/');
   int i = read_int(rest.substr(0, slash));
   int nc = slash == std::string_view::npos ? 5 : read_int(rest.substr(slash + 1));
+  // The same limits as paper(), with the message quoting what the user wrote.
+  if (nc < 1 || nc > 1000)
+    throw input_error(fmt::format("invalid code '{}': family size NC={} not in 1..1000", spec, nc));
+  if (i < 1 || i > nc)
+    throw input_error(
+        fmt::format("invalid code '{}': code index {} not in 1..{} (NC={})", spec, i, nc, nc));
   return paper(i, nc, t1, t0);
 }
 

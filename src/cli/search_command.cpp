@@ -54,7 +54,7 @@ int run_search(arguments args) {
   if (values.count("window-range")) {
     const std::string text = values["window-range"].as<std::string>();
     const auto colon = text.find(':');
-    if (colon == std::string::npos)
+    if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
       throw input_error(fmt::format("invalid --window-range '{}': expected A:B in ticks", text));
     settings.window =
         search::window_option{parse_rational(text.substr(0, colon), "--window-range"),

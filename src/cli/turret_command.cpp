@@ -288,6 +288,7 @@ int run_turret(arguments args) {
   if (values.count("periods")) {
     for (const std::string& s : split_list(values["periods"].as<std::vector<std::string>>()))
       o.turret_periods.push_back(parse_ticks(s, "--periods"));
+    if (o.turret_periods.empty()) throw input_error("invalid --periods: empty list");
   } else if (values.count("period-from") && values.count("period-to")) {
     ticks from = parse_ticks(values["period-from"].as<std::string>(), "--period-from");
     ticks to = parse_ticks(values["period-to"].as<std::string>(), "--period-to");
