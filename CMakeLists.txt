@@ -29,6 +29,7 @@ add_library(beams
   src/code.cpp
   src/curve.cpp
   src/exact_real.cpp
+  src/identification.cpp
   src/json.cpp
   src/plot.cpp
   src/polynomial.cpp

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "beams/error.hpp"
+#include "shift_enumeration.hpp"
 
 namespace beams {
 
@@ -122,11 +123,14 @@ struct phase_piece {
 };
 
 /// Enumerates the phase pieces of `c` at window width `window` > 0, in increasing tau.
+/// `extra_cuts` are further cut points (any rationals, taken mod P).
 template <class Visit>
-void for_each_phase_piece(const code& c, const rational& window, Visit&& visit) {
+void for_each_phase_piece(const code& c, const rational& window, Visit&& visit,
+                          const std::vector<rational>& extra_cuts = {}) {
   const rational period(c.period());
   auto wrap = [&](const rational& x) { return x - rational(floor(x / period)) * period; };
   std::vector<rational> cuts{rational(0), period};
+  for (const rational& x : extra_cuts) cuts.push_back(wrap(x));
   ticks edge = c.origin();
   for (const run& r : c.runs()) {
     cuts.push_back(wrap(rational(edge)));
@@ -166,6 +170,12 @@ std::string support_case(const code& c, const rational& window) {
 }  // namespace
 
 window_analysis analyze_window(const code& c, const rational& window) {
+  return detail::analyze_window_where(c, window, {}, {});
+}
+
+window_analysis detail::analyze_window_where(const code& c, const rational& window,
+                                             const std::vector<rational>& extra_cuts,
+                                             const std::function<bool(const rational& tau)>& keep) {
   if (window < 0)
     throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
   window_analysis result;
@@ -177,38 +187,42 @@ window_analysis analyze_window(const code& c, const rational& window) {
 
   rational detected = 0, sum_er = 0, sum_ef = 0, sum_er2 = 0, sum_ef2 = 0, sum_cross = 0;
   std::vector<support_piece> pieces;
-  for_each_phase_piece(c, window, [&](const phase_piece& p) {
-    if (!p.detected) return;
-    const rational& lo = p.lo;
-    const rational& len = p.length;
-    // Errors at tau = lo and their slopes in tau.
-    rational er0 = p.start.on ? rational(0) : rational(p.start.end - lo);
-    rational ef0 = p.end.on ? rational(0) : rational(p.end.start - (lo + window));
-    int er_slope = p.start.on ? 0 : -1, ef_slope = p.end.on ? 0 : -1;
+  for_each_phase_piece(
+      c, window,
+      [&](const phase_piece& p) {
+        if (!p.detected) return;
+        if (keep && !keep(p.lo + p.length / 2)) return;
+        const rational& lo = p.lo;
+        const rational& len = p.length;
+        // Errors at tau = lo and their slopes in tau.
+        rational er0 = p.start.on ? rational(0) : rational(p.start.end - lo);
+        rational ef0 = p.end.on ? rational(0) : rational(p.end.start - (lo + window));
+        int er_slope = p.start.on ? 0 : -1, ef_slope = p.end.on ? 0 : -1;
 
-    detected += len;
-    sum_er += integral_of_product(er0, er_slope, 1, 0, len);
-    sum_ef += integral_of_product(ef0, ef_slope, 1, 0, len);
-    sum_er2 += integral_of_product(er0, er_slope, er0, er_slope, len);
-    sum_ef2 += integral_of_product(ef0, ef_slope, ef0, ef_slope, len);
-    sum_cross += integral_of_product(er0, er_slope, ef0, ef_slope, len);
+        detected += len;
+        sum_er += integral_of_product(er0, er_slope, 1, 0, len);
+        sum_ef += integral_of_product(ef0, ef_slope, 1, 0, len);
+        sum_er2 += integral_of_product(er0, er_slope, er0, er_slope, len);
+        sum_ef2 += integral_of_product(ef0, ef_slope, ef0, ef_slope, len);
+        sum_cross += integral_of_product(er0, er_slope, ef0, ef_slope, len);
 
-    support_piece piece;
-    piece.weight = len;
-    piece.er_to = er0;
-    piece.ef_to = ef0;
-    piece.er_from = er0 + er_slope * len;
-    piece.ef_from = ef0 + ef_slope * len;
-    if (p.start.on && p.end.on)
-      piece.kind = support_kind::atom;
-    else if (p.end.on)
-      piece.kind = support_kind::entering;
-    else if (p.start.on)
-      piece.kind = support_kind::leaving;
-    else
-      piece.kind = support_kind::slanted;
-    pieces.push_back(piece);
-  });
+        support_piece piece;
+        piece.weight = len;
+        piece.er_to = er0;
+        piece.ef_to = ef0;
+        piece.er_from = er0 + er_slope * len;
+        piece.ef_from = ef0 + ef_slope * len;
+        if (p.start.on && p.end.on)
+          piece.kind = support_kind::atom;
+        else if (p.end.on)
+          piece.kind = support_kind::entering;
+        else if (p.start.on)
+          piece.kind = support_kind::leaving;
+        else
+          piece.kind = support_kind::slanted;
+        pieces.push_back(piece);
+      },
+      extra_cuts);
   result.detected_length = detected;
   result.p_detect = detected / rational(c.period());
   if (detected == 0) return result;

@@ -1,0 +1,157 @@
+// Identification (DESIGN.md section 6): which windows tell the receiver which beacon it sees.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "beams/analysis.hpp"
+#include "beams/code.hpp"
+#include "beams/curve.hpp"
+#include "beams/exact_real.hpp"
+#include "beams/rational.hpp"
+
+namespace beams {
+
+// ---- the predicate ----------------------------------------------------------------------
+
+/// What a window shows: the ON intervals clipped to it, b_1, g_1, b_2, ..., g_(n-1), b_n, in
+/// ticks. `bursts` holds b_1..b_n, `gaps` g_1..g_(n-1) (so gaps.size() + 1 == bursts.size(),
+/// or both empty when nothing is seen). b_1 and b_n are lower bounds on their bursts (the
+/// window may have cut them); the interior bursts and every gap are exact.
+struct observation {
+  std::vector<rational> bursts;
+  std::vector<rational> gaps;
+  friend bool operator==(const observation&, const observation&) = default;
+};
+
+/// The observation of code `c` through the window [tau, tau + window] (any rational tau,
+/// window >= 0). ON intervals of zero length inside the window (an edge on a window end)
+/// are not seen. Exact. Throws input_error for a negative window.
+observation observe(const code& c, const rational& tau, const rational& window);
+
+/// Whether code `j` is consistent with `o`: some cyclic position k of j's burst/gap sequence
+/// (burst k followed by gap k) has B_k >= b_1 - tolerance, |G_k - g_1| <= tolerance,
+/// |B_(k+1) - b_2| <= tolerance, ..., B_(k+n-1) >= b_n - tolerance (indices modulo j's
+/// number of bursts; the observation may span several periods). An observation with no
+/// burst is consistent with nothing. REQUIRES: tolerance >= 0 (input_error otherwise).
+bool consistent(const code& j, const observation& o, const rational& tolerance = 0);
+
+/// The result of decoding an observation against a family.
+struct decoding {
+  std::vector<std::size_t> consistent;    ///< indices into the family, increasing
+  std::optional<std::size_t> identified;  ///< the code, when o shows a gap and only it fits
+};
+
+/// Decoding: the consistent codes of `family`, and the identified one when the observation
+/// shows at least one gap (n >= 2) and exactly one code is consistent. This is the one
+/// predicate every identification result of this header is computed with; robot-side code
+/// calls it on measured durations (ticks, rational). REQUIRES: tolerance >= 0.
+decoding decode(const std::vector<code>& family, const observation& o,
+                const rational& tolerance = 0);
+
+// ---- one window, exactly -----------------------------------------------------------------
+
+/// Identification of code `family[i]` at one window width, exactly (shift enumeration with
+/// the extra cuts where b_1 or b_n crosses a burst length of the family, +/- tolerance).
+struct identification_analysis {
+  rational window;
+  rational tolerance;
+  rational p_identify;  ///< P_id(i, W | F): fraction of phases in [0, P_i) that identify i
+  window_analysis all;  ///< the plain analysis, conditional on detection (sigma^2(W))
+  /// The analysis conditional on identification: its p_detect is P_id, moments.mean_error is
+  /// the bias and moments.var_error is sigma^2_id(W); support is the joint (er, ef) support
+  /// given identification. Moments are meaningful only when p_identify > 0.
+  window_analysis identified;
+};
+
+/// REQUIRES: i < family.size(), window >= 0, tolerance >= 0 (input_error otherwise).
+identification_analysis analyze_identification(const std::vector<code>& family, std::size_t i,
+                                               const rational& window,
+                                               const rational& tolerance = 0);
+
+// ---- across W, exactly ------------------------------------------------------------------
+
+/// One piece [from, to) of the identification curve of a code. With L the identified length
+/// of phases, S1 and S2 the integrals of e and e^2 over the identifying phases (ticks):
+///   L(W) = length[0] + length[1] W,  S1(W) = sum_k first[k] W^k,  S2(W) = sum_k second[k] W^k,
+/// exactly; P_id = L / P, bias = S1 / L, sigma^2_id = S2 / L - (S1 / L)^2 (where L > 0).
+/// The plain sigma^2(W) is the curve of curve.hpp.
+struct identification_piece {
+  rational from, to;
+  std::array<rational, 2> length;
+  std::array<rational, 3> first;
+  std::array<rational, 4> second;
+};
+
+/// Extremes and averages of the identification curve over its range.
+struct identification_summary {
+  /// Worst sigma^2_id over the windows of the range where P_id > 0. Exact (possibly a
+  /// quadratic surd) when `exact`; otherwise the maximum lies at a root of a polynomial of
+  /// degree > 2, found numerically: `approx`/`where_approx` hold it and value/where the
+  /// nearest rationals. nullopt when no window of the range identifies.
+  std::optional<curve_extreme> worst;
+  /// Mean of sigma^2_id over the part of the range where P_id > 0: exact when P_id is
+  /// constant on every piece of that part, else by 16-point Gauss-Legendre per piece
+  /// (`exact` false, `approx` meaningful).
+  std::optional<curve_mean> mean;
+  rational min_p_identify;   ///< P_id at the range's start (P_id is nondecreasing in W)
+  rational mean_p_identify;  ///< the average of P_id over the range, exact
+};
+
+struct identification_curve {
+  rational from, to;
+  rational tolerance;
+  rational period;
+  std::vector<identification_piece> pieces;  ///< adjacent identical pieces merged
+  identification_summary summary;
+};
+
+/// The exact P_id(W) and sigma^2_id(W) of family[i] on [from, to]. The W-breakpoints are the
+/// differences (mod P) between the fixed phase cuts (edges, thresholds of b_1) and the moving
+/// ones (edges - W, thresholds of b_n - W); between two of them each piece is interpolated
+/// exactly from analyze_identification at interior points and checked at one more.
+/// REQUIRES: 0 <= from <= to, to - from at most max_curve_periods periods, tolerance >= 0.
+identification_curve compute_identification_curve(const std::vector<code>& family, std::size_t i,
+                                                  const rational& from, const rational& to,
+                                                  const rational& tolerance = 0);
+
+/// P_id, bias and sigma^2_id at W from the curve's pieces, exactly. REQUIRES: W in the range.
+struct identification_value {
+  rational p_identify;
+  std::optional<rational> bias, variance;  ///< nullopt when P_id = 0
+};
+identification_value identification_value_at(const identification_curve& curve,
+                                             const rational& window);
+
+// ---- identification windows -----------------------------------------------------------
+
+/// W_id(i | {i}): the least W from which every window of `c` shows a gap,
+/// max over bursts k of (G_(k-1) + B_k + G_k). nullopt for a code without a gap.
+std::optional<ticks> self_identification_window(const code& c);
+
+/// W_id(i | {i, j}), exactly, in ticks: the least W from which (almost) every phase of i's
+/// window identifies i against j. nullopt when no width does (j repeats a stretch of i's
+/// burst/gap sequence forever within the tolerance, e.g. j is a rotation of i, or i has no
+/// gap). Fast: integer arithmetic, O(m_i m_j log m_j) for m bursts, no allocation beyond a
+/// few small vectors; meant for all pairs of thousands of candidates (a compatibility
+/// graph: edge {i, j} when both W_id(i | {i, j}) and W_id(j | {i, j}) are <= W_lo).
+/// REQUIRES: tolerance >= 0 (input_error otherwise).
+std::optional<ticks> pairwise_identification_window(const code& i, const code& j,
+                                                    ticks tolerance = 0);
+
+/// The same with a rational tolerance (exact; slower).
+std::optional<rational> pairwise_identification_window(const code& i, const code& j,
+                                                       const rational& tolerance);
+
+/// W_id(i | F) = max over j != i of W_id(i | {i, j}) (and W_id(i | {i}) when F = {i}).
+/// Exact; nullopt when some pair never identifies. REQUIRES: i < family.size().
+std::optional<rational> identification_window(const std::vector<code>& family, std::size_t i,
+                                              const rational& tolerance = 0);
+
+/// The family's W_id: the max over its codes. nullopt when some code is never identified.
+std::optional<rational> family_identification_window(const std::vector<code>& family,
+                                                     const rational& tolerance = 0);
+
+}  // namespace beams
