@@ -30,6 +30,7 @@ add_library(beams
   src/curve.cpp
   src/exact_real.cpp
   src/identification.cpp
+  src/identification_plot.cpp
   src/json.cpp
   src/plot.cpp
   src/polynomial.cpp
@@ -58,6 +59,9 @@ add_executable(beams-design
   src/cli/analyze_command.cpp
   src/cli/candidates_command.cpp
   src/cli/curve_command.cpp
+  src/cli/decode_command.cpp
+  src/cli/identification_options.cpp
+  src/cli/identify_command.cpp
   src/cli/plot_command.cpp
   src/cli/search_command.cpp
   src/cli/search_options.cpp
@@ -71,8 +75,10 @@ target_compile_options(beams-design PRIVATE -Wall -Wextra)
 target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
-add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp)
-target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp
+  src/bench/identification_bench.cpp)
+# The identification bench times the tests' brute force as its baseline.
+target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(beams-bench PRIVATE beams::beams beams::search)
 
 if(BEAMS_TESTS)
@@ -85,6 +91,8 @@ if(BEAMS_TESTS)
     tests/code_test.cpp
     tests/curve_test.cpp
     tests/exact_real_test.cpp
+    tests/identification_test.cpp
+    tests/identification_cli_test.cpp
     tests/json_test.cpp
     tests/plot_test.cpp
     tests/rational_test.cpp

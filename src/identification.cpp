@@ -271,7 +271,7 @@ poly interpolate(const std::vector<rational>& xs, const std::vector<rational>& y
 
 // ---- the predicate ----------------------------------------------------------------------
 
-observation observe(const code& c, const rational& tau, const rational& window) {
+observation observe_window(const code& c, const rational& tau, const rational& window) {
   if (window < 0)
     throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
   const rational period(c.period()), end = tau + window;
@@ -365,7 +365,7 @@ identification_analysis analyze_with(const std::vector<code>& family,
   for (const rational& x : cuts.moving) extra.push_back(x - window);
   const code& c = family[i];
   out.identified = detail::analyze_window_where(c, window, extra, [&](const rational& tau) {
-    auto d = decode_with(sequences, observe(c, tau, window), tolerance);
+    auto d = decode_with(sequences, observe_window(c, tau, window), tolerance);
     return d.identified && *d.identified == i;
   });
   out.p_identify = out.identified.p_detect;

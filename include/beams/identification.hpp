@@ -29,7 +29,7 @@ struct observation {
 /// The observation of code `c` through the window [tau, tau + window] (any rational tau,
 /// window >= 0). ON intervals of zero length inside the window (an edge on a window end)
 /// are not seen. Exact. Throws input_error for a negative window.
-observation observe(const code& c, const rational& tau, const rational& window);
+observation observe_window(const code& c, const rational& tau, const rational& window);
 
 /// Whether code `j` is consistent with `o`: some cyclic position k of j's burst/gap sequence
 /// (burst k followed by gap k) has B_k >= b_1 - tolerance, |G_k - g_1| <= tolerance,

@@ -8,6 +8,8 @@ namespace beams::cli {
 int run_analyze(arguments args);
 int run_candidates(arguments args);
 int run_curve(arguments args);
+int run_decode(arguments args);
+int run_identify(arguments args);
 int run_plot(arguments args);
 int run_search(arguments args);
 int run_simulate(arguments args);

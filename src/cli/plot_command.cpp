@@ -4,8 +4,10 @@
 #include <fstream>
 
 #include "beams/error.hpp"
+#include "beams/identification_plot.hpp"
 #include "beams/plot.hpp"
 #include "cli/commands.hpp"
+#include "cli/identification_options.hpp"
 
 namespace beams::cli {
 
@@ -13,9 +15,11 @@ namespace {
 
 constexpr const char* plot_usage =
     "usage: beams-design plot curve --code C [--from A] [--to B] [--output FILE]\n"
-    "       beams-design plot support --code C --window W [--output FILE]\n\n"
+    "       beams-design plot support --code C --window W [--output FILE]\n"
+    "       beams-design plot identify --family CODES... [--from A] [--to B] [--output FILE]\n\n"
     "  curve    sigma^2(W) with the bound sum(g^3)/(6P) and the case bands (report Figures 14-18)\n"
-    "  support  the joint support of (er, ef) at one window (report Tables 2 and 4)\n\n"
+    "  support  the joint support of (er, ef) at one window (report Tables 2 and 4)\n"
+    "  identify P_id(W) and sigma^2_id(W) over sigma^2(W), one panel per code of a family\n\n"
     "SVG goes to standard output unless --output is given. `beams-design plot curve --help` lists\n"
     "the options of each picture.\n";
 
@@ -71,11 +75,43 @@ int run_plot_support(arguments args) {
   return 0;
 }
 
+int run_plot_identify(arguments args) {
+  po::options_description options("plot identify options");
+  add_identification_options(options);
+  options.add_options()("from", po::value<std::string>(),
+                        "start of the W range in ticks (default 0)")(
+      "to", po::value<std::string>(), "end of the W range in ticks (default: W_id + period)");
+  add_output_option(options);
+  po::variables_map values;
+  if (!parse("plot identify", "--family CODES... [--from A] [--to B] [--output FILE]", options,
+             args, values))
+    return 0;
+  const identification_setup s = identification_from(values);
+  const std::optional<rational> from = optional_rational(values, "from"),
+                                to = optional_rational(values, "to");
+  std::vector<identification_panel> panels;
+  for (std::size_t i = 0; i < s.family.size(); ++i) {
+    const code& c = s.family[i];
+    identification_panel panel;
+    panel.code_name = s.specs[i];
+    panel.w_id = identification_window(s.family, i, s.tolerance);
+    const rational lo = from.value_or(rational(0));
+    const rational hi =
+        to ? *to : (panel.w_id ? *panel.w_id : rational(c.longest_gap())) + c.period();
+    panel.identified = compute_identification_curve(s.family, i, lo, hi, s.tolerance);
+    panel.plain = compute_curve(c, lo, hi);
+    panels.push_back(std::move(panel));
+  }
+  write_output(values, plot_identification_svg(panels));
+  return 0;
+}
+
 }  // namespace
 
 int run_plot(arguments args) {
   if (args.empty())
-    throw input_error(fmt::format("plot: missing picture (curve or support)\n{}", plot_usage));
+    throw input_error(
+        fmt::format("plot: missing picture (curve, support or identify)\n{}", plot_usage));
   const std::string& what = args[0];
   if (what == "--help" || what == "-h") {
     print(plot_usage);
@@ -83,7 +119,9 @@ int run_plot(arguments args) {
   }
   if (what == "curve") return run_plot_curve(args.subspan(1));
   if (what == "support") return run_plot_support(args.subspan(1));
-  throw input_error(fmt::format("plot: unknown picture '{}' (expected curve or support)", what));
+  if (what == "identify") return run_plot_identify(args.subspan(1));
+  throw input_error(
+      fmt::format("plot: unknown picture '{}' (expected curve, support or identify)", what));
 }
 
 }  // namespace beams::cli

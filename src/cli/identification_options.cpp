@@ -1,0 +1,70 @@
+// Options shared by identify, decode and plot identify: the family, symbol units, tolerance.
+#include "cli/identification_options.hpp"
+
+#include <fmt/format.h>
+
+#include "beams/error.hpp"
+#include "beams/search/candidates.hpp"
+
+namespace beams::cli {
+
+std::optional<rational> identification_setup::degrees_per_tick() const {
+  if (!turret_period_us) return std::nullopt;
+  return 360 * tick_us / *turret_period_us;
+}
+
+void add_identification_options(po::options_description& options) {
+  options.add_options()("family", po::value<std::vector<std::string>>()->multitoken(),
+                        "the codes: bit strings or paper:I (one word each)")(
+      "t1-us", po::value<std::string>()->default_value("30.8"), "duration of a 1 symbol, us")(
+      "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
+      "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
+      "t1", po::value<long long>(), "duration of a 1 symbol in ticks (instead of --t1-us)")(
+      "t0", po::value<long long>(), "duration of a 0 symbol in ticks (default: --t1)")(
+      "tolerance-us", po::value<std::string>()->default_value("0"),
+      "timing tolerance delta of the receiver, us")("turret-period-us", po::value<std::string>(),
+                                                    "turret period, us (for degrees)");
+}
+
+identification_setup identification_from(const po::variables_map& values) {
+  identification_setup setup;
+  if (!values.count("family"))
+    throw input_error("missing --family: give the codes, e.g. --family paper:1 paper:2");
+  setup.tick_us = parse_rational(values["tick-us"].as<std::string>(), "--tick-us");
+  if (setup.tick_us <= 0)
+    throw input_error(
+        fmt::format("invalid --tick-us '{}': must be > 0", values["tick-us"].as<std::string>()));
+  search::symbol_ticks symbols;
+  if (values.count("t1")) {
+    symbols.t1 = checked_symbol_ticks(values["t1"].as<long long>(), "--t1");
+    symbols.t0 = values.count("t0") ? checked_symbol_ticks(values["t0"].as<long long>(), "--t0")
+                                    : symbols.t1;
+  } else {
+    if (values.count("t0")) throw input_error("--t0 (ticks) needs --t1 (ticks)");
+    search::receiver_limits limits;
+    limits.tick_us = setup.tick_us;
+    limits.t1_us = parse_rational(values["t1-us"].as<std::string>(), "--t1-us");
+    limits.t0_us = values.count("t0-us")
+                       ? parse_rational(values["t0-us"].as<std::string>(), "--t0-us")
+                       : limits.t1_us;
+    symbols = search::to_ticks(limits);
+  }
+  setup.bit_ticks = symbols.t1;
+  const std::string tolerance = values["tolerance-us"].as<std::string>();
+  const rational tolerance_us = parse_rational(tolerance, "--tolerance-us");
+  if (tolerance_us < 0)
+    throw input_error(fmt::format("invalid --tolerance-us '{}': must be >= 0", tolerance));
+  setup.tolerance = tolerance_us / setup.tick_us;
+  if (values.count("turret-period-us")) {
+    const std::string text = values["turret-period-us"].as<std::string>();
+    setup.turret_period_us = parse_rational(text, "--turret-period-us");
+    if (*setup.turret_period_us <= 0)
+      throw input_error(fmt::format("invalid --turret-period-us '{}': must be > 0", text));
+  }
+  setup.specs = values["family"].as<std::vector<std::string>>();
+  for (const std::string& spec : setup.specs)
+    setup.family.push_back(code::parse(spec, symbols.t1, symbols.t0));
+  return setup;
+}
+
+}  // namespace beams::cli

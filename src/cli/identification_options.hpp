@@ -1,0 +1,31 @@
+// Options shared by identify, decode and plot identify: the family, symbol units, tolerance.
+#pragma once
+
+#include <vector>
+
+#include "beams/code.hpp"
+#include "beams/rational.hpp"
+#include "cli/options.hpp"
+
+namespace beams::cli {
+
+/// A family and its time units, as given on the command line.
+struct identification_setup {
+  std::vector<code> family;
+  std::vector<std::string> specs;  ///< the --family words as given
+  rational tick_us;                ///< microseconds per tick
+  rational tolerance;              ///< ticks
+  ticks bit_ticks = 1;             ///< duration of a 1 symbol: the unit of "bits"
+  std::optional<rational> turret_period_us;
+  /// Degrees per tick, when a turret period is given.
+  std::optional<rational> degrees_per_tick() const;
+};
+
+/// --family CODES..., --t1-us/--t0-us/--tick-us (BeAMS defaults) or --t1/--t0 in ticks,
+/// --tolerance-us, --turret-period-us.
+void add_identification_options(po::options_description& options);
+/// REQUIRES: --family given. Durations must be whole ticks; the tolerance may be any
+/// non-negative number of microseconds (input_error otherwise, naming the option).
+identification_setup identification_from(const po::variables_map& values);
+
+}  // namespace beams::cli
