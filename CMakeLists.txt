@@ -41,6 +41,8 @@ add_library(beams
   src/code.cpp
   src/curve.cpp
   src/exact_real.cpp
+  src/identification.cpp
+  src/identification_plot.cpp
   src/json.cpp
   src/plot.cpp
   src/polynomial.cpp
@@ -72,6 +74,9 @@ add_executable(beams-design
   src/cli/analyze_command.cpp
   src/cli/candidates_command.cpp
   src/cli/curve_command.cpp
+  src/cli/decode_command.cpp
+  src/cli/identification_options.cpp
+  src/cli/identify_command.cpp
   src/cli/plot_command.cpp
   src/cli/search_command.cpp
   src/cli/search_options.cpp
@@ -88,8 +93,10 @@ target_link_libraries(beams-design PRIVATE beams::beams beams::search beams::out
   Boost::program_options)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
-add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp)
-target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp
+  src/bench/identification_bench.cpp)
+# The identification bench times the tests' brute force as its baseline.
+target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(beams-bench PRIVATE beams::beams beams::search)
 
 if(BEAMS_TESTS)
@@ -102,6 +109,8 @@ if(BEAMS_TESTS)
     tests/code_test.cpp
     tests/curve_test.cpp
     tests/exact_real_test.cpp
+    tests/identification_test.cpp
+    tests/identification_cli_test.cpp
     tests/json_test.cpp
     tests/plot_test.cpp
     tests/rational_test.cpp
