@@ -87,7 +87,8 @@ rational abs_difference(const rational& a, const rational& b) {
 }
 
 /// The predicate of the header's `consistent`, on a precomputed sequence.
-bool consistent_with(const burst_sequence& j, const observation& o, const rational& tolerance) {
+bool consistent_with(const burst_sequence& j, const observed_durations& o,
+                     const rational& tolerance) {
   const std::size_t n = o.bursts.size();
   if (n == 0) return false;
   if (!j.has_gap()) return n == 1;  // always ON: one endless burst
@@ -107,7 +108,7 @@ bool consistent_with(const burst_sequence& j, const observation& o, const ration
   return false;
 }
 
-decoding decode_with(const std::vector<burst_sequence>& family, const observation& o,
+decoding decode_with(const std::vector<burst_sequence>& family, const observed_durations& o,
                      const rational& tolerance) {
   decoding d;
   for (std::size_t j = 0; j < family.size(); ++j)
@@ -116,7 +117,7 @@ decoding decode_with(const std::vector<burst_sequence>& family, const observatio
   return d;
 }
 
-void check_observation(const observation& o) {
+void check_observation(const observed_durations& o) {
   if (!(o.bursts.empty() && o.gaps.empty()) && o.gaps.size() + 1 != o.bursts.size())
     throw input_error(
         fmt::format("invalid observation: {} bursts need {} gaps between them, not {}",
@@ -271,7 +272,7 @@ poly interpolate(const std::vector<rational>& xs, const std::vector<rational>& y
 
 // ---- the predicate ----------------------------------------------------------------------
 
-observation observe_window(const code& c, const rational& tau, const rational& window) {
+observed_durations observe_window(const code& c, const rational& tau, const rational& window) {
   if (window < 0)
     throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
   const rational period(c.period()), end = tau + window;
@@ -288,7 +289,7 @@ observation observe_window(const code& c, const rational& tau, const rational& w
     }
     t = next;
   }
-  observation o;
+  observed_durations o;
   for (std::size_t k = 0; k < on.size(); ++k) {
     if (k > 0) o.gaps.push_back(on[k].first - on[k - 1].second);
     o.bursts.push_back(on[k].second - on[k].first);
@@ -296,13 +297,14 @@ observation observe_window(const code& c, const rational& tau, const rational& w
   return o;
 }
 
-bool consistent(const code& j, const observation& o, const rational& tolerance) {
+bool consistent(const code& j, const observed_durations& o, const rational& tolerance) {
   check_tolerance(tolerance);
   check_observation(o);
   return consistent_with(sequence_of(j), o, tolerance);
 }
 
-decoding decode(const std::vector<code>& family, const observation& o, const rational& tolerance) {
+decoding decode(const std::vector<code>& family, const observed_durations& o,
+                const rational& tolerance) {
   check_tolerance(tolerance);
   check_observation(o);
   std::vector<burst_sequence> sequences;

@@ -249,7 +249,8 @@ TEST_SUITE("identification") {
     // 1/2, 1, 9/2 fits 2,1,5 and 1,1,6 (first and last bursts are lower bounds).
     CHECK(d.consistent == std::vector<std::size_t>{0, 1});
     CHECK_FALSE(d.identified);
-    beams::observation longer{{rational(2), rational(5), rational(1)}, {rational(1), rational(1)}};
+    beams::observed_durations longer{{rational(2), rational(5), rational(1)},
+                                     {rational(1), rational(1)}};
     CHECK(*beams::decode(family, longer).identified == 0);
   }
 
@@ -259,7 +260,7 @@ TEST_SUITE("identification") {
     CHECK_THROWS_AS(beams::analyze_identification(family, 0, 1, -1), beams::input_error);
     CHECK_THROWS_AS(beams::pairwise_identification_window(family[0], family[1], beams::ticks(-1)),
                     beams::input_error);
-    beams::observation bad{{rational(1)}, {rational(1)}};
+    beams::observed_durations bad{{rational(1)}, {rational(1)}};
     CHECK_THROWS_AS(beams::decode(family, bad), beams::input_error);
   }
 

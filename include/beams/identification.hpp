@@ -20,23 +20,23 @@ namespace beams {
 /// ticks. `bursts` holds b_1..b_n, `gaps` g_1..g_(n-1) (so gaps.size() + 1 == bursts.size(),
 /// or both empty when nothing is seen). b_1 and b_n are lower bounds on their bursts (the
 /// window may have cut them); the interior bursts and every gap are exact.
-struct observation {
+struct observed_durations {
   std::vector<rational> bursts;
   std::vector<rational> gaps;
-  friend bool operator==(const observation&, const observation&) = default;
+  friend bool operator==(const observed_durations&, const observed_durations&) = default;
 };
 
 /// The observation of code `c` through the window [tau, tau + window] (any rational tau,
 /// window >= 0). ON intervals of zero length inside the window (an edge on a window end)
 /// are not seen. Exact. Throws input_error for a negative window.
-observation observe_window(const code& c, const rational& tau, const rational& window);
+observed_durations observe_window(const code& c, const rational& tau, const rational& window);
 
 /// Whether code `j` is consistent with `o`: some cyclic position k of j's burst/gap sequence
 /// (burst k followed by gap k) has B_k >= b_1 - tolerance, |G_k - g_1| <= tolerance,
 /// |B_(k+1) - b_2| <= tolerance, ..., B_(k+n-1) >= b_n - tolerance (indices modulo j's
 /// number of bursts; the observation may span several periods). An observation with no
 /// burst is consistent with nothing. REQUIRES: tolerance >= 0 (input_error otherwise).
-bool consistent(const code& j, const observation& o, const rational& tolerance = 0);
+bool consistent(const code& j, const observed_durations& o, const rational& tolerance = 0);
 
 /// The result of decoding an observation against a family.
 struct decoding {
@@ -48,7 +48,7 @@ struct decoding {
 /// shows at least one gap (n >= 2) and exactly one code is consistent. This is the one
 /// predicate every identification result of this header is computed with; robot-side code
 /// calls it on measured durations (ticks, rational). REQUIRES: tolerance >= 0.
-decoding decode(const std::vector<code>& family, const observation& o,
+decoding decode(const std::vector<code>& family, const observed_durations& o,
                 const rational& tolerance = 0);
 
 // ---- one window, exactly -----------------------------------------------------------------

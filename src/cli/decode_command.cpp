@@ -18,8 +18,8 @@ std::string_view trimmed(std::string_view text) {
 }
 
 /// "b 12.1, g 30.8, b 61.6" (microseconds) into an observation in ticks.
-observation parse_observed(std::string_view text, const rational& tick_us) {
-  observation o;
+observed_durations parse_observed(std::string_view text, const rational& tick_us) {
+  observed_durations o;
   std::string_view rest = text;
   std::size_t index = 0;
   while (true) {
@@ -71,7 +71,7 @@ int run_decode(arguments args) {
   if (!values.count("observed"))
     throw input_error(
         "missing --observed: give the durations, e.g. --observed \"b 20, g 30.8, b 5\"");
-  const observation o = parse_observed(values["observed"].as<std::string>(), s.tick_us);
+  const observed_durations o = parse_observed(values["observed"].as<std::string>(), s.tick_us);
   const decoding d = decode(s.family, o, s.tolerance);
   json consistent = json::make_array();
   std::string names;
