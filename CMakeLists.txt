@@ -17,10 +17,18 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options graph)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
 
+# Warnings on every target of this project (libraries, CLI, tests, bench, and any target added
+# later), from this one place: directory-wide options reach targets nobody has to remember to tag.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wshadow)
+endif()
+
 if(BEAMS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+include(GNUInstallDirs)
 
 # The analysis library: code model, exact one-window analysis, exact curves, simulation,
 # tables and pictures. Public headers in include/beams/, internal ones beside the sources.
@@ -42,11 +50,17 @@ add_library(beams
 )
 add_library(beams::beams ALIAS beams)
 target_compile_features(beams PUBLIC cxx_std_20)
-target_compile_options(beams PRIVATE -Wall -Wextra)
 target_include_directories(beams
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(beams PUBLIC Boost::headers fmt::fmt TBB::tbb)
+# Public headers need Boost (rational.hpp: boost::multiprecision) and nothing else; fmt and
+# oneTBB are implementation details (see cmake/install.cmake for what consumers get).
+target_link_libraries(beams PUBLIC Boost::headers PRIVATE fmt::fmt TBB::tbb)
+if(BEAMS_SANITIZE)
+  # An instrumented library needs the sanitizer runtimes in whatever links it, installed too.
+  target_link_options(beams INTERFACE -fsanitize=address,undefined)
+endif()
 
 # The code-family search engine (candidates, scores, families, verification, exports).
 add_subdirectory(search)
@@ -67,13 +81,12 @@ add_executable(beams-design
   src/cli/verify_command.cpp
 )
 target_include_directories(beams-design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(beams-design PRIVATE -Wall -Wextra)
-target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options)
+target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options fmt::fmt TBB::tbb)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
 add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp)
 target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(beams-bench PRIVATE beams::beams beams::search)
+target_link_libraries(beams-bench PRIVATE beams::beams beams::search fmt::fmt TBB::tbb)
 
 if(BEAMS_TESTS)
   find_package(doctest REQUIRED)
@@ -98,7 +111,29 @@ if(BEAMS_TESTS)
   )
   target_include_directories(beams_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_definitions(beams_test PRIVATE BEAMS_CLI="$<TARGET_FILE:beams-design>")
-  target_link_libraries(beams_test PRIVATE beams::beams beams::search doctest::doctest)
+  target_link_libraries(beams_test PRIVATE beams::beams beams::search doctest::doctest fmt::fmt TBB::tbb)
   add_dependencies(beams_test beams-design)
-  add_test(NAME beams_test COMMAND beams_test)
+  # One ctest test per doctest TEST_SUITE, listed from the binary each time ctest runs, so a
+  # new suite needs no edit here (tests/doctest_suites.cmake).
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/beams_test_suites.cmake CONTENT
+"set(BEAMS_TEST_EXE [==[$<TARGET_FILE:beams_test>]==])
+set(BEAMS_TEST_WORKDIR [==[${CMAKE_CURRENT_BINARY_DIR}]==])
+include([==[${CMAKE_CURRENT_SOURCE_DIR}/tests/doctest_suites.cmake]==])
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/beams_test_suites.cmake)
+  # A separate CMake project builds against the installed package (tests/find_package/).
+  add_test(NAME find_package
+    COMMAND ${CMAKE_COMMAND}
+      -D BEAMS_BUILD_DIR=${CMAKE_BINARY_DIR}
+      -D CONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/tests/find_package
+      -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/find_package_test
+      -D GENERATOR=${CMAKE_GENERATOR}
+      -D CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -D CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+      -D BUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/find_package/run_test.cmake)
 endif()
+
+# install() rules and the exported package beams::beams / beams::search (find_package(beams)).
+include(cmake/install.cmake)

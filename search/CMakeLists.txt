@@ -10,6 +10,9 @@ add_library(beams_search
 )
 add_library(beams::search ALIAS beams_search)
 target_compile_features(beams_search PUBLIC cxx_std_20)
-target_compile_options(beams_search PRIVATE -Wall -Wextra)
-target_include_directories(beams_search PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(beams_search PUBLIC beams::beams TBB::tbb Boost::graph)
+set_target_properties(beams_search PROPERTIES EXPORT_NAME search)
+target_include_directories(beams_search PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The search headers need only the core library; oneTBB, fmt and Boost.Graph stay inside the
+# implementation.
+target_link_libraries(beams_search PUBLIC beams::beams PRIVATE TBB::tbb fmt::fmt Boost::graph)

@@ -93,7 +93,7 @@ class clique_search {
   void rank(std::vector<family>& ranked) {
     pareto_mode_ = false;
     search();
-    for (const auto& [key, e] : top_) ranked.push_back(to_family(e));
+    for (const auto& [score_class, e] : top_) ranked.push_back(to_family(e));
   }
 
   void front(std::vector<family>& pareto) {

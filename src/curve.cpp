@@ -580,7 +580,7 @@ variance_curve compute_curve_unchecked(const code& c, const rational& from, cons
     out.from = k == 0 ? from : rational(p.from);
     out.to = k + 1 == kept.size() ? to : rational(p.to);
     out.numerator = in_window_coordinates(p.num6, rational(p.from));
-    for (rational& k : out.numerator) k /= 12;
+    for (rational& coefficient : out.numerator) coefficient /= 12;
     out.denominator = {to_rational(p.den0) - to_rational(p.den1) * p.from, to_rational(p.den1)};
     out.case_label = case_label(p);
     curve.pieces.push_back(std::move(out));

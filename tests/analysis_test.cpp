@@ -139,7 +139,7 @@ TEST_SUITE("analysis") {
       // "a decrease of about 25%"
       CHECK(sigma_new / sigma_old == doctest::Approx(0.756).epsilon(0.01));
       // The analysis reports the same bound, and never exceeds it once every window detects.
-      for (const rational w :
+      for (const rational& w :
            {rational(308), rational(1000), rational(3700, 3), rational(308 * 13)}) {
         const beams::window_analysis a = analyze_window(c, w);
         CHECK(a.bound == beams::variance_bound(c));
@@ -416,7 +416,7 @@ TEST_SUITE("analysis") {
   TEST_CASE("an all-ones code is detected at every W > 0 with variance 0 and bound 0") {
     for (const char* bits : {"1", "11", "1111111"}) {
       const code c = code::from_bits(bits, 3, 2);
-      for (const rational w : {rational(1, 5), rational(1), rational(22, 7), rational(50)}) {
+      for (const rational& w : {rational(1, 5), rational(1), rational(22, 7), rational(50)}) {
         INFO(std::string(bits), " W=", w);
         const beams::window_analysis a = analyze_window(c, w);
         CHECK(a.p_detect == 1);

@@ -264,7 +264,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("bad codes exit 2 with one line naming the code") {
-    for (const std::string& command : {"analyze", "curve"}) {
+    for (const std::string command : {"analyze", "curve"}) {
       const std::vector<std::string> tail = command == "analyze"
                                                 ? std::vector<std::string>{"--window", "2"}
                                                 : std::vector<std::string>{};
@@ -283,7 +283,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("bad durations exit 2 with one line naming the option and value") {
-    for (const std::string& option : {"--t1", "--t0"}) {
+    for (const std::string option : {"--t1", "--t0"}) {
       check_usage_error({"analyze", "--code", "10", "--window", "2", option, "0"}, option);
       check_usage_error({"analyze", "--code", "10", "--window", "2", option, "-3"}, "-3");
       check_usage_error({"analyze", "--code", "10", "--window", "2", option, "1000001"}, "1000001");

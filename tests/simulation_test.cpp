@@ -302,7 +302,7 @@ TEST_SUITE("simulation") {
   TEST_CASE("Monte Carlo is reproducible and its interval covers the exact value") {
     const code c = code::paper(2, 5, 308, 308);
     beams::random_phases phases{20000, 42};
-    for (const rational w : {rational(200), rational(336), rational(1000), rational(7393, 2)}) {
+    for (const rational& w : {rational(200), rational(336), rational(1000), rational(7393, 2)}) {
       CAPTURE(beams::to_string(w));
       auto r = beams::simulate_random(c, phases, w);
       auto again = beams::simulate_random(c, phases, w);

@@ -59,7 +59,7 @@ std::string polynomial_text(const curve_piece& p) {
     num += fmt::format("{}{}{}", sign, to_string(magnitude),
                        k == 0 ? "" : (k == 1 ? " W" : fmt::format(" W^{}", k)));
   }
-  if (num.empty()) num = "0";
+  if (num.empty()) num.push_back('0');  // not = "0": GCC 12 -Wrestrict false positive
   if (p.denominator[1] == 0)
     return p.denominator[0] == 1 ? num : fmt::format("({}) / {}", num, to_string(p.denominator[0]));
   return fmt::format("({}) / ({} + {} W)", num, to_string(p.denominator[0]),
