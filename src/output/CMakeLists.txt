@@ -7,6 +7,6 @@ add_library(beams_output
 )
 add_library(beams::output ALIAS beams_output)
 target_compile_features(beams_output PUBLIC cxx_std_20)
-target_compile_options(beams_output PRIVATE -Wall -Wextra)
+
 target_include_directories(beams_output PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(beams_output PUBLIC beams::beams)
