@@ -28,10 +28,12 @@ add_library(beams
   src/analysis.cpp
   src/code.cpp
   src/curve.cpp
+  src/error.cpp
   src/exact_real.cpp
   src/json.cpp
   src/plot.cpp
   src/polynomial.cpp
+  src/range.cpp
   src/rational.cpp
   src/run_control.cpp
   src/simulation.cpp
@@ -47,8 +49,12 @@ target_include_directories(beams
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(beams PUBLIC Boost::headers fmt::fmt TBB::tbb)
 
-# The code-family search engine (candidates, scores, families, verification, exports).
+# The code-family search engine (candidates, scores, families, verification); its outputs
+# are written by the output layer (src/output/search_output.cpp).
 add_subdirectory(search)
+
+# The output layer: the only code that formats results and writes files (src/output/).
+add_subdirectory(src/output)
 
 # The command line: a thin shell, one small file per subcommand.
 add_executable(beams-design
@@ -57,6 +63,7 @@ add_executable(beams-design
   src/cli/analyze_command.cpp
   src/cli/candidates_command.cpp
   src/cli/curve_command.cpp
+  src/cli/flag_names.cpp
   src/cli/plot_command.cpp
   src/cli/search_command.cpp
   src/cli/search_options.cpp
@@ -67,7 +74,7 @@ add_executable(beams-design
 )
 target_include_directories(beams-design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(beams-design PRIVATE -Wall -Wextra)
-target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options)
+target_link_libraries(beams-design PRIVATE beams::beams beams::search beams::output Boost::program_options)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
 add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp)
@@ -83,6 +90,7 @@ if(BEAMS_TESTS)
     tests/cli_test.cpp
     tests/code_test.cpp
     tests/curve_test.cpp
+    tests/error_test.cpp
     tests/exact_real_test.cpp
     tests/json_test.cpp
     tests/plot_test.cpp
@@ -97,7 +105,7 @@ if(BEAMS_TESTS)
   )
   target_include_directories(beams_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_definitions(beams_test PRIVATE BEAMS_CLI="$<TARGET_FILE:beams-design>")
-  target_link_libraries(beams_test PRIVATE beams::beams beams::search doctest::doctest)
+  target_link_libraries(beams_test PRIVATE beams::beams beams::search beams::output doctest::doctest)
   add_dependencies(beams_test beams-design)
   add_test(NAME beams_test COMMAND beams_test)
 endif()

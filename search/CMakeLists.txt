@@ -2,7 +2,6 @@
 add_library(beams_search
   candidates.cpp
   cliques.cpp
-  export.cpp
   family.cpp
   scoring.cpp
   search.cpp

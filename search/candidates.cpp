@@ -20,6 +20,7 @@
 #include <numeric>
 
 #include "beams/error.hpp"
+#include "beams/range.hpp"
 
 namespace beams::search {
 
@@ -44,10 +45,6 @@ int bits_at_least(const rational& bound, const rational& unit) {
 int bits_at_most(const rational& bound, const rational& unit) {
   big_int k = floor(bound / unit);
   return k > max_length ? max_length : k.convert_to<int>();
-}
-
-std::string us_text(const rational& value) {
-  return to_decimal(value);
 }
 
 /// The pruned FKM recursion. Position t (1-based) is the next symbol to write.
@@ -157,27 +154,14 @@ int euler_phi(int n) {
 
 }  // namespace
 
-std::string to_decimal(const rational& value) {
-  rational scaled = value;
-  for (int places = 0; places <= 12; ++places, scaled *= 10) {
-    if (denominator(scaled) != 1) continue;
-    const big_int n = numerator(scaled);
-    std::string digits = (n < 0 ? big_int(-n) : n).str();
-    if (places > 0) {
-      const std::size_t p = static_cast<std::size_t>(places);
-      if (digits.size() <= p) digits.insert(0, p - digits.size() + 1, '0');
-      digits.insert(digits.size() - p, ".");
-    }
-    return (n < 0 ? "-" : "") + digits;
-  }
-  return to_string(value);
+std::string to_string(const us_range& range) {
+  return fmt::format("{}:{}", range.min ? to_decimal(*range.min) : "",
+                     range.max ? to_decimal(*range.max) : "");
 }
 
 us_range parse_us_range(std::string_view text, std::string_view what) {
-  auto colon = text.find(':');
-  if (colon == std::string_view::npos || text.find(':', colon + 1) != std::string_view::npos)
-    throw input_error(fmt::format(
-        "invalid {} '{}': expected MIN:MAX in microseconds (either end may be empty)", what, text));
+  const range_ends ends =
+      split_range(text, what, "MIN:MAX in microseconds (either end may be empty)");
   us_range range;
   auto end = [&](std::string_view part) -> std::optional<rational> {
     if (part.empty()) return std::nullopt;
@@ -186,8 +170,8 @@ us_range parse_us_range(std::string_view text, std::string_view what) {
       throw input_error(fmt::format("invalid {} '{}': durations are >= 0", what, text));
     return value;
   };
-  range.min = end(text.substr(0, colon));
-  range.max = end(text.substr(colon + 1));
+  range.min = end(ends.from);
+  range.max = end(ends.to);
   if (range.min && range.max && *range.min > *range.max)
     throw input_error(
         fmt::format("contradictory {} '{}': the minimum is above the maximum", what, text));
@@ -199,48 +183,47 @@ std::optional<int> parse_max_zero_run(std::string_view text) {
   int value = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || ptr != text.data() + text.size() || value < 1)
-    throw input_error(
-        fmt::format("invalid --max-zero-run '{}': expected a number of bits >= 1, or none", text));
+    throw input_error(fmt::format("invalid {} '{}': expected a number of bits >= 1, or none",
+                                  param("max_zero_run"), text));
   return value;
 }
 
 symbol_ticks to_ticks(const receiver_limits& limits) {
   if (limits.tick_us <= 0)
     throw input_error(
-        fmt::format("invalid --tick-us '{}': must be > 0", to_string(limits.tick_us)));
+        fmt::format("invalid {} '{}': must be > 0", param("tick_us"), to_string(limits.tick_us)));
   auto whole = [&](const rational& us, std::string_view what) {
     rational q = us / limits.tick_us;
     if (us <= 0 || denominator(q) != 1)
       throw input_error(fmt::format("invalid {} '{}': not a whole number of {} us ticks ({} ticks)",
-                                    what, us_text(us), us_text(limits.tick_us), to_string(q)));
+                                    what, to_decimal(us), to_decimal(limits.tick_us),
+                                    to_string(q)));
     if (q > max_symbol_ticks)
-      throw input_error(fmt::format("invalid {} '{}': {} ticks, at most {}", what, us_text(us),
+      throw input_error(fmt::format("invalid {} '{}': {} ticks, at most {}", what, to_decimal(us),
                                     to_string(q), max_symbol_ticks));
     return static_cast<ticks>(numerator(q));
   };
-  return {whole(limits.t1_us, "--t1-us"), whole(limits.t0_us, "--t0-us")};
+  return {whole(limits.t1_us, param("t1_us")), whole(limits.t0_us, param("t0_us"))};
 }
 
 run_limits to_run_limits(const receiver_limits& limits) {
   if (limits.t1_us <= 0 || limits.t0_us <= 0)
-    throw input_error("invalid symbol durations: --t1-us and --t0-us must be > 0");
+    throw input_error(fmt::format("invalid symbol durations: {} and {} must be > 0", param("t1_us"),
+                                  param("t0_us")));
   run_limits runs;
   if (limits.burst_us.min) runs.min_on = bits_at_least(*limits.burst_us.min, limits.t1_us);
   if (limits.burst_us.max) runs.max_on = bits_at_most(*limits.burst_us.max, limits.t1_us);
   if (limits.gap_us.min) runs.min_off = bits_at_least(*limits.gap_us.min, limits.t0_us);
   if (limits.gap_us.max) runs.max_off = bits_at_most(*limits.gap_us.max, limits.t0_us);
   if (limits.max_zero_run) runs.max_off = std::min(runs.max_off, *limits.max_zero_run);
-  auto range_text = [](const us_range& r) {
-    return fmt::format("{}:{}", r.min ? us_text(*r.min) : "", r.max ? us_text(*r.max) : "");
-  };
   if (runs.min_on > runs.max_on || runs.min_on > max_length)
-    throw input_error(
-        fmt::format("impossible limits: no ON run of whole {} us bits fits --burst-us {}",
-                    us_text(limits.t1_us), range_text(limits.burst_us)));
+    throw input_error(fmt::format("impossible limits: no ON run of whole {} us bits fits {} {}",
+                                  to_decimal(limits.t1_us), param("burst_us"),
+                                  to_string(limits.burst_us)));
   if (runs.min_off > runs.max_off || runs.min_off > max_length)
     throw input_error(fmt::format(
-        "impossible limits: no OFF run of whole {} us bits fits --gap-us {} with --max-zero-run {}",
-        us_text(limits.t0_us), range_text(limits.gap_us),
+        "impossible limits: no OFF run of whole {} us bits fits {} {} with {} {}",
+        to_decimal(limits.t0_us), param("gap_us"), to_string(limits.gap_us), param("max_zero_run"),
         limits.max_zero_run ? std::to_string(*limits.max_zero_run) : "none"));
   return runs;
 }
@@ -303,7 +286,7 @@ int checked_length(long long length, std::string_view what) {
 
 std::uint64_t for_each_candidate(int length, const run_limits& limits,
                                  const std::function<bool(std::uint64_t)>& visit) {
-  return necklace_walk(checked_length(length, "--length"), limits, visit).run();
+  return necklace_walk(checked_length(length, param("length")), limits, visit).run();
 }
 
 std::vector<std::uint64_t> list_candidates(int length, const run_limits& limits) {
@@ -318,7 +301,7 @@ std::vector<std::uint64_t> list_candidates(int length, const run_limits& limits)
 }
 
 std::uint64_t count_candidates(int length, const run_limits& limits) {
-  const int n = checked_length(length, "--length");
+  const int n = checked_length(length, param("length"));
   unsigned __int128 sum = 0;
   for (int d = 1; d <= n; ++d)
     if (n % d == 0)

@@ -118,10 +118,10 @@ class clique_search {
     });
     const std::size_t n = order.size();
     if (n > max_clique_vertices)
-      throw input_error(fmt::format(
-          "--min-distance: length {} has {} candidates, the clique search takes at most {} per "
-          "length (and weight class); narrow the constraints",
-          pool_.length, n, max_clique_vertices));
+      throw input_error(
+          fmt::format("{}: length {} has {} candidates, the clique search takes at most {} per "
+                      "length (and weight class); narrow the constraints",
+                      param("min_distance"), pool_.length, n, max_clique_vertices));
     std::vector<bit_row> rows(n, bit_row(n));
     auto fill = [&] {
       tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {

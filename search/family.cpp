@@ -405,8 +405,9 @@ std::vector<family> pareto_filter(std::vector<family> points) {
 family_ranking rank_families(std::span<const scored_pool> pools, const family_query& query,
                              const run_control& control) {
   if (query.ncodes < 1)
-    throw input_error(fmt::format("invalid --ncodes {}: at least 1 code", query.ncodes));
-  if (query.top < 1) throw input_error(fmt::format("invalid --top {}: at least 1 rank", query.top));
+    throw input_error(fmt::format("invalid {} {}: at least 1 code", param("ncodes"), query.ncodes));
+  if (query.top < 1)
+    throw input_error(fmt::format("invalid {} {}: at least 1 rank", param("top"), query.top));
   family_ranking result;
   std::vector<family> ranked, pareto;
   for (const ordered_pool& pool : ordered_pools(pools, query)) {

@@ -19,11 +19,11 @@ code_score score(std::uint64_t bits, int length, symbol_ticks durations,
   const code c = to_code(bits, length, durations);
   if (!window) return score_code(c);
   if (window->from < c.longest_gap())
-    throw input_error(fmt::format(
-        "invalid --window-range {}:{}: candidate {} has a {}-tick gap, and below the longest gap "
-        "sigma^2 has no exact mean; start the range at {} or above",
-        to_string(window->from), to_string(window->to), to_bits(bits, length), c.longest_gap(),
-        c.longest_gap()));
+    throw input_error(
+        fmt::format("invalid {} {}:{}: candidate {} has a {}-tick gap, and below the longest gap "
+                    "sigma^2 has no exact mean; start the range at {} or above",
+                    param("window_range"), to_string(window->from), to_string(window->to),
+                    to_bits(bits, length), c.longest_gap(), c.longest_gap()));
   variance_curve curve = compute_curve(c, window->from, window->to);
   return {curve.worst.value, curve.mean.value};
 }

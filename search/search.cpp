@@ -7,6 +7,7 @@
 #include <map>
 
 #include "beams/error.hpp"
+#include "beams/range.hpp"
 
 namespace beams::search {
 
@@ -32,30 +33,31 @@ std::uint64_t usable(int length, const family_query& query, const run_limits& ru
 
 void check_query(const family_query& query) {
   if (query.ncodes < 1)
-    throw input_error(fmt::format("invalid --ncodes {}: at least 1 code", query.ncodes));
-  if (query.top < 1) throw input_error(fmt::format("invalid --top {}: at least 1 rank", query.top));
+    throw input_error(fmt::format("invalid {} {}: at least 1 code", param("ncodes"), query.ncodes));
+  if (query.top < 1)
+    throw input_error(fmt::format("invalid {} {}: at least 1 rank", param("top"), query.top));
   if (query.min_distance < 0)
-    throw input_error(
-        fmt::format("invalid --min-distance {}: a distance is >= 0", query.min_distance));
+    throw input_error(fmt::format("invalid {} {}: a distance is >= 0", param("min_distance"),
+                                  query.min_distance));
 }
 
 }  // namespace
 
 length_range parse_length_range(std::string_view text) {
-  auto colon = text.find(':');
+  const std::string name = param("length_range");
+  const char* expected = "A:B in bits";
+  const range_ends ends = split_range(text, name, expected);
   auto read = [&](std::string_view part) {
     long long value = 0;
     auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
     if (part.empty() || ec != std::errc() || ptr != part.data() + part.size())
-      throw input_error(fmt::format("invalid --length-range '{}': expected A:B in bits", text));
-    return checked_length(value, "--length-range");
+      throw input_error(fmt::format("invalid {} '{}': expected {}", name, text, expected));
+    return checked_length(value, name);
   };
-  if (colon == std::string_view::npos)
-    throw input_error(fmt::format("invalid --length-range '{}': expected A:B in bits", text));
-  length_range r{read(text.substr(0, colon)), read(text.substr(colon + 1))};
+  length_range r{read(ends.from), read(ends.to)};
   if (r.from > r.to)
     throw input_error(
-        fmt::format("contradictory --length-range '{}': {} is above {}", text, r.from, r.to));
+        fmt::format("contradictory {} '{}': {} is above {}", name, text, r.from, r.to));
   return r;
 }
 
@@ -70,10 +72,11 @@ length_range default_lengths(const family_query& query, const run_limits& runs) 
     if (n > most) most = n, most_at = length;
   }
   throw input_error(fmt::format(
-      "--ncodes {}: no length up to 2N+2 = {} has {} candidates{} (at most {}, at length {}); "
-      "give --length or --length-range",
-      query.ncodes, upper, query.ncodes, query.constant_weight ? " of one weight" : "", most,
-      most_at));
+      "{} {}: no length up to 2N+2 = {} has {} candidates{} (at most {}, at length {}); "
+      "give {} or {}",
+      param("ncodes"), query.ncodes, upper, query.ncodes,
+      query.constant_weight ? " of one weight" : "", most, most_at, param("length"),
+      param("length_range")));
 }
 
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
@@ -134,20 +137,21 @@ search_result run_search(const search_settings& settings, const run_control& con
   if (searched.from == 0) {
     const char* kind = query.constant_weight ? " of one weight" : "";
     if (result.lengths.from == result.lengths.to)
-      throw input_error(
-          fmt::format("--ncodes {}: only {} candidate{}{} exist at length {} under these limits",
-                      query.ncodes, most, most == 1 ? "" : "s", kind, result.lengths.from));
-    throw input_error(fmt::format(
-        "--ncodes {}: at most {} candidate{}{} exist at one length in {}..{} (at length {}) "
-        "under these limits",
-        query.ncodes, most, most == 1 ? "" : "s", kind, result.lengths.from, result.lengths.to,
-        most_at));
+      throw input_error(fmt::format(
+          "{} {}: only {} candidate{}{} exist at length {} under these limits", param("ncodes"),
+          query.ncodes, most, most == 1 ? "" : "s", kind, result.lengths.from));
+    throw input_error(
+        fmt::format("{} {}: at most {} candidate{}{} exist at one length in {}..{} (at length {}) "
+                    "under these limits",
+                    param("ncodes"), query.ncodes, most, most == 1 ? "" : "s", kind,
+                    result.lengths.from, result.lengths.to, most_at));
   }
   if (total > max_search_candidates)
     throw input_error(
         fmt::format("lengths {}..{} have {} candidates, more than the {} one search scores; narrow "
-                    "--length-range or the limits",
-                    result.lengths.from, result.lengths.to, total, max_search_candidates));
+                    "{} or the limits",
+                    result.lengths.from, result.lengths.to, total, max_search_candidates,
+                    param("length_range")));
 
   bool complete = true;
   std::vector<scored_pool> pools =
@@ -171,10 +175,12 @@ search_result run_search(const search_settings& settings, const run_control& con
     for (const scored_pool& p : pools)
       if (p.length == s.length) s.scored = p.codes.size();
   if (result.families.ranked.empty() && !result.partial)
-    throw input_error(fmt::format(
-        "no family of {} codes meets these constraints at lengths {}..{}{}", query.ncodes,
-        result.lengths.from, result.lengths.to,
-        query.min_distance > 1 ? fmt::format(" with --min-distance {}", query.min_distance) : ""));
+    throw input_error(
+        fmt::format("no family of {} codes meets these constraints at lengths {}..{}{}",
+                    query.ncodes, result.lengths.from, result.lengths.to,
+                    query.min_distance > 1
+                        ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
+                        : ""));
   return result;
 }
 

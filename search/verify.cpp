@@ -134,12 +134,12 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
 
 verify_result verify_report(int ncodes, const run_control& control, const receiver_limits& limits) {
   if (ncodes < 1)
-    throw input_error(
-        fmt::format("invalid --ncodes {}: the report's family has NC >= 1 codes", ncodes));
+    throw input_error(fmt::format("invalid {} {}: the report's family has NC >= 1 codes",
+                                  param("ncodes"), ncodes));
   if (2 * ncodes + 6 > max_length)
     throw input_error(
-        fmt::format("invalid --ncodes {}: the Pareto set reaches length 2NC+6 = {}, beyond {} bits",
-                    ncodes, 2 * ncodes + 6, max_length));
+        fmt::format("invalid {} {}: the Pareto set reaches length 2NC+6 = {}, beyond {} bits",
+                    param("ncodes"), ncodes, 2 * ncodes + 6, max_length));
   verify_result r;
   r.ncodes = ncodes;
   r.length = 2 * ncodes + 2;
@@ -176,8 +176,8 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
     total += count_candidates(length, r.runs);
   if (total > max_search_candidates)
     throw input_error(fmt::format(
-        "verify --ncodes {}: lengths {}..{} have {} candidates, more than the {} a search scores",
-        ncodes, widest.from, widest.to, total, max_search_candidates));
+        "verify {} {}: lengths {}..{} have {} candidates, more than the {} a search scores",
+        param("ncodes"), ncodes, widest.from, widest.to, total, max_search_candidates));
   bool complete = true;
   const std::vector<scored_pool> pools =
       score_pools(widest, r.runs, r.durations, std::nullopt, control, complete);

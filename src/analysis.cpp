@@ -157,13 +157,17 @@ std::string support_case(const code& c, const rational& window) {
       if (slanted_labels.find(label) == std::string::npos) slanted_labels += label;
     }
   });
-  if (slanted_labels.empty()) return undetected_somewhere ? "0" : "A";
-  if (slanted_labels.size() == 1 && slanted_labels != "?" && !undetected_somewhere)
-    return slanted_labels;
-  return "mixed";
+  return case_label(slanted_labels, undetected_somewhere);
 }
 
 }  // namespace
+
+std::string case_label(std::string_view slanted_kinds, bool undetected_somewhere) {
+  if (slanted_kinds.empty()) return undetected_somewhere ? "0" : "A";
+  if (slanted_kinds.size() == 1 && slanted_kinds != "?" && !undetected_somewhere)
+    return std::string(slanted_kinds);
+  return "mixed";
+}
 
 window_analysis analyze_window(const code& c, const rational& window) {
   if (window < 0)

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 
+#include "beams/analysis.hpp"
 #include "beams/error.hpp"
 #include "polynomial.hpp"
 
@@ -248,9 +249,7 @@ std::string case_label(const raw_piece& piece) {
   std::string kinds;
   for (int k = 0; k < label_kinds; ++k)
     if (piece.active[k] > 0) kinds += label_letters[k];
-  if (kinds.empty()) return partial ? "0" : "A";
-  if (kinds.size() == 1 && kinds != "?" && !partial) return kinds;
-  return "mixed";
+  return beams::case_label(kinds, partial);
 }
 
 // ---- worst case -------------------------------------------------------------------------
@@ -546,16 +545,18 @@ auto naming_overflow(const code& c, const rational& from, const rational& to, Wo
 
 variance_curve compute_curve_unchecked(const code& c, const rational& from, const rational& to) {
   if (from < 0)
-    throw input_error(fmt::format("invalid --from '{}': must be >= 0", to_string(from)));
+    throw input_error(fmt::format("invalid {} '{}': must be >= 0", param("from"), to_string(from)));
   if (to < from)
-    throw input_error(
-        fmt::format("invalid range: --from {} is above --to {}", to_string(from), to_string(to)));
+    throw input_error(fmt::format("invalid range: {} {} is above {} {}", param("from"),
+                                  to_string(from), param("to"), to_string(to)));
   if (to == 0)
-    throw input_error("invalid range: --to 0 contains only W = 0, which detects nothing");
+    throw input_error(
+        fmt::format("invalid range: {} 0 contains only W = 0, which detects nothing", param("to")));
   // The sweep works on integer tick positions: keep floor(to) + 1 far from the ticks limit.
   if (to > rational(std::numeric_limits<ticks>::max() / 4))
-    throw input_error(fmt::format("invalid --to '{}': windows above {} ticks are not supported",
-                                  to_string(to), std::numeric_limits<ticks>::max() / 4));
+    throw input_error(fmt::format("invalid {} '{}': windows above {} ticks are not supported",
+                                  param("to"), to_string(to),
+                                  std::numeric_limits<ticks>::max() / 4));
   if (to - from > rational(max_curve_periods) * c.period())
     throw input_error(
         fmt::format("invalid range [{}, {}]: longer than {} code periods ({} ticks each); "

@@ -99,4 +99,20 @@ big_int floor(const rational& value) {
   return q;
 }
 
+std::string to_decimal(const rational& value) {
+  rational scaled = value;
+  for (int places = 0; places <= 12; ++places, scaled *= 10) {
+    if (denominator(scaled) != 1) continue;
+    const big_int n = numerator(scaled);
+    std::string digits = (n < 0 ? big_int(-n) : n).str();
+    if (places > 0) {
+      const std::size_t p = static_cast<std::size_t>(places);
+      if (digits.size() <= p) digits.insert(0, p - digits.size() + 1, '0');
+      digits.insert(digits.size() - p, ".");
+    }
+    return (n < 0 ? "-" : "") + digits;
+  }
+  return to_string(value);
+}
+
 }  // namespace beams

@@ -110,14 +110,14 @@ scaled_window scale_window(const rational& window) {
 
 void check_lattice(const code& c, const turret_lattice& lattice) {
   if (lattice.turret_period < 1)
-    throw input_error(
-        fmt::format("invalid --turret-period '{}': must be >= 1 tick", lattice.turret_period));
+    throw input_error(fmt::format("invalid {} '{}': must be >= 1 tick", param("turret_period"),
+                                  lattice.turret_period));
   if (lattice.offset < 0 || lattice.offset >= c.period())
-    throw input_error(fmt::format("invalid --offset '{}': must be in [0, {}), the code period",
-                                  lattice.offset, c.period()));
+    throw input_error(fmt::format("invalid {} '{}': must be in [0, {}), the code period",
+                                  param("offset"), lattice.offset, c.period()));
   if (lattice.turns && (*lattice.turns < 1 || *lattice.turns > max_turns))
     throw input_error(
-        fmt::format("invalid --turns '{}': expected 1..{}", *lattice.turns, max_turns));
+        fmt::format("invalid {} '{}': expected 1..{}", param("turns"), *lattice.turns, max_turns));
 }
 
 /// Exact sums over a set of turns, in units of 1/(2 den) tick for x = 2 den e.
@@ -279,8 +279,8 @@ random_statistics random_at(const code& c, const tick_code& tc, const random_pha
 
 void check_random(const random_phases& phases) {
   if (phases.samples < 1 || phases.samples > max_random_samples)
-    throw input_error(fmt::format("invalid --random '{}': expected 1..{} samples", phases.samples,
-                                  max_random_samples));
+    throw input_error(fmt::format("invalid {} '{}': expected 1..{} samples", param("random"),
+                                  phases.samples, max_random_samples));
 }
 
 }  // namespace
@@ -311,22 +311,21 @@ std::int64_t full_cycle_turns(ticks period, ticks turret_period) {
   return period / std::gcd(period, turret_period);
 }
 
-std::vector<rational> sweep_windows(const window_sweep& sweep, std::string_view prefix) {
+std::vector<rational> sweep_windows(const window_sweep& sweep) {
   if (sweep.from < 0)
     throw input_error(
-        fmt::format("invalid {}from '{}': must be >= 0", prefix, to_string(sweep.from)));
+        fmt::format("invalid {} '{}': must be >= 0", param("from"), to_string(sweep.from)));
   if (sweep.to < sweep.from)
-    throw input_error(fmt::format("invalid {}to '{}': below {}from {}", prefix, to_string(sweep.to),
-                                  prefix, to_string(sweep.from)));
+    throw input_error(fmt::format("invalid {} '{}': below {} {}", param("to"), to_string(sweep.to),
+                                  param("from"), to_string(sweep.from)));
   if (sweep.step <= 0)
     throw input_error(
-        fmt::format("invalid {}step '{}': must be > 0", prefix, to_string(sweep.step)));
+        fmt::format("invalid {} '{}': must be > 0", param("step"), to_string(sweep.step)));
   big_int count = floor((sweep.to - sweep.from) / sweep.step) + 1;
   if (count > max_sweep_windows)
-    throw input_error(
-        fmt::format("invalid {}step '{}': {} windows from {} to {}, at most {} allowed", prefix,
-                    to_string(sweep.step), count.str(), to_string(sweep.from), to_string(sweep.to),
-                    max_sweep_windows));
+    throw input_error(fmt::format("invalid {} '{}': {} windows from {} to {}, at most {} allowed",
+                                  param("step"), to_string(sweep.step), count.str(),
+                                  to_string(sweep.from), to_string(sweep.to), max_sweep_windows));
   std::vector<rational> windows;
   for (std::int64_t k = 0; k < count; ++k) windows.push_back(sweep.from + sweep.step * k);
   return windows;
@@ -347,8 +346,8 @@ void check_work(std::int64_t per_window, std::size_t windows, std::string_view w
       static_cast<double>(max_observations))
     throw input_error(
         fmt::format("too much work: {} {} x {} windows is above {} observations; "
-                    "use fewer windows (a larger --step)",
-                    per_window, what, windows, max_observations));
+                    "use fewer windows (a larger {})",
+                    per_window, what, windows, max_observations, param("step")));
 }
 
 }  // namespace
@@ -431,6 +430,44 @@ std::uint64_t random_generator::below(std::uint64_t bound) {
     }
   }
   return static_cast<std::uint64_t>(m >> 64);
+}
+
+simulation_report simulate(const code& c, const std::optional<turret_lattice>& lattice,
+                           const std::optional<random_phases>& random, const window_sweep& windows,
+                           bool sweep) {
+  if (!lattice && !random)
+    throw input_error(fmt::format("simulate needs a {} (lattice) or {} phases (Monte Carlo)",
+                                  param("turret_period"), param("random")));
+  simulation_report report{c, lattice, random, sweep, variance_bound(c), {}, {}};
+  std::vector<lattice_statistics> on_lattice;
+  std::vector<random_statistics> sampled;
+  if (lattice) on_lattice = simulate_lattice(c, *lattice, windows);
+  if (random) sampled = simulate_random(c, *random, windows);
+  const std::vector<rational> widths = sweep_windows(windows);
+  report.rows.resize(widths.size());
+  for (std::size_t i = 0; i < widths.size(); ++i) {
+    simulation_row& row = report.rows[i];
+    row.window = widths[i];
+    if (lattice) {
+      row.lattice = on_lattice[i];
+      row.stationary = on_lattice[i].stationary;
+    }
+    if (random) {
+      row.random = sampled[i];
+      row.stationary = sampled[i].stationary;
+    }
+  }
+  for (std::size_t i = 0; i < report.rows.size(); ++i) {
+    const simulation_row& r = report.rows[i];
+    const std::optional<std::size_t>& worst = report.worst;
+    if (r.lattice) {
+      if (r.lattice->detections == 0) continue;
+      if (!worst || r.lattice->variance > report.rows[*worst].lattice->variance) report.worst = i;
+    } else if (r.random && r.random->detections > 0) {
+      if (!worst || r.random->variance > report.rows[*worst].random->variance) report.worst = i;
+    }
+  }
+  return report;
 }
 
 }  // namespace beams

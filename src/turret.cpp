@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -427,8 +428,9 @@ lattice_worst worst_lattice_excess(const code& c, ticks g, const std::vector<rat
   });
 }
 
-turret_ranking rank_turret_periods(const turret_options& options) {
-  if (options.codes.empty()) throw input_error("invalid --codes: no code given");
+turret_ranking rank_turret_periods(const turret_options& options, const run_control& control) {
+  if (options.codes.empty())
+    throw input_error(fmt::format("invalid {}: no code given", param("codes")));
   if (options.turret_periods.empty()) throw input_error("invalid turret periods: none given");
   if (static_cast<std::int64_t>(options.turret_periods.size()) > max_turret_periods)
     throw input_error(fmt::format("invalid turret periods: {} given, at most {}",
@@ -441,7 +443,7 @@ turret_ranking rank_turret_periods(const turret_options& options) {
   ranking.threshold = options.threshold;
   ranking.metric = options.metric;
   for (const code& c : options.codes) {
-    ranking.windows.push_back(options.windows ? sweep_windows(*options.windows, "--window-")
+    ranking.windows.push_back(options.windows ? sweep_windows(*options.windows)
                                               : default_windows(c));
     positions_of(c, ranking.windows.back());  // validates before any work starts
   }
@@ -462,28 +464,40 @@ turret_ranking rank_turret_periods(const turret_options& options) {
     work.push_back(key);
   }
 
-  std::vector<code_tables> tables(code_count);
-  tbb::parallel_for(std::size_t(0), code_count,
-                    [&](std::size_t ci) { tables[ci] = make_tables(options.codes[ci]); });
-
-  std::size_t total = 0;
+  std::uint64_t total = 0;
   for (auto [ci, g] : work)
     total += (ranking.windows[ci].size() + windows_per_chunk - 1) / windows_per_chunk;
-  std::atomic<std::size_t> done{0};
+  progress_meter meter(control, "turret", total);
+  std::vector<code_tables> tables(code_count);
   ranking.classes.resize(work.size());
-  tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t k) {
-    auto [ci, g] = work[k];
-    ranking.classes[k] =
-        worst_of_class(options.codes[ci], tables[ci], g, ranking.windows[ci], options.metric,
-                       [&](std::size_t chunks, auto&& body) {
-                         tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t j) {
-                           body(j);
-                           std::size_t now = done.fetch_add(1) + 1;
-                           if (options.progress) options.progress(now, total);
+  auto compute = [&] {
+    tbb::parallel_for(std::size_t(0), code_count,
+                      [&](std::size_t ci) { tables[ci] = make_tables(options.codes[ci]); });
+    tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t k) {
+      if (control.stopped()) return;
+      auto [ci, g] = work[k];
+      ranking.classes[k] =
+          worst_of_class(options.codes[ci], tables[ci], g, ranking.windows[ci], options.metric,
+                         [&](std::size_t chunks, auto&& body) {
+                           tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t j) {
+                             if (control.stopped()) return;
+                             body(j);
+                             meter.add();
+                           });
                          });
-                       });
-    ranking.classes[k].code_index = ci;
-  });
+      ranking.classes[k].code_index = ci;
+    });
+  };
+  if (control.threads > 0)
+    tbb::task_arena(control.threads).execute(compute);
+  else
+    compute();
+  if (control.stopped()) {
+    ranking.partial = true;
+    ranking.partial_reason = fmt::format(
+        "interrupted after {} of {} blocks of windows: no period is ranked", meter.done(), total);
+    return ranking;
+  }
 
   // Order the classes by excess once, so periods compare by an integer key.
   std::vector<std::size_t> by_excess(work.size());

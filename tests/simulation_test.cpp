@@ -329,39 +329,39 @@ TEST_SUITE("simulation") {
     const code c = code::paper(1, 5, 308, 308);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{0, 0, {}}, rational(400));
-          }).find("--turret-period '0'") != std::string::npos);
+          }).find("invalid turret_period '0'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{-5, 0, {}}, rational(400));
-          }).find("--turret-period '-5'") != std::string::npos);
+          }).find("invalid turret_period '-5'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, 0}, rational(400));
-          }).find("--turns '0'") != std::string::npos);
+          }).find("invalid turns '0'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, beams::max_turns + 1},
                                     rational(400));
-          }).find("--turns") != std::string::npos);
+          }).find("turns") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 3696, {}}, rational(400));
-          }).find("--offset '3696'") != std::string::npos);
+          }).find("invalid offset '3696'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, -1, {}}, rational(400));
-          }).find("--offset '-1'") != std::string::npos);
+          }).find("invalid offset '-1'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, {}}, rational(-1, 2));
           }).find("window '-1/2'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, {}},
                                     beams::window_sweep{rational(1), rational(5), rational(0)});
-          }).find("--step '0'") != std::string::npos);
+          }).find("invalid step '0'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, {}},
                                     beams::window_sweep{rational(-1), rational(5), rational(1)});
-          }).find("--from '-1'") != std::string::npos);
+          }).find("invalid from '-1'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(
                 c, beams::turret_lattice{998400, 0, {}},
                 beams::window_sweep{rational(0), rational(1'000'000), rational(1, 10)});
-          }).find("--step '1/10'") != std::string::npos);
+          }).find("invalid step '1/10'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_lattice(
                 c, beams::turret_lattice{998401, 0, {}},
@@ -369,11 +369,11 @@ TEST_SUITE("simulation") {
           }).find("too much work: 3696 distinct phases x 1000000 windows") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_random(c, beams::random_phases{0, 1}, rational(400));
-          }).find("--random '0'") != std::string::npos);
+          }).find("invalid random '0'") != std::string::npos);
     CHECK(thrown_message([&] {
             beams::simulate_random(c, beams::random_phases{beams::max_random_samples + 1, 1},
                                    rational(400));
-          }).find("--random '100000001'") != std::string::npos);
+          }).find("invalid random '100000001'") != std::string::npos);
   }
 
   TEST_CASE("the simulate command: JSON keys, exact values, and exit 2 on bad input") {

@@ -15,8 +15,12 @@
 #include "beams/analysis.hpp"
 #include "beams/error.hpp"
 #include "cli_runner.hpp"
+#include "output/table_output.hpp"
 
 using namespace beams;
+using beams::output::summary_csv;
+using beams::output::table_csv;
+using beams::output::table_header;
 
 namespace {
 
@@ -106,10 +110,10 @@ TEST_SUITE("table") {
       }
       return std::string("no error");
     };
-    CHECK(message("1", "2", "0").find("--step '0'") != std::string::npos);
-    CHECK(message("1", "2", "-1/2").find("--step '-1/2'") != std::string::npos);
-    CHECK(message("3", "2", "1").find("--from 3 is above --to 2") != std::string::npos);
-    CHECK(message("0", "2", "1").find("--from '0'") != std::string::npos);
+    CHECK(message("1", "2", "0").find("step '0'") != std::string::npos);
+    CHECK(message("1", "2", "-1/2").find("step '-1/2'") != std::string::npos);
+    CHECK(message("3", "2", "1").find("from 3 is above to 2") != std::string::npos);
+    CHECK(message("0", "2", "1").find("from '0'") != std::string::npos);
     CHECK(message("1", "10000000", "1").find("more than 1000000") != std::string::npos);
     CHECK(message("1", "1000000", "1") == "no error");
     CHECK_THROWS_AS(sample_table({}, q("1"), q("2"), q("1")), input_error);

@@ -241,10 +241,10 @@ TEST_SUITE("turret") {
           std::string::npos);
     o.turret_periods = {998400};
     o.windows = beams::window_sweep{rational(10), rational(20), rational(0)};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("--window-step '0'") !=
+    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid step '0'") !=
           std::string::npos);
     o.windows = beams::window_sweep{rational(-3), rational(20), rational(1)};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("--window-from '-3'") !=
+    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid from '-3'") !=
           std::string::npos);
     o.windows.reset();
     o.codes.clear();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "beams/code.hpp"
@@ -59,6 +60,12 @@ struct window_analysis {
 /// integer W the label is that of the interval [W, W + 1), as the report's half-open case
 /// intervals are (a part of zero length there does not change the label).
 window_analysis analyze_window(const code& c, const rational& window);
+
+/// The case label by the rule above, from what the support holds at one width: the kinds
+/// of its slanted parts ("B".."E", '?' for unequal gap lengths; any order, no repeats) and
+/// whether some windows detect nothing. The one place the rule is written (analyze_window
+/// and the curve's pieces both label through it).
+std::string case_label(std::string_view slanted_kinds, bool undetected_somewhere);
 
 /// The generalised Theorem 1 bound sum(g^3) / (6P) over the gaps g. Exact.
 rational variance_bound(const code& c);

@@ -8,6 +8,7 @@
 
 #include "beams/code.hpp"
 #include "beams/exact_real.hpp"
+#include "beams/range.hpp"
 #include "beams/rational.hpp"
 
 namespace beams {
@@ -59,9 +60,6 @@ variance_curve compute_curve(const code& c, const rational& from, const rational
 
 /// The default window range of the search: one period of W starting at the longest gap,
 /// [G, G + P], where every window detects.
-struct window_range {
-  rational from, to;
-};
 window_range default_window_range(const code& c);
 
 /// sigma^2 at W from the curve's pieces, exactly. REQUIRES: from <= W <= to and W > 0

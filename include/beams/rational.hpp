@@ -19,6 +19,10 @@ rational parse_rational(std::string_view text, std::string_view what);
 /// Reduced "p/q", or "p" when the denominator is 1.
 std::string to_string(const rational& value);
 
+/// The exact value as a decimal when it has one within 12 places ("30.8", "523.6"), else
+/// "p/q": how physical inputs (microseconds) read back, in messages and outputs.
+std::string to_decimal(const rational& value);
+
 /// Nearest double; for display only.
 double to_double(const rational& value);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "beams/code.hpp"
+#include "beams/range.hpp"
 #include "beams/rational.hpp"
 
 namespace beams {
@@ -48,15 +49,14 @@ struct turret_lattice {
   std::optional<std::int64_t> turns;  ///< default: full_cycle_turns(P, T)
 };
 
-/// W = from, from + step, ... while <= to.
-struct window_sweep {
-  rational from, to, step;
+/// W = from, from + step, ... while <= to: a window range with a step.
+struct window_sweep : window_range {
+  rational step{1};
 };
 
 /// The windows of a sweep. REQUIRES: 0 <= from <= to, step > 0, at most max_sweep_windows
-/// values; otherwise input_error naming the options `<prefix>from`, `<prefix>to`, `<prefix>step`
-/// (prefix "--" gives --from, "--window-" gives --window-from).
-std::vector<rational> sweep_windows(const window_sweep& sweep, std::string_view prefix = "--");
+/// values; otherwise input_error naming the parameter `from`, `to` or `step` (param()).
+std::vector<rational> sweep_windows(const window_sweep& sweep);
 
 /// Exact statistics of the angle error over the detected turns of a lattice, at one W.
 /// Averages weight every turn equally (a phase seen twice counts twice); the variance is
@@ -140,5 +140,33 @@ random_statistics simulate_random(const code& c, const random_phases& phases,
                                   const rational& window);
 std::vector<random_statistics> simulate_random(const code& c, const random_phases& phases,
                                                const window_sweep& sweep);
+
+/// One window of a simulation: the exact lattice and the sampled statistics side by side.
+struct simulation_row {
+  rational window;
+  std::optional<rational> stationary;  ///< exact sigma^2(W) for uniform phases, when detected
+  std::optional<lattice_statistics> lattice;
+  std::optional<random_statistics> random;
+};
+
+/// What `simulate` answers: the question, one row per window, and the row of the highest
+/// variance (the lattice's when there is one, else the sampled one; none when nothing is
+/// detected anywhere).
+struct simulation_report {
+  code c;
+  std::optional<turret_lattice> lattice;
+  std::optional<random_phases> random;
+  bool sweep = false;  ///< a sweep of windows rather than one W
+  rational bound;      ///< variance_bound(c)
+  std::vector<simulation_row> rows;
+  std::optional<std::size_t> worst;
+};
+
+/// Runs the lattice and/or the Monte Carlo simulation over the windows of `windows`.
+/// REQUIRES: a lattice or random phases (input_error otherwise); see simulate_lattice and
+/// simulate_random for the rest.
+simulation_report simulate(const code& c, const std::optional<turret_lattice>& lattice,
+                           const std::optional<random_phases>& random, const window_sweep& windows,
+                           bool sweep);
 
 }  // namespace beams

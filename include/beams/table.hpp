@@ -1,4 +1,4 @@
-// Lookup tables of sigma^2(W) sampled on a grid of windows, written as CSV or a C header.
+// Lookup tables of sigma^2(W) sampled on a grid of windows (output/table_output writes them).
 #pragma once
 
 #include <cstddef>
@@ -24,7 +24,7 @@ struct table_code {
 };
 
 /// The windows from, from + step, ..., up to to (included when on the grid). Exact.
-/// Throws input_error naming --from/--to/--step when step <= 0, from <= 0 (W = 0 detects
+/// Throws input_error naming the parameter from/to/step when step <= 0, from <= 0 (W = 0 detects
 /// nothing), from > to, or more than max_table_samples windows would result.
 std::vector<rational> table_windows(const rational& from, const rational& to, const rational& step);
 
@@ -59,17 +59,6 @@ variance_table sample_table(const std::vector<table_code>& codes, const rational
                             const rational& to, const rational& step,
                             const table_units& units = {});
 
-/// The table as CSV, one row per (code, window), after '#' comment lines that state the
-/// model, the units, each code (bits, t1/t0, period, longest gap, bound) and that sigma is a
-/// rounded float (sqrt is irrational in general) while sigma^2 is exact.
-std::string table_csv(const variance_table& table);
-
-/// The table as a C/C++ header for a filter to include: static const arrays of W and, per
-/// code, sigma^2 and sigma as doubles (in degrees when units give them, else ticks), with the
-/// codes, t1/t0, grid, units and bounds in comments. `prefix` starts every identifier and
-/// the include guard. REQUIRES: prefix is a C identifier (input_error naming --prefix).
-std::string table_header(const variance_table& table, const std::string& prefix = "beams");
-
 /// Worst and mean sigma^2 of one code over a window range, exact (see variance_curve).
 struct code_summary {
   table_code source;
@@ -84,8 +73,5 @@ struct code_summary {
 std::vector<code_summary> summarize_codes(const std::vector<table_code>& codes,
                                           const std::optional<rational>& from,
                                           const std::optional<rational>& to);
-
-/// The summaries as CSV, one row per code, exact values with floats beside them.
-std::string summary_csv(const std::vector<code_summary>& summaries);
 
 }  // namespace beams

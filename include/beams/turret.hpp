@@ -3,12 +3,13 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "beams/code.hpp"
 #include "beams/rational.hpp"
+#include "beams/run_control.hpp"
 #include "beams/simulation.hpp"
 
 namespace beams {
@@ -54,9 +55,6 @@ struct turret_options {
   std::optional<window_sweep> windows;
   turret_metric metric = turret_metric::variance;
   rational threshold = rational(5, 100);  ///< a period passes when its worst excess < threshold
-  /// Called after each finished piece of work with (done, total); may be called from several
-  /// threads at once, so it must be thread-safe. For progress displays; may be empty.
-  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 /// One turret period: the worst excess over the codes (taking each code's class).
@@ -89,14 +87,19 @@ struct turret_ranking {
   rational threshold;
   turret_metric metric = turret_metric::variance;
   std::vector<std::vector<rational>> windows;  ///< the windows used for each code
+  /// Stopped before every class was computed (run_control::stop): then nothing is ranked
+  /// (groups and periods are empty), and partial_reason says how far it came.
+  bool partial = false;
+  std::string partial_reason;
 };
 
 /// Ranks the turret periods. The result for T depends only on g = gcd(P, T) for each code
 /// period P, so each distinct (code, g) is computed once and shared by all its periods; the
-/// distinct work runs in parallel with oneTBB and the result does not depend on the number
-/// of threads. Exact. Throws input_error on no codes, no periods, a period < 1, too many
-/// periods, or bad windows.
-turret_ranking rank_turret_periods(const turret_options& options);
+/// distinct work runs in parallel with oneTBB (at most control.threads workers) and the
+/// result does not depend on the number of threads. Progress goes to control.on_progress
+/// (stage "turret", in blocks of windows); control.stop ends the run early (partial). Exact.
+/// Throws input_error on no codes, no periods, a period < 1, too many periods, or bad windows.
+turret_ranking rank_turret_periods(const turret_options& options, const run_control& control = {});
 
 /// Printable name of a metric ("variance", "mse").
 const char* to_string(turret_metric metric);

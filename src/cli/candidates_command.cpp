@@ -4,6 +4,7 @@
 #include "beams/search/candidates.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "output/search_output.hpp"
 
 namespace beams::cli {
 
@@ -30,7 +31,7 @@ int run_candidates(arguments args) {
     if (format == output_format::json)
       print(json::make_object()
                 .set("length", length)
-                .set("limits", limits_json(limits, runs))
+                .set("limits", output::limits_json(limits, runs))
                 .set("count", count)
                 .dump() +
             "\n");
@@ -45,7 +46,7 @@ int run_candidates(arguments args) {
   if (format == output_format::json) {
     json head = json::make_object()
                     .set("length", length)
-                    .set("limits", limits_json(limits, runs))
+                    .set("limits", output::limits_json(limits, runs))
                     .set("count", count);
     std::string text = head.dump(-1);
     text.pop_back();  // reopen the object to stream the codes

@@ -8,6 +8,7 @@
 
 #include "beams/error.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_names.hpp"
 
 namespace {
 
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
     throw beams::input_error(
         fmt::format("unknown subcommand '{}' (expected one of: {})", args[0], names));
   } catch (const beams::input_error& e) {
-    std::fprintf(stderr, "beams-design: error: %s\n", e.what());
+    std::fprintf(stderr, "beams-design: error: %s\n", beams::cli::error_text(e).c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "beams-design: error: %s\n", e.what());

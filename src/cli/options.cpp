@@ -111,28 +111,6 @@ units units_from(const po::variables_map& values) {
   return u;
 }
 
-std::optional<rational> units::degrees_per_tick() const {
-  if (!tick_us || !turret_period_us) return std::nullopt;
-  return 360 * *tick_us / *turret_period_us;
-}
-
-json exact_json(const rational& value) {
-  return json(to_string(value));
-}
-json exact_json(const exact_real& value) {
-  return json(value.to_string());
-}
-
-std::string exact_text(const rational& value) {
-  if (denominator(value) == 1) return to_string(value);
-  return fmt::format("{} (~{:.6g})", to_string(value), to_double(value));
-}
-
-std::string exact_text(const exact_real& value) {
-  if (value.is_rational()) return exact_text(value.rational_part());
-  return fmt::format("{} (~{:.6g})", value.to_string(), value.to_double());
-}
-
 void print(std::string_view text) {
   std::fwrite(text.data(), 1, text.size(), stdout);
   if (std::fflush(stdout) != 0 || std::ferror(stdout))

@@ -12,6 +12,8 @@
 #include "beams/exact_real.hpp"
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
+#include "beams/table.hpp"
+#include "output/text.hpp"
 
 namespace beams::cli {
 
@@ -38,21 +40,15 @@ code code_from(const po::variables_map& values);
 rational rational_option(const po::variables_map& values, const std::string& name);
 std::optional<rational> optional_rational(const po::variables_map& values, const std::string& name);
 
-/// Physical units: --tick-us and --turret-period-us turn ticks into microseconds and degrees.
-struct units {
-  std::optional<rational> tick_us;
-  std::optional<rational> turret_period_us;
-  /// Degrees per tick, when both are given: 360 * tick_us / turret_period_us (exact).
-  std::optional<rational> degrees_per_tick() const;
-};
+/// Physical units: --tick-us and --turret-period-us turn ticks into microseconds and degrees
+/// (the library's one units struct).
+using units = table_units;
 void add_unit_options(po::options_description& options);
 units units_from(const po::variables_map& values);
 
-/// Exact values as JSON strings ("p/q", or "a + b*sqrt(m)"), and as text with a float beside.
-json exact_json(const rational& value);
-json exact_json(const exact_real& value);
-std::string exact_text(const rational& value);
-std::string exact_text(const exact_real& value);
+/// Exact values as text and JSON: the output layer's (output/text.hpp).
+using output::exact_json;
+using output::exact_text;
 
 /// Writes text to stdout; throws on a write error (a closed pipe is not a silent success).
 void print(std::string_view text);

@@ -4,10 +4,10 @@
 #include <cstdio>
 
 #include "beams/error.hpp"
-#include "beams/search/export.hpp"
 #include "beams/search/search.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "output/search_output.hpp"
 
 namespace beams::cli {
 
@@ -50,17 +50,9 @@ int run_search(arguments args) {
   }
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
-  if (values.count("window-range")) {
-    const std::string text = values["window-range"].as<std::string>();
-    const auto colon = text.find(':');
-    if (colon == std::string::npos)
-      throw input_error(fmt::format("invalid --window-range '{}': expected A:B in ticks", text));
+  if (values.count("window-range"))
     settings.window =
-        search::window_option{parse_rational(text.substr(0, colon), "--window-range"),
-                              parse_rational(text.substr(colon + 1), "--window-range")};
-    if (settings.window->from > settings.window->to)
-      throw input_error(fmt::format("contradictory --window-range '{}': A is above B", text));
-  }
+        parse_window_range(values["window-range"].as<std::string>(), "--window-range");
   search::search_result result;
   {
     const run_control control = begin_long_run(values["threads"].as<int>());
@@ -74,19 +66,19 @@ int run_search(arguments args) {
   }
   switch (format) {
     case output_format::json:
-      print(search::search_json(result).dump() + "\n");
+      print(output::search_json(result).dump() + "\n");
       break;
     case output_format::csv:
-      print(search::search_csv(result));
+      print(output::search_csv(result));
       break;
     case output_format::md:
-      print(search::search_markdown(result));
+      print(output::search_markdown(result));
       break;
     case output_format::header:
-      print(search::search_c_header(result));
+      print(output::search_c_header(result));
       break;
     default:
-      print(search::search_text(result));
+      print(output::search_text(result));
       break;
   }
   return result.partial ? 1 : 0;

@@ -38,23 +38,6 @@ search::receiver_limits limits_from(const po::variables_map& values) {
   return limits;
 }
 
-json limits_json(const search::receiver_limits& limits, const search::run_limits& runs) {
-  auto range = [](const search::us_range& r) {
-    return fmt::format("{}:{}", r.min ? search::to_decimal(*r.min) : "",
-                       r.max ? search::to_decimal(*r.max) : "");
-  };
-  auto bits = [](int hi) { return hi >= search::max_length ? json(nullptr) : json(hi); };
-  return json::make_object()
-      .set("t1_us", search::to_decimal(limits.t1_us))
-      .set("t0_us", search::to_decimal(limits.t0_us))
-      .set("tick_us", search::to_decimal(limits.tick_us))
-      .set("burst_us", range(limits.burst_us))
-      .set("gap_us", range(limits.gap_us))
-      .set("max_zero_run", limits.max_zero_run ? json(*limits.max_zero_run) : json(nullptr))
-      .set("on_run_bits", json::make_array().push(runs.min_on).push(bits(runs.max_on)))
-      .set("off_run_bits", json::make_array().push(runs.min_off).push(bits(runs.max_off)));
-}
-
 namespace {
 
 std::atomic<bool> interrupted{false};

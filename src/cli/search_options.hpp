@@ -1,8 +1,8 @@
 // Options and plumbing shared by the search subcommands: receiver limits, long runs.
 #pragma once
 
-#include "beams/search/candidates.hpp"
 #include "beams/run_control.hpp"
+#include "beams/search/candidates.hpp"
 #include "cli/options.hpp"
 
 namespace beams::cli {
@@ -11,8 +11,6 @@ namespace beams::cli {
 void add_limit_options(po::options_description& options);
 /// The limits given on the command line; durations must be whole ticks (input_error).
 search::receiver_limits limits_from(const po::variables_map& values);
-/// The limits as recorded in JSON outputs.
-json limits_json(const search::receiver_limits& limits, const search::run_limits& runs);
 
 /// Starts a long run: Ctrl-C requests a clean stop, progress shows on a terminal.
 /// REQUIRES: threads >= 0 (input_error otherwise; 0 means all cores).

@@ -4,6 +4,7 @@
 #include "beams/error.hpp"
 #include "beams/table.hpp"
 #include "cli/commands.hpp"
+#include "output/table_output.hpp"
 
 namespace beams::cli {
 
@@ -53,8 +54,8 @@ int run_table(arguments args) {
     if (values.count("step"))
       throw input_error("--step has no meaning with --summary (the range is exact)");
     if (u.tick_us) throw input_error("--summary is in ticks: drop --tick-us/--turret-period-us");
-    print(summary_csv(summarize_codes(codes, optional_rational(values, "from"),
-                                      optional_rational(values, "to"))));
+    print(output::summary_csv(summarize_codes(codes, optional_rational(values, "from"),
+                                              optional_rational(values, "to"))));
     return 0;
   }
   for (const char* name : {"from", "to", "step"})
@@ -62,9 +63,10 @@ int run_table(arguments args) {
       throw input_error(fmt::format("table: missing --{} (the grid of windows)", name));
   variance_table table =
       sample_table(codes, rational_option(values, "from"), rational_option(values, "to"),
-                   rational_option(values, "step"), {u.tick_us, u.turret_period_us});
-  print(format == output_format::header ? table_header(table, values["prefix"].as<std::string>())
-                                        : table_csv(table));
+                   rational_option(values, "step"), u);
+  print(format == output_format::header
+            ? output::table_header(table, values["prefix"].as<std::string>())
+            : output::table_csv(table));
   return 0;
 }
 

@@ -1,51 +1,19 @@
 // beams-design turret: rank turret periods by the worst excess of the variance over the bound.
 #include <fmt/format.h>
-#include <tbb/global_control.h>
-#include <unistd.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <limits>
-#include <memory>
-#include <mutex>
 #include <sstream>
 
-#include "beams/analysis.hpp"
 #include "beams/error.hpp"
 #include "beams/turret.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_names.hpp"
+#include "cli/search_options.hpp"
+#include "output/turret_output.hpp"
 
 namespace beams::cli {
 
 namespace {
-
-/// A progress line on stderr, only when stderr is a terminal and the run has lasted a while.
-class progress_line {
- public:
-  progress_line()
-      : enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
-  ~progress_line() {
-    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
-  }
-  void update(std::size_t done, std::size_t total) {
-    if (!enabled_) return;
-    std::lock_guard lock(mutex_);
-    auto now = std::chrono::steady_clock::now();
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200))
-      return;
-    last_ = now;
-    shown_ = true;
-    std::fprintf(stderr, "\rturret: %3.0f%% (%zu of %zu blocks of windows)", 100.0 * done / total,
-                 done, total);
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_, shown_ = false;
-  std::chrono::steady_clock::time_point start_, last_{};
-  std::mutex mutex_;
-};
 
 /// Splits list options given as several tokens and/or comma-separated.
 std::vector<std::string> split_list(const std::vector<std::string>& tokens) {
@@ -66,173 +34,6 @@ ticks parse_ticks(const std::string& text, std::string_view what) {
     throw input_error(
         fmt::format("invalid {} '{}': expected a whole number of ticks >= 1", what, text));
   return static_cast<ticks>(numerator(value));
-}
-
-std::string percent(const rational& excess) {
-  return fmt::format("{:+.3f}%", 100 * to_double(excess));
-}
-
-json class_json(const turret_options& o, const lattice_worst& w) {
-  json out = json::make_object();
-  out.set("code", o.codes[w.code_index].label()).set("code_index", w.code_index);
-  out.set("gcd", w.gcd).set("turns", w.turns).set("detected", w.detected);
-  if (!w.detected) return out;
-  out.set("value", exact_json(w.value)).set("value_approx", to_double(w.value));
-  out.set("excess", exact_json(w.excess)).set("excess_approx", to_double(w.excess));
-  out.set("window", exact_json(w.window)).set("offset", w.offset);
-  out.set("worst_bias", exact_json(w.worst_bias)).set("worst_bias_approx", to_double(w.worst_bias));
-  return out;
-}
-
-std::string output_json(const turret_options& o, const turret_ranking& r, std::size_t top) {
-  json out = json::make_object();
-  json codes = json::make_array();
-  for (std::size_t ci = 0; ci < o.codes.size(); ++ci) {
-    const code& c = o.codes[ci];
-    codes.push(json::make_object()
-                   .set("code", c.label())
-                   .set("bits", c.bits())
-                   .set("period", c.period())
-                   .set("longest_gap", c.longest_gap())
-                   .set("bound", exact_json(variance_bound(c)))
-                   .set("windows", r.windows[ci].size())
-                   .set("window_from", exact_json(r.windows[ci].front()))
-                   .set("window_to", exact_json(r.windows[ci].back())));
-  }
-  out.set("codes", codes).set("metric", to_string(r.metric));
-  out.set("threshold", exact_json(r.threshold)).set("threshold_approx", to_double(r.threshold));
-  out.set("periods", r.periods.size())
-      .set("passing", r.passing)
-      .set("distinct_work", r.classes.size());
-  json classes = json::make_array();
-  for (const lattice_worst& w : r.classes) classes.push(class_json(o, w));
-  out.set("classes", classes);
-  json groups = json::make_array();
-  for (const turret_group& g : r.groups) {
-    json gcds = json::make_array();
-    for (std::size_t k : g.classes) gcds.push(r.classes[k].gcd);
-    groups.push(json::make_object()
-                    .set("gcds", gcds)
-                    .set("periods", g.periods)
-                    .set("first_period", g.first_period)
-                    .set("excess", exact_json(g.excess))
-                    .set("excess_approx", to_double(g.excess))
-                    .set("worst", class_json(o, r.classes[g.worst_class]))
-                    .set("worst_bias", exact_json(g.worst_bias))
-                    .set("passes", g.passes));
-  }
-  out.set("groups", groups);
-  json ranked = json::make_array();
-  for (std::size_t k = 0; k < std::min(top, r.periods.size()); ++k) {
-    const turret_period_result& p = r.periods[k];
-    const lattice_worst& w = r.classes[p.worst_class];
-    ranked.push(json::make_object()
-                    .set("rank", p.rank)
-                    .set("turret_period", p.turret_period)
-                    .set("excess", exact_json(p.excess))
-                    .set("excess_approx", to_double(p.excess))
-                    .set("passes", p.passes)
-                    .set("code", o.codes[w.code_index].label())
-                    .set("gcd", w.gcd)
-                    .set("window", exact_json(w.window))
-                    .set("offset", w.offset));
-  }
-  out.set("top", ranked);
-  json passing = json::make_array();
-  for (const turret_period_result& p : r.periods)
-    if (p.passes) passing.push(p.turret_period);
-  out.set("passing_periods", passing);
-  return out.dump() + "\n";
-}
-
-/// A code in a CSV cell: its bits (the label can hold a comma), or its runs.
-std::string csv_name(const code& c) {
-  return c.bits().empty() ? c.label() : c.bits();
-}
-
-std::string output_csv(const turret_options& o, const turret_ranking& r) {
-  std::string out =
-      "rank,turret_period,excess,excess_approx,passes,code,gcd,turns,window,offset,value\n";
-  for (const turret_period_result& p : r.periods) {
-    const lattice_worst& w = r.classes[p.worst_class];
-    out += fmt::format(
-        "{},{},{},{:.9g},{},{},{},{},{},{},{}\n", p.rank, p.turret_period, to_string(p.excess),
-        to_double(p.excess), p.passes ? 1 : 0, csv_name(o.codes[w.code_index]), w.gcd, w.turns,
-        w.detected ? to_string(w.window) : "", w.offset, w.detected ? to_string(w.value) : "");
-  }
-  return out;
-}
-
-std::string output_text(const turret_options& o, const turret_ranking& r, std::size_t top) {
-  std::string out;
-  bool one_period = true;
-  for (const code& c : o.codes) one_period = one_period && c.period() == o.codes.front().period();
-  out += fmt::format("codes      {}\n", o.codes.size());
-  for (std::size_t ci = 0; ci < o.codes.size(); ++ci) {
-    const code& c = o.codes[ci];
-    out += fmt::format(
-        "  [{}] {}  period {}, longest gap {}, bound {}; W = {} .. {} ({} windows)\n", ci,
-        c.label(), c.period(), c.longest_gap(), exact_text(variance_bound(c)),
-        to_string(r.windows[ci].front()), to_string(r.windows[ci].back()), r.windows[ci].size());
-  }
-  auto [lowest, highest] = std::minmax_element(o.turret_periods.begin(), o.turret_periods.end());
-  out += fmt::format(
-      "periods    {} turret periods, {} .. {}; every start offset; full cycles of P/gcd(P, T) "
-      "turns\n",
-      r.periods.size(), *lowest, *highest);
-  out += fmt::format(
-      "metric     {} (excess = worst {} / bound - 1, over codes, windows and offsets)\n",
-      to_string(r.metric), r.metric == turret_metric::variance ? "variance" : "E[e^2]");
-  out += fmt::format(
-      "work       the result depends on T only through gcd(P, T): {} groups, {} code x class "
-      "computations\n",
-      r.groups.size(), r.classes.size());
-  out += fmt::format("threshold  excess < {} ({}): {} of {} periods pass\n\n",
-                     to_string(r.threshold), percent(r.threshold), r.passing, r.periods.size());
-
-  out += fmt::format("{:>14} {:>7} {:>8} {:>11} {:>5} {:>9} {:>6} {:>10}  {}\n",
-                     one_period ? "gcd(P, T)" : "gcds", "turns", "periods", "excess", "code", "W",
-                     "offset", "max |bias|", "pass");
-  for (const turret_group& g : r.groups) {
-    const lattice_worst& w = r.classes[g.worst_class];
-    std::string gcds;
-    if (one_period) {
-      gcds = std::to_string(r.classes[g.classes.front()].gcd);
-    } else {
-      for (std::size_t k : g.classes)
-        gcds += (gcds.empty() ? "" : ",") + std::to_string(r.classes[k].gcd);
-    }
-    out += fmt::format("{:>14} {:>7} {:>8} {:>11} {:>5} {:>9} {:>6} {:>10.4g}  {}\n", gcds,
-                       one_period ? std::to_string(w.turns) : "-", g.periods,
-                       w.detected ? percent(g.excess) : "none", w.code_index,
-                       w.detected ? to_string(w.window) : "-", w.offset, to_double(g.worst_bias),
-                       g.passes ? "yes" : "no");
-  }
-  if (r.metric == turret_metric::variance) {
-    out +=
-        "note: a short cycle (few turns) can have a small variance and a systematic bias; see max "
-        "|bias|, "
-        "or rank with --metric mse\n";
-    for (const turret_group& g : r.groups)
-      if (g.passes && r.classes[g.worst_class].turns == 1) {
-        out +=
-            "note: with gcd(P, T) = P every turn sees the same phase: variance 0, but a constant "
-            "error "
-            "(the max |bias| column)\n";
-        break;
-      }
-  }
-
-  out += fmt::format("\n{:>5} {:>12} {:>11} {:>6} {:>5}  {}\n", "rank", "T", "excess", "gcd",
-                     "code", "pass");
-  for (std::size_t k = 0; k < std::min(top, r.periods.size()); ++k) {
-    const turret_period_result& p = r.periods[k];
-    const lattice_worst& w = r.classes[p.worst_class];
-    out += fmt::format("{:>5} {:>12} {:>11} {:>6} {:>5}  {}\n", p.rank, p.turret_period,
-                       w.detected ? percent(p.excess) : "none", w.gcd, w.code_index,
-                       p.passes ? "yes" : "no");
-  }
-  return out;
 }
 
 }  // namespace
@@ -298,11 +99,12 @@ int run_turret(arguments args) {
     throw input_error("turret needs --period-from A --period-to B, or --periods T...");
   }
 
+  spell_parameters({{"from", "--window-from"}, {"to", "--window-to"}, {"step", "--window-step"}});
   if (values.count("window-from") || values.count("window-to") || values.count("window-step")) {
     if (!values.count("window-from") || !values.count("window-to"))
       throw input_error("a window range needs both --window-from and --window-to");
     o.windows =
-        window_sweep{rational_option(values, "window-from"), rational_option(values, "window-to"),
+        window_sweep{{rational_option(values, "window-from"), rational_option(values, "window-to")},
                      optional_rational(values, "window-step").value_or(rational(1))};
   }
   o.threshold = rational_option(values, "threshold");
@@ -319,27 +121,28 @@ int run_turret(arguments args) {
   if (threads < 0 || threads > 1024)
     throw input_error(fmt::format("invalid --threads '{}': expected 0..1024", threads));
 
-  std::unique_ptr<tbb::global_control> limit;
-  if (threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<std::size_t>(threads));
   turret_ranking ranking;
   {
-    progress_line progress;
-    o.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
-    ranking = rank_turret_periods(o);
+    const run_control control = begin_long_run(static_cast<int>(threads));
+    try {
+      ranking = rank_turret_periods(o, control);
+    } catch (...) {
+      end_long_run();
+      throw;
+    }
+    end_long_run();
   }
   switch (format) {
     case output_format::json:
-      print(output_json(o, ranking, static_cast<std::size_t>(top)));
+      print(output::turret_json(o, ranking, static_cast<std::size_t>(top)).dump() + "\n");
       break;
     case output_format::csv:
-      print(output_csv(o, ranking));
+      print(output::turret_csv(o, ranking));
       break;
     default:
-      print(output_text(o, ranking, static_cast<std::size_t>(top)));
+      print(output::turret_text(o, ranking, static_cast<std::size_t>(top)));
   }
-  return 0;
+  return ranking.partial ? 1 : 0;
 }
 
 }  // namespace beams::cli

@@ -1,10 +1,10 @@
 // beams-design verify: settle the report's optimality claim under named constraint sets.
 #include <fmt/format.h>
 
-#include "beams/search/export.hpp"
 #include "beams/search/verify.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "output/search_output.hpp"
 
 namespace beams::cli {
 
@@ -32,11 +32,11 @@ int run_verify(arguments args) {
     end_long_run();
   }
   if (format == output_format::json)
-    print(search::verify_json(result).dump() + "\n");
+    print(output::verify_json(result).dump() + "\n");
   else if (format == output_format::md)
-    print(search::verify_markdown(result));
+    print(output::verify_markdown(result));
   else
-    print(search::verify_text(result));
+    print(output::verify_text(result));
   return result.partial ? 1 : 0;
 }
 

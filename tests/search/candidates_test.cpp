@@ -174,7 +174,7 @@ TEST_SUITE("candidates") {
   TEST_CASE("bad limits are refused with a message naming the input") {
     receiver_limits limits;
     limits.burst_us = parse_us_range("40:50", "--burst-us");  // 30.8 < 40, 61.6 > 50
-    CHECK_THROWS_WITH_AS(to_run_limits(limits), doctest::Contains("--burst-us 40:50"), input_error);
+    CHECK_THROWS_WITH_AS(to_run_limits(limits), doctest::Contains("burst_us 40:50"), input_error);
     CHECK_THROWS_WITH_AS(parse_us_range("500:22", "--burst-us"),
                          doctest::Contains("contradictory --burst-us '500:22'"), input_error);
     CHECK_THROWS_AS(parse_us_range("22", "--burst-us"), input_error);
@@ -183,7 +183,7 @@ TEST_SUITE("candidates") {
     CHECK(!parse_max_zero_run("none"));
     limits = receiver_limits{};
     limits.t1_us = rational(3085, 100);
-    CHECK_THROWS_WITH_AS(to_ticks(limits), doctest::Contains("--t1-us '30.85'"), input_error);
+    CHECK_THROWS_WITH_AS(to_ticks(limits), doctest::Contains("t1_us '30.85'"), input_error);
     CHECK_THROWS_WITH_AS(checked_length(65, "--length"), doctest::Contains("--length '65'"),
                          input_error);
     CHECK_THROWS_AS(checked_length(0, "--length"), input_error);

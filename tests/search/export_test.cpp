@@ -1,18 +1,18 @@
 // Tests for the exports: every format parses back to the same exact numbers and parameters.
-#include "beams/search/export.hpp"
-
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
 #include <sstream>
 
 #include "beams/json.hpp"
+#include "output/search_output.hpp"
 #include "search/search_test_util.hpp"
 
 namespace {
 
 using namespace beams;
 using namespace beams::search;
+using namespace beams::output;
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -44,7 +44,7 @@ TEST_SUITE("export") {
     const search_result r = sample();
     const json doc = json::parse(search_json(r).dump());
     CHECK(doc.at("parameters").at("ncodes").as_string() == "4");
-    CHECK(doc.at("parameters").at("command").as_string() == command_line(r));
+    CHECK(doc.at("parameters").at("command").as_string() == search_command_line(r));
     CHECK(!doc.at("partial").as_bool());
     for (const char* table : {"ranked", "pareto"}) {
       const std::vector<family>& families =
@@ -113,7 +113,7 @@ TEST_SUITE("export") {
     const search_result r = sample();
     const std::string md = search_markdown(r);
     CHECK(md.find("| ncodes | 4 |") != std::string::npos);
-    CHECK(md.find(command_line(r)) != std::string::npos);
+    CHECK(md.find(search_command_line(r)) != std::string::npos);
     for (const family& f : r.families.ranked) CHECK(md.find(joined_bits(f)) != std::string::npos);
     const std::string header = search_c_header(r);
     CHECK(header.find(" *   ncodes: 4\n") != std::string::npos);

@@ -9,14 +9,15 @@
 #include <tuple>
 
 #include "beams/error.hpp"
-#include "beams/search/export.hpp"
 #include "beams/search/search.hpp"
+#include "output/search_output.hpp"
 #include "search/search_test_util.hpp"
 
 namespace {
 
 using namespace beams;
 using namespace beams::search;
+using namespace beams::output;
 using beams::search::testing::string_distance;
 
 bool shown_order(const scored_code& a, const scored_code& b) {  // candidate order, as documented
@@ -365,14 +366,14 @@ TEST_SUITE("family") {
   TEST_CASE("bad search input is refused with one line naming it") {
     search_settings s;
     s.query.ncodes = 0;
-    CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("--ncodes 0"),
+    CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("invalid ncodes 0"),
                          input_error);
     s.query.ncodes = 40;
     s.lengths = length_range{12, 12};
     CHECK_THROWS_WITH_AS(run_search(s, run_control{}),
                          doctest::Contains("only 30 candidates exist at length 12"), input_error);
     CHECK_THROWS_WITH_AS(parse_length_range("14:8"),
-                         doctest::Contains("contradictory --length-range '14:8'"), input_error);
+                         doctest::Contains("contradictory length_range '14:8'"), input_error);
     CHECK_THROWS_AS(parse_length_range("8:65"), input_error);
     s.query.ncodes = 3;
     s.lengths = length_range{40, 44};

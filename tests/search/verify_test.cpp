@@ -11,13 +11,14 @@
 #include "beams/analysis.hpp"
 #include "beams/curve.hpp"
 #include "beams/error.hpp"
-#include "beams/search/export.hpp"
+#include "output/search_output.hpp"
 #include "search/search_test_util.hpp"
 
 namespace {
 
 using namespace beams;
 using namespace beams::search;
+using namespace beams::output;
 using beams::search::testing::brute_candidates;
 using beams::search::testing::string_distance;
 
@@ -243,7 +244,7 @@ TEST_SUITE("verify") {
   }
 
   TEST_CASE("bad verify input is refused") {
-    CHECK_THROWS_WITH_AS(verify_report(0, run_control{}), doctest::Contains("--ncodes 0"),
+    CHECK_THROWS_WITH_AS(verify_report(0, run_control{}), doctest::Contains("invalid ncodes 0"),
                          input_error);
     CHECK_THROWS_AS(verify_report(30, run_control{}), input_error);
     const auto r = beams::search::testing::run_cli("verify --ncodes 0");

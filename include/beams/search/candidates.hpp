@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "beams/code.hpp"
+#include "beams/range.hpp"
 #include "beams/rational.hpp"
 
 namespace beams::search {
@@ -36,8 +37,11 @@ struct receiver_limits {
 /// Throws input_error on malformed text, a negative end, or A > B (quoting the text).
 us_range parse_us_range(std::string_view text, std::string_view what);
 
-/// Exact text for a duration: a decimal when it has one ("30.8", "523.6"), else "p/q".
-std::string to_decimal(const rational& value);
+/// The range as its option takes it back: "A:B" with each end as to_decimal(), a missing end
+/// empty (the inverse of parse_us_range).
+std::string to_string(const us_range& range);
+using beams::to_decimal;
+using beams::to_string;
 
 /// Parses --max-zero-run: a positive integer, or "none" for no limit.
 std::optional<int> parse_max_zero_run(std::string_view text);

@@ -7,8 +7,8 @@
 
 #include "beams/code.hpp"
 #include "beams/curve.hpp"
-#include "beams/search/candidates.hpp"
 #include "beams/run_control.hpp"
+#include "beams/search/candidates.hpp"
 
 namespace beams::search {
 
@@ -21,11 +21,10 @@ struct scored_code {
   int weight() const { return search::weight(bits); }
 };
 
-/// A window range common to every candidate, in ticks. Without one, each code is scored on
-/// its default range, one period of W above its longest gap (score_code).
-struct window_option {
-  rational from, to;
-};
+/// A window range common to every candidate, in ticks (beams::window_range). Without one,
+/// each code is scored on its default range, one period of W above its longest gap.
+/// (The old name, kept for branches in flight; new code says window_range.)
+using window_option = window_range;
 
 /// The code with durations t1/t0 for its ones and zeros.
 code to_code(std::uint64_t bits, int length, symbol_ticks durations);

@@ -1,65 +1,50 @@
-// Writers for ranked families and verdicts: text, JSON, CSV, Markdown, C header.
-#include "beams/search/export.hpp"
+// Search and verify results as text, JSON, CSV, Markdown and a C header.
+#include "output/search_output.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
 #include "beams/analysis.hpp"
+#include "output/c_header.hpp"
+#include "output/text.hpp"
 
-namespace beams::search {
+namespace beams::output {
+
+using namespace beams::search;
 
 namespace {
-
-std::string exact(const rational& v) {
-  return to_string(v);
-}
-std::string exact(const exact_real& v) {
-  return v.to_string();
-}
-double approx(const rational& v) {
-  return to_double(v);
-}
-double approx(const exact_real& v) {
-  return v.to_double();
-}
-std::string readable(const rational& v) {
-  return denominator(v) == 1 ? exact(v) : fmt::format("{} (~{:.6g})", exact(v), approx(v));
-}
-std::string readable(const exact_real& v) {
-  return v.is_rational() ? readable(v.rational_part())
-                         : fmt::format("{} (~{:.6g})", exact(v), approx(v));
-}
-
-std::string typed(const rational& v) {
-  return to_decimal(v);
-}
-
-std::string range_text(const us_range& r) {
-  return fmt::format("{}:{}", r.min ? typed(*r.min) : "", r.max ? typed(*r.max) : "");
-}
-
-std::string bits_range(int lo, int hi) {
-  return hi >= max_length ? fmt::format("{}.. bits", lo) : fmt::format("{}..{} bits", lo, hi);
-}
-
-std::string mask_text(std::uint64_t bits) {
-  return fmt::format("0x{:X}", bits);
-}
 
 /// sigma in microseconds for a variance in ticks^2 (for reading only).
 double sigma_us(const exact_real& variance, const rational& tick_us) {
   return std::sqrt(std::max(0.0, approx(variance))) * approx(tick_us);
 }
 
-rational code_bound(const scored_code& c, symbol_ticks durations) {
-  return variance_bound(to_code(c.bits, c.length, durations));
+std::string readable(const rational& v) {
+  return exact_text(v);
+}
+std::string readable(const exact_real& v) {
+  return exact_text(v);
 }
 
-std::string join(const std::vector<std::string>& parts, std::string_view sep) {
-  std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : std::string(sep)) + p;
-  return out;
+std::string limits_range(const us_range& r) {
+  return range_text(r.min, r.max);
+}
+
+std::string bits_range(int lo, int hi) {
+  return output::bits_range(lo, hi, max_length);
+}
+
+std::string mask_text(std::uint64_t bits) {
+  return fmt::format("0x{:X}", bits);
+}
+
+std::string max_zero_run_text(const std::optional<int>& bits) {
+  return bits ? std::to_string(*bits) : "none";
+}
+
+rational code_bound(const scored_code& c, symbol_ticks durations) {
+  return variance_bound(to_code(c.bits, c.length, durations));
 }
 
 std::vector<std::string> code_bits(const family& f) {
@@ -113,7 +98,20 @@ std::string md_row(const family& f, const std::string& first) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> parameters(const search_result& r) {
+json limits_json(const receiver_limits& limits, const run_limits& runs) {
+  auto bits = [](int hi) { return hi >= max_length ? json(nullptr) : json(hi); };
+  return json::make_object()
+      .set("t1_us", decimal_text(limits.t1_us))
+      .set("t0_us", decimal_text(limits.t0_us))
+      .set("tick_us", decimal_text(limits.tick_us))
+      .set("burst_us", limits_range(limits.burst_us))
+      .set("gap_us", limits_range(limits.gap_us))
+      .set("max_zero_run", limits.max_zero_run ? json(*limits.max_zero_run) : json(nullptr))
+      .set("on_run_bits", json::make_array().push(runs.min_on).push(bits(runs.max_on)))
+      .set("off_run_bits", json::make_array().push(runs.min_off).push(bits(runs.max_off)));
+}
+
+std::vector<std::pair<std::string, std::string>> search_parameters(const search_result& r) {
   const search_settings& s = r.settings;
   const receiver_limits& l = s.limits;
   std::vector<std::pair<std::string, std::string>> p;
@@ -122,14 +120,14 @@ std::vector<std::pair<std::string, std::string>> parameters(const search_result&
       "lengths",
       fmt::format("{}..{}{}", r.lengths.from, r.lengths.to,
                   s.lengths ? "" : " (default: shortest length with ncodes candidates to 2N+2)"));
-  p.emplace_back("t1_us", typed(l.t1_us));
-  p.emplace_back("t0_us", typed(l.t0_us));
-  p.emplace_back("tick_us", typed(l.tick_us));
+  p.emplace_back("t1_us", decimal_text(l.t1_us));
+  p.emplace_back("t0_us", decimal_text(l.t0_us));
+  p.emplace_back("tick_us", decimal_text(l.tick_us));
   p.emplace_back("t1_ticks", std::to_string(r.durations.t1));
   p.emplace_back("t0_ticks", std::to_string(r.durations.t0));
-  p.emplace_back("burst_us", range_text(l.burst_us));
-  p.emplace_back("gap_us", range_text(l.gap_us));
-  p.emplace_back("max_zero_run", l.max_zero_run ? std::to_string(*l.max_zero_run) : "none");
+  p.emplace_back("burst_us", limits_range(l.burst_us));
+  p.emplace_back("gap_us", limits_range(l.gap_us));
+  p.emplace_back("max_zero_run", max_zero_run_text(l.max_zero_run));
   p.emplace_back("on_runs", bits_range(r.runs.min_on, r.runs.max_on));
   p.emplace_back("off_runs", bits_range(r.runs.min_off, r.runs.max_off));
   p.emplace_back("constant_weight", s.query.constant_weight ? "yes" : "no");
@@ -145,16 +143,15 @@ std::vector<std::pair<std::string, std::string>> parameters(const search_result&
   return p;
 }
 
-std::string command_line(const search_result& r) {
+std::string search_command_line(const search_result& r) {
   const search_settings& s = r.settings;
   const receiver_limits& l = s.limits;
   std::string cmd = fmt::format("beams-design search --ncodes {} --length-range {}:{}",
                                 s.query.ncodes, r.lengths.from, r.lengths.to);
-  cmd += fmt::format(" --t1-us {} --t0-us {} --tick-us {}", typed(l.t1_us), typed(l.t0_us),
-                     typed(l.tick_us));
-  cmd +=
-      fmt::format(" --burst-us {} --gap-us {} --max-zero-run {}", range_text(l.burst_us),
-                  range_text(l.gap_us), l.max_zero_run ? std::to_string(*l.max_zero_run) : "none");
+  cmd += fmt::format(" --t1-us {} --t0-us {} --tick-us {}", decimal_text(l.t1_us),
+                     decimal_text(l.t0_us), decimal_text(l.tick_us));
+  cmd += fmt::format(" --burst-us {} --gap-us {} --max-zero-run {}", limits_range(l.burst_us),
+                     limits_range(l.gap_us), max_zero_run_text(l.max_zero_run));
   if (s.query.constant_weight) cmd += " --constant-weight";
   if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
   if (s.window)
@@ -171,13 +168,13 @@ std::string search_text(const search_result& r) {
       s.query.constant_weight ? ", constant weight" : "",
       s.query.min_distance > 1 ? fmt::format(", cyclic distance >= {}", s.query.min_distance) : "");
   out += fmt::format("symbols: 1 = {} us ({} ticks), 0 = {} us ({} ticks), tick {} us\n",
-                     typed(s.limits.t1_us), r.durations.t1, typed(s.limits.t0_us), r.durations.t0,
-                     typed(s.limits.tick_us));
+                     decimal_text(s.limits.t1_us), r.durations.t1, decimal_text(s.limits.t0_us),
+                     r.durations.t0, decimal_text(s.limits.tick_us));
   out +=
       fmt::format("limits: ON runs {} (bursts {} us), OFF runs {} (gaps {} us, max zero run {})\n",
-                  bits_range(r.runs.min_on, r.runs.max_on), range_text(s.limits.burst_us),
-                  bits_range(r.runs.min_off, r.runs.max_off), range_text(s.limits.gap_us),
-                  s.limits.max_zero_run ? std::to_string(*s.limits.max_zero_run) : "none");
+                  bits_range(r.runs.min_on, r.runs.max_on), limits_range(s.limits.burst_us),
+                  bits_range(r.runs.min_off, r.runs.max_off), limits_range(s.limits.gap_us),
+                  max_zero_run_text(s.limits.max_zero_run));
   out += fmt::format(
       "scores: exact sigma^2 in ticks^2 over {}\n",
       s.window ? fmt::format("W in [{}, {}] ticks", exact(s.window->from), exact(s.window->to))
@@ -208,8 +205,8 @@ std::string search_text(const search_result& r) {
 
 json search_json(const search_result& r) {
   json params = json::make_object();
-  for (auto& [k, v] : parameters(r)) params.set(k, v);
-  params.set("command", command_line(r));
+  for (auto& [k, v] : search_parameters(r)) params.set(k, v);
+  params.set("command", search_command_line(r));
   json counts = json::make_array();
   for (const length_summary& l : r.per_length)
     counts.push(json::make_object()
@@ -234,8 +231,8 @@ json search_json(const search_result& r) {
 
 std::string search_csv(const search_result& r) {
   std::string out;
-  for (auto& [k, v] : parameters(r)) out += fmt::format("# {}: {}\n", k, v);
-  out += fmt::format("# command: {}\n", command_line(r));
+  for (auto& [k, v] : search_parameters(r)) out += fmt::format("# {}: {}\n", k, v);
+  out += fmt::format("# command: {}\n", search_command_line(r));
   if (r.partial) out += fmt::format("# partial: {}\n", r.partial_reason);
   out +=
       "table,rank,length,ties,worst,worst_approx,mean,mean_approx,worst_sigma_us_approx,codes,"
@@ -254,10 +251,10 @@ std::string search_csv(const search_result& r) {
 
 std::string search_markdown(const search_result& r) {
   std::string out = fmt::format("# Code families of {} codes\n\nGenerated by `{}`.\n\n",
-                                r.settings.query.ncodes, command_line(r));
+                                r.settings.query.ncodes, search_command_line(r));
   if (r.partial) out += fmt::format("**Partial result**: {}.\n\n", r.partial_reason);
   out += "| parameter | value |\n|---|---|\n";
-  for (auto& [k, v] : parameters(r)) out += fmt::format("| {} | {} |\n", k, v);
+  for (auto& [k, v] : search_parameters(r)) out += fmt::format("| {} | {} |\n", k, v);
   std::vector<std::string> counts;
   for (const length_summary& l : r.per_length)
     counts.push_back(fmt::format("{}: {}", l.length, l.candidates));
@@ -278,56 +275,57 @@ std::string search_markdown(const search_result& r) {
 
 std::string search_c_header(const search_result& r) {
   const std::size_t ncodes = static_cast<std::size_t>(r.settings.query.ncodes);
-  std::string out = "/* Code families from beams-design search (generated; do not edit).\n";
-  out += fmt::format(" * command: {}\n * parameters:\n", command_line(r));
-  for (auto& [k, v] : parameters(r)) out += fmt::format(" *   {}: {}\n", k, v);
-  if (r.partial) out += fmt::format(" * PARTIAL RESULT: {}\n", r.partial_reason);
-  out +=
-      " * sigma^2 is the variance of the angle error in ticks^2; exact values are strings, "
-      "doubles\n"
-      " * beside them. mask: bit (length - 1) is the first symbol sent; bits: the same, as text.\n"
-      " * bound: sum(g^3)/(6P) over the gaps g, the generalised Theorem 1 bound. */\n";
-  out +=
-      "#ifndef BEAMS_SEARCH_FAMILIES_H\n#define BEAMS_SEARCH_FAMILIES_H\n\n#include <stdint.h>\n\n";
-  out += fmt::format(
-      "#define BEAMS_TICK_US {}\n#define BEAMS_T1_TICKS {}\n#define BEAMS_T0_TICKS {}\n",
-      typed(r.settings.limits.tick_us), r.durations.t1, r.durations.t0);
-  out +=
-      fmt::format("#define BEAMS_NCODES {}\n#define BEAMS_NRANKED {}\n#define BEAMS_NPARETO {}\n\n",
-                  ncodes, r.families.ranked.size(), r.families.pareto.size());
-  out +=
+  std::vector<std::string> about{"Code families from beams-design search (generated; do not edit).",
+                                 "command: " + search_command_line(r), "parameters:"};
+  for (auto& [k, v] : search_parameters(r)) about.push_back(fmt::format("  {}: {}", k, v));
+  if (r.partial) about.push_back("PARTIAL RESULT: " + r.partial_reason);
+  about.push_back(
+      "sigma^2 is the variance of the angle error in ticks^2; exact values are strings, doubles");
+  about.push_back(
+      "beside them. mask: bit (length - 1) is the first symbol sent; bits: the same, as text.");
+  about.push_back("bound: sum(g^3)/(6P) over the gaps g, the generalised Theorem 1 bound.");
+  c_header h;
+  h.comment(about).open_guard("BEAMS_SEARCH_FAMILIES_H").code("#include <stdint.h>\n\n");
+  h.define("BEAMS_TICK_US", decimal_text(r.settings.limits.tick_us))
+      .define("BEAMS_T1_TICKS", std::to_string(r.durations.t1))
+      .define("BEAMS_T0_TICKS", std::to_string(r.durations.t0))
+      .define("BEAMS_NCODES", std::to_string(ncodes))
+      .define("BEAMS_NRANKED", std::to_string(r.families.ranked.size()))
+      .define("BEAMS_NPARETO", std::to_string(r.families.pareto.size()))
+      .code("\n");
+  h.code(
       "typedef struct {\n  const char *bits;\n  uint64_t mask;\n  int weight;\n"
       "  const char *worst;\n  double worst_ticks2;\n  const char *mean;\n  double mean_ticks2;\n"
-      "  const char *bound;\n  double bound_ticks2;\n} beams_code;\n\n";
-  out +=
+      "  const char *bound;\n  double bound_ticks2;\n} beams_code;\n\n");
+  h.code(
       "typedef struct {\n  int rank; /* 0 on the Pareto front */\n  int length;\n"
       "  const char *ties; /* families with the same (worst, mean, length) */\n"
       "  const char *worst;\n  double worst_ticks2;\n  const char *mean;\n  double mean_ticks2;\n"
-      "  beams_code codes[BEAMS_NCODES];\n} beams_family;\n\n";
+      "  beams_code codes[BEAMS_NCODES];\n} beams_family;\n\n");
   auto families = [&](const char* name, const std::vector<family>& list, bool ranked) {
     if (list.empty()) return;
-    out += fmt::format("static const beams_family {}[{}] = {{\n", name, list.size());
+    h.code(fmt::format("static const beams_family {}[{}] = {{\n", name, list.size()));
     int rank = 0;
     for (const family& f : list) {
-      out += fmt::format("  {{{}, {}, \"{}\", \"{}\", {:.17g}, \"{}\", {:.17g}, {{\n",
-                         ranked ? ++rank : 0, f.length, f.ties.str(), exact(f.worst),
-                         approx(f.worst), exact(f.mean), approx(f.mean));
+      h.code(fmt::format("  {{{}, {}, {}, {}, {}, {}, {}, {{\n", ranked ? ++rank : 0, f.length,
+                         c_string(f.ties.str()), c_string(exact(f.worst)),
+                         c_double(approx(f.worst)), c_string(exact(f.mean)),
+                         c_double(approx(f.mean))));
       for (const scored_code& c : f.codes) {
         const rational bound = code_bound(c, r.durations);
-        out += fmt::format(
-            "    {{\"{}\", UINT64_C({}), {}, \"{}\", {:.17g}, \"{}\", {:.17g}, \"{}\", "
-            "{:.17g}}},\n",
-            to_bits(c.bits, c.length), mask_text(c.bits), c.weight(), exact(c.worst),
-            approx(c.worst), exact(c.mean), approx(c.mean), exact(bound), approx(bound));
+        h.code(fmt::format("    {{{}, UINT64_C({}), {}, {}, {}, {}, {}, {}, {}}},\n",
+                           c_string(to_bits(c.bits, c.length)), mask_text(c.bits), c.weight(),
+                           c_string(exact(c.worst)), c_double(approx(c.worst)),
+                           c_string(exact(c.mean)), c_double(approx(c.mean)),
+                           c_string(exact(bound)), c_double(approx(bound))));
       }
-      out += "  }},\n";
+      h.code("  }},\n");
     }
-    out += "};\n\n";
+    h.code("};\n\n");
   };
   families("beams_ranked", r.families.ranked, true);
   families("beams_pareto", r.families.pareto, false);
-  out += "#endif /* BEAMS_SEARCH_FAMILIES_H */\n";
-  return out;
+  return h.finish();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -407,7 +405,8 @@ std::string verify_text(const verify_result& r) {
   std::string out = fmt::format(
       "verify: the report's family C_i = 1^i 0 1^(2Nc-i) 0, Nc = {} (length {}), 1 = {} us, 0 = {} "
       "us, tick {} us\n",
-      r.ncodes, r.length, typed(r.limits.t1_us), typed(r.limits.t0_us), typed(r.limits.tick_us));
+      r.ncodes, r.length, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
+      decimal_text(r.limits.tick_us));
   for (const report_code& c : r.codes)
     out += fmt::format("  C_{:<2} = {}   necklace {}   worst {}   mean {}   bound {}\n", c.index,
                        c.written, to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
@@ -480,16 +479,9 @@ json verify_json(const verify_result& r) {
   json out = json::make_object();
   out.set("ncodes", r.ncodes).set("length", r.length);
   out.set("parameters",
-          json::make_object()
-              .set("t1_us", typed(r.limits.t1_us))
-              .set("t0_us", typed(r.limits.t0_us))
-              .set("tick_us", typed(r.limits.tick_us))
+          limits_json(r.limits, r.runs)
               .set("t1_ticks", r.durations.t1)
               .set("t0_ticks", r.durations.t0)
-              .set("burst_us", range_text(r.limits.burst_us))
-              .set("gap_us", range_text(r.limits.gap_us))
-              .set("max_zero_run",
-                   r.limits.max_zero_run ? std::to_string(*r.limits.max_zero_run) : "none")
               .set("units", "sigma^2 in ticks^2")
               .set("command", fmt::format("beams-design verify --ncodes {}", r.ncodes)));
   out.set("report_family", json::make_object()
@@ -508,9 +500,9 @@ std::string verify_markdown(const verify_result& r) {
       "## Nc = {} (length {})\n\nGenerated by `beams-design verify --ncodes {} --format md`; "
       "1 = {} us, 0 = {} us, tick {} us, bursts {} us, gaps {} us, max zero run {}; "
       "sigma^2 in ticks^2.\n\n",
-      r.ncodes, r.length, r.ncodes, typed(r.limits.t1_us), typed(r.limits.t0_us),
-      typed(r.limits.tick_us), range_text(r.limits.burst_us), range_text(r.limits.gap_us),
-      r.limits.max_zero_run ? std::to_string(*r.limits.max_zero_run) : "none");
+      r.ncodes, r.length, r.ncodes, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
+      decimal_text(r.limits.tick_us), limits_range(r.limits.burst_us),
+      limits_range(r.limits.gap_us), max_zero_run_text(r.limits.max_zero_run));
   if (r.partial) out += fmt::format("**Partial result**: {}.\n\n", r.partial_reason);
   out += "| code | as written | necklace | worst | mean | bound |\n|---|---|---|---|---|---|\n";
   for (const report_code& c : r.codes)
@@ -541,4 +533,4 @@ std::string verify_markdown(const verify_result& r) {
   return out;
 }
 
-}  // namespace beams::search
+}  // namespace beams::output

@@ -1,0 +1,106 @@
+// Exact numbers as text: p/q with a float beside it, decimals, ranges, JSON values.
+#include "output/text.hpp"
+
+#include <fmt/format.h>
+
+namespace beams::output {
+
+std::string exact(const rational& value) {
+  return to_string(value);
+}
+std::string exact(const exact_real& value) {
+  return value.to_string();
+}
+
+double approx(const rational& value) {
+  return to_double(value);
+}
+double approx(const exact_real& value) {
+  return value.to_double();
+}
+
+std::string exact_text(const rational& value) {
+  if (denominator(value) == 1) return exact(value);
+  return fmt::format("{} (~{:.6g})", exact(value), approx(value));
+}
+
+std::string exact_text(const exact_real& value) {
+  if (value.is_rational()) return exact_text(value.rational_part());
+  return fmt::format("{} (~{:.6g})", exact(value), approx(value));
+}
+
+std::string decimal_text(const rational& value) {
+  return to_decimal(value);
+}
+
+std::string range_text(const std::optional<rational>& from, const std::optional<rational>& to) {
+  return fmt::format("{}:{}", from ? decimal_text(*from) : "", to ? decimal_text(*to) : "");
+}
+
+std::string bits_range(int lo, int hi, int lifted) {
+  return hi >= lifted ? fmt::format("{}.. bits", lo) : fmt::format("{}..{} bits", lo, hi);
+}
+
+std::string float_text(double value) {
+  return fmt::format("{}", value);
+}
+std::string float_text(const rational& value) {
+  return float_text(approx(value));
+}
+
+std::string rounded(double value, int digits) {
+  return fmt::format("{:.{}g}", value, digits);
+}
+std::string rounded(const rational& value, int digits) {
+  return rounded(approx(value), digits);
+}
+
+std::string percent_excess(const rational& excess) {
+  return fmt::format("{:+.3f}%", 100 * approx(excess));
+}
+
+std::string percent_of(const std::optional<rational>& ratio) {
+  if (!ratio) return "n/a";
+  return fmt::format("{:+.3f}%", 100 * (approx(*ratio) - 1));
+}
+
+json exact_json(const rational& value) {
+  return json(exact(value));
+}
+json exact_json(const exact_real& value) {
+  return json(exact(value));
+}
+json exact_or_null(const std::optional<rational>& value) {
+  return value ? exact_json(*value) : json();
+}
+json approx_or_null(const std::optional<rational>& value) {
+  return value ? json(approx(*value)) : json();
+}
+
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::string markdown_row(const std::vector<std::string>& cells) {
+  return "| " + join(cells, " | ") + " |\n";
+}
+
+std::string markdown_header(const std::vector<std::string>& cells) {
+  std::string rule = "|";
+  for (std::size_t k = 0; k < cells.size(); ++k) rule += "---|";
+  return markdown_row(cells) + rule + "\n";
+}
+
+std::string join(const std::vector<std::string>& parts, std::string_view separator) {
+  std::string out;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    if (k > 0) out += separator;
+    out += parts[k];
+  }
+  return out;
+}
+
+}  // namespace beams::output
