@@ -117,13 +117,11 @@ int run_turret(arguments args) {
     throw input_error(fmt::format("invalid --metric '{}': expected variance|mse", metric));
   const long long top = values["top"].as<long long>();
   if (top < 0) throw input_error(fmt::format("invalid --top '{}': must be >= 0", top));
-  const long long threads = values["threads"].as<long long>();
-  if (threads < 0 || threads > 1024)
-    throw input_error(fmt::format("invalid --threads '{}': expected 0..1024", threads));
+  const int threads = threads_option(values["threads"].as<long long>());
 
   turret_ranking ranking;
   {
-    const run_control control = begin_long_run(static_cast<int>(threads));
+    const run_control control = begin_long_run(threads);
     try {
       ranking = rank_turret_periods(o, control);
     } catch (...) {
