@@ -105,6 +105,7 @@ if(BEAMS_TESTS)
     tests/error_test.cpp
     tests/exact_real_test.cpp
     tests/json_test.cpp
+    tests/output_test.cpp
     tests/plot_test.cpp
     tests/rational_test.cpp
     tests/simulation_test.cpp

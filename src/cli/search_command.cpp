@@ -53,17 +53,9 @@ int run_search(arguments args) {
   if (values.count("window-range"))
     settings.window =
         parse_window_range(values["window-range"].as<std::string>(), "--window-range");
-  search::search_result result;
-  {
-    const run_control control = begin_long_run(values["threads"].as<int>());
-    try {
-      result = search::run_search(settings, control);
-    } catch (...) {
-      end_long_run();
-      throw;
-    }
-    end_long_run();
-  }
+  const search::search_result result =
+      long_run(values["threads"].as<int>(),
+               [&](const run_control& control) { return search::run_search(settings, control); });
   switch (format) {
     case output_format::json:
       print(output::search_json(result).dump() + "\n");

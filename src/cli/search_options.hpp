@@ -23,4 +23,19 @@ run_control begin_long_run(long long requested_threads);
 /// Ends it: restores Ctrl-C, clears the progress line, says when the result is partial.
 void end_long_run();
 
+/// Runs work(control) as a long run: between begin_long_run and end_long_run, also when
+/// it throws. Returns what work returns.
+template <class Work>
+auto long_run(long long requested_threads, Work&& work) {
+  const run_control control = begin_long_run(requested_threads);
+  try {
+    auto result = work(control);
+    end_long_run();
+    return result;
+  } catch (...) {
+    end_long_run();
+    throw;
+  }
+}
+
 }  // namespace beams::cli

@@ -119,17 +119,8 @@ int run_turret(arguments args) {
   if (top < 0) throw input_error(fmt::format("invalid --top '{}': must be >= 0", top));
   const int threads = threads_option(values["threads"].as<long long>());
 
-  turret_ranking ranking;
-  {
-    const run_control control = begin_long_run(threads);
-    try {
-      ranking = rank_turret_periods(o, control);
-    } catch (...) {
-      end_long_run();
-      throw;
-    }
-    end_long_run();
-  }
+  const turret_ranking ranking = long_run(
+      threads, [&](const run_control& control) { return rank_turret_periods(o, control); });
   switch (format) {
     case output_format::json:
       print(output::turret_json(o, ranking, static_cast<std::size_t>(top)).dump() + "\n");

@@ -20,17 +20,10 @@ int run_verify(arguments args) {
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
-  search::verify_result result;
-  {
-    const run_control control = begin_long_run(values["threads"].as<int>());
-    try {
-      result = search::verify_report(values["ncodes"].as<int>(), control);
-    } catch (...) {
-      end_long_run();
-      throw;
-    }
-    end_long_run();
-  }
+  const search::verify_result result =
+      long_run(values["threads"].as<int>(), [&](const run_control& control) {
+        return search::verify_report(values["ncodes"].as<int>(), control);
+      });
   if (format == output_format::json)
     print(output::verify_json(result).dump() + "\n");
   else if (format == output_format::md)
