@@ -48,12 +48,14 @@ add_library(beams
   src/analysis.cpp
   src/code.cpp
   src/curve.cpp
+  src/error.cpp
   src/exact_real.cpp
   src/identification.cpp
   src/identification_plot.cpp
   src/json.cpp
   src/plot.cpp
   src/polynomial.cpp
+  src/range.cpp
   src/rational.cpp
   src/run_control.cpp
   src/simulation.cpp
@@ -75,10 +77,11 @@ if(BEAMS_SANITIZE)
   target_link_options(beams INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The code-family search engine (candidates, scores, families, verification, exports).
+# The code-family search engine (candidates, scores, families, verification); its outputs
+# are written by the output layer (src/output/search_output.cpp).
 add_subdirectory(search)
 
-# The output layer of the command line (src/output/, included as "output/<name>.hpp").
+# The output layer: the only code that formats results and writes files (src/output/).
 add_subdirectory(src/output)
 
 # The command line: a thin shell, one small file per subcommand.
@@ -91,6 +94,7 @@ add_executable(beams-design
   src/cli/decode_command.cpp
   src/cli/identification_options.cpp
   src/cli/identify_command.cpp
+  src/cli/flag_names.cpp
   src/cli/plot_command.cpp
   src/cli/search_command.cpp
   src/cli/search_options.cpp
@@ -121,10 +125,12 @@ if(BEAMS_TESTS)
     tests/cli_test.cpp
     tests/code_test.cpp
     tests/curve_test.cpp
+    tests/error_test.cpp
     tests/exact_real_test.cpp
     tests/identification_test.cpp
     tests/identification_cli_test.cpp
     tests/json_test.cpp
+    tests/output_test.cpp
     tests/plot_test.cpp
     tests/rational_test.cpp
     tests/simulation_test.cpp

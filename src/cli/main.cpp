@@ -11,6 +11,7 @@
 
 #include "beams/error.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_names.hpp"
 #include "output/printable.hpp"
 
 #ifndef BEAMS_VERSION
@@ -108,10 +109,10 @@ int main(int argc, char** argv) {
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const beams::cli::hinted_error& e) {
-    report(e.what(), e.hint());
+    report(beams::cli::error_text(e), e.hint());
     return 2;
   } catch (const beams::input_error& e) {
-    report(e.what());
+    report(beams::cli::error_text(e));
     return 2;
   } catch (const std::bad_alloc&) {
     report("out of memory: the input asks for more memory than this machine has");

@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "beams/error.hpp"
-#include "beams/search/export.hpp"
 #include "beams/search/search.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "output/search_output.hpp"
 
 namespace beams::cli {
 
@@ -52,48 +52,33 @@ int run_search(arguments args) {
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
   if (values.count("window-range")) {
-    const std::string text = values["window-range"].as<std::string>();
-    const auto colon = text.find(':');
-    if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
-      throw input_error(fmt::format("invalid --window-range '{}': expected A:B in ticks", text));
     settings.window =
-        search::window_option{parse_rational(text.substr(0, colon), "--window-range"),
-                              parse_rational(text.substr(colon + 1), "--window-range")};
-    if (settings.window->from > settings.window->to)
-      throw input_error(fmt::format("contradictory --window-range '{}': A is above B", text));
+        parse_window_range(values["window-range"].as<std::string>(), "--window-range");
     // The curve engine's own limit, checked here so that the message names this option.
     constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
     if (settings.window->to > rational(widest))
       throw input_error(fmt::format(
-          "invalid --window-range '{}': B is above {} ticks, the widest window supported", text,
-          widest));
+          "invalid --window-range '{}': B is above {} ticks, the widest window supported",
+          values["window-range"].as<std::string>(), widest));
   }
-  search::search_result result;
-  {
-    const run_control control = begin_long_run(values["threads"].as<int>());
-    try {
-      result = search::run_search(settings, control);
-    } catch (...) {
-      end_long_run();
-      throw;
-    }
-    end_long_run();
-  }
+  const search::search_result result =
+      long_run(values["threads"].as<int>(),
+               [&](const run_control& control) { return search::run_search(settings, control); });
   switch (format) {
     case output_format::json:
-      print(search::search_json(result).dump() + "\n");
+      print(output::search_json(result).dump() + "\n");
       break;
     case output_format::csv:
-      print(search::search_csv(result));
+      print(output::search_csv(result));
       break;
     case output_format::md:
-      print(search::search_markdown(result));
+      print(output::search_markdown(result));
       break;
     case output_format::header:
-      print(search::search_c_header(result));
+      print(output::search_c_header(result));
       break;
     default:
-      print(search::search_text(result));
+      print(output::search_text(result));
       break;
   }
   return result.partial ? 1 : 0;

@@ -1,8 +1,8 @@
 // Options and plumbing shared by the search subcommands: receiver limits, long runs.
 #pragma once
 
-#include "beams/search/candidates.hpp"
 #include "beams/run_control.hpp"
+#include "beams/search/candidates.hpp"
 #include "cli/options.hpp"
 
 namespace beams::cli {
@@ -11,8 +11,6 @@ namespace beams::cli {
 void add_limit_options(po::options_description& options);
 /// The limits given on the command line; durations must be whole ticks (input_error).
 search::receiver_limits limits_from(const po::variables_map& values);
-/// The limits as recorded in JSON outputs.
-json limits_json(const search::receiver_limits& limits, const search::run_limits& runs);
 
 /// The value of a --threads option, through the library's one check (checked_threads):
 /// negative is an input_error, above the hardware threads it is capped with one note on
@@ -24,5 +22,20 @@ int threads_option(long long requested);
 run_control begin_long_run(long long requested_threads);
 /// Ends it: restores Ctrl-C, clears the progress line, says when the result is partial.
 void end_long_run();
+
+/// Runs work(control) as a long run: between begin_long_run and end_long_run, also when
+/// it throws. Returns what work returns.
+template <class Work>
+auto long_run(long long requested_threads, Work&& work) {
+  const run_control control = begin_long_run(requested_threads);
+  try {
+    auto result = work(control);
+    end_long_run();
+    return result;
+  } catch (...) {
+    end_long_run();
+    throw;
+  }
+}
 
 }  // namespace beams::cli

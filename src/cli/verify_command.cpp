@@ -1,10 +1,10 @@
 // beams-design verify: settle the report's optimality claim under named constraint sets.
 #include <fmt/format.h>
 
-#include "beams/search/export.hpp"
 #include "beams/search/verify.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "output/search_output.hpp"
 
 namespace beams::cli {
 
@@ -20,23 +20,16 @@ int run_verify(arguments args) {
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
-  search::verify_result result;
-  {
-    const run_control control = begin_long_run(values["threads"].as<int>());
-    try {
-      result = search::verify_report(values["ncodes"].as<int>(), control);
-    } catch (...) {
-      end_long_run();
-      throw;
-    }
-    end_long_run();
-  }
+  const search::verify_result result =
+      long_run(values["threads"].as<int>(), [&](const run_control& control) {
+        return search::verify_report(values["ncodes"].as<int>(), control);
+      });
   if (format == output_format::json)
-    print(search::verify_json(result).dump() + "\n");
+    print(output::verify_json(result).dump() + "\n");
   else if (format == output_format::md)
-    print(search::verify_markdown(result));
+    print(output::verify_markdown(result));
   else
-    print(search::verify_text(result));
+    print(output::verify_text(result));
   return result.partial ? 1 : 0;
 }
 
