@@ -163,18 +163,18 @@ class sweep {
 };
 
 /// Refuses, before any work, a curve that would combine more than max_curve_gap_pairs gap
-/// pairs: pair (i, j) has a copy for each period its bump meets [lo, hi), at most
-/// (hi - lo + g_i + g_j) / P + 1 <= (hi - lo) / P + 3 of them.
+/// pairs: pair (i, j) has a copy for each period its bump (-g_i, g_j) meets [lo, hi), at most
+/// (hi - lo + 2 G) / P + 1 of them (G the longest gap).
 void check_curve_size(const code& c, ticks lo, ticks hi) {
-  // gaps <= P / 2 <= 5 * 10^7 and (hi - lo) / P + 3 <= max_curve_periods + 4: the product
-  // is below 2.5 * 10^15 * 1004 < 2^62.
+  // gaps <= P / 2 <= 5 * 10^7 and copies <= max_curve_periods + 4 (hi - lo is checked by the
+  // caller): gaps^2 < 2.5 * 10^15 and the comparison below never overflows.
   const std::int64_t gaps = static_cast<std::int64_t>(c.gaps().size());
-  const std::int64_t copies = (hi - lo) / c.period() + 3;
+  const std::int64_t copies = (hi - lo + 2 * c.longest_gap()) / c.period() + 1;
   if (gaps > 0 && gaps * gaps > max_curve_gap_pairs / copies)
-    throw input_error(fmt::format(
-        "code of {} runs with {} gaps is too long for an exact curve over {} period(s): "
-        "{} gap pairs x {} copies, at most {} allowed (cost grows as gaps^2)",
-        c.runs().size(), gaps, copies - 2, gaps * gaps, copies, max_curve_gap_pairs));
+    throw input_error(
+        fmt::format("code of {} runs with {} gaps is too long for an exact curve over [{}, {}]: "
+                    "{} gap pairs x {} copies, at most {} allowed (cost grows as gaps^2)",
+                    c.runs().size(), gaps, lo, hi, gaps * gaps, copies, max_curve_gap_pairs));
 }
 
 /// The curve's polynomial pieces covering [lo, hi), lo < hi.

@@ -585,7 +585,7 @@ TEST_SUITE("curve") {
 
   TEST_CASE("a code with too many gaps for an exact curve is refused before any work") {
     // Issue 7: a 20,000-bit code took 57 s and 2.1 GB, 40,000 bits ran out of memory. The
-    // cost is G^2 (K + 2) gap pairs; 2 * 10^4 gaps over one period is 1.2 * 10^9 of them.
+    // cost is about G^2 (K + 1) gap pairs; 2 * 10^4 gaps over one period is 8 * 10^8.
     std::string bits;
     for (int k = 0; k < 20'000; ++k) bits += "10";
     const beams::code c = beams::code::from_bits(bits);

@@ -52,11 +52,11 @@ struct variance_curve {
 /// above the longest gap, so longer ranges add nothing).
 inline constexpr int max_curve_periods = 1000;
 
-/// Most gap pairs (bump copies) one exact curve may combine: G^2 (K + 2) for a code with G
-/// gaps over a range of K periods. Cost grows with this count (about 16 bytes and a few
-/// operations each: a 20,000-bit code over one period needed 57 s and 2.1 GB), so a larger
-/// request is refused up front (input_error) instead of running out of memory. Over one
-/// period this allows about 800 gaps.
+/// Most gap pairs (bump copies) one exact curve may combine: G^2 ((B - A + 2 g) / P + 1) for
+/// a code with G gaps, longest gap g, period P, over [A, B]. Cost grows with this count
+/// (16 bytes and about a microsecond each: a 20,000-bit code over one period needed 57 s and
+/// 2.1 GB), so a larger request is refused up front (input_error) instead of running out of
+/// memory. Over one period (the default range) this allows about 1000 gaps.
 inline constexpr std::int64_t max_curve_gap_pairs = 2'000'000;
 
 /// The exact curve of `c` on [from, to]. REQUIRES: 0 <= from <= to, to - from at most

@@ -115,8 +115,8 @@ int run_curve(arguments args) {
   po::variables_map values;
   const std::string usage = fmt::format(
       "--code BITS [--from A] [--to B] [options]\n\nsize limit: a code with G gaps over a range "
-      "of K periods needs G^2 (K + 2) <= {} gap pairs\n(about 800 gaps over one period); a longer "
-      "code is refused before any work",
+      "of K periods needs about G^2 (K + 1) <= {} gap pairs\n(about 1000 gaps over one period); "
+      "a longer code is refused before any work",
       max_curve_gap_pairs);
   if (!parse("curve", usage, options, args, values)) return 0;
   output_format format =
