@@ -261,7 +261,7 @@ TEST_SUITE("turret") {
         {{"--periods", "998400", "--window-from", "5", "--window-to", "9", "--window-step", "0"},
          "--window-step '0'"},
         {{"--periods", "998400", "--window-from=-1", "--window-to", "9"}, "--window-from '-1'"},
-        {{"--periods", "998400", "--threads=-1"}, "--threads '-1'"},
+        {{"--periods", "998400", "--threads=-1"}, "--threads -1"},
         {{"--periods", "998400", "--threshold", "five"}, "--threshold 'five'"},
         {{"--periods", "998400", "--metric", "max"}, "--metric 'max'"},
         {{"--periods", "998400", "--codes", "10x1"}, "'10x1'"},
