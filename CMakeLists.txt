@@ -38,6 +38,8 @@ add_library(beams
   src/svg.cpp
   src/table.cpp
   src/turret.cpp
+  src/family_file.cpp
+  src/units.cpp
 )
 add_library(beams::beams ALIAS beams)
 target_compile_features(beams PUBLIC cxx_std_20)
@@ -64,9 +66,14 @@ add_executable(beams-design
   src/cli/table_command.cpp
   src/cli/turret_command.cpp
   src/cli/verify_command.cpp
+  src/cli/unit_options.cpp
+  src/cli/family_options.cpp
+  src/cli/check_command.cpp
+  src/cli/export_command.cpp
 )
 target_include_directories(beams-design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(beams-design PRIVATE -Wall -Wextra)
+target_compile_definitions(beams-design PRIVATE BEAMS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(beams-design PRIVATE beams::beams beams::search Boost::program_options)
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
@@ -90,6 +97,8 @@ if(BEAMS_TESTS)
     tests/simulation_test.cpp
     tests/table_test.cpp
     tests/turret_test.cpp
+    tests/units_test.cpp
+    tests/family_file_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
     tests/search/verify_test.cpp

@@ -16,17 +16,18 @@ mkdir -p results/curves results/supports results/tables
 codes=()
 for i in 1 2 3 4 5; do codes+=(--code "paper:$i"); done
 
-# Report units: t1 = t0 = 1 tick, so W is in bits (phi0).
+# Report units: t1 = t0 = 1 tick, so W is in bits (phi0). Given explicitly: the default is BeAMS.
+unit_bits=(--t1 1 --t0 1)
 for i in 1 2 3 4 5; do
-  "$bin" plot curve --code "paper:$i" --from 0 --to 26 --output "results/curves/paper_$i.svg"
+  "$bin" plot curve --code "paper:$i" "${unit_bits[@]}" --from 0 --to 26 --output "results/curves/paper_$i.svg"
 done
-"$bin" table --summary "${codes[@]}" >results/curves/paper_codes.csv
+"$bin" table --summary "${codes[@]}" "${unit_bits[@]}" >results/curves/paper_codes.csv
 
 # The report's Table 4 with code 2: lambda = 1/2 puts W in the middle of each case's interval.
 for entry in 0:0.5 A:1.5 B:2.5 C:3.5 D:11.5 E:12.5; do
   label=${entry%%:*} window=${entry#*:}
   out=results/supports/case_$label.svg
-  "$bin" plot support --code paper:2 --window "$window" --output "$out"
+  "$bin" plot support --code paper:2 "${unit_bits[@]}" --window "$window" --output "$out"
   if ! grep -q "case $label;" "$out"; then
     echo "$0: paper:2 at W = $window is not case $label (see $out)" >&2
     exit 1

@@ -46,7 +46,7 @@ csv=$out/excess.csv
 echo "code,bits,turret_period,gcd,turns,offset0_excess,offset0_excess_approx,offset0_window,all_offsets_excess,all_offsets_excess_approx,all_offsets_window,all_offsets_offset" >"$csv"
 for i in 1 2 3 4 5; do
   # All offsets at once: the turret engine, one row per period.
-  turret_rows=$("$bin" turret --codes "paper:$i" "${bits[@]}" --periods "${periods[@]}" --format csv | tail -n +2)
+  turret_rows=$("$bin" turret --code "paper:$i" "${bits[@]}" --periods "${periods[@]}" --format csv | tail -n +2)
   for t in "${periods[@]}"; do
     # Offset 0: the lattice sweep; the worst row by variance (first on ties).
     worst0=$("$bin" simulate --code "paper:$i" "${bits[@]}" --turret-period "$t" --from 308 --to 4004 --step 1 \

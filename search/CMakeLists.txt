@@ -1,6 +1,7 @@
 # The search engine: candidate necklaces under receiver constraints, scores, families.
 add_library(beams_search
   candidates.cpp
+  check.cpp
   cliques.cpp
   export.cpp
   family.cpp

@@ -113,21 +113,23 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("analyze reads decimal and fractional windows alike and prints text by default") {
-    const outcome decimal =
-        run({"analyze", "--code", "paper:1", "--window", "2.5", "--format", "json"});
-    const outcome fraction =
-        run({"analyze", "--code", "paper:1", "--window", "5/2", "--format", "json"});
+    const outcome decimal = run({"analyze", "--t1", "1", "--t0", "1", "--code", "paper:1",
+                                 "--window", "2.5", "--format", "json"});
+    const outcome fraction = run({"analyze", "--t1", "1", "--t0", "1", "--code", "paper:1",
+                                  "--window", "5/2", "--format", "json"});
     REQUIRE(decimal.status == 0);
     REQUIRE(fraction.status == 0);
     CHECK(decimal.out == fraction.out);
     // Decimals below 1 and leading zeros are decimal (not octal).
     for (const auto& [text, value] :
          {std::pair{"0.125", "1/8"}, std::pair{"0.8", "4/5"}, std::pair{"010", "10"}}) {
-      const outcome r = run({"analyze", "--code", "paper:1", "--window", text, "--format", "json"});
+      const outcome r = run({"analyze", "--t1", "1", "--t0", "1", "--code", "paper:1", "--window",
+                             text, "--format", "json"});
       REQUIRE(r.status == 0);
       CHECK(json::parse(r.out).at("window").as_string() == value);
     }
-    const outcome text = run({"analyze", "--code", "paper:1", "--window", "5/2"});
+    const outcome text =
+        run({"analyze", "--t1", "1", "--t0", "1", "--code", "paper:1", "--window", "5/2"});
     REQUIRE(text.status == 0);
     // P_C(1/2) / 36 for C_1 at W = 5/2 = (3 - 3/2 + 3/4 + 1/8) / 4 / 36 = 19/1152.
     CHECK(text.out.find("19/1152") != std::string::npos);
@@ -135,7 +137,8 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("analyze at W = 0 reports no detection, with null statistics") {
-    const outcome r = run({"analyze", "--code", "paper:3", "--window", "0", "--format", "json"});
+    const outcome r = run({"analyze", "--t1", "1", "--t0", "1", "--code", "paper:3", "--window",
+                           "0", "--format", "json"});
     REQUIRE(r.status == 0);
     const json doc = json::parse(r.out);
     CHECK(exact(doc.at("p_detect")) == 0);
@@ -214,8 +217,8 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("curve --format csv has one row per piece with exact coefficients") {
-    const outcome r =
-        run({"curve", "--code", "paper:2", "--from", "0", "--to", "13", "--format", "csv"});
+    const outcome r = run({"curve", "--t1", "1", "--t0", "1", "--code", "paper:2", "--from", "0",
+                           "--to", "13", "--format", "csv"});
     REQUIRE(r.status == 0);
     const auto lines = lines_of(r.out);
     const beams::variance_curve curve = beams::compute_curve(beams::code::paper(2, 5), 0, 13);
@@ -236,7 +239,8 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("curve text names the worst case and the mean") {
-    const outcome r = run({"curve", "--code", "paper:3", "--from", "1", "--to", "13"});
+    const outcome r =
+        run({"curve", "--t1", "1", "--t0", "1", "--code", "paper:3", "--from", "1", "--to", "13"});
     REQUIRE(r.status == 0);
     CHECK(r.out.find("1/36") != std::string::npos);
     CHECK(r.out.find("7/288") != std::string::npos);
@@ -309,20 +313,23 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("bad curve ranges exit 2 naming the bounds") {
-    check_usage_error({"curve", "--code", "10", "--from", "5", "--to", "3"}, "5");
-    check_usage_error({"curve", "--code", "10", "--from", "7/2", "--to", "3"}, "7/2");
-    check_usage_error({"curve", "--code", "10", "--from", "-1"}, "-1");
-    check_usage_error({"curve", "--code", "10", "--from", "x"}, "'x'");
-    check_usage_error({"curve", "--code", "10", "--to", "1..2"}, "1..2");
-    check_usage_error({"curve", "--code", "10", "--to", "0"}, "0");
-    check_usage_error({"curve", "--code", "10", "--to", "1000000"}, "1000000");
     check_usage_error(
-        {"curve", "--code", "10", "--from", "90000000000000000000", "--to", "90000000000000000000"},
-        "90000000000000000000");
+        {"curve", "--t1", "1", "--t0", "1", "--code", "10", "--from", "5", "--to", "3"}, "5");
+    check_usage_error(
+        {"curve", "--t1", "1", "--t0", "1", "--code", "10", "--from", "7/2", "--to", "3"}, "7/2");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--from", "-1"}, "-1");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--from", "x"}, "'x'");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--to", "1..2"}, "1..2");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--to", "0"}, "0");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--to", "1000000"},
+                      "1000000");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--from",
+                       "90000000000000000000", "--to", "90000000000000000000"},
+                      "90000000000000000000");
     // Representable but beyond 128-bit exact arithmetic: refused as an overflow, never wrapped.
-    check_usage_error(
-        {"curve", "--code", "10", "--from", "1000000000000000", "--to", "1000000000000000"},
-        "overflow");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--from",
+                       "1000000000000000", "--to", "1000000000000000"},
+                      "overflow");
   }
 
   TEST_CASE(
@@ -348,9 +355,10 @@ TEST_SUITE("cli") {
   TEST_CASE("unknown formats, options and subcommands exit 2 naming them") {
     check_usage_error({"analyze", "--code", "10", "--window", "1", "--format", "xml"}, "xml");
     check_usage_error({"analyze", "--code", "10", "--window", "1", "--format", "csv"}, "csv");
-    check_usage_error({"curve", "--code", "10", "--format", "yaml"}, "yaml");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--format", "yaml"},
+                      "yaml");
     check_usage_error({"analyze", "--code", "10", "--window", "1", "--bogus"}, "--bogus");
-    check_usage_error({"curve", "--code", "10", "--frm", "1"}, "--frm");
+    check_usage_error({"curve", "--t1", "1", "--t0", "1", "--code", "10", "--frm", "1"}, "--frm");
     check_usage_error({"analyze", "--code", "10", "--window", "1", "stray"}, "stray");
     check_usage_error({"frobnicate"}, "frobnicate");
     check_usage_error({"Analyze", "--code", "10"}, "Analyze");

@@ -470,13 +470,13 @@ TEST_SUITE("plot") {
 
   TEST_CASE(
       "the plot subcommand writes what the library draws and refuses bad input with status 2") {
-    run_result curve = run_cli("plot curve --code paper:4 --from 0 --to 26");
+    run_result curve = run_cli("plot curve --code paper:4 --t1 1 --t0 1 --from 0 --to 26");
     REQUIRE(curve.status == 0);
     curve_plot_options options;
     options.code_name = "paper:4";
     CHECK(curve.output ==
           plot_curve_svg(code::paper(4, 5), compute_curve(code::paper(4, 5), 0, 26), options));
-    run_result support = run_cli("plot support --code 1101 --t0 2 --window 5/2");
+    run_result support = run_cli("plot support --code 1101 --t1 1 --t0 2 --window 5/2");
     REQUIRE(support.status == 0);
     support_plot_options look;
     look.code_name = "1101";

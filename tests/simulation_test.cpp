@@ -397,13 +397,15 @@ TEST_SUITE("simulation") {
     REQUIRE(o.status == 0);
     CHECK(o.out.find("77 (default: P/gcd(P, T) = 3696/48, eq. 116") != std::string::npos);
 
-    o = run_cli({"simulate", "--code", "paper:3", "--turret-period", "7", "--from", "0", "--to",
-                 "13", "--step", "1/2", "--random", "500", "--seed", "3", "--format", "csv"});
+    o = run_cli({"simulate", "--code",          "paper:3", "--t1",     "1",   "--t0",
+                 "1",        "--turret-period", "7",       "--from",   "0",   "--to",
+                 "13",       "--step",          "1/2",     "--random", "500", "--seed",
+                 "3",        "--format",        "csv"});
     REQUIRE(o.status == 0);
     CHECK(std::count(o.out.begin(), o.out.end(), '\n') == 28);  // header + 27 windows
 
-    o = run_cli(
-        {"simulate", "--code", "paper:3", "--random", "1000", "--window", "9", "--format", "json"});
+    o = run_cli({"simulate", "--code", "paper:3", "--t1", "1", "--t0", "1", "--random", "1000",
+                 "--window", "9", "--format", "json"});
     REQUIRE(o.status == 0);
     j = beams::json::parse(o.out);
     CHECK(j.at("random").at("floating_point").as_bool());
@@ -422,7 +424,7 @@ TEST_SUITE("simulation") {
         {{"--turret-period", "x", "--window", "5"}, "turret-period"},
     };
     for (const auto& [args, message] : bad) {
-      std::vector<std::string> full{"simulate", "--code", "paper:3"};
+      std::vector<std::string> full{"simulate", "--code", "paper:3", "--t1", "1", "--t0", "1"};
       full.insert(full.end(), args.begin(), args.end());
       outcome r = run_cli(full);
       CAPTURE(message);

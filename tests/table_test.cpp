@@ -285,7 +285,7 @@ TEST_SUITE("table") {
     REQUIRE(header.status == 0);
     CHECK(header_arrays(header.output).at("beams_sigma2_0").size() == 49);
 
-    run_result summary = run_cli("table --summary --code paper:3");
+    run_result summary = run_cli("table --summary --code paper:3 --t1 1 --t0 1");
     REQUIRE(summary.status == 0);
     CHECK(summary.output.find("paper:3,111011111110") != std::string::npos);
 

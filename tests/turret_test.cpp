@@ -264,7 +264,7 @@ TEST_SUITE("turret") {
         {{"--periods", "998400", "--threads=-1"}, "--threads '-1'"},
         {{"--periods", "998400", "--threshold", "five"}, "--threshold 'five'"},
         {{"--periods", "998400", "--metric", "max"}, "--metric 'max'"},
-        {{"--periods", "998400", "--codes", "10x1"}, "'10x1'"},
+        {{"--periods", "998400", "--code", "10x1"}, "'10x1'"},
         {{"--periods", "998400", "--t1", "0"}, "--t1 '0'"},
         {{}, "--period-from"},
     };
@@ -292,7 +292,7 @@ TEST_SUITE("turret") {
     CHECK(j.at("top").at(4).at("turret_period").number_text() == "998400");
     CHECK(j.at("top").at(4).at("gcd").number_text() == "48");
     CHECK(j.at("classes").size() == 25);
-    outcome t = run_cli({"turret", "--codes", "paper:2,paper:4", "--periods", "998400"});
+    outcome t = run_cli({"turret", "--code", "paper:2,paper:4", "--periods", "998400"});
     REQUIRE(t.status == 0);
     CHECK(t.out.find("2 code x class computations") != std::string::npos);
   }

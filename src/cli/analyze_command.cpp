@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "beams/analysis.hpp"
+#include "beams/error.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
@@ -25,10 +27,12 @@ json support_json(const window_analysis& a) {
   return parts;
 }
 
-json analysis_json(const code& c, const window_analysis& a, const units& u) {
+json analysis_json(const code& c, const window_analysis& a, const unit_system& u) {
   json out = json::make_object();
   out.set("code", c.label()).set("bits", c.bits()).set("period", c.period());
   out.set("window", exact_json(a.window)).set("window_approx", to_double(a.window));
+  out.set("window_units", quantity_json(a.window, u))
+      .set("period_units", quantity_json(c.period(), u));
   out.set("p_detect", exact_json(a.p_detect));
   out.set("bound", exact_json(a.bound)).set("bound_approx", to_double(a.bound));
   out.set("old_bound", exact_json(cauchy_schwarz_bound(c)));
@@ -48,23 +52,26 @@ json analysis_json(const code& c, const window_analysis& a, const units& u) {
                          .set("var_leaving", exact_json(m.var_leaving))
                          .set("covariance", exact_json(m.covariance)));
   out.set("support", support_json(a));
-  if (auto deg = u.degrees_per_tick()) {
-    rational deg2 = *deg * *deg;
-    out.set("units", json::make_object()
-                         .set("degrees_per_tick", exact_json(*deg))
-                         .set("variance_deg2", exact_json(m.var_error * deg2))
-                         .set("sigma_deg_approx", std::sqrt(to_double(m.var_error * deg2)))
-                         .set("bound_sigma_deg_approx", std::sqrt(to_double(a.bound * deg2)))
-                         .set("old_bound_sigma_deg_approx",
-                              std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2))));
+  json units = units_json(u);
+  const rational us2 = u.tick_us() * u.tick_us();
+  units.set("variance_us2", exact_json(m.var_error * us2))
+      .set("sigma_us_approx", std::sqrt(to_double(m.var_error * us2)));
+  if (u.has_degrees()) {
+    const rational deg = u.degrees_per_tick(), deg2 = deg * deg;
+    units.set("variance_deg2", exact_json(m.var_error * deg2))
+        .set("sigma_deg_approx", std::sqrt(to_double(m.var_error * deg2)))
+        .set("bound_sigma_deg_approx", std::sqrt(to_double(a.bound * deg2)))
+        .set("old_bound_sigma_deg_approx", std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2)));
   }
+  out.set("units", units);
   return out;
 }
 
-std::string analysis_text(const code& c, const window_analysis& a, const units& u) {
-  std::string out = fmt::format("code      {}  (period {} ticks, longest gap {})\n", c.label(),
-                                c.period(), c.longest_gap());
-  out += fmt::format("window    W = {} ticks\n", exact_text(a.window));
+std::string analysis_text(const code& c, const window_analysis& a, const unit_system& u) {
+  std::string out = fmt::format("code      {}  (period {}, longest gap {} ticks)\n", c.label(),
+                                quantity_text(c.period(), u), c.longest_gap());
+  out += fmt::format("units     {}\n", units_text(u));
+  out += fmt::format("window    W = {}\n", quantity_text(a.window, u));
   out += fmt::format("detected  p = {}\n", exact_text(a.p_detect));
   if (!a.detected()) return out + "nothing is detected at this width: no error statistics\n";
   const error_moments& m = a.moments;
@@ -79,8 +86,10 @@ std::string analysis_text(const code& c, const window_analysis& a, const units& 
   out += fmt::format("ef        mean {}  var {}\n", exact_text(m.mean_leaving),
                      exact_text(m.var_leaving));
   out += fmt::format("cov       {}\n", exact_text(m.covariance));
-  if (auto deg = u.degrees_per_tick()) {
-    rational deg2 = *deg * *deg;
+  out += fmt::format("us        sigma ~ {:.4g} us\n",
+                     std::sqrt(to_double(m.var_error * u.tick_us() * u.tick_us())));
+  if (u.has_degrees()) {
+    const rational deg = u.degrees_per_tick(), deg2 = deg * deg;
     out +=
         fmt::format("degrees   sigma ~ {:.4g} deg, bound {:.4g} deg, old bound {:.4g} deg\n",
                     std::sqrt(to_double(m.var_error * deg2)), std::sqrt(to_double(a.bound * deg2)),
@@ -98,19 +107,27 @@ std::string analysis_text(const code& c, const window_analysis& a, const units& 
 
 int run_analyze(arguments args) {
   po::options_description options("analyze options");
-  add_code_options(options);
-  options.add_options()("window", po::value<std::string>()->required(),
-                        "window width W in ticks: integer, p/q or decimal")(
-      "format", po::value<std::string>()->default_value("text"), "text|json");
-  add_unit_options(options);
+  add_code_list_options(options, false);
+  add_turret_speed_options(options, "for windows and errors in degrees");
+  add_quantity_option(options, "window", "window width W (required)");
+  options.add_options()("format", po::value<std::string>()->default_value("text"), "text|json");
   po::variables_map values;
-  if (!parse("analyze", "--code BITS --window W [options]", options, args, values)) return 0;
+  if (!parse("analyze",
+             "(--code BITS | --family FILE [--id K]) (--window W | --window-us W | --window-deg W) "
+             "[options]\n\nUnits: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); W in "
+             "ticks, us or degrees;\nresults in ticks with us (and degrees, given a turret speed) "
+             "beside.",
+             options, args, values))
+    return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
-  code c = code_from(values);
-  rational window = rational_option(values, "window");
-  units u = units_from(values);
-  window_analysis a = analyze_window(c, window);
+  const code_list codes = read_code_list(values, true);
+  const code& c = codes.codes.front();
+  const unit_system& u = codes.units;
+  const std::optional<rational> window = read_quantity(values, "window", u);
+  if (!window)
+    throw input_error("analyze: missing the window (--window, --window-us or --window-deg)");
+  window_analysis a = analyze_window(c, *window);
   print(format == output_format::json ? analysis_json(c, a, u).dump() + "\n"
                                       : analysis_text(c, a, u));
   return 0;

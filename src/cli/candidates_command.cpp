@@ -15,8 +15,11 @@ int run_candidates(arguments args) {
       "format", po::value<std::string>()->default_value("text"), "text|json|csv");
   add_limit_options(options);
   po::variables_map values;
-  if (!parse("candidates", "--length L [--count] [limits] [--format text|json|csv]", options, args,
-             values))
+  if (!parse("candidates",
+             "--length L [--count] [limits] [--format text|json|csv]\n\nUnits: code length in "
+             "bits; symbols and receiver limits in us (BeAMS defaults), or symbols\nin ticks "
+             "(--t1/--t0).",
+             options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),

@@ -4,6 +4,7 @@
 #include "beams/analysis.hpp"
 #include "beams/curve.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
@@ -18,7 +19,7 @@ json extreme_json(const curve_extreme& e) {
       .set("where_approx", e.where_approx);
 }
 
-json curve_json(const code& c, const variance_curve& curve) {
+json curve_json(const code& c, const variance_curve& curve, const unit_system& u) {
   json pieces = json::make_array();
   for (const curve_piece& p : curve.pieces) {
     json numerator = json::make_array(), denominator = json::make_array();
@@ -41,6 +42,10 @@ json curve_json(const code& c, const variance_curve& curve) {
       .set("longest_gap", c.longest_gap())
       .set("from", exact_json(curve.from))
       .set("to", exact_json(curve.to))
+      .set("units", units_json(u))
+      .set("period_units", quantity_json(c.period(), u))
+      .set("from_units", quantity_json(curve.from, u))
+      .set("to_units", quantity_json(curve.to, u))
       .set("bound", exact_json(variance_bound(c)))
       .set("formula",
            "sigma^2(W) = (n0 + n1 W + n2 W^2 + n3 W^3) / (d0 + d1 W), W in ticks, [from, to)")
@@ -66,12 +71,14 @@ std::string polynomial_text(const curve_piece& p) {
                      to_string(p.denominator[1]));
 }
 
-std::string curve_text(const code& c, const variance_curve& curve) {
+std::string curve_text(const code& c, const variance_curve& curve, const unit_system& u) {
   std::string out =
-      fmt::format("code   {}  (period {} ticks, longest gap {}, bound {})\n", c.label(), c.period(),
-                  c.longest_gap(), exact_text(variance_bound(c)));
-  out += fmt::format("range  W in [{}, {}] ticks, {} pieces\n", to_string(curve.from),
-                     to_string(curve.to), curve.pieces.size());
+      fmt::format("code   {}  (period {}, longest gap {} ticks, bound {} ticks^2)\n", c.label(),
+                  quantity_text(c.period(), u), c.longest_gap(), exact_text(variance_bound(c)));
+  out += fmt::format("units  {}\n", units_text(u));
+  out += fmt::format("range  W in [{}, {}] ticks ([{}] .. [{}]), {} pieces\n",
+                     to_string(curve.from), to_string(curve.to), quantity_text(curve.from, u),
+                     quantity_text(curve.to, u), curve.pieces.size());
   out += fmt::format(
       "worst  sigma^2 = {} at W = {}{}\n", exact_text(curve.worst.value),
       exact_text(curve.worst.where),
@@ -107,29 +114,37 @@ std::string curve_csv(const variance_curve& curve) {
 
 int run_curve(arguments args) {
   po::options_description options("curve options");
-  add_code_options(options);
-  options.add_options()("from", po::value<std::string>(),
-                        "start of the W range in ticks (default 0)")(
-      "to", po::value<std::string>(), "end of the W range in ticks (default longest gap + period)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+  add_code_list_options(options, false);
+  add_turret_speed_options(options, "for a range in degrees");
+  add_quantity_option(options, "from", "start of the W range (default 0)");
+  add_quantity_option(options, "to", "end of the W range (default longest gap + period)");
+  options.add_options()("format", po::value<std::string>()->default_value("text"), "text|json|csv");
   po::variables_map values;
-  if (!parse("curve", "--code BITS [--from A] [--to B] [options]", options, args, values)) return 0;
+  if (!parse(
+          "curve",
+          "(--code BITS | --family FILE [--id K]) [--from A] [--to B] [options]\n\nUnits: symbols "
+          "default to BeAMS (30.8 us = 308 ticks of 0.1 us); the range in ticks (--from),\nus "
+          "(--from-us) or degrees (--from-deg); sigma^2(W) with W in ticks, sigma^2 in ticks^2.",
+          options, args, values))
+    return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
-  code c = code_from(values);
-  rational from = optional_rational(values, "from").value_or(rational(0));
-  rational to = optional_rational(values, "to").value_or(default_window_range(c).to);
+  const code_list codes = read_code_list(values, true);
+  const code& c = codes.codes.front();
+  const unit_system& u = codes.units;
+  rational from = read_quantity(values, "from", u).value_or(rational(0));
+  rational to = read_quantity(values, "to", u).value_or(default_window_range(c).to);
   variance_curve curve = compute_curve(c, from, to);
   switch (format) {
     case output_format::json:
-      print(curve_json(c, curve).dump() + "\n");
+      print(curve_json(c, curve, u).dump() + "\n");
       break;
     case output_format::csv:
       print(curve_csv(curve));
       break;
     default:
-      print(curve_text(c, curve));
+      print(curve_text(c, curve, u));
   }
   return 0;
 }

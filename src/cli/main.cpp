@@ -35,6 +35,10 @@ constexpr command commands[] = {
      beams::cli::run_search},
     {"verify", "settle the report's optimality claim under named constraint sets",
      beams::cli::run_verify},
+    {"check", "validate a family file: limits, rotations, distance, scores, rank vs the optimum",
+     beams::cli::run_check},
+    {"export", "a family file as a firmware C header, one static const table per beacon",
+     beams::cli::run_export},
 };
 
 void print_usage(std::FILE* out) {

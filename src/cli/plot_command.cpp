@@ -6,17 +6,23 @@
 #include "beams/error.hpp"
 #include "beams/plot.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
 namespace {
 
 constexpr const char* plot_usage =
-    "usage: beams-design plot curve --code C [--from A] [--to B] [--output FILE]\n"
-    "       beams-design plot support --code C --window W [--output FILE]\n\n"
+    "usage: beams-design plot curve (--code C | --family FILE [--id K]) [--from A] [--to B] "
+    "[--output FILE]\n"
+    "       beams-design plot support (--code C | --family FILE [--id K]) --window W [--output "
+    "FILE]\n\n"
     "  curve    sigma^2(W) with the bound sum(g^3)/(6P) and the case bands (report Figures 14-18)\n"
     "  support  the joint support of (er, ef) at one window (report Tables 2 and 4)\n\n"
-    "SVG goes to standard output unless --output is given. `beams-design plot curve --help` lists\n"
+    "Units: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); --t1 1 --t0 1 gives the\n"
+    "report's unit bits. Windows in ticks (--window), us (--window-us) or degrees (--window-deg,\n"
+    "with a turret speed); the axes are in ticks. SVG goes to standard output unless --output is\n"
+    "given. `beams-design plot curve --help` lists\n"
     "the options of each picture.\n";
 
 void add_output_option(po::options_description& options) {
@@ -35,38 +41,49 @@ void write_output(const po::variables_map& values, const std::string& svg) {
 
 int run_plot_curve(arguments args) {
   po::options_description options("plot curve options");
-  add_code_options(options);
-  options.add_options()("from", po::value<std::string>(),
-                        "start of the W range in ticks (default 0)")(
-      "to", po::value<std::string>(), "end of the W range in ticks (default longest gap + period)");
+  add_code_list_options(options, false);
+  add_turret_speed_options(options, "for a range in degrees");
+  add_quantity_option(options, "from", "start of the W range (default 0)");
+  add_quantity_option(options, "to", "end of the W range (default longest gap + period)");
   add_output_option(options);
   po::variables_map values;
-  if (!parse("plot curve", "--code C [--from A] [--to B] [--output FILE]", options, args, values))
+  if (!parse("plot curve",
+             "(--code C | --family FILE [--id K]) [--from A] [--to B] [--output FILE]\n\nUnits: "
+             "symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); W in ticks, us or degrees.",
+             options, args, values))
     return 0;
-  code c = code_from(values);
-  std::optional<rational> from = optional_rational(values, "from"),
-                          to = optional_rational(values, "to");
+  const code_list codes = read_code_list(values, true);
+  const code& c = codes.codes.front();
+  std::optional<rational> from = read_quantity(values, "from", codes.units),
+                          to = read_quantity(values, "to", codes.units);
   variance_curve curve =
       compute_curve(c, from ? *from : rational(0), to ? *to : default_window_range(c).to);
   curve_plot_options look;
-  look.code_name = values["code"].as<std::string>();
+  look.code_name = codes.names.front();
   write_output(values, plot_curve_svg(c, curve, look));
   return 0;
 }
 
 int run_plot_support(arguments args) {
   po::options_description options("plot support options");
-  add_code_options(options);
-  options.add_options()("window", po::value<std::string>()->required(),
-                        "window width W in ticks: integer, p/q or decimal");
+  add_code_list_options(options, false);
+  add_turret_speed_options(options, "for a window in degrees");
+  add_quantity_option(options, "window", "window width W (required)");
   add_output_option(options);
   po::variables_map values;
-  if (!parse("plot support", "--code C --window W [--output FILE]", options, args, values))
+  if (!parse("plot support",
+             "(--code C | --family FILE [--id K]) --window W [--output FILE]\n\nUnits: symbols "
+             "default to BeAMS (30.8 us = 308 ticks of 0.1 us); W in ticks, us or degrees.",
+             options, args, values))
     return 0;
-  code c = code_from(values);
-  window_analysis analysis = analyze_window(c, rational_option(values, "window"));
+  const code_list codes = read_code_list(values, true);
+  const code& c = codes.codes.front();
+  const std::optional<rational> window = read_quantity(values, "window", codes.units);
+  if (!window)
+    throw input_error("plot support: missing the window (--window, --window-us or --window-deg)");
+  window_analysis analysis = analyze_window(c, *window);
   support_plot_options look;
-  look.code_name = values["code"].as<std::string>();
+  look.code_name = codes.names.front();
   write_output(values, plot_support_svg(c, analysis, look));
   return 0;
 }

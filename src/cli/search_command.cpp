@@ -7,7 +7,9 @@
 #include "beams/search/export.hpp"
 #include "beams/search/search.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 
@@ -22,15 +24,23 @@ int run_search(arguments args) {
       "min-distance", po::value<int>()->default_value(0),
       "least cyclic Hamming distance between two codes")("top", po::value<int>()->default_value(10),
                                                          "ranks to print")(
-      "window-range", po::value<std::string>(),
-      "window widths A:B in ticks (default: one period above each code's longest gap)")(
       "threads", po::value<int>()->default_value(0),
       "worker threads (0: all cores); results do not depend on it")(
-      "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header");
+      "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header")(
+      "save", po::value<std::string>(),
+      "also write the family of rank --save-rank as a family file (JSON) for --family FILE")(
+      "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
+  add_quantity_range_option(
+      options, "window-range",
+      "window widths scored (default: one period above each code's longest gap)");
   add_limit_options(options);
+  add_turret_speed_options(options, "for --window-range-deg");
   po::variables_map values;
-  if (!parse("search", "--ncodes N [--length L | --length-range A:B] [options]", options, args,
-             values))
+  if (!parse("search",
+             "--ncodes N [--length L | --length-range A:B] [options]\n\nUnits: symbols and "
+             "receiver limits in us (BeAMS defaults), or symbols in ticks (--t1/--t0);\nwindows "
+             "in ticks, us or degrees; scores sigma^2 in ticks^2 with sigma in us beside.",
+             options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
@@ -50,16 +60,10 @@ int run_search(arguments args) {
   }
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
-  if (values.count("window-range")) {
-    const std::string text = values["window-range"].as<std::string>();
-    const auto colon = text.find(':');
-    if (colon == std::string::npos)
-      throw input_error(fmt::format("invalid --window-range '{}': expected A:B in ticks", text));
-    settings.window =
-        search::window_option{parse_rational(text.substr(0, colon), "--window-range"),
-                              parse_rational(text.substr(colon + 1), "--window-range")};
-    if (settings.window->from > settings.window->to)
-      throw input_error(fmt::format("contradictory --window-range '{}': A is above B", text));
+  if (auto range = read_quantity_range(values, "window-range", read_units(values).units)) {
+    if (!range->from || !range->to)
+      throw input_error("invalid --window-range: expected A:B with both ends");
+    settings.window = search::window_option{*range->from, *range->to};
   }
   search::search_result result;
   {
@@ -71,6 +75,16 @@ int run_search(arguments args) {
       throw;
     }
     end_long_run();
+  }
+  if (values.count("save")) {
+    const int rank = values["save-rank"].as<int>();
+    if (rank < 1) throw input_error(fmt::format("invalid --save-rank {}: must be >= 1", rank));
+    const family_file saved = family_from_search(
+        result, static_cast<std::size_t>(rank),
+        provenance_of(
+            "search", args,
+            fmt::format("search rank {}{}", rank, result.partial ? " (partial run)" : "")));
+    write_file_option(values["save"].as<std::string>(), family_json(saved).dump() + "\n", "--save");
   }
   switch (format) {
     case output_format::json:

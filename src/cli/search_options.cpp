@@ -9,14 +9,13 @@
 #include <cstdio>
 
 #include "beams/error.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 
-void add_limit_options(po::options_description& options) {
-  options.add_options()("t1-us", po::value<std::string>()->default_value("30.8"),
-                        "duration of a 1 symbol, us")(
-      "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
-      "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
+void add_limit_options(po::options_description& options, bool timing) {
+  if (timing) add_timing_options(options);
+  options.add_options()(
       "burst-us", po::value<std::string>()->default_value("22:500"),
       "ON run duration MIN:MAX in us; an empty end is no limit (22: lifts the maximum)")(
       "gap-us", po::value<std::string>()->default_value("26:"), "OFF run duration MIN:MAX in us")(
@@ -24,13 +23,13 @@ void add_limit_options(po::options_description& options) {
       "most zeros in a row (bits), or none");
 }
 
-search::receiver_limits limits_from(const po::variables_map& values) {
+search::receiver_limits limits_from(const po::variables_map& values,
+                                    const std::optional<symbol_timing>& given) {
   search::receiver_limits limits;
-  limits.t1_us = parse_rational(values["t1-us"].as<std::string>(), "--t1-us");
-  limits.t0_us = values.count("t0-us")
-                     ? parse_rational(values["t0-us"].as<std::string>(), "--t0-us")
-                     : limits.t1_us;
-  limits.tick_us = parse_rational(values["tick-us"].as<std::string>(), "--tick-us");
+  const symbol_timing timing = given ? *given : read_units(values).units.timing();
+  limits.t1_us = timing.t1_us();
+  limits.t0_us = timing.t0_us();
+  limits.tick_us = timing.tick_us;
   limits.burst_us = search::parse_us_range(values["burst-us"].as<std::string>(), "--burst-us");
   limits.gap_us = search::parse_us_range(values["gap-us"].as<std::string>(), "--gap-us");
   limits.max_zero_run = search::parse_max_zero_run(values["max-zero-run"].as<std::string>());

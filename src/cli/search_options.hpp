@@ -1,16 +1,21 @@
 // Options and plumbing shared by the search subcommands: receiver limits, long runs.
 #pragma once
 
-#include "beams/search/candidates.hpp"
 #include "beams/run_control.hpp"
+#include "beams/search/candidates.hpp"
+#include "beams/units.hpp"
 #include "cli/options.hpp"
 
 namespace beams::cli {
 
-/// --t1-us, --t0-us, --tick-us, --burst-us, --gap-us, --max-zero-run.
-void add_limit_options(po::options_description& options);
+/// The timing options (add_timing_options: --t1-us/--t0-us/--tick-us or --t1/--t0), then
+/// --burst-us, --gap-us, --max-zero-run.
+/// Without `timing`, only the receiver limits (a family file gives the timing).
+void add_limit_options(po::options_description& options, bool timing = true);
 /// The limits given on the command line; durations must be whole ticks (input_error).
-search::receiver_limits limits_from(const po::variables_map& values);
+/// With `timing`, the symbol durations are those instead of the timing options.
+search::receiver_limits limits_from(const po::variables_map& values,
+                                    const std::optional<symbol_timing>& timing = std::nullopt);
 /// The limits as recorded in JSON outputs.
 json limits_json(const search::receiver_limits& limits, const search::run_limits& runs);
 

@@ -11,6 +11,7 @@
 #include "beams/plot.hpp"
 #include "beams/simulation.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
@@ -18,6 +19,7 @@ namespace {
 
 struct simulate_request {
   code c;
+  unit_system units;
   std::optional<turret_lattice> lattice;
   std::optional<random_phases> random;
   std::vector<rational> windows;
@@ -101,6 +103,7 @@ json header_json(const simulate_request& q) {
   json out = json::make_object();
   out.set("code", q.c.label()).set("bits", q.c.bits()).set("period", q.c.period());
   out.set("longest_gap", q.c.longest_gap());
+  out.set("units", units_json(q.units)).set("period_units", quantity_json(q.c.period(), q.units));
   if (q.lattice) {
     out.set("mode", q.random ? "lattice+random" : "lattice");
     out.set("turret_period", q.lattice->turret_period)
@@ -188,8 +191,9 @@ std::string percent(const std::optional<rational>& ratio) {
 
 std::string header_text(const simulate_request& q, const rational& bound) {
   const code& c = q.c;
-  std::string out = fmt::format("code        {}  (period {} ticks, longest gap {})\n", c.label(),
-                                c.period(), c.longest_gap());
+  std::string out = fmt::format("code        {}  (period {}, longest gap {} ticks)\n", c.label(),
+                                quantity_text(c.period(), q.units), c.longest_gap());
+  out += fmt::format("units       {}\n", units_text(q.units));
   out += fmt::format("bound       sum(g^3)/(6P) = {} ticks^2\n", exact_text(bound));
   if (q.lattice) {
     const turret_lattice& l = *q.lattice;
@@ -216,7 +220,7 @@ std::string header_text(const simulate_request& q, const rational& bound) {
 
 std::string single_text(const simulate_request& q, const row& r, const rational& bound) {
   std::string out = header_text(q, bound);
-  out += fmt::format("window      W = {} ticks\n", exact_text(r.window));
+  out += fmt::format("window      W = {}\n", quantity_text(r.window, q.units));
   if (r.stationary)
     out += fmt::format("stationary  sigma^2 = {} ticks^2 (exact, uniform phases)\n",
                        exact_text(*r.stationary));
@@ -335,17 +339,18 @@ void write_file(const std::string& path, const std::string& text) {
 
 int run_simulate(arguments args) {
   po::options_description options("simulate options");
-  add_code_options(options);
-  options.add_options()("turret-period", po::value<long long>(),
-                        "turret period T in ticks (lattice mode)")(
-      "offset", po::value<long long>()->default_value(0), "start phase tau0 in ticks, in [0, P)")(
+  add_code_list_options(options, false);
+  add_turret_speed_options(options, "lattice mode: the turret period must be whole ticks");
+  options.add_options()("offset", po::value<long long>()->default_value(0),
+                        "start phase tau0 in ticks, in [0, P)")(
       "turns", po::value<long long>(),
-      "number of turns n (default P/gcd(P, T), a full cycle, eq. 116)")(
-      "window", po::value<std::string>(), "one window width W in ticks: integer, p/q or decimal")(
-      "from", po::value<std::string>(), "sweep: first W in ticks")(
-      "to", po::value<std::string>(), "sweep: last W in ticks (default longest gap + period)")(
-      "step", po::value<std::string>(), "sweep: step of W in ticks (default 1)")(
-      "random", po::value<long long>(), "Monte Carlo: N continuous uniform phases")(
+      "number of turns n (default P/gcd(P, T), a full cycle, eq. 116)");
+  add_quantity_option(options, "window", "one window width W");
+  add_quantity_option(options, "from", "sweep: first W");
+  add_quantity_option(options, "to", "sweep: last W (default longest gap + period)");
+  add_quantity_option(options, "step", "sweep: step of W (default 1 tick)");
+  options.add_options()("random", po::value<long long>(),
+                        "Monte Carlo: N continuous uniform phases")(
       "seed", po::value<unsigned long long>()->default_value(1), "Monte Carlo: generator seed")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv")(
       "plot", po::value<std::string>(),
@@ -353,22 +358,27 @@ int run_simulate(arguments args) {
       "title", po::value<std::string>(), "title of the --plot picture");
   po::variables_map values;
   if (!parse("simulate",
-             "--code BITS (--turret-period T [--offset TAU0] [--turns N] | --random N [--seed S]) "
-             "(--window W | --from A [--to B] [--step S]) [options]",
+             "(--code BITS | --family FILE [--id K]) (--turret-period T | --turret-period-us T | "
+             "--turret-rps R) [--offset TAU0] [--turns N] | --random N [--seed S]) (--window W | "
+             "--from A [--to B] [--step S]) [options]\n\nUnits: symbols default to BeAMS (30.8 us "
+             "= 308 ticks of 0.1 us). Windows in ticks, us (--window-us) or degrees\n"
+             "(--window-deg); results in ticks and ticks^2 with us and degrees beside.",
              options, args, values))
     return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
-  simulate_request q{code_from(values), {}, {}, {}, false};
-  if (values.count("turret-period")) {
+  const code_list codes = read_code_list(values, true);
+  simulate_request q{codes.codes.front(), codes.units, {}, {}, {}, false};
+  const unit_system& u = q.units;
+  if (u.has_degrees()) {
     turret_lattice l;
-    l.turret_period = values["turret-period"].as<long long>();
+    l.turret_period = u.whole_turret_period_ticks();
     l.offset = values["offset"].as<long long>();
     if (values.count("turns")) l.turns = values["turns"].as<long long>();
     q.lattice = l;
   } else if (values.count("turns") || !values["offset"].defaulted()) {
-    throw input_error("--turns and --offset need --turret-period T");
+    throw input_error("--turns and --offset need a turret speed (--turret-period T and the like)");
   }
   if (values.count("random"))
     q.random =
@@ -376,18 +386,19 @@ int run_simulate(arguments args) {
   if (!q.lattice && !q.random)
     throw input_error("simulate needs --turret-period T (lattice) or --random N (Monte Carlo)");
 
-  bool has_range = values.count("from") || values.count("to") || values.count("step");
-  if (values.count("window") && has_range)
+  bool has_range =
+      has_quantity(values, "from") || has_quantity(values, "to") || has_quantity(values, "step");
+  if (has_quantity(values, "window") && has_range)
     throw input_error("give either --window W or --from/--to/--step, not both");
   window_sweep sweep;
-  if (values.count("window")) {
-    rational w = rational_option(values, "window");
+  if (has_quantity(values, "window")) {
+    rational w = *read_quantity(values, "window", u);
     sweep = {w, w, rational(1)};
   } else if (has_range) {
-    if (!values.count("from")) throw input_error("a sweep needs --from A");
-    sweep.from = rational_option(values, "from");
-    sweep.to = optional_rational(values, "to").value_or(rational(q.c.longest_gap() + q.c.period()));
-    sweep.step = optional_rational(values, "step").value_or(rational(1));
+    if (!has_quantity(values, "from")) throw input_error("a sweep needs --from A");
+    sweep.from = *read_quantity(values, "from", u);
+    sweep.to = read_quantity(values, "to", u).value_or(rational(q.c.longest_gap() + q.c.period()));
+    sweep.step = read_quantity(values, "step", u).value_or(rational(1));
     q.sweep = true;
   } else {
     throw input_error("simulate needs --window W or --from A [--to B] [--step S]");

@@ -4,17 +4,17 @@
 #include "beams/error.hpp"
 #include "beams/table.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
 namespace {
 
-std::vector<table_code> codes_from(const po::variables_map& values) {
-  ticks t1 = checked_symbol_ticks(values["t1"].as<long long>(), "--t1");
-  ticks t0 = checked_symbol_ticks(values["t0"].as<long long>(), "--t0");
+std::vector<table_code> table_codes(const code_list& list) {
   std::vector<table_code> codes;
-  for (const std::string& spec : values["code"].as<std::vector<std::string>>())
-    codes.push_back({spec, code::parse(spec, t1, t0), t1, t0});
+  const symbol_timing& t = list.units.timing();
+  for (std::size_t k = 0; k < list.codes.size(); ++k)
+    codes.push_back({list.names[k], list.codes[k], t.t1, t.t0});
   return codes;
 }
 
@@ -22,47 +22,71 @@ std::vector<table_code> codes_from(const po::variables_map& values) {
 
 int run_table(arguments args) {
   po::options_description options("table options");
-  options.add_options()("code", po::value<std::vector<std::string>>()->required(),
-                        "a code (repeatable): bits such as 111101111110, or paper:I / paper:I/NC")(
-      "t1", po::value<long long>()->default_value(1), "duration of a 1 symbol, ticks (all codes)")(
-      "t0", po::value<long long>()->default_value(1), "duration of a 0 symbol, ticks (all codes)")(
-      "from", po::value<std::string>(), "first window W in ticks (> 0): integer, p/q or decimal")(
-      "to", po::value<std::string>(), "last window W in ticks (included when on the grid)")(
-      "step", po::value<std::string>(), "grid step in ticks (> 0)")(
-      "format", po::value<std::string>()->default_value("csv"),
-      "csv|header (a C/C++ header of static arrays)")(
+  add_code_list_options(options, true);
+  add_turret_speed_options(options, "the table is then in degrees");
+  add_quantity_option(options, "from", "first window W (> 0)");
+  add_quantity_option(options, "to", "last window W (included when on the grid)");
+  add_quantity_option(options, "step", "grid step (> 0)");
+  options.add_options()("unit", po::value<std::string>(),
+                        "unit of the samples: ticks|us|deg (default: deg with a turret speed, else "
+                        "ticks)")("format", po::value<std::string>()->default_value("csv"),
+                                  "csv|header (a C/C++ header of static arrays)")(
       "prefix", po::value<std::string>()->default_value("beams"),
       "identifier prefix for --format header")(
       "summary", po::bool_switch(),
-      "instead of samples: worst and mean sigma^2 per code, exact, over [--from, --to] (default: "
-      "one period "
-      "of W above the longest gap)");
-  add_unit_options(options);
+      "instead of samples: worst and mean sigma^2 per code, exact, in ticks^2, over [--from, --to] "
+      "(default: one period of W above the longest gap)");
   po::variables_map values;
-  if (!parse("table", "--code C [--code C ...] --from A --to B --step S [options]", options, args,
-             values))
+  if (!parse(
+          "table",
+          "(--code C [--code C ...] | --family FILE) --from A --to B --step S [options]\n\n"
+          "Units: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us). The grid is given in\n"
+          "ticks (--from), us (--from-us) or degrees (--from-deg). The samples are in --unit:\n"
+          "degrees when a turret speed is given, else ticks.",
+          options, args, values))
     return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(), {output_format::csv, output_format::header});
-  std::vector<table_code> codes = codes_from(values);
-  units u = units_from(values);
+  const code_list list = read_code_list(values, false);
+  std::vector<table_code> codes = table_codes(list);
+  const unit_system& u = list.units;
+  unit out_unit = u.has_degrees() ? unit::deg : unit::ticks;
+  if (values.count("unit")) {
+    const std::string name = values["unit"].as<std::string>();
+    if (name == "ticks")
+      out_unit = unit::ticks;
+    else if (name == "us")
+      out_unit = unit::us;
+    else if (name == "deg")
+      out_unit = unit::deg;
+    else
+      throw input_error(fmt::format("invalid --unit '{}': expected ticks|us|deg", name));
+    if (out_unit == unit::deg && !u.has_degrees())
+      throw input_error(
+          "--unit deg needs a turret speed (--turret-rps, --turret-period-us or "
+          "--turret-period)");
+  }
 
   if (values["summary"].as<bool>()) {
     if (format != output_format::csv)
       throw input_error("--summary writes CSV only: drop --format header");
-    if (values.count("step"))
+    if (has_quantity(values, "step"))
       throw input_error("--step has no meaning with --summary (the range is exact)");
-    if (u.tick_us) throw input_error("--summary is in ticks: drop --tick-us/--turret-period-us");
-    print(summary_csv(summarize_codes(codes, optional_rational(values, "from"),
-                                      optional_rational(values, "to"))));
+    if (values.count("unit") && out_unit != unit::ticks)
+      throw input_error("--summary is in ticks^2: drop --unit");
+    print(summary_csv(
+        summarize_codes(codes, read_quantity(values, "from", u), read_quantity(values, "to", u))));
     return 0;
   }
   for (const char* name : {"from", "to", "step"})
-    if (!values.count(name))
+    if (!has_quantity(values, name))
       throw input_error(fmt::format("table: missing --{} (the grid of windows)", name));
+  table_units table_unit;
+  if (out_unit != unit::ticks) table_unit.tick_us = u.tick_us();
+  if (out_unit == unit::deg) table_unit.turret_period_us = u.turret()->period_us;
   variance_table table =
-      sample_table(codes, rational_option(values, "from"), rational_option(values, "to"),
-                   rational_option(values, "step"), {u.tick_us, u.turret_period_us});
+      sample_table(codes, *read_quantity(values, "from", u), *read_quantity(values, "to", u),
+                   *read_quantity(values, "step", u), table_unit);
   print(format == output_format::header ? table_header(table, values["prefix"].as<std::string>())
                                         : table_csv(table));
   return 0;

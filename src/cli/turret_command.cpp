@@ -15,6 +15,7 @@
 #include "beams/error.hpp"
 #include "beams/turret.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
@@ -68,6 +69,14 @@ ticks parse_ticks(const std::string& text, std::string_view what) {
   return static_cast<ticks>(numerator(value));
 }
 
+ticks whole_ticks(const rational& value, std::string_view what) {
+  if (denominator(value) != 1 || value < 1 ||
+      value > rational(std::numeric_limits<ticks>::max() / 2))
+    throw input_error(fmt::format("invalid {} '{}' (ticks): expected a whole number of ticks >= 1",
+                                  what, to_string(value)));
+  return static_cast<ticks>(numerator(value));
+}
+
 std::string percent(const rational& excess) {
   return fmt::format("{:+.3f}%", 100 * to_double(excess));
 }
@@ -84,7 +93,8 @@ json class_json(const turret_options& o, const lattice_worst& w) {
   return out;
 }
 
-std::string output_json(const turret_options& o, const turret_ranking& r, std::size_t top) {
+std::string output_json(const turret_options& o, const turret_ranking& r, std::size_t top,
+                        const unit_system& u) {
   json out = json::make_object();
   json codes = json::make_array();
   for (std::size_t ci = 0; ci < o.codes.size(); ++ci) {
@@ -99,6 +109,7 @@ std::string output_json(const turret_options& o, const turret_ranking& r, std::s
                    .set("window_from", exact_json(r.windows[ci].front()))
                    .set("window_to", exact_json(r.windows[ci].back())));
   }
+  out.set("units", units_json(u));
   out.set("codes", codes).set("metric", to_string(r.metric));
   out.set("threshold", exact_json(r.threshold)).set("threshold_approx", to_double(r.threshold));
   out.set("periods", r.periods.size())
@@ -163,16 +174,17 @@ std::string output_csv(const turret_options& o, const turret_ranking& r) {
   return out;
 }
 
-std::string output_text(const turret_options& o, const turret_ranking& r, std::size_t top) {
-  std::string out;
+std::string output_text(const turret_options& o, const turret_ranking& r, std::size_t top,
+                        const unit_system& u) {
+  std::string out = fmt::format("units      {}\n", units_text(u));
   bool one_period = true;
   for (const code& c : o.codes) one_period = one_period && c.period() == o.codes.front().period();
   out += fmt::format("codes      {}\n", o.codes.size());
   for (std::size_t ci = 0; ci < o.codes.size(); ++ci) {
     const code& c = o.codes[ci];
     out += fmt::format(
-        "  [{}] {}  period {}, longest gap {}, bound {}; W = {} .. {} ({} windows)\n", ci,
-        c.label(), c.period(), c.longest_gap(), exact_text(variance_bound(c)),
+        "  [{}] {}  period {}, longest gap {}, bound {}; W = {} .. {} ticks ({} windows)\n", ci,
+        c.label(), quantity_text(c.period(), u), c.longest_gap(), exact_text(variance_bound(c)),
         to_string(r.windows[ci].front()), to_string(r.windows[ci].back()), r.windows[ci].size());
   }
   auto [lowest, highest] = std::minmax_element(o.turret_periods.begin(), o.turret_periods.end());
@@ -239,55 +251,49 @@ std::string output_text(const turret_options& o, const turret_ranking& r, std::s
 
 int run_turret(arguments args) {
   po::options_description options("turret options");
-  options.add_options()(
-      "codes", po::value<std::vector<std::string>>()->multitoken(),
-      "codes: bits or paper:I, space or comma separated (default the report's paper:1..paper:5)")(
-      "t1", po::value<long long>()->default_value(308),
-      "duration of a 1 symbol, ticks (BeAMS: 308)")("t0",
-                                                    po::value<long long>()->default_value(308),
-                                                    "duration of a 0 symbol, ticks (BeAMS: 308)")(
-      "period-from", po::value<std::string>(), "first turret period T, ticks")(
-      "period-to", po::value<std::string>(), "last turret period T, ticks")(
-      "periods", po::value<std::vector<std::string>>()->multitoken(),
-      "turret periods, a list (instead of a range)")(
-      "window-from", po::value<std::string>(),
-      "first window W (default per code: its longest gap G)")(
-      "window-to", po::value<std::string>(), "last window W (default per code: G + P)")(
-      "window-step", po::value<std::string>(), "window step (default 1)")(
-      "threshold", po::value<std::string>()->default_value("0.05"),
-      "a period passes when its excess is below this")(
+  add_code_list_options(options, true);
+  add_turret_speed_options(options, "nominal, only to give windows in degrees");
+  add_quantity_option(options, "period-from", "first turret period T (whole ticks)", false);
+  add_quantity_option(options, "period-to", "last turret period T (whole ticks)", false);
+  options.add_options()("periods", po::value<std::vector<std::string>>()->multitoken(),
+                        "turret periods in ticks, a list (instead of a range)");
+  add_quantity_option(options, "window-from",
+                      "first window W (default per code: its longest gap G)");
+  add_quantity_option(options, "window-to", "last window W (default per code: G + P)");
+  add_quantity_option(options, "window-step", "window step (default 1 tick)");
+  options.add_options()("threshold", po::value<std::string>()->default_value("0.05"),
+                        "a period passes when its excess is below this")(
       "metric", po::value<std::string>()->default_value("variance"), "variance|mse")(
       "top", po::value<long long>()->default_value(10),
       "how many ranked periods to show (text, json)")(
       "threads", po::value<long long>()->default_value(0), "worker threads (0: all cores)")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv");
   po::variables_map values;
-  if (!parse("turret", "(--period-from A --period-to B | --periods T...) [--codes C...] [options]",
+  if (!parse("turret",
+             "(--period-from A --period-to B | --periods T...) [--code C... | --family FILE] "
+             "[options]\n\nUnits: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); turret "
+             "periods in ticks (or\n--period-from-us); windows in ticks, us or degrees; excess is "
+             "a ratio. Codes default to the report's paper:1..paper:5.",
              options, args, values))
     return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
-  const ticks t1 = checked_symbol_ticks(values["t1"].as<long long>(), "--t1");
-  const ticks t0 = checked_symbol_ticks(values["t0"].as<long long>(), "--t0");
-
+  const code_list list =
+      read_code_list(values, false, {"paper:1", "paper:2", "paper:3", "paper:4", "paper:5"});
+  const unit_system& u = list.units;
   turret_options o;
-  std::vector<std::string> specs =
-      values.count("codes")
-          ? split_list(values["codes"].as<std::vector<std::string>>())
-          : std::vector<std::string>{"paper:1", "paper:2", "paper:3", "paper:4", "paper:5"};
-  if (specs.empty()) throw input_error("invalid --codes: empty list");
-  for (const std::string& s : specs) o.codes.push_back(code::parse(s, t1, t0));
+  o.codes = list.codes;
 
-  bool has_range = values.count("period-from") || values.count("period-to");
+  bool has_range = has_quantity(values, "period-from") || has_quantity(values, "period-to");
   if (has_range && values.count("periods"))
     throw input_error("give either --period-from/--period-to or --periods");
   if (values.count("periods")) {
     for (const std::string& s : split_list(values["periods"].as<std::vector<std::string>>()))
       o.turret_periods.push_back(parse_ticks(s, "--periods"));
-  } else if (values.count("period-from") && values.count("period-to")) {
-    ticks from = parse_ticks(values["period-from"].as<std::string>(), "--period-from");
-    ticks to = parse_ticks(values["period-to"].as<std::string>(), "--period-to");
+  } else if (has_quantity(values, "period-from") && has_quantity(values, "period-to")) {
+    ticks from = whole_ticks(*read_quantity(values, "period-from", u), "--period-from");
+    ticks to = whole_ticks(*read_quantity(values, "period-to", u), "--period-to");
     if (to < from)
       throw input_error(fmt::format("invalid --period-to '{}': below --period-from {}", to, from));
     if (to - from >= max_turret_periods)
@@ -298,12 +304,13 @@ int run_turret(arguments args) {
     throw input_error("turret needs --period-from A --period-to B, or --periods T...");
   }
 
-  if (values.count("window-from") || values.count("window-to") || values.count("window-step")) {
-    if (!values.count("window-from") || !values.count("window-to"))
+  if (has_quantity(values, "window-from") || has_quantity(values, "window-to") ||
+      has_quantity(values, "window-step")) {
+    if (!has_quantity(values, "window-from") || !has_quantity(values, "window-to"))
       throw input_error("a window range needs both --window-from and --window-to");
-    o.windows =
-        window_sweep{rational_option(values, "window-from"), rational_option(values, "window-to"),
-                     optional_rational(values, "window-step").value_or(rational(1))};
+    o.windows = window_sweep{*read_quantity(values, "window-from", u),
+                             *read_quantity(values, "window-to", u),
+                             read_quantity(values, "window-step", u).value_or(rational(1))};
   }
   o.threshold = rational_option(values, "threshold");
   const std::string metric = values["metric"].as<std::string>();
@@ -331,13 +338,13 @@ int run_turret(arguments args) {
   }
   switch (format) {
     case output_format::json:
-      print(output_json(o, ranking, static_cast<std::size_t>(top)));
+      print(output_json(o, ranking, static_cast<std::size_t>(top), u));
       break;
     case output_format::csv:
       print(output_csv(o, ranking));
       break;
     default:
-      print(output_text(o, ranking, static_cast<std::size_t>(top)));
+      print(output_text(o, ranking, static_cast<std::size_t>(top), u));
   }
   return 0;
 }

@@ -1,9 +1,11 @@
 // beams-design verify: settle the report's optimality claim under named constraint sets.
 #include <fmt/format.h>
 
+#include "beams/error.hpp"
 #include "beams/search/export.hpp"
 #include "beams/search/verify.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
 
 namespace beams::cli {
@@ -14,9 +16,17 @@ int run_verify(arguments args) {
                         "the report's family size NC (codes of 2NC+2 bits)")(
       "threads", po::value<int>()->default_value(0),
       "worker threads (0: all cores); results do not depend on it")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|md");
+      "format", po::value<std::string>()->default_value("text"), "text|json|md")(
+      "save", po::value<std::string>(),
+      "also write the report's family C_1..C_NC, scored, as a family file (JSON)");
+  add_limit_options(options);
   po::variables_map values;
-  if (!parse("verify", "[--ncodes NC] [--format text|json|md]", options, args, values)) return 0;
+  if (!parse("verify",
+             "[--ncodes NC] [limits] [--format text|json|md]\n\nUnits: symbols and receiver "
+             "limits in us (the report's: 30.8 us bits of 0.1 us ticks), or symbols\nin ticks "
+             "(--t1/--t0); scores sigma^2 in ticks^2.",
+             options, args, values))
+    return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
@@ -24,13 +34,23 @@ int run_verify(arguments args) {
   {
     const run_control control = begin_long_run(values["threads"].as<int>());
     try {
-      result = search::verify_report(values["ncodes"].as<int>(), control);
+      result = search::verify_report(values["ncodes"].as<int>(), control, limits_from(values));
     } catch (...) {
       end_long_run();
       throw;
     }
     end_long_run();
   }
+  if (values.count("save"))
+    write_file_option(
+        values["save"].as<std::string>(),
+        family_json(
+            family_from_verify(
+                result, provenance_of("verify", args,
+                                      fmt::format("the report's family, NC = {}", result.ncodes))))
+                .dump() +
+            "\n",
+        "--save");
   if (format == output_format::json)
     print(search::verify_json(result).dump() + "\n");
   else if (format == output_format::md)

@@ -1,0 +1,96 @@
+// A code family on disk: a versioned JSON file of beacons, timing, limits, scores, provenance.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "beams/code.hpp"
+#include "beams/exact_real.hpp"
+#include "beams/json.hpp"
+#include "beams/rational.hpp"
+#include "beams/units.hpp"
+
+namespace beams {
+
+/// The `format` member of every family file, and the version this library writes. A file
+/// with a newer version is refused (input_error), an older one is read.
+inline constexpr const char* family_file_format = "beams-family";
+inline constexpr int family_file_version = 1;
+
+/// One beacon of a family: its ID and its code as it is transmitted (first symbol first).
+struct family_beacon {
+  int id = 0;
+  std::string bits;                 ///< '0'/'1', at least one '1'
+  std::optional<exact_real> worst;  ///< max sigma^2 over the family's window range, ticks^2
+  std::optional<rational> mean;     ///< mean sigma^2 over the range, ticks^2
+  std::optional<rational> w_id;     ///< identification window W_id(i | F), ticks, when known
+};
+
+/// The receiver limits the family was designed for (all optional: absent is no limit).
+struct family_limits {
+  std::optional<rational> burst_min_us, burst_max_us;  ///< ON run durations
+  std::optional<rational> gap_min_us, gap_max_us;      ///< OFF run durations
+  std::optional<int> max_zero_run;                     ///< zeros in a row, bits
+};
+
+/// Where the file came from: the tool and the command line that wrote it.
+struct family_provenance {
+  std::string tool = "beams-design";
+  std::string tool_version;
+  std::string command_line;
+  std::string source;  ///< what it is, e.g. "search rank 1", "the report's family"
+};
+
+/// A family file. The scores are over `window` (ticks) when given, else over each code's
+/// default range (one period of W above its longest gap); they are optional so that a
+/// user can write a file by hand with only IDs and bits.
+struct family_file {
+  int version = family_file_version;
+  symbol_timing timing;
+  std::vector<family_beacon> beacons;
+  std::optional<family_limits> limits;
+  std::optional<rational> window_from, window_to;  ///< the scores' window range, ticks
+  std::optional<exact_real> worst;                 ///< max over the beacons
+  std::optional<rational> mean;                    ///< average over the beacons
+  std::optional<rational> w_id;                    ///< max over the beacons, when known
+  family_provenance provenance;
+
+  /// The beacons' codes with this timing. Throws input_error for a bad bit string.
+  std::vector<code> codes() const;
+};
+
+/// The file as JSON: `format`, `version`, `provenance`, `timing` (tick_us, t1/t0 in ticks
+/// and us), `limits`, `window`, `scores` (worst, mean exact with floats beside), `w_id`, and
+/// `beacons`, each with `id`, `bits`, `length`, `weight`, `mask` (hex, MSB = first symbol,
+/// for up to 64 bits), `period_ticks`, `period_us`, `worst`, `mean`, `w_id`. Exact values
+/// are "p/q" strings ("a + b*sqrt(m)" for a worst case that is a quadratic surd).
+json family_json(const family_file& family);
+
+/// Reads a family back. Throws input_error naming `source` and the member on: another
+/// format, a newer version, a missing or mistyped member, bad bits, duplicate IDs, timing
+/// that is not whole ticks, or derived members (length, mask, period) that contradict the
+/// bits. Members it does not know are ignored (a newer writer may add some).
+family_file parse_family(const json& document, std::string_view source);
+/// The same from JSON text (a syntax error is an input_error naming `source`).
+family_file parse_family_text(std::string_view text, std::string_view source);
+
+/// Parses an exact real as written by exact_real::to_string(): "p/q", "a + b*sqrt(m)",
+/// "a - b*sqrt(m)", "b*sqrt(m)" or "-b*sqrt(m)". Throws input_error naming `what`.
+exact_real parse_exact_real(std::string_view text, std::string_view what);
+
+/// The ON/OFF runs of a bit string as transmitted from its first symbol: equal adjacent
+/// symbols merge, but the last run does not wrap onto the first (when the code starts and
+/// ends with the same symbol, those two runs join on the loop). Durations in ticks.
+std::vector<run> transmitted_runs(std::string_view bits, const symbol_timing& timing);
+
+/// A C99 header with one `static const struct PREFIX_beacon PREFIX_beacon_K` per beacon
+/// (ID, bit string, MSB-first mask, length, the transmitted ON/OFF runs in ticks and in us,
+/// worst and mean sigma^2 as doubles in ticks^2 with the exact values in comments), a table
+/// of pointers to them, the timing as macros, and the provenance in a comment. Clean under
+/// -std=c99 -Wall -Wextra -pedantic. REQUIRES: `prefix` is a C identifier (input_error
+/// naming the prefix otherwise) and every code has at most 64 bits (for the mask).
+std::string family_c_header(const family_file& family, std::string_view prefix);
+
+}  // namespace beams

@@ -1,0 +1,66 @@
+// Checking a user's family: receiver limits, distinctness, distance, scores, rank vs the optimum.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "beams/run_control.hpp"
+#include "beams/search/family.hpp"
+#include "beams/search/scoring.hpp"
+#include "beams/search/search.hpp"
+
+namespace beams::search {
+
+/// What to check: the codes (bit strings as transmitted), the receiver limits and symbol
+/// timing, the window range of the scores, and the constraints of the exhaustive search the
+/// family is ranked against (the family's own size and length, plus these).
+struct check_request {
+  std::vector<std::string> bits;
+  receiver_limits limits;
+  std::optional<window_option> window;
+  bool constant_weight = false;
+  int min_distance = 0;
+  int top = 20;  ///< ranks searched; a family below them is reported as "beyond"
+};
+
+struct beacon_check {
+  std::string bits;
+  int length = 0;
+  std::uint64_t necklace = 0;           ///< canonical rotation, MSB first
+  std::vector<std::string> violations;  ///< broken receiver limits, in words
+  exact_real worst;                     ///< ticks^2, over the request's range
+  rational mean;
+};
+
+struct family_check {
+  std::vector<beacon_check> beacons;
+  run_limits runs;
+  symbol_ticks durations;
+  bool within_limits = true;
+  /// Pairs (i, j), i < j, of beacons that are rotations of each other (the receiver cannot
+  /// tell them apart).
+  std::vector<std::pair<std::size_t, std::size_t>> rotations;
+  bool distinct = true;
+  /// Least cyclic Hamming distance between two beacons (all of one length, two or more).
+  std::optional<int> min_distance;
+  bool constant_weight = false;
+  exact_real worst;  ///< max over beacons
+  rational mean;     ///< average over beacons
+  /// The exhaustive search with the same constraints: ncodes = the family's size, its one
+  /// length, the limits, the window, and the request's constant weight and distance.
+  bool ranked = false;
+  std::string not_ranked;         ///< why not, in words
+  std::optional<family> optimum;  ///< rank 1 of that search
+  std::size_t rank = 0;           ///< the family's rank (1 + classes strictly better)
+  bool rank_beyond_top = false;   ///< every one of the `top` classes searched is better
+  bool ties_optimum = false;      ///< same (worst, mean) as the optimum
+  bool partial = false;           ///< the search was stopped early
+};
+
+/// Checks a family, exactly. Throws input_error when a bit string is not a code (bad
+/// characters, no '1', more than max_length bits) or the request has no codes.
+family_check check_family(const check_request& request, const run_control& control);
+
+}  // namespace beams::search

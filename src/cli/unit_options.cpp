@@ -1,0 +1,240 @@
+// The unit options every subcommand shares: symbol timing, turret speed, quantities with a unit.
+#include "cli/unit_options.hpp"
+
+#include <fmt/format.h>
+
+#include "beams/error.hpp"
+#include "beams/search/candidates.hpp"
+
+namespace beams::cli {
+
+namespace {
+
+bool given(const po::variables_map& values, const std::string& name) {
+  return values.count(name) && !values[name].defaulted();
+}
+
+std::optional<rational> rational_flag(const po::variables_map& values, const std::string& name) {
+  if (!values.count(name)) return std::nullopt;
+  return parse_rational(values[name].as<std::string>(), "--" + name);
+}
+
+/// Re-raises a library unit error with the flag that carried the value.
+template <class F>
+auto naming(const std::string& flag, F&& f) {
+  try {
+    return f();
+  } catch (const overflow_error&) {
+    throw;
+  } catch (const input_error& e) {
+    throw input_error(fmt::format("{}: {}", flag, e.what()));
+  }
+}
+
+/// The flags of one quantity that were given, in the order ticks, us, deg.
+std::vector<std::pair<std::string, unit>> quantity_forms(const po::variables_map& values,
+                                                         const std::string& name) {
+  std::vector<std::pair<std::string, unit>> forms;
+  for (auto [suffix, u] :
+       {std::pair<const char*, unit>{"", unit::ticks}, {"-us", unit::us}, {"-deg", unit::deg}})
+    if (values.count(name + suffix)) forms.emplace_back(name + suffix, u);
+  if (forms.size() > 1)
+    throw input_error(fmt::format("give only one of --{} and --{}: they set the same quantity",
+                                  forms[0].first, forms[1].first));
+  return forms;
+}
+
+}  // namespace
+
+void add_timing_options(po::options_description& options) {
+  options.add_options()("t1-us", po::value<std::string>(),
+                        "duration of a 1 symbol, us (default 30.8, BeAMS)")(
+      "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: the 1 symbol's)")(
+      "tick-us", po::value<std::string>()->default_value("0.1"),
+      "duration of one tick, us (BeAMS: 0.1); durations are whole ticks")(
+      "t1", po::value<long long>(),
+      "duration of a 1 symbol in ticks (instead of --t1-us; the report's unit bits: --t1 1 --t0 "
+      "1)")("t0", po::value<long long>(),
+            "duration of a 0 symbol in ticks (default: the 1 symbol's)");
+}
+
+void add_turret_speed_options(po::options_description& options, const std::string& use) {
+  options.add_options()("turret-rps", po::value<std::string>(),
+                        ("turret speed, revolutions per second (" + use + ")").c_str())(
+      "turret-period-us", po::value<std::string>(),
+      "turret revolution time, us (BeAMS: 99840); instead of --turret-rps")(
+      "turret-period", po::value<std::string>(),
+      "turret revolution time in ticks (BeAMS: 998400); instead of --turret-rps");
+}
+
+unit_choice read_units(const po::variables_map& values) {
+  unit_choice choice;
+  const rational tick_us = rational_flag(values, "tick-us").value_or(beams_tick_us);
+  if (tick_us <= 0)
+    throw input_error(
+        fmt::format("invalid --tick-us '{}': must be > 0", values["tick-us"].as<std::string>()));
+  const bool in_ticks = values.count("t1") || values.count("t0");
+  const bool in_us = values.count("t1-us") || values.count("t0-us");
+  if (in_ticks && in_us)
+    throw input_error(fmt::format(
+        "give the symbol durations in ticks (--t1/--t0) or in us (--t1-us/--t0-us), not both (got "
+        "--{} and --{})",
+        values.count("t1") ? "t1" : "t0", values.count("t1-us") ? "t1-us" : "t0-us"));
+  choice.timing_given = in_ticks || in_us || given(values, "tick-us");
+  symbol_timing timing;
+  if (in_ticks) {
+    const rational default_t1 = beams_symbol_us / tick_us;
+    std::optional<long long> t1, t0;
+    if (values.count("t1")) t1 = values["t1"].as<long long>();
+    if (values.count("t0")) t0 = values["t0"].as<long long>();
+    if (!t1 && denominator(default_t1) != 1)
+      throw input_error(
+          fmt::format("--t0 alone: the default 1 symbol (30.8 us) is not whole ticks of --tick-us "
+                      "{}; give --t1",
+                      to_string(tick_us)));
+    const ticks one =
+        t1 ? checked_symbol_ticks(*t1, "--t1") : static_cast<ticks>(numerator(default_t1));
+    const ticks zero = t0 ? checked_symbol_ticks(*t0, "--t0") : one;
+    timing = naming("--tick-us", [&] { return timing_in_ticks(one, zero, tick_us); });
+  } else {
+    const rational t1_us = rational_flag(values, "t1-us").value_or(beams_symbol_us);
+    const rational t0_us = rational_flag(values, "t0-us").value_or(t1_us);
+    timing = naming(
+        values.count("t1-us") || values.count("t0-us") ? "--t1-us/--t0-us/--tick-us" : "--tick-us",
+        [&] { return timing_in_us(t1_us, t0_us, tick_us); });
+  }
+  std::optional<turret_speed> turret;
+  std::vector<std::string> speeds;
+  for (const char* name : {"turret-rps", "turret-period-us", "turret-period"})
+    if (values.count(name)) speeds.emplace_back(name);
+  if (speeds.size() > 1)
+    throw input_error(
+        fmt::format("give one turret speed: --{} and --{} both set it", speeds[0], speeds[1]));
+  if (!speeds.empty()) {
+    const std::string& name = speeds.front();
+    const rational value = *rational_flag(values, name);
+    if (value <= 0)
+      throw input_error(
+          fmt::format("invalid --{} '{}': must be > 0", name, values[name].as<std::string>()));
+    turret = naming("--" + name, [&] {
+      if (name == "turret-rps") return turret_from_rps(value);
+      if (name == "turret-period-us") return turret_from_period_us(value);
+      return turret_from_period_ticks(value, tick_us);
+    });
+    choice.turret_given = true;
+  }
+  choice.units = unit_system(timing, turret);
+  return choice;
+}
+
+void add_quantity_option(po::options_description& options, const std::string& name,
+                         const std::string& meaning, bool degrees) {
+  options.add_options()(name.c_str(), po::value<std::string>(),
+                        (meaning + ", in ticks: integer, p/q or decimal").c_str())(
+      (name + "-us").c_str(), po::value<std::string>(), (meaning + ", in us").c_str());
+  if (degrees)
+    options.add_options()(
+        (name + "-deg").c_str(), po::value<std::string>(),
+        (meaning + ", in degrees of turret rotation (needs a turret speed)").c_str());
+}
+
+bool has_quantity(const po::variables_map& values, const std::string& name) {
+  return !quantity_forms(values, name).empty();
+}
+
+std::optional<rational> read_quantity(const po::variables_map& values, const std::string& name,
+                                      const unit_system& units) {
+  const auto forms = quantity_forms(values, name);
+  if (forms.empty()) return std::nullopt;
+  const auto& [flag, u] = forms.front();
+  const rational value = parse_rational(values[flag].as<std::string>(), "--" + flag);
+  return naming("--" + flag, [&] { return units.to_ticks(value, u, "a window"); });
+}
+
+void add_quantity_range_option(po::options_description& options, const std::string& name,
+                               const std::string& meaning) {
+  options.add_options()(name.c_str(), po::value<std::string>(),
+                        (meaning + " A:B, in ticks (integers, p/q or decimals)").c_str())(
+      (name + "-us").c_str(), po::value<std::string>(), (meaning + " A:B, in us").c_str())(
+      (name + "-deg").c_str(), po::value<std::string>(),
+      (meaning + " A:B, in degrees of turret rotation (needs a turret speed)").c_str());
+}
+
+std::optional<quantity_range> read_quantity_range(const po::variables_map& values,
+                                                  const std::string& name,
+                                                  const unit_system& units) {
+  const auto forms = quantity_forms(values, name);
+  if (forms.empty()) return std::nullopt;
+  const auto& [flag, u] = forms.front();
+  const std::string text = values[flag].as<std::string>();
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw input_error(
+        fmt::format("invalid --{} '{}': expected A:B in {}", flag, text, unit_name(u)));
+  auto end = [&](const std::string& part) -> std::optional<rational> {
+    if (part.empty()) return std::nullopt;
+    const rational value = parse_rational(part, "--" + flag);
+    return naming("--" + flag, [&] { return units.to_ticks(value, u, "a window"); });
+  };
+  quantity_range range{end(text.substr(0, colon)), end(text.substr(colon + 1))};
+  if (range.from && range.to && *range.from > *range.to)
+    throw input_error(fmt::format("contradictory --{} '{}': A is above B", flag, text));
+  return range;
+}
+
+json units_json(const unit_system& units) {
+  const symbol_timing& t = units.timing();
+  json out = json::make_object()
+                 .set("tick_us", exact_json(t.tick_us))
+                 .set("t1_ticks", t.t1)
+                 .set("t0_ticks", t.t0)
+                 .set("t1_us", exact_json(t.t1_us()))
+                 .set("t0_us", exact_json(t.t0_us()));
+  if (units.has_degrees()) {
+    out.set("turret_period_us", exact_json(units.turret()->period_us))
+        .set("turret_period_ticks", exact_json(units.turret_period_ticks()))
+        .set("turret_rps", exact_json(units.turret()->revolutions_per_second()))
+        .set("degrees_per_tick", exact_json(units.degrees_per_tick()))
+        .set("degrees_per_tick_approx", to_double(units.degrees_per_tick()));
+  } else {
+    out.set("turret_period_us", nullptr);
+  }
+  return out;
+}
+
+std::string units_text(const unit_system& units) {
+  const symbol_timing& t = units.timing();
+  std::string out = fmt::format("1 tick = {} us; t1 = {} ticks = {} us, t0 = {} ticks = {} us",
+                                search::to_decimal(t.tick_us), t.t1, search::to_decimal(t.t1_us()),
+                                t.t0, search::to_decimal(t.t0_us()));
+  if (units.has_degrees())
+    out +=
+        fmt::format("; turret {} rev/s, period {} us = {} ticks, 1 tick = {} deg",
+                    exact_text(units.turret()->revolutions_per_second()),
+                    search::to_decimal(units.turret()->period_us),
+                    exact_text(units.turret_period_ticks()), exact_text(units.degrees_per_tick()));
+  else
+    out += "; no turret speed (no degrees)";
+  return out;
+}
+
+json quantity_json(const rational& ticks, const unit_system& units) {
+  json out = json::make_object()
+                 .set("ticks", exact_json(ticks))
+                 .set("us", exact_json(units.us_from_ticks(ticks)));
+  if (units.has_degrees()) {
+    const rational deg = units.degrees_from_ticks(ticks);
+    out.set("deg", exact_json(deg)).set("deg_approx", to_double(deg));
+  }
+  return out;
+}
+
+std::string quantity_text(const rational& ticks, const unit_system& units) {
+  std::string out = fmt::format("{} ticks = {} us", exact_text(ticks),
+                                search::to_decimal(units.us_from_ticks(ticks)));
+  if (units.has_degrees())
+    out += fmt::format(" = {:.6g} deg", to_double(units.degrees_from_ticks(ticks)));
+  return out;
+}
+
+}  // namespace beams::cli

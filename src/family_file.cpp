@@ -1,0 +1,434 @@
+// A code family on disk: writing and reading the versioned JSON file, and its C header.
+#include "beams/family_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <set>
+
+#include "beams/error.hpp"
+
+namespace beams {
+
+namespace {
+
+json exact(const rational& value) {
+  return json(to_string(value));
+}
+
+std::uint64_t mask_of(std::string_view bits) {
+  std::uint64_t mask = 0;
+  for (char b : bits) mask = (mask << 1) | (b == '1' ? 1u : 0u);
+  return mask;
+}
+
+// ---- reading -------------------------------------------------------------------------------
+
+class reader {
+ public:
+  explicit reader(std::string_view source) : source_(source) {}
+
+  [[noreturn]] void fail(std::string_view member, std::string_view problem) const {
+    throw input_error(fmt::format("invalid family file '{}': {}: {}", source_, member, problem));
+  }
+  const json& member(const json& object, std::string_view key, std::string_view where) const {
+    if (!object.is_object()) fail(where, "expected an object");
+    if (!object.contains(key)) fail(fmt::format("{}.{}", where, key), "missing");
+    return object.at(key);
+  }
+  const json* optional_member(const json& object, std::string_view key) const {
+    if (!object.is_object() || !object.contains(key) || object.at(key).is_null()) return nullptr;
+    return &object.at(key);
+  }
+  std::string string(const json& value, std::string_view where) const {
+    if (!value.is_string()) fail(where, "expected a string");
+    return value.as_string();
+  }
+  long long integer(const json& value, std::string_view where) const {
+    if (!value.is_number()) fail(where, "expected an integer");
+    const std::string& text = value.number_text();
+    if (text.find_first_not_of("-0123456789") != std::string::npos || text.size() > 18)
+      fail(where, fmt::format("expected an integer, got {}", text));
+    return std::stoll(text);
+  }
+  rational exact_rational(const json& value, std::string_view where) const {
+    if (value.is_number()) {
+      integer(value, where);  // an exact value as a JSON number must be an integer
+      return rational(big_int(value.number_text()));
+    }
+    try {
+      return parse_rational(string(value, where), where);
+    } catch (const input_error& e) {
+      fail(where, e.what());
+    }
+  }
+  exact_real exact_value(const json& value, std::string_view where) const {
+    if (value.is_number()) return exact_rational(value, where);
+    try {
+      return parse_exact_real(string(value, where), where);
+    } catch (const input_error& e) {
+      fail(where, e.what());
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+exact_real parse_exact_real(std::string_view text, std::string_view what) {
+  auto bad = [&]() -> input_error {
+    return input_error(fmt::format("invalid {} '{}': expected p/q or a + b*sqrt(m)", what, text));
+  };
+  const std::string_view sqrt_open = "*sqrt(";
+  const auto s = text.find(sqrt_open);
+  if (s == std::string_view::npos) return parse_rational(text, what);
+  if (text.empty() || text.back() != ')') throw bad();
+  const std::string_view radicand =
+      text.substr(s + sqrt_open.size(), text.size() - 1 - s - sqrt_open.size());
+  if (radicand.empty() || radicand.find_first_not_of("0123456789") != std::string_view::npos)
+    throw bad();
+  const big_int m{std::string(radicand)};
+  std::string_view head = text.substr(0, s);  // "a + b", "a - b", "b", "-b"
+  rational a = 0, b;
+  const auto plus = head.rfind(" + "), minus = head.rfind(" - ");
+  const auto op = plus != std::string_view::npos ? plus : minus;
+  if (op != std::string_view::npos) {
+    a = parse_rational(head.substr(0, op), what);
+    b = parse_rational(head.substr(op + 3), what);
+    if (b < 0) throw bad();
+    if (op == minus && plus == std::string_view::npos) b = -b;
+  } else {
+    b = parse_rational(head, what);
+  }
+  return exact_real(a, b, m);
+}
+
+std::vector<code> family_file::codes() const {
+  std::vector<code> out;
+  for (const family_beacon& b : beacons)
+    out.push_back(code::from_bits(b.bits, timing.t1, timing.t0));
+  return out;
+}
+
+std::vector<run> transmitted_runs(std::string_view bits, const symbol_timing& timing) {
+  std::vector<run> runs;
+  for (char b : bits) {
+    const bool on = b == '1';
+    const ticks d = on ? timing.t1 : timing.t0;
+    if (!runs.empty() && runs.back().on == on)
+      runs.back().duration += d;
+    else
+      runs.push_back({on, d});
+  }
+  return runs;
+}
+
+json family_json(const family_file& f) {
+  json out = json::make_object();
+  out.set("format", family_file_format).set("version", f.version);
+  out.set("provenance", json::make_object()
+                            .set("tool", f.provenance.tool)
+                            .set("tool_version", f.provenance.tool_version)
+                            .set("command_line", f.provenance.command_line)
+                            .set("source", f.provenance.source));
+  out.set("timing", json::make_object()
+                        .set("tick_us", to_string(f.timing.tick_us))
+                        .set("t1_ticks", f.timing.t1)
+                        .set("t0_ticks", f.timing.t0)
+                        .set("t1_us", to_string(f.timing.t1_us()))
+                        .set("t0_us", to_string(f.timing.t0_us())));
+  if (f.limits) {
+    auto opt = [](const std::optional<rational>& v) {
+      return v ? json(to_string(*v)) : json(nullptr);
+    };
+    const family_limits& l = *f.limits;
+    out.set("limits", json::make_object()
+                          .set("burst_min_us", opt(l.burst_min_us))
+                          .set("burst_max_us", opt(l.burst_max_us))
+                          .set("gap_min_us", opt(l.gap_min_us))
+                          .set("gap_max_us", opt(l.gap_max_us))
+                          .set("max_zero_run", l.max_zero_run ? json(*l.max_zero_run) : json()));
+  } else {
+    out.set("limits", nullptr);
+  }
+  if (f.window_from && f.window_to)
+    out.set("window", json::make_object()
+                          .set("from_ticks", exact(*f.window_from))
+                          .set("to_ticks", exact(*f.window_to)));
+  else
+    out.set("window", nullptr);
+  json scores = json::make_object();
+  scores.set("unit", "ticks^2");
+  scores.set("worst", f.worst ? json(f.worst->to_string()) : json());
+  scores.set("worst_approx", f.worst ? json(f.worst->to_double()) : json());
+  scores.set("mean", f.mean ? exact(*f.mean) : json());
+  scores.set("mean_approx", f.mean ? json(to_double(*f.mean)) : json());
+  out.set("scores", scores);
+  out.set("w_id_ticks", f.w_id ? exact(*f.w_id) : json());
+  json beacons = json::make_array();
+  for (const family_beacon& b : f.beacons) {
+    const code c = code::from_bits(b.bits, f.timing.t1, f.timing.t0);
+    json item = json::make_object();
+    item.set("id", b.id).set("bits", b.bits).set("length", static_cast<long long>(b.bits.size()));
+    item.set("weight", static_cast<long long>(std::count(b.bits.begin(), b.bits.end(), '1')));
+    if (b.bits.size() <= 64) item.set("mask", fmt::format("0x{:X}", mask_of(b.bits)));
+    item.set("period_ticks", c.period()).set("period_us", to_string(c.period() * f.timing.tick_us));
+    item.set("worst", b.worst ? json(b.worst->to_string()) : json());
+    item.set("worst_approx", b.worst ? json(b.worst->to_double()) : json());
+    item.set("mean", b.mean ? exact(*b.mean) : json());
+    item.set("mean_approx", b.mean ? json(to_double(*b.mean)) : json());
+    item.set("w_id_ticks", b.w_id ? exact(*b.w_id) : json());
+    beacons.push(item);
+  }
+  out.set("beacons", beacons);
+  return out;
+}
+
+family_file parse_family(const json& doc, std::string_view source) {
+  const reader r(source);
+  family_file f;
+  if (!doc.is_object()) r.fail("document", "expected a JSON object");
+  const std::string format = r.string(r.member(doc, "format", "file"), "format");
+  if (format != family_file_format)
+    r.fail("format", fmt::format("'{}' is not '{}'", format, family_file_format));
+  f.version = static_cast<int>(r.integer(r.member(doc, "version", "file"), "version"));
+  if (f.version < 1 || f.version > family_file_version)
+    r.fail("version", fmt::format("{} is not supported (this tool reads 1..{})", f.version,
+                                  family_file_version));
+  if (const json* p = r.optional_member(doc, "provenance")) {
+    if (const json* v = r.optional_member(*p, "tool"))
+      f.provenance.tool = r.string(*v, "provenance.tool");
+    if (const json* v = r.optional_member(*p, "tool_version"))
+      f.provenance.tool_version = r.string(*v, "provenance.tool_version");
+    if (const json* v = r.optional_member(*p, "command_line"))
+      f.provenance.command_line = r.string(*v, "provenance.command_line");
+    if (const json* v = r.optional_member(*p, "source"))
+      f.provenance.source = r.string(*v, "provenance.source");
+  }
+  const json& timing = r.member(doc, "timing", "file");
+  const rational tick_us =
+      r.exact_rational(r.member(timing, "tick_us", "timing"), "timing.tick_us");
+  const long long t1 = r.integer(r.member(timing, "t1_ticks", "timing"), "timing.t1_ticks");
+  const long long t0 = r.integer(r.member(timing, "t0_ticks", "timing"), "timing.t0_ticks");
+  try {
+    f.timing = timing_in_ticks(t1, t0, tick_us);
+  } catch (const input_error& e) {
+    r.fail("timing", e.what());
+  }
+  for (const char* key : {"t1_us", "t0_us"})
+    if (const json* v = r.optional_member(timing, key)) {
+      const rational us = r.exact_rational(*v, fmt::format("timing.{}", key));
+      if (us != (key[1] == '1' ? f.timing.t1_us() : f.timing.t0_us()))
+        r.fail(fmt::format("timing.{}", key), "contradicts the ticks times tick_us");
+    }
+  if (const json* l = r.optional_member(doc, "limits")) {
+    family_limits limits;
+    auto opt = [&](const char* key) -> std::optional<rational> {
+      if (const json* v = r.optional_member(*l, key))
+        return r.exact_rational(*v, fmt::format("limits.{}", key));
+      return std::nullopt;
+    };
+    limits.burst_min_us = opt("burst_min_us");
+    limits.burst_max_us = opt("burst_max_us");
+    limits.gap_min_us = opt("gap_min_us");
+    limits.gap_max_us = opt("gap_max_us");
+    if (const json* v = r.optional_member(*l, "max_zero_run")) {
+      const long long z = r.integer(*v, "limits.max_zero_run");
+      if (z < 1 || z > 1000) r.fail("limits.max_zero_run", "expected 1..1000 or null");
+      limits.max_zero_run = static_cast<int>(z);
+    }
+    f.limits = limits;
+  }
+  if (const json* w = r.optional_member(doc, "window")) {
+    f.window_from = r.exact_rational(r.member(*w, "from_ticks", "window"), "window.from_ticks");
+    f.window_to = r.exact_rational(r.member(*w, "to_ticks", "window"), "window.to_ticks");
+    if (*f.window_from > *f.window_to) r.fail("window", "from_ticks is above to_ticks");
+  }
+  if (const json* s = r.optional_member(doc, "scores")) {
+    if (const json* v = r.optional_member(*s, "worst")) f.worst = r.exact_value(*v, "scores.worst");
+    if (const json* v = r.optional_member(*s, "mean")) f.mean = r.exact_rational(*v, "scores.mean");
+  }
+  if (const json* v = r.optional_member(doc, "w_id_ticks"))
+    f.w_id = r.exact_rational(*v, "w_id_ticks");
+
+  const json& beacons = r.member(doc, "beacons", "file");
+  if (!beacons.is_array() || beacons.size() == 0) r.fail("beacons", "expected a non-empty array");
+  std::set<long long> ids;
+  for (std::size_t k = 0; k < beacons.size(); ++k) {
+    const std::string where = fmt::format("beacons[{}]", k);
+    const json& item = beacons.at(k);
+    family_beacon b;
+    const long long id = r.integer(r.member(item, "id", where), where + ".id");
+    if (id < 0 || id > 1'000'000) r.fail(where + ".id", "expected 0..1000000");
+    if (!ids.insert(id).second) r.fail(where + ".id", fmt::format("{} appears twice", id));
+    b.id = static_cast<int>(id);
+    b.bits = r.string(r.member(item, "bits", where), where + ".bits");
+    try {
+      code::from_bits(b.bits, f.timing.t1, f.timing.t0);
+    } catch (const input_error& e) {
+      r.fail(where + ".bits", e.what());
+    }
+    if (const json* v = r.optional_member(item, "length"))
+      if (r.integer(*v, where + ".length") != static_cast<long long>(b.bits.size()))
+        r.fail(where + ".length", "contradicts the bits");
+    if (const json* v = r.optional_member(item, "mask"))
+      if (b.bits.size() <= 64 &&
+          r.string(*v, where + ".mask") != fmt::format("0x{:X}", mask_of(b.bits)))
+        r.fail(where + ".mask", "contradicts the bits");
+    if (const json* v = r.optional_member(item, "period_ticks"))
+      if (r.integer(*v, where + ".period_ticks") !=
+          code::from_bits(b.bits, f.timing.t1, f.timing.t0).period())
+        r.fail(where + ".period_ticks", "contradicts the bits and the timing");
+    if (const json* v = r.optional_member(item, "worst"))
+      b.worst = r.exact_value(*v, where + ".worst");
+    if (const json* v = r.optional_member(item, "mean"))
+      b.mean = r.exact_rational(*v, where + ".mean");
+    if (const json* v = r.optional_member(item, "w_id_ticks"))
+      b.w_id = r.exact_rational(*v, where + ".w_id_ticks");
+    f.beacons.push_back(std::move(b));
+  }
+  return f;
+}
+
+family_file parse_family_text(std::string_view text, std::string_view source) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const input_error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw input_error(fmt::format("invalid family file '{}': not JSON: {}", source, e.what()));
+  }
+  return parse_family(doc, source);
+}
+
+// ---- the C header ---------------------------------------------------------------------------
+
+namespace {
+
+bool is_identifier(std::string_view s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+/// Text safe inside a C block comment: printable ASCII, no "*/".
+std::string comment_text(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    const bool printable = c >= 0x20 && c < 0x7f;
+    if (!printable) c = ' ';
+    if (c == '/' && !out.empty() && out.back() == '*') out += ' ';
+    out += c;
+  }
+  return out;
+}
+
+std::string c_double(double value) {
+  std::string text = fmt::format("{:.17g}", value);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+}  // namespace
+
+std::string family_c_header(const family_file& f, std::string_view prefix) {
+  if (!is_identifier(prefix))
+    throw input_error(fmt::format("invalid prefix '{}': expected a C identifier", prefix));
+  std::string upper(prefix);
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  std::size_t max_runs = 1;
+  for (const family_beacon& b : f.beacons) {
+    if (b.bits.size() > 64)
+      throw input_error(fmt::format("beacon {}: {} bits do not fit the header's 64-bit mask", b.id,
+                                    b.bits.size()));
+    max_runs = std::max(max_runs, transmitted_runs(b.bits, f.timing).size());
+  }
+  const std::string guard = upper + "_FAMILY_H";
+  std::string out;
+  out += fmt::format("/* {}: a beacon code family for firmware (C99). */\n", comment_text(prefix));
+  out += fmt::format("/* Generated by {} {}; do not edit.\n", comment_text(f.provenance.tool),
+                     comment_text(f.provenance.tool_version));
+  if (!f.provenance.source.empty())
+    out += fmt::format(" * Family: {}\n", comment_text(f.provenance.source));
+  if (!f.provenance.command_line.empty())
+    out += fmt::format(" * Command: {}\n", comment_text(f.provenance.command_line));
+  out += fmt::format(
+      " * Timing: 1 tick = {} us, a 1 symbol lasts {} ticks ({} us), a 0 symbol {} "
+      "ticks ({} us).\n",
+      to_string(f.timing.tick_us), f.timing.t1, to_string(f.timing.t1_us()), f.timing.t0,
+      to_string(f.timing.t0_us()));
+  if (f.window_from && f.window_to)
+    out +=
+        fmt::format(" * Scores: sigma^2 of the angle error in ticks^2 over W in [{}, {}] ticks.\n",
+                    to_string(*f.window_from), to_string(*f.window_to));
+  else
+    out +=
+        " * Scores: sigma^2 of the angle error in ticks^2 over one period of W above each "
+        "code's longest gap.\n";
+  if (f.worst) out += fmt::format(" * Family worst sigma^2 = {} (exact).\n", f.worst->to_string());
+  if (f.mean) out += fmt::format(" * Family mean sigma^2 = {} (exact).\n", to_string(*f.mean));
+  out +=
+      " * mask: MSB first, bit (length - 1) is the first symbol sent. runs: the ON/OFF runs in\n"
+      " * the order sent from the first symbol; when a code starts and ends with the same\n"
+      " * symbol, its first and last runs join on the loop. */\n";
+  out += fmt::format("#ifndef {0}\n#define {0}\n\n#include <stdint.h>\n\n", guard);
+  out += fmt::format("#define {}_BEACONS {}\n", upper, f.beacons.size());
+  out += fmt::format("#define {}_MAX_RUNS {}\n", upper, max_runs);
+  out += fmt::format("#define {}_TICK_US {} /* exact: {} */\n", upper,
+                     c_double(to_double(f.timing.tick_us)), to_string(f.timing.tick_us));
+  out += fmt::format("#define {}_T1_TICKS {}\n#define {}_T0_TICKS {}\n\n", upper, f.timing.t1,
+                     upper, f.timing.t0);
+  out += fmt::format(
+      "struct {}_beacon {{\n"
+      "  int id;\n"
+      "  const char *bits;\n"
+      "  uint64_t mask;\n"
+      "  int length;\n"
+      "  int runs;                          /* entries used in the run arrays */\n"
+      "  unsigned char run_on[{}_MAX_RUNS];  /* 1: carrier ON (burst), 0: OFF (gap) */\n"
+      "  long run_ticks[{}_MAX_RUNS];\n"
+      "  double run_us[{}_MAX_RUNS];\n"
+      "  double worst_sigma2;               /* ticks^2; 0 when unknown (has_scores 0) */\n"
+      "  double mean_sigma2;                /* ticks^2 */\n"
+      "  int has_scores;\n"
+      "}};\n\n",
+      prefix, upper, upper, upper);
+  for (std::size_t k = 0; k < f.beacons.size(); ++k) {
+    const family_beacon& b = f.beacons[k];
+    const std::vector<run> runs = transmitted_runs(b.bits, f.timing);
+    std::string on, ticks_list, us_list;
+    for (const run& r : runs) {
+      on += fmt::format("{}{}", on.empty() ? "" : ", ", r.on ? 1 : 0);
+      ticks_list += fmt::format("{}{}L", ticks_list.empty() ? "" : ", ", r.duration);
+      us_list += fmt::format("{}{}", us_list.empty() ? "" : ", ",
+                             c_double(to_double(r.duration * f.timing.tick_us)));
+    }
+    out += fmt::format("/* beacon {}: {}", b.id, b.bits);
+    if (b.worst) out += fmt::format("; worst sigma^2 = {}", b.worst->to_string());
+    if (b.mean) out += fmt::format("; mean sigma^2 = {}", to_string(*b.mean));
+    if (b.w_id) out += fmt::format("; W_id = {} ticks", to_string(*b.w_id));
+    out += " (exact, ticks^2) */\n";
+    out += fmt::format(
+        "static const struct {0}_beacon {0}_beacon_{1} = {{\n"
+        "  {2}, \"{3}\", UINT64_C(0x{4:X}), {5}, {6},\n"
+        "  {{{7}}},\n  {{{8}}},\n  {{{9}}},\n"
+        "  {10}, {11}, {12}\n}};\n\n",
+        prefix, k, b.id, b.bits, mask_of(b.bits), b.bits.size(), runs.size(), on, ticks_list,
+        us_list, c_double(b.worst ? b.worst->to_double() : 0.0),
+        c_double(b.mean ? to_double(*b.mean) : 0.0), b.worst && b.mean ? 1 : 0);
+  }
+  out += fmt::format("static const struct {0}_beacon *const {0}_beacons[{1}_BEACONS] = {{", prefix,
+                     upper);
+  for (std::size_t k = 0; k < f.beacons.size(); ++k)
+    out += fmt::format("{}&{}_beacon_{}", k == 0 ? "" : ", ", prefix, k);
+  out += fmt::format("}};\n\n#endif /* {} */\n", guard);
+  return out;
+}
+
+}  // namespace beams
