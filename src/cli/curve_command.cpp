@@ -120,13 +120,14 @@ int run_curve(arguments args) {
   add_quantity_option(options, "to", "end of the W range (default longest gap + period)");
   options.add_options()("format", po::value<std::string>()->default_value("text"), "text|json|csv");
   po::variables_map values;
-  if (!parse(
-          "curve",
-          "(--code BITS | --family FILE [--id K]) [--from A] [--to B] [options]\n\nUnits: symbols "
-          "default to BeAMS (30.8 us = 308 ticks of 0.1 us); the range in ticks (--from),\nus "
-          "(--from-us) or degrees (--from-deg); sigma^2(W) with W in ticks, sigma^2 in ticks^2.",
-          options, args, values))
-    return 0;
+  const std::string usage = fmt::format(
+      "(--code BITS | --family FILE [--id K]) [--from A] [--to B] [options]\n\nUnits: symbols "
+      "default to BeAMS (30.8 us = 308 ticks of 0.1 us); the range in ticks (--from),\nus "
+      "(--from-us) or degrees (--from-deg); sigma^2(W) with W in ticks, sigma^2 in ticks^2.\n\n"
+      "size limit: a code with G gaps over a range of K periods needs G^2 (K + 2) <= {} gap "
+      "pairs\n(about 800 gaps over one period); a longer code is refused before any work",
+      max_curve_gap_pairs);
+  if (!parse("curve", usage, options, args, values)) return 0;
   output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
