@@ -62,6 +62,8 @@ add_library(beams
   src/svg.cpp
   src/table.cpp
   src/turret.cpp
+  src/family_file.cpp
+  src/units.cpp
 )
 add_library(beams::beams ALIAS beams)
 target_compile_features(beams PUBLIC cxx_std_20)
@@ -102,6 +104,10 @@ add_executable(beams-design
   src/cli/table_command.cpp
   src/cli/turret_command.cpp
   src/cli/verify_command.cpp
+  src/cli/unit_options.cpp
+  src/cli/family_options.cpp
+  src/cli/check_command.cpp
+  src/cli/export_command.cpp
 )
 target_include_directories(beams-design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # --version prints the version of project() above, the one place it is written.
@@ -137,6 +143,8 @@ if(BEAMS_TESTS)
     tests/table_test.cpp
     tests/run_control_test.cpp
     tests/turret_test.cpp
+    tests/units_test.cpp
+    tests/family_file_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
     tests/search/verify_test.cpp

@@ -7,8 +7,10 @@
 #include "beams/error.hpp"
 #include "beams/search/search.hpp"
 #include "cli/commands.hpp"
+#include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
 #include "output/search_output.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 
@@ -23,15 +25,23 @@ int run_search(arguments args) {
       "min-distance", po::value<int>()->default_value(0),
       "least cyclic Hamming distance between two codes")("top", po::value<int>()->default_value(10),
                                                          "ranks to print")(
-      "window-range", po::value<std::string>(),
-      "window widths A:B in ticks (default: one period above each code's longest gap)")(
       "threads", po::value<int>()->default_value(0),
       "worker threads (0: all cores); results do not depend on it")(
-      "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header");
+      "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header")(
+      "save", po::value<std::string>(),
+      "also write the family of rank --save-rank as a family file (JSON) for --family FILE")(
+      "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
+  add_quantity_range_option(
+      options, "window-range",
+      "window widths scored (default: one period above each code's longest gap)");
   add_limit_options(options);
+  add_turret_speed_options(options, "for --window-range-deg");
   po::variables_map values;
-  if (!parse("search", "--ncodes N [--length L | --length-range A:B] [options]", options, args,
-             values))
+  if (!parse("search",
+             "--ncodes N [--length L | --length-range A:B] [options]\n\nUnits: symbols and "
+             "receiver limits in us (BeAMS defaults), or symbols in ticks (--t1/--t0);\nwindows "
+             "in ticks, us or degrees; scores sigma^2 in ticks^2 with sigma in us beside.",
+             options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
@@ -51,9 +61,10 @@ int run_search(arguments args) {
   }
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
-  if (values.count("window-range")) {
-    settings.window =
-        parse_window_range(values["window-range"].as<std::string>(), "--window-range");
+  if (auto range = read_quantity_range(values, "window-range", read_units(values).units)) {
+    if (!range->from || !range->to)
+      throw input_error("invalid --window-range: expected A:B with both ends");
+    settings.window = search::window_option{*range->from, *range->to};
     // The curve engine's own limit, checked here so that the message names this option.
     constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
     if (settings.window->to > rational(widest))
@@ -64,6 +75,16 @@ int run_search(arguments args) {
   const search::search_result result =
       long_run(values["threads"].as<int>(),
                [&](const run_control& control) { return search::run_search(settings, control); });
+  if (values.count("save")) {
+    const int rank = values["save-rank"].as<int>();
+    if (rank < 1) throw input_error(fmt::format("invalid --save-rank {}: must be >= 1", rank));
+    const family_file saved = family_from_search(
+        result, static_cast<std::size_t>(rank),
+        provenance_of(
+            "search", args,
+            fmt::format("search rank {}{}", rank, result.partial ? " (partial run)" : "")));
+    write_file_option(values["save"].as<std::string>(), family_json(saved).dump() + "\n", "--save");
+  }
   switch (format) {
     case output_format::json:
       print(output::search_json(result).dump() + "\n");

@@ -3,14 +3,19 @@
 
 #include "beams/run_control.hpp"
 #include "beams/search/candidates.hpp"
+#include "beams/units.hpp"
 #include "cli/options.hpp"
 
 namespace beams::cli {
 
-/// --t1-us, --t0-us, --tick-us, --burst-us, --gap-us, --max-zero-run.
-void add_limit_options(po::options_description& options);
+/// The timing options (add_timing_options: --t1-us/--t0-us/--tick-us or --t1/--t0), then
+/// --burst-us, --gap-us, --max-zero-run.
+/// Without `timing`, only the receiver limits (a family file gives the timing).
+void add_limit_options(po::options_description& options, bool timing = true);
 /// The limits given on the command line; durations must be whole ticks (input_error).
-search::receiver_limits limits_from(const po::variables_map& values);
+/// With `timing`, the symbol durations are those instead of the timing options.
+search::receiver_limits limits_from(const po::variables_map& values,
+                                    const std::optional<symbol_timing>& timing = std::nullopt);
 
 /// The value of a --threads option, through the library's one check (checked_threads):
 /// negative is an input_error, above the hardware threads it is capped with one note on
