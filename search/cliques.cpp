@@ -1,27 +1,39 @@
-// Families under --min-distance: the compatibility graph (Boost Graph) and a clique branch and
-// bound.
+// Families under pairwise constraints: the compatibility graph and a branch and bound that
+// finds the optimum first and proves it.
 //
-// Method. Two codes are compatible when their cyclic Hamming distance (the least Hamming
-// distance over all rotations of one against the other) is at least D; a family is an
-// N-clique of that graph. The graph is a boost::adjacency_matrix (rows computed in parallel,
-// deterministically); boost::core_numbers then removes every vertex of core number below
-// N - 1, which cannot lie in an N-clique. The branch and bound visits cliques as ascending
-// vertex sequences in (worst, mean, bits) order, so the last vertex carries the family's
-// worst. A partial clique of s codes with candidate set P is bounded below by the worst of
-// the (N - s)-th vertex of P and by its sum plus the N - s smallest means after it; it is cut
-// when that bound is beyond the top-th class found (ranking) or strictly dominated by a
-// found point (Pareto front). Ties are counted by visiting every clique of a kept class,
-// which is exact but can be slow with many ties: the search stops at query.clique_budget
-// nodes and says so.
+// Method. Two codes are compatible when every pairwise constraint holds: cyclic Hamming
+// distance >= D (the least Hamming distance over all rotations), and the query's own edge
+// predicate (e.g. identification); constant weight splits the pools instead. A family is an
+// N-clique of that graph. The graph is a bit matrix over the candidates in candidate order
+// (mean, worst, bits), rows computed in parallel (deterministically); vertices of core
+// number below N - 1 are peeled off (they lie in no N-clique).
+//
+// Ranking by (worst, mean, length) goes level by level: the worst levels (distinct code
+// worsts) ascending, and at level w the cliques of G[worst <= w] that hold a level-w vertex,
+// whose family worst is therefore exactly w. Within a level the depth-first search visits
+// cliques as ascending vertex sequences, i.e. in increasing lexicographic candidate order,
+// and cuts a node (partial clique S, candidates P, k codes still needed) when its lower bound
+// on the final sum of means exceeds the admissible limit (the top-th class found so far):
+//  - sum(S) + the k smallest means after the branching vertex (monotone along P: a cut there
+//    ends the loop), and
+//  - sum(S) + the sum of the k smallest colour-class minima of a greedy colouring of P: a
+//    clique takes at most one vertex per colour class, each at least its class minimum; with
+//    fewer than k colours P holds no k-clique at all.
+// Both are admissible (never above the true least sum), so a cut loses nothing better than
+// the limit, and the levels come in worst order, so the first class found at the first level
+// with a clique is rank 1 as soon as its level is exhausted: that is the proof. Equal sums are
+// cut once a class is known, so the family shown (the first found) is the lexicographically
+// first of its class, and its tie count is what the search saw (a lower bound); exact counts
+// are a separate counting pass with the same bounds, on request. The Pareto front takes, per
+// pool and level, the least sum strictly below every point that already dominates it.
+// Everything is sequential after the graph is built, so results never depend on threads.
 #include <fmt/format.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <bit>
-#include <boost/graph/adjacency_matrix.hpp>
-#include <boost/graph/core_numbers.hpp>
-#include <map>
+#include <functional>
 #include <numeric>
 #include <optional>
 
@@ -42,14 +54,17 @@ int cyclic_distance(std::uint64_t a, std::uint64_t b, int length) {
 
 namespace {
 
-/// Most vertices per pool: the adjacency matrix and bit rows grow as n^2.
-constexpr std::size_t max_clique_vertices = 8000;
+constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
-class bit_row {
+/// A fixed-size set of vertices.
+class vertex_set {
  public:
-  explicit bit_row(std::size_t n = 0) : words_((n + 63) / 64, 0) {}
-  void set(std::size_t i) { words_[i / 64] |= std::uint64_t{1} << (i % 64); }
-  /// The first set bit at or after i, or npos.
+  vertex_set() = default;
+  explicit vertex_set(std::size_t n) : words_((n + 63) / 64, 0) {}
+  void set(std::size_t i) { words_[i / 64] |= bit(i); }
+  void reset(std::size_t i) { words_[i / 64] &= ~bit(i); }
+  bool test(std::size_t i) const { return (words_[i / 64] & bit(i)) != 0; }
+  /// The first element at or after i, or npos.
   std::size_t next(std::size_t i) const {
     std::size_t w = i / 64;
     if (w >= words_.size()) return npos;
@@ -60,269 +75,558 @@ class bit_row {
       word = words_[w];
     }
   }
-  /// this & other, keeping only bits above `after`.
-  bit_row and_above(const bit_row& other, std::size_t after) const {
-    bit_row out;
-    out.words_.resize(words_.size(), 0);
-    const std::size_t first = (after + 1) / 64;
-    for (std::size_t w = first; w < words_.size(); ++w) out.words_[w] = words_[w] & other.words_[w];
-    if (first < words_.size()) out.words_[first] &= ~std::uint64_t{0} << ((after + 1) % 64);
+  std::size_t first() const { return next(0); }
+  /// The last element at or before i, or npos.
+  std::size_t prev(std::size_t i) const {
+    std::size_t w = i / 64;
+    std::uint64_t word = words_[w] & (~std::uint64_t{0} >> (63 - i % 64));
+    while (true) {
+      if (word != 0) return w * 64 + 63 - static_cast<std::size_t>(std::countl_zero(word));
+      if (w-- == 0) return npos;
+      word = words_[w];
+    }
+  }
+  std::size_t last() const {
+    for (std::size_t w = words_.size(); w-- > 0;)
+      if (words_[w] != 0)
+        return w * 64 + 63 - static_cast<std::size_t>(std::countl_zero(words_[w]));
+    return npos;
+  }
+  bool empty() const {
+    for (std::uint64_t w : words_)
+      if (w != 0) return false;
+    return true;
+  }
+  std::size_t count() const {
+    std::size_t c = 0;
+    for (std::uint64_t w : words_) c += static_cast<std::size_t>(std::popcount(w));
+    return c;
+  }
+  void operator&=(const vertex_set& o) {
+    for (std::size_t w = 0; w < words_.size(); ++w) words_[w] &= o.words_[w];
+  }
+  void operator|=(const vertex_set& o) {
+    for (std::size_t w = 0; w < words_.size(); ++w) words_[w] |= o.words_[w];
+  }
+  void remove(const vertex_set& o) {
+    for (std::size_t w = 0; w < words_.size(); ++w) words_[w] &= ~o.words_[w];
+  }
+  /// this & other, keeping only elements above `after`.
+  vertex_set and_above(const vertex_set& other, std::size_t after) const {
+    vertex_set out;
+    out.words_.assign(words_.size(), 0);
+    const std::size_t from = (after + 1) / 64;
+    for (std::size_t w = from; w < words_.size(); ++w) out.words_[w] = words_[w] & other.words_[w];
+    if (from < words_.size()) out.words_[from] &= ~std::uint64_t{0} << ((after + 1) % 64);
     return out;
   }
-  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
  private:
+  static std::uint64_t bit(std::size_t i) { return std::uint64_t{1} << (i % 64); }
   std::vector<std::uint64_t> words_;
 };
 
-struct class_entry {
-  int level = 0;
-  big_int sum;
-  std::uint64_t count = 0;
-  std::vector<int> shown;  // candidate positions, ascending: lexicographically first clique
+/// One pool's compatibility graph after peeling, vertices in candidate order.
+struct pool_graph {
+  const ordered_pool* pool = nullptr;
+  int index = 0;
+  std::size_t n = 0;
+  std::vector<int> position;  // candidate position of each vertex
+  std::vector<int> level;     // worst level of each vertex
+  std::vector<vertex_set> adjacency;
+  std::vector<vertex_set> at_level;  // vertices of each worst level
+  std::vector<big_int> mean;         // means over a common denominator
+  big_int denominator = 1;
+  std::vector<big_int> suffix;  // suffix[v * (N + 1) + k]: k smallest means among v..n-1
+  int first_level = -1;         // the first level with N vertices at or below it
 };
 
-class clique_search {
+pool_graph build_graph(const ordered_pool& pool, int index, const family_query& query,
+                       const run_control& control) {
+  const std::size_t n = pool.codes.size();
+  if (n > max_clique_vertices)
+    throw input_error(fmt::format(
+        "pairwise constraints: length {} has {} candidates, the clique search takes at most {} "
+        "per length (and weight class); narrow the constraints",
+        pool.length, n, max_clique_vertices));
+  const std::size_t need = static_cast<std::size_t>(query.ncodes);
+  std::vector<vertex_set> rows(n, vertex_set(n));
+  auto compatible = [&](std::size_t i, std::size_t j) {
+    const scored_code& a = *pool.codes[i];
+    const scored_code& b = *pool.codes[j];
+    if (query.min_distance > 1 && cyclic_distance(a.bits, b.bits, pool.length) < query.min_distance)
+      return false;
+    return !query.compatible || query.compatible(a, b);
+  };
+  auto fill = [&] {
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (compatible(i, j)) rows[i].set(j);
+    });
+  };
+  if (control.threads > 0)
+    tbb::task_arena(control.threads).execute(fill);
+  else
+    fill();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = rows[i].next(i + 1); j != npos; j = rows[i].next(j + 1)) rows[j].set(i);
+  // Peel to the (N-1)-core: a vertex of an N-clique has N - 1 neighbours in it.
+  std::vector<std::size_t> degree(n);
+  vertex_set alive(n);
+  for (std::size_t i = 0; i < n; ++i) degree[i] = rows[i].count(), alive.set(i);
+  std::vector<std::size_t> doomed;
+  for (std::size_t i = 0; i < n; ++i)
+    if (degree[i] + 1 < need) doomed.push_back(i), alive.reset(i);
+  while (!doomed.empty()) {
+    const std::size_t v = doomed.back();
+    doomed.pop_back();
+    for (std::size_t u = rows[v].next(0); u != npos; u = rows[v].next(u + 1))
+      if (alive.test(u) && degree[u]-- + 1 == need) doomed.push_back(u), alive.reset(u);
+  }
+  pool_graph g;
+  g.pool = &pool;
+  g.index = index;
+  std::vector<std::size_t> kept;
+  for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) kept.push_back(i);
+  g.n = kept.size();
+  g.adjacency.assign(g.n, vertex_set(g.n));
+  g.at_level.assign(pool.levels.size(), vertex_set(g.n));
+  for (std::size_t a = 0; a < g.n; ++a) {
+    g.position.push_back(static_cast<int>(kept[a]));
+    g.level.push_back(pool.level_of[kept[a]]);
+    g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
+    for (std::size_t b = 0; b < g.n; ++b)
+      if (rows[kept[a]].test(kept[b])) g.adjacency[a].set(b);
+  }
+  for (std::size_t a = 0; a < g.n; ++a) {
+    const big_int d = boost::multiprecision::denominator(pool.codes[kept[a]]->mean);
+    g.denominator = g.denominator / boost::multiprecision::gcd(g.denominator, d) * d;
+  }
+  for (std::size_t a = 0; a < g.n; ++a)
+    g.mean.push_back(
+        boost::multiprecision::numerator(rational(pool.codes[kept[a]]->mean * g.denominator)));
+  const std::size_t width = need + 1;
+  g.suffix.assign((g.n + 1) * width, 0);
+  std::vector<big_int> smallest;
+  for (std::size_t v = g.n; v-- > 0;) {
+    smallest.insert(std::upper_bound(smallest.begin(), smallest.end(), g.mean[v]), g.mean[v]);
+    if (smallest.size() > need) smallest.pop_back();
+    big_int sum = 0;
+    for (std::size_t k = 0; k < smallest.size(); ++k) {
+      sum += smallest[k];
+      g.suffix[v * width + k + 1] = sum;
+    }
+  }
+  std::vector<std::size_t> per_level(pool.levels.size(), 0);
+  for (int l : g.level) ++per_level[static_cast<std::size_t>(l)];
+  std::size_t cumulative = 0;
+  for (std::size_t l = 0; l < per_level.size() && g.first_level < 0; ++l)
+    if ((cumulative += per_level[l]) >= need) g.first_level = static_cast<int>(l);
+  return g;
+}
+
+/// Node counts, the budget and the stop flag, shared by every search of one ranking.
+struct search_state {
+  const family_query& query;
+  const run_control& control;
+  progress_meter meter;
+  std::uint64_t nodes = 0;
+  bool stopped = false;
+  std::string reason;
+  std::function<std::string()> note;
+
+  search_state(const family_query& q, const run_control& c)
+      : query(q), control(c), meter(c, "clique branch and bound (nodes)", 0) {}
+
+  /// Counts one node; true when the search must stop.
+  bool tick() {
+    if (stopped) return true;
+    if (++nodes % 1024 == 0) {
+      meter.add(1024, note);
+      if (control.stopped()) {
+        stopped = true;
+        reason =
+            "interrupted during the clique search: the families shown are the best found, not "
+            "proven optimal";
+      }
+    }
+    if (nodes > query.clique_budget) {
+      stopped = true;
+      reason = fmt::format(
+          "the clique search stopped after {} nodes: the families shown are the best found, not "
+          "proven optimal",
+          query.clique_budget);
+    }
+    return stopped;
+  }
+};
+
+/// Depth-first branch and bound over the cliques of G[worst <= level] holding a vertex of
+/// `level`. `on_leaf(sum, chosen)` sees every clique whose sum is at most the limit, in
+/// lexicographic order, and returns the new limit (nullopt: none); returning `done_` stops.
+class level_search {
  public:
-  clique_search(const ordered_pool& pool, const family_query& query, const run_control& control)
-      : pool_(pool), query_(query), control_(control), need_(query.ncodes) {
-    build_graph();
-    scale_means();
+  using leaf_fn = std::function<std::optional<big_int>(const big_int&, const std::vector<int>&)>;
+
+  level_search(const pool_graph& g, int level, search_state& state)
+      : g_(g), level_(level), state_(state), need_(state.query.ncodes) {}
+
+  /// Visits the cliques with sum <= limit; with `floor`, only subtrees that may hold a sum
+  /// above it (the leaves at or below it are still shown to on_leaf when visited).
+  void run(std::optional<big_int> floor, std::optional<big_int> limit, const leaf_fn& on_leaf) {
+    floor_ = std::move(floor);
+    limit_ = std::move(limit);
+    on_leaf_ = &on_leaf;
+    vertex_set all(g_.n);
+    for (int l = 0; l <= level_; ++l) all |= g_.at_level[static_cast<std::size_t>(l)];
+    const std::optional<big_int> root = colour_bound(all, need_);
+    if (!root || (limit_ && *root > *limit_)) return;
+    partial_ = 0;
+    chosen_.clear();
+    descend(all, need_, false);
   }
 
-  void rank(std::vector<family>& ranked) {
-    pareto_mode_ = false;
-    search();
-    for (const auto& [key, e] : top_) ranked.push_back(to_family(e));
-  }
-
-  void front(std::vector<family>& pareto) {
-    pareto_mode_ = true;
-    search();
-    for (const class_entry& e : front_) pareto.push_back(to_family(e));
-  }
-
-  bool complete() const { return !stopped_; }
-  const std::string& reason() const { return reason_; }
+  void finish() { done_ = true; }
 
  private:
-  using key = std::pair<int, big_int>;
-
-  void build_graph() {
-    // DFS order: by worst level, then candidate order (a stable sort of candidate order).
-    std::vector<int> order(pool_.codes.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return pool_.level_of[static_cast<std::size_t>(a)] <
-             pool_.level_of[static_cast<std::size_t>(b)];
-    });
-    const std::size_t n = order.size();
-    if (n > max_clique_vertices)
-      throw input_error(fmt::format(
-          "--min-distance: length {} has {} candidates, the clique search takes at most {} per "
-          "length (and weight class); narrow the constraints",
-          pool_.length, n, max_clique_vertices));
-    std::vector<bit_row> rows(n, bit_row(n));
-    auto fill = [&] {
-      tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-        const std::uint64_t a = pool_.codes[static_cast<std::size_t>(order[i])]->bits;
-        for (std::size_t j = 0; j < n; ++j)
-          if (j != i && cyclic_distance(a, pool_.codes[static_cast<std::size_t>(order[j])]->bits,
-                                        pool_.length) >= query_.min_distance)
-            rows[i].set(j);
-      });
-    };
-    if (control_.threads > 0)
-      tbb::task_arena(control_.threads).execute(fill);
-    else
-      fill();
-    using graph = boost::adjacency_matrix<boost::undirectedS>;
-    graph g(n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = rows[i].next(i + 1); j != bit_row::npos; j = rows[i].next(j + 1))
-        boost::add_edge(i, j, g);
-    // Keep the (N-1)-core: a vertex of an N-clique has N - 1 neighbours inside the clique.
-    std::vector<int> core(n, 0);
-    boost::core_numbers(
-        g, boost::make_iterator_property_map(core.begin(), get(boost::vertex_index, g)));
-    std::vector<std::size_t> kept;
-    for (std::size_t i = 0; i < n; ++i)
-      if (core[i] >= need_ - 1) kept.push_back(i);
-    n_ = kept.size();
-    adjacency_.assign(n_, bit_row(n_));
-    for (std::size_t a = 0; a < n_; ++a) {
-      const int cpos = order[kept[a]];
-      position_.push_back(cpos);
-      level_.push_back(pool_.level_of[static_cast<std::size_t>(cpos)]);
-      for (std::size_t b = 0; b < n_; ++b)
-        if (a != b && boost::edge(kept[a], kept[b], g).second) adjacency_[a].set(b);
+  /// The least possible sum of k vertices of a clique inside P, by greedy colouring in
+  /// vertex (mean) order; nullopt when fewer than k colours cover P (no k-clique).
+  std::optional<big_int> colour_bound(const vertex_set& p, int k) const {
+    vertex_set rest = p;
+    big_int sum = 0;
+    for (int c = 0; c < k; ++c) {
+      std::size_t u = rest.first();
+      if (u == npos) return std::nullopt;
+      sum += g_.mean[u];  // the class minimum: the first vertex left, means ascending
+      vertex_set open = rest;
+      while (u != npos) {
+        rest.reset(u);
+        open.reset(u);
+        open.remove(g_.adjacency[u]);
+        u = open.first();
+      }
     }
+    return sum;
   }
 
-  /// Means over a common denominator, so that sums compare as integers.
-  void scale_means() {
-    denominator_ = 1;
-    for (int p : position_) {
-      const big_int d =
-          boost::multiprecision::denominator(pool_.codes[static_cast<std::size_t>(p)]->mean);
-      denominator_ = denominator_ / boost::multiprecision::gcd(denominator_, d) * d;
+  bool over(const big_int& bound) const { return limit_ && bound > *limit_; }
+
+  /// Whether every k-clique inside P, added to `sum`, stays at or below the floor: the k
+  /// largest means of P bound any k of its vertices from above.
+  bool below_floor(const big_int& sum, const vertex_set& p, int k) const {
+    if (!floor_) return false;
+    big_int most = sum;
+    std::size_t u = p.last();
+    for (int c = 0; c < k && u != npos; ++c) {
+      most += g_.mean[u];
+      u = u == 0 ? npos : p.prev(u - 1);
     }
-    for (int p : position_) {
-      const rational scaled = pool_.codes[static_cast<std::size_t>(p)]->mean * denominator_;
-      mean_.push_back(boost::multiprecision::numerator(scaled));
+    return most <= *floor_;
+  }
+
+  void descend(const vertex_set& p, int left, bool has_level) {
+    // Without a level vertex yet, the branching vertex must be at or before the last one.
+    std::size_t last = npos;
+    if (!has_level) {
+      vertex_set here = p;
+      here &= g_.at_level[static_cast<std::size_t>(level_)];
+      last = here.last();
+      if (last == npos) return;
     }
-    // suffix_[v * (N + 1) + k]: the k smallest means among vertices v..n-1 (k <= n - v).
     const std::size_t width = static_cast<std::size_t>(need_) + 1;
-    suffix_.assign((n_ + 1) * width, 0);
-    std::vector<big_int> smallest;
-    for (std::size_t v = n_; v-- > 0;) {
-      smallest.insert(std::upper_bound(smallest.begin(), smallest.end(), mean_[v]), mean_[v]);
-      if (smallest.size() > static_cast<std::size_t>(need_)) smallest.pop_back();
-      big_int sum = 0;
-      for (std::size_t k = 0; k < smallest.size(); ++k) {
-        sum += smallest[k];
-        suffix_[v * width + k + 1] = sum;
-      }
-    }
-  }
-
-  const big_int& suffix(std::size_t v, int k) const {
-    return suffix_[v * (static_cast<std::size_t>(need_) + 1) + static_cast<std::size_t>(k)];
-  }
-
-  void search() {
-    top_.clear();
-    front_.clear();
-    chosen_.clear();
-    bit_row all(n_);
-    for (std::size_t v = 0; v < n_; ++v) all.set(v);
-    if (!stopped_) descend(all, 0);
-  }
-
-  bool over_budget() {
-    if (++nodes_ % 1024 == 0 && control_.stopped()) {
-      stopped_ = true;
-      reason_ = "interrupted during the clique search";
-    }
-    if (nodes_ > query_.clique_budget) {
-      stopped_ = true;
-      reason_ =
-          fmt::format("the clique search stopped after {} nodes (--min-distance with many ties)",
-                      query_.clique_budget);
-    }
-    return stopped_;
-  }
-
-  /// Strictly dominated by a point of the front: worse or equal on both, better on neither.
-  bool dominated(int level, const big_int& sum) const {
-    for (const class_entry& q : front_)
-      if (q.level <= level && q.sum <= sum && (q.level < level || q.sum < sum)) return true;
-    return false;
-  }
-
-  void descend(const bit_row& candidates, int taken) {
-    const int left = need_ - taken;
-    for (std::size_t v = candidates.next(0); v != bit_row::npos; v = candidates.next(v + 1)) {
-      if (over_budget()) return;
-      std::size_t last = v;  // the (left)-th candidate from v: bounds the final worst
-      for (int k = 1; k < left && last != bit_row::npos; ++k) last = candidates.next(last + 1);
-      if (last == bit_row::npos) return;
-      const int worst_bound = level_[last];
-      const big_int sum = partial_ + mean_[v];
-      const big_int sum_bound = sum + suffix(v + 1, left - 1);
-      if (!pareto_mode_) {
-        if (top_.size() == static_cast<std::size_t>(query_.top)) {
-          const auto& [kth_level, kth_sum] = top_.rbegin()->first;
-          if (worst_bound > kth_level) return;  // later v only raise the bound
-          if (worst_bound == kth_level && sum_bound > kth_sum) continue;
-        }
-      } else {
-        if (dominated(worst_bound, partial_ + suffix(v, left))) return;  // holds for later v too
-        if (dominated(worst_bound, sum_bound)) continue;
-      }
+    for (std::size_t v = p.first(); v != npos; v = p.next(v + 1)) {
+      if (!has_level && v > last) return;
+      if (done_ || state_.tick()) return;
+      const big_int sum = partial_ + g_.mean[v];
+      if (over(sum + g_.suffix[(v + 1) * width + static_cast<std::size_t>(left - 1)])) return;
+      const bool with_level = has_level || g_.level[v] == level_;
       chosen_.push_back(static_cast<int>(v));
       if (left == 1) {
-        record(level_[v], sum);
+        if (with_level) {
+          limit_ = (*on_leaf_)(sum, chosen_);
+        }
       } else {
-        const big_int saved = partial_;
-        partial_ = sum;
-        descend(candidates.and_above(adjacency_[v], v), taken + 1);
-        partial_ = saved;
+        const vertex_set next = p.and_above(g_.adjacency[v], v);
+        const std::optional<big_int> rest =
+            below_floor(sum, next, left - 1) ? std::nullopt : colour_bound(next, left - 1);
+        if (rest && !over(sum + *rest)) {
+          const big_int saved = partial_;
+          partial_ = sum;
+          descend(next, left - 1, with_level);
+          partial_ = saved;
+        }
       }
       chosen_.pop_back();
-      if (stopped_) return;
     }
   }
 
-  std::vector<int> shown_positions() const {
-    std::vector<int> positions;
-    for (int v : chosen_) positions.push_back(position_[static_cast<std::size_t>(v)]);
-    std::sort(positions.begin(), positions.end());
-    return positions;
+  const pool_graph& g_;
+  int level_;
+  search_state& state_;
+  int need_;
+  std::optional<big_int> floor_, limit_;
+  const leaf_fn* on_leaf_ = nullptr;
+  big_int partial_ = 0;
+  std::vector<int> chosen_;
+  bool done_ = false;
+};
+
+/// A class found: its family (ties = families seen), where its shown family lies.
+struct found_class {
+  family f;
+  int pool = 0, level = 0;
+  big_int sum;  // in that pool's scale
+};
+
+int compare_keys(const family& a, const family& b) {
+  if (int c = compare(a.worst, b.worst); c != 0) return c;
+  if (int c = compare_exact(a.mean, b.mean); c != 0) return c;
+  return a.length < b.length ? -1 : (a.length > b.length ? 1 : 0);
+}
+
+bool shown_before(const family& a, const family& b) {
+  return std::lexicographical_compare(a.codes.begin(), a.codes.end(), b.codes.begin(),
+                                      b.codes.end(), candidate_less);
+}
+
+family family_of(const pool_graph& g, int level, const big_int& sum,
+                 const std::vector<int>& chosen) {
+  std::vector<int> members;
+  for (int v : chosen) members.push_back(g.position[static_cast<std::size_t>(v)]);
+  std::sort(members.begin(), members.end());
+  const rational mean = rational(sum) / (g.denominator * static_cast<int>(chosen.size()));
+  family f = make_family(*g.pool, members, level, mean, 1);
+  f.ties_exact = false;
+  return f;
+}
+
+/// The largest sum of pool g that does not rank after `mean` (equal allowed or not).
+big_int sum_limit(const pool_graph& g, const rational& mean, int ncodes, bool equal_allowed) {
+  const rational t = rational(mean * g.denominator) * ncodes;
+  const big_int num = boost::multiprecision::numerator(t),
+                den = boost::multiprecision::denominator(t);
+  big_int floor = num / den;
+  if (num < 0 && floor * den != num) --floor;
+  if (!equal_allowed && floor * den == num) --floor;
+  return floor;
+}
+
+/// Merges a family into a class of equal key found in another pool: ties add, the first in
+/// candidate order is shown.
+void merge_into(found_class& c, family f, int pool, int level, const big_int& sum) {
+  c.f.ties += f.ties;
+  if (shown_before(f, c.f)) {
+    f.ties = c.f.ties;
+    c.f = std::move(f);
+    c.pool = pool;
+    c.level = level;
+    c.sum = sum;
+  }
+}
+
+class clique_ranker {
+ public:
+  clique_ranker(const std::vector<ordered_pool>& pools, const family_query& query,
+                const run_control& control)
+      : query_(query), state_(query, control) {
+    for (std::size_t p = 0; p < pools.size(); ++p)
+      graphs_.push_back(build_graph(pools[p], static_cast<int>(p), query, control));
+    state_.note = [this] { return note(); };
   }
 
-  void record(int level, const big_int& sum) {
-    if (!pareto_mode_) {
-      key k{level, sum};
-      if (top_.size() == static_cast<std::size_t>(query_.top) && k > top_.rbegin()->first) return;
-      class_entry& e = top_[k];
-      if (e.count++ == 0) {
-        e.level = level;
-        e.sum = sum;
-        e.shown = shown_positions();
-      } else {
-        e.shown = std::min(e.shown, shown_positions());
+  void rank() {
+    const std::size_t top = static_cast<std::size_t>(query_.top);
+    // Every (pool, level) in increasing worst, so that the best classes come first and the
+    // first level past the top-th class ends the whole ranking.
+    std::vector<std::pair<std::size_t, int>> order;
+    for (std::size_t p = 0; p < graphs_.size(); ++p)
+      if (graphs_[p].first_level >= 0)
+        for (int l = graphs_[p].first_level; l < static_cast<int>(graphs_[p].pool->levels.size());
+             ++l)
+          order.emplace_back(p, l);
+    auto worst_of = [&](const std::pair<std::size_t, int>& x) -> const exact_real& {
+      return graphs_[x.first].pool->levels[static_cast<std::size_t>(x.second)];
+    };
+    std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+      return compare(worst_of(a), worst_of(b)) < 0;
+    });
+    for (const auto& [p, level] : order) {
+      const pool_graph& g = graphs_[p];
+      {
+        if (state_.stopped) return;
+        const exact_real& w = g.pool->levels[static_cast<std::size_t>(level)];
+        if (ranked_.size() == top && compare(ranked_.back().f.worst, w) < 0) break;
+        stage_ = fmt::format("rank: length {}, worst level {} of {}", g.pool->length, level + 1,
+                             g.pool->levels.size());
+        auto limit = [&]() -> std::optional<big_int> {
+          if (ranked_.size() < top) return std::nullopt;
+          const found_class& kth = ranked_.back();
+          if (compare(kth.f.worst, w) != 0) return std::nullopt;  // kth is worse: no limit
+          const bool equal = kth.f.length == g.pool->length && kth.pool != g.index;
+          return sum_limit(g, kth.f.mean, query_.ncodes, equal);
+        };
+        // The classes of this level one at a time, each the least sum above the previous:
+        // a pass keeps the best leaf above the floor and cuts at its sum.
+        std::optional<big_int> floor;
+        while (!state_.stopped) {
+          std::optional<big_int> cap = limit();
+          if (floor && cap && *cap <= *floor) break;
+          std::optional<found_class> best;
+          big_int seen = 0;  // leaves of the previous class met on the way (a lower bound)
+          level_search search(g, level, state_);
+          search.run(floor, cap, [&](const big_int& sum, const std::vector<int>& chosen) {
+            if (floor && sum <= *floor) {
+              if (sum == *floor) ++seen;
+              return cap;
+            }
+            best = found_class{family_of(g, level, sum, chosen), g.index, level, sum};
+            cap = sum - 1;
+            return cap;
+          });
+          if (floor && seen > 1) tie_seen(g.index, level, *floor, seen);
+          if (!best) break;
+          floor = best->sum;
+          record_ranked(std::move(*best));
+        }
       }
-      if (top_.size() > static_cast<std::size_t>(query_.top)) top_.erase(std::prev(top_.end()));
-      return;
     }
-    if (dominated(level, sum)) return;
-    for (class_entry& q : front_)
-      if (q.level == level && q.sum == sum) {
-        ++q.count;
-        q.shown = std::min(q.shown, shown_positions());
+  }
+
+  void front() {
+    for (const pool_graph& g : graphs_) {
+      if (g.first_level < 0) continue;
+      std::optional<big_int> own;
+      for (int level = g.first_level; level < static_cast<int>(g.pool->levels.size()); ++level) {
+        if (state_.stopped) return;
+        const exact_real& w = g.pool->levels[static_cast<std::size_t>(level)];
+        stage_ = fmt::format("Pareto front: length {}, worst level {} of {}", g.pool->length,
+                             level + 1, g.pool->levels.size());
+        // Points already found that would dominate (or, same length, equal) this level's.
+        std::optional<big_int> limit;
+        if (own) limit = *own - 1;
+        std::vector<std::size_t> equal_to;  // same-length points a leaf may merge into
+        for (std::size_t k = 0; k < front_.size(); ++k) {
+          const found_class& q = front_[k];
+          if (q.pool == g.index || compare(q.f.worst, w) > 0) continue;
+          const bool same_length = q.f.length == g.pool->length;
+          const big_int l = sum_limit(g, q.f.mean, query_.ncodes, same_length);
+          if (!limit || l < *limit) limit = l;
+          if (same_length) equal_to.push_back(k);
+        }
+        std::optional<found_class> best;
+        level_search search(g, level, state_);
+        search.run(std::nullopt, limit, [&](const big_int& sum, const std::vector<int>& chosen) {
+          if (best && best->sum == sum) {
+            best->f.ties += 1;  // only reached when equal sums are allowed
+            return std::optional<big_int>(sum - 1);
+          }
+          best = found_class{family_of(g, level, sum, chosen), g.index, level, sum};
+          return std::optional<big_int>(sum - 1);
+        });
+        if (!best) continue;
+        own = best->sum;
+        bool merged = false;
+        for (std::size_t k : equal_to)
+          if (compare_keys(front_[k].f, best->f) == 0) {
+            merge_into(front_[k], best->f, g.index, level, best->sum);
+            merged = true;
+          }
+        if (!merged) front_.push_back(std::move(*best));
+      }
+    }
+  }
+
+  /// Exact tie counts of every class shown (up to query.tie_limit).
+  void count_ties(std::vector<found_class>& classes) {
+    for (found_class& c : classes) {
+      if (state_.stopped) return;
+      big_int total = 0;
+      bool capped = false;
+      for (const pool_graph& g : graphs_) {
+        if (g.pool->length != c.f.length || g.first_level < 0) continue;
+        const auto at = std::lower_bound(g.pool->levels.begin(), g.pool->levels.end(), c.f.worst);
+        if (at == g.pool->levels.end() || *at != c.f.worst) continue;
+        const int level = static_cast<int>(at - g.pool->levels.begin());
+        const rational t = rational(c.f.mean * g.denominator) * query_.ncodes;
+        if (boost::multiprecision::denominator(t) != 1) continue;
+        const big_int target = boost::multiprecision::numerator(t);
+        stage_ = fmt::format("counting ties: length {}", g.pool->length);
+        level_search search(g, level, state_);
+        search.run(target - 1, target, [&](const big_int& sum, const std::vector<int>&) {
+          if (sum == target) {
+            ++total;
+            if (query_.tie_limit > 0 && total >= query_.tie_limit) {
+              capped = true;
+              search.finish();
+            }
+          }
+          return std::optional<big_int>(target);
+        });
+        if (capped) break;
+      }
+      if (state_.stopped) return;
+      c.f.ties = total;
+      c.f.ties_exact = !capped;
+    }
+  }
+
+  clique_ranking result() {
+    rank();
+    front();
+    if (query_.count_ties) {
+      count_ties(ranked_);
+      count_ties(front_);
+    }
+    clique_ranking out;
+    for (found_class& c : ranked_) out.ranked.push_back(std::move(c.f));
+    for (found_class& c : front_) out.pareto.push_back(std::move(c.f));
+    out.complete = !state_.stopped;
+    out.reason = state_.reason;
+    out.nodes = state_.nodes;
+    return out;
+  }
+
+ private:
+  /// Raises the seen tie count of the class (pool, level, sum) to `seen`.
+  void tie_seen(int pool, int level, const big_int& sum, const big_int& seen) {
+    for (found_class& c : ranked_)
+      if (c.pool == pool && c.level == level && c.sum == sum && c.f.ties < seen) c.f.ties = seen;
+  }
+
+  void record_ranked(found_class found) {
+    for (found_class& c : ranked_)
+      if (compare_keys(c.f, found.f) == 0) {  // the same class from another weight class
+        merge_into(c, std::move(found.f), found.pool, found.level, found.sum);
         return;
       }
-    std::erase_if(front_, [&](const class_entry& q) {
-      return level <= q.level && sum <= q.sum;  // the new point strictly dominates q
-    });
-    front_.push_back({level, sum, 1, shown_positions()});
+    auto at = std::find_if(ranked_.begin(), ranked_.end(),
+                           [&](const found_class& c) { return compare_keys(found.f, c.f) < 0; });
+    ranked_.insert(at, std::move(found));
+    if (ranked_.size() > static_cast<std::size_t>(query_.top)) ranked_.pop_back();
   }
 
-  family to_family(const class_entry& e) const {
-    const rational mean = rational(e.sum) / (denominator_ * need_);
-    return make_family(pool_, e.shown, e.level, mean, big_int(e.count));
+  std::string note() const {
+    std::string incumbent = "none yet";
+    if (!ranked_.empty())
+      incumbent =
+          fmt::format("worst {:.6g}, mean {:.6g} (length {})", ranked_.front().f.worst.to_double(),
+                      to_double(ranked_.front().f.mean), ranked_.front().f.length);
+    return fmt::format("{}; incumbent {}", stage_, incumbent);
   }
 
-  const ordered_pool& pool_;
   const family_query& query_;
-  const run_control& control_;
-  int need_;
-  std::size_t n_ = 0;
-  std::vector<int> position_, level_;
-  std::vector<bit_row> adjacency_;
-  std::vector<big_int> mean_, suffix_;
-  big_int denominator_ = 1;
-  bool pareto_mode_ = false;
-  std::vector<int> chosen_;
-  big_int partial_ = 0;
-  std::map<key, class_entry> top_;
-  std::vector<class_entry> front_;
-  std::uint64_t nodes_ = 0;
-  bool stopped_ = false;
-  std::string reason_;
+  search_state state_;
+  std::vector<pool_graph> graphs_;
+  std::vector<found_class> ranked_, front_;
+  std::string stage_;
 };
 
 }  // namespace
 
-void rank_cliques(const ordered_pool& pool, const family_query& query, const run_control& control,
-                  std::vector<family>& ranked, std::vector<family>& pareto, bool& complete,
-                  std::string& reason) {
-  clique_search search(pool, query, control);
-  search.rank(ranked);
-  search.front(pareto);
-  complete = search.complete();
-  reason = search.reason();
+clique_ranking rank_cliques(const std::vector<ordered_pool>& pools, const family_query& query,
+                            const run_control& control) {
+  clique_ranker ranker(pools, query, control);
+  return ranker.result();
 }
 
 }  // namespace beams::search::detail

@@ -56,6 +56,11 @@ rational code_bound(const scored_code& c, symbol_ticks durations) {
   return variance_bound(to_code(c.bits, c.length, durations));
 }
 
+/// The tie count as shown: exact, or ">=k" when only k families were seen (1 shown, >= k tied).
+std::string ties_text(const family& f) {
+  return f.ties_exact ? f.ties.str() : ">=" + f.ties.str();
+}
+
 std::string join(const std::vector<std::string>& parts, std::string_view sep) {
   std::string out;
   for (const std::string& p : parts) out += (out.empty() ? "" : std::string(sep)) + p;
@@ -77,6 +82,7 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
   json out = json::make_object();
   if (rank > 0) out.set("rank", rank);
   out.set("length", f.length).set("ties", json::raw_number(f.ties.str()));
+  out.set("ties_exact", f.ties_exact);
   out.set("worst", exact(f.worst)).set("worst_approx", approx(f.worst));
   out.set("mean", exact(f.mean)).set("mean_approx", approx(f.mean));
   out.set("worst_sigma_us_approx", sigma_us(f.worst, tick_us));
@@ -103,12 +109,12 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
 
 std::string family_row_text(const family& f, const std::string& first) {
   return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>6}  {}\n", first, f.length, readable(f.worst),
-                     readable(f.mean), f.ties.str(), join(code_bits(f), " "));
+                     readable(f.mean), ties_text(f), join(code_bits(f), " "));
 }
 
 std::string md_row(const family& f, const std::string& first) {
   return fmt::format("| {}{} | {} | {} | {} | {} |\n", first, f.length, readable(f.worst),
-                     readable(f.mean), f.ties.str(), join(code_bits(f), " "));
+                     readable(f.mean), ties_text(f), join(code_bits(f), " "));
 }
 
 }  // namespace
@@ -199,6 +205,17 @@ std::string search_text(const search_result& r) {
   for (const family& f : r.families.ranked)
     out += family_row_text(f, fmt::format("{:>4}  ", ++rank));
   out += fmt::format("ties: {}\n", tie_break_rule);
+  bool seen_only = false;
+  for (const family& f : r.families.ranked) seen_only = seen_only || !f.ties_exact;
+  for (const family& f : r.families.pareto) seen_only = seen_only || !f.ties_exact;
+  if (seen_only)
+    out +=
+        "ties >=k: 1 shown, at least k tied (the families the search saw; --count-ties counts "
+        "them exactly)\n";
+  if (s.query.pairwise())
+    out += r.partial ? "optimality: NOT proven optimal (the search stopped early)\n"
+                     : fmt::format("optimality: proven by branch and bound ({} nodes)\n",
+                                   r.families.nodes);
   out += "\nPareto front over (worst, mean, length):\n";
   out += fmt::format("{:>6}  {:<26}  {:<26}  {:>6}  {}\n", "length", "worst sigma^2",
                      "mean sigma^2", "ties", "codes");
@@ -229,6 +246,8 @@ json search_json(const search_result& r) {
   out.set("ranked", std::move(ranked)).set("pareto", std::move(pareto));
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
+  out.set("proven_optimal", !r.partial);
+  out.set("search_nodes", json::raw_number(std::to_string(r.families.nodes)));
   return out;
 }
 
@@ -242,7 +261,7 @@ std::string search_csv(const search_result& r) {
       "masks\n";
   auto row = [&](const char* table, int rank, const family& f) {
     out += fmt::format("{},{},{},{},{},{:.17g},{},{:.17g},{:.6g},{},{}\n", table, rank, f.length,
-                       f.ties.str(), exact(f.worst), approx(f.worst), exact(f.mean), approx(f.mean),
+                       ties_text(f), exact(f.worst), approx(f.worst), exact(f.mean), approx(f.mean),
                        sigma_us(f.worst, r.settings.limits.tick_us), join(code_bits(f), " "),
                        join(code_masks(f), " "));
   };

@@ -382,6 +382,7 @@ std::vector<family> merge_classes(std::vector<family> all) {
   for (family& f : all) {
     if (!out.empty() && compare_keys(out.back(), f) == 0) {
       out.back().ties += f.ties;  // the first (shown) family stays
+      out.back().ties_exact = out.back().ties_exact && f.ties_exact;
       continue;
     }
     out.push_back(std::move(f));
@@ -409,26 +410,26 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
   if (query.top < 1) throw input_error(fmt::format("invalid --top {}: at least 1 rank", query.top));
   family_ranking result;
   std::vector<family> ranked, pareto;
-  for (const ordered_pool& pool : ordered_pools(pools, query)) {
-    if (control.stopped()) {
-      result.complete = false;
-      result.incomplete_reason = "interrupted during the family search";
-      break;
-    }
-    std::vector<family> r, p;
-    if (query.min_distance > 1) {
-      bool complete = true;
-      std::string reason;
-      detail::rank_cliques(pool, query, control, r, p, complete, reason);
-      if (!complete && result.complete) {
+  const std::vector<ordered_pool> all = ordered_pools(pools, query);
+  if (query.pairwise()) {
+    detail::clique_ranking r = detail::rank_cliques(all, query, control);
+    ranked = std::move(r.ranked);
+    pareto = std::move(r.pareto);
+    result.complete = r.complete;
+    result.incomplete_reason = r.reason;
+    result.nodes = r.nodes;
+  } else {
+    for (const ordered_pool& pool : all) {
+      if (control.stopped()) {
         result.complete = false;
-        result.incomplete_reason = reason;
+        result.incomplete_reason = "interrupted during the family search";
+        break;
       }
-    } else {
+      std::vector<family> r, p;  // per pool: rank_groups fills up to `top` classes
       rank_groups(pool, query, r, p);
+      std::move(r.begin(), r.end(), std::back_inserter(ranked));
+      std::move(p.begin(), p.end(), std::back_inserter(pareto));
     }
-    std::move(r.begin(), r.end(), std::back_inserter(ranked));
-    std::move(p.begin(), p.end(), std::back_inserter(pareto));
   }
   result.ranked = merge_classes(std::move(ranked));
   if (static_cast<int>(result.ranked.size()) > query.top)

@@ -32,11 +32,20 @@ ordered_pool order_pool(int length, std::vector<const scored_code*> codes);
 family make_family(const ordered_pool& pool, const std::vector<int>& members, int level,
                    const rational& mean, const big_int& ties);
 
-/// Ranks cliques of the compatibility graph (cyclic Hamming distance >= min_distance) by
-/// branch and bound: fills the best `top` classes and the Pareto front of one pool.
-void rank_cliques(const ordered_pool& pool, const family_query& query, const run_control& control,
-                  std::vector<family>& ranked, std::vector<family>& pareto, bool& complete,
-                  std::string& reason);
+/// What the clique branch and bound returns: the best `top` classes and the Pareto front
+/// over all pools (classes of equal key from different pools already merged), whether it
+/// finished (proving optimality), and the nodes it visited.
+struct clique_ranking {
+  std::vector<family> ranked, pareto;
+  bool complete = true;
+  std::string reason;
+  std::uint64_t nodes = 0;
+};
+
+/// Ranks the cliques of the compatibility graphs of `pools` (taken in order; lengths
+/// ascending) by branch and bound over worst levels (cliques.cpp).
+clique_ranking rank_cliques(const std::vector<ordered_pool>& pools, const family_query& query,
+                            const run_control& control);
 
 /// min over rotations r of popcount(a ^ rot(b, r)), both of `length` bits.
 int cyclic_distance(std::uint64_t a, std::uint64_t b, int length);

@@ -25,9 +25,17 @@ std::uint64_t largest_weight_class(int length, const run_limits& runs) {
   return best;
 }
 
+/// Codes usable in one family at `length`: all candidates, or the largest weight class. Past
+/// max_search_candidates the weight classes are not enumerated: the pigeonhole lower bound
+/// count / (length - 1) (weights 1..length-1) stands in, so that no length is enumerated
+/// that a search would refuse anyway.
 std::uint64_t usable(int length, const family_query& query, const run_limits& runs) {
-  return query.constant_weight ? largest_weight_class(length, runs)
-                               : count_candidates(length, runs);
+  const std::uint64_t count = count_candidates(length, runs);
+  if (!query.constant_weight || count == 0) return count;
+  if (count > max_search_candidates)
+    return (count + static_cast<std::uint64_t>(length) - 2) /
+           static_cast<std::uint64_t>(std::max(1, length - 1));
+  return largest_weight_class(length, runs);
 }
 
 void check_query(const family_query& query) {
@@ -113,7 +121,16 @@ search_result run_search(const search_settings& settings, const run_control& con
   const family_query& query = settings.query;
   result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs);
 
-  std::uint64_t total = 0, most = 0;
+  // Limits first, from exact counts (Burnside), before anything is enumerated or scored.
+  std::uint64_t total = 0;
+  for (int length = result.lengths.from; length <= result.lengths.to; ++length)
+    total += count_candidates(length, result.runs);
+  if (total > max_search_candidates)
+    throw input_error(
+        fmt::format("lengths {}..{} have {} candidates, more than the {} one search scores; narrow "
+                    "--length-range or the limits",
+                    result.lengths.from, result.lengths.to, total, max_search_candidates));
+  std::uint64_t most = 0;
   int most_at = result.lengths.from;
   length_range searched{0, 0};
   for (int length = result.lengths.from; length <= result.lengths.to; ++length) {
@@ -124,12 +141,19 @@ search_result run_search(const search_settings& settings, const run_control& con
             : count;
     const bool enough = fit >= static_cast<std::uint64_t>(query.ncodes);
     result.per_length.push_back({length, count, 0, enough});
-    total += count;
     if (fit > most) most = fit, most_at = length;
     if (enough) {
       if (searched.from == 0) searched.from = length;
       searched.to = length;
     }
+    if (enough && query.pairwise() && fit > max_clique_vertices)
+      throw input_error(fmt::format(
+          "{}: length {} has {} candidates{}, the clique search takes at most {} per length; "
+          "narrow --length-range or the limits",
+          query.min_distance > 1 ? fmt::format("--min-distance {}", query.min_distance)
+                                 : std::string("pairwise constraints"),
+          length, fit, query.constant_weight ? " in its largest weight class" : "",
+          max_clique_vertices));
   }
   if (searched.from == 0) {
     const char* kind = query.constant_weight ? " of one weight" : "";
@@ -143,11 +167,6 @@ search_result run_search(const search_settings& settings, const run_control& con
         query.ncodes, most, most == 1 ? "" : "s", kind, result.lengths.from, result.lengths.to,
         most_at));
   }
-  if (total > max_search_candidates)
-    throw input_error(
-        fmt::format("lengths {}..{} have {} candidates, more than the {} one search scores; narrow "
-                    "--length-range or the limits",
-                    result.lengths.from, result.lengths.to, total, max_search_candidates));
 
   bool complete = true;
   std::vector<scored_pool> pools =

@@ -93,6 +93,7 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   query.constant_weight = constant_weight;
   query.min_distance = min_distance;
   query.top = 1;
+  query.count_ties = true;  // "uniquely" needs the exact count under a distance too
   family_ranking ranking = rank_families(pools, query, control);
   if (!ranking.complete) complete = false;
   v.front = ranking.pareto;

@@ -14,6 +14,10 @@ progress_meter::progress_meter(const run_control& control, const char* stage, st
 }
 
 void progress_meter::add(std::uint64_t n) {
+  add(n, nullptr);
+}
+
+void progress_meter::add(std::uint64_t n, const std::function<std::string()>& note) {
   const std::uint64_t done = done_.fetch_add(n, std::memory_order_relaxed) + n;
   if (!control_.on_progress) return;
   const auto elapsed = std::chrono::steady_clock::now() - start_;
@@ -22,7 +26,8 @@ void progress_meter::add(std::uint64_t n) {
   std::unique_lock lock(report_, std::try_to_lock);
   if (!lock.owns_lock() || ns < next_report_ns_.load(std::memory_order_relaxed)) return;
   next_report_ns_.store(ns + report_interval_ns, std::memory_order_relaxed);
-  control_.on_progress({stage_, done, total_, static_cast<double>(ns) * 1e-9});
+  control_.on_progress(
+      {stage_, done, total_, static_cast<double>(ns) * 1e-9, note ? note() : std::string()});
 }
 
 }  // namespace beams

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <string>
 
 namespace beams {
 
@@ -16,6 +17,8 @@ struct progress {
   const char* stage;
   std::uint64_t done = 0, total = 0;
   double elapsed_seconds = 0;
+  /// The stage's own state in words (e.g. a search's incumbent, bound and gap); may be empty.
+  std::string note;
 };
 
 /// How a caller steers a long computation. The library never prints: it reports through
@@ -34,6 +37,8 @@ class progress_meter {
   progress_meter(const run_control& control, const char* stage, std::uint64_t total);
   /// Thread-safe.
   void add(std::uint64_t n = 1);
+  /// The same, with the stage's state: `note` is called only when a report is due.
+  void add(std::uint64_t n, const std::function<std::string()>& note);
   std::uint64_t done() const { return done_.load(std::memory_order_relaxed); }
 
  private:

@@ -97,8 +97,7 @@ measured time_search(const std::vector<std::string>& args, const search::search_
       return m;
     }
   }
-  m.seconds =
-      median_seconds([&] { keep(search::run_search(settings, run_control{})); }, repeats);
+  m.seconds = median_seconds([&] { keep(search::run_search(settings, run_control{})); }, repeats);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   m.peak_kb = usage.ru_maxrss;
@@ -142,12 +141,23 @@ section search_bench() {
     std::vector<std::string> args;
     search::search_settings settings;
   };
-  std::vector<run> runs(2);
+  std::vector<run> runs(4);
   runs[0].args = {"search", "--ncodes", "6"};
   runs[0].settings.query.ncodes = 6;
   runs[1].args = {"search", "--ncodes", "8", "--length-range", "16:24"};
   runs[1].settings.query.ncodes = 8;
   runs[1].settings.lengths = search::length_range{16, 24};
+  // Issue 10's targets for the clique branch and bound (proven optimum, top 10 classes):
+  // < 10 s and < 2 s. The previous algorithm (exact tie counting by clique enumeration) did
+  // not finish the first in 120 s and took 24 s on the second.
+  runs[2].args = {"search", "--ncodes", "16", "--min-distance", "2", "--length-range", "16:20"};
+  runs[2].settings.query.ncodes = 16;
+  runs[2].settings.query.min_distance = 2;
+  runs[2].settings.lengths = search::length_range{16, 20};
+  runs[3].args = {"search", "--ncodes", "12", "--min-distance", "3", "--length-range", "16:20"};
+  runs[3].settings.query.ncodes = 12;
+  runs[3].settings.query.min_distance = 3;
+  runs[3].settings.lengths = search::length_range{16, 20};
   for (const run& r : runs) {
     const measured m = time_search(r.args, r.settings, 5);
     std::string cmd = "beams-design";

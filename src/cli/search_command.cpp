@@ -11,7 +11,25 @@
 
 namespace beams::cli {
 
-int run_search(arguments args) {
+namespace {
+
+/// "--count-ties 100" means "--count-ties=100": the optional LIMIT may follow as its own word.
+std::vector<std::string> join_count_ties(arguments args) {
+  std::vector<std::string> out(args.begin(), args.end());
+  for (std::size_t k = 0; k + 1 < out.size(); ++k)
+    if (out[k] == "--count-ties" && !out[k + 1].empty() &&
+        out[k + 1].find_first_not_of("0123456789") == std::string::npos) {
+      out[k] += "=" + out[k + 1];
+      out.erase(out.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+    }
+  return out;
+}
+
+}  // namespace
+
+int run_search(arguments raw_args) {
+  const std::vector<std::string> joined = join_count_ties(raw_args);
+  const arguments args(joined);
   po::options_description options("search options");
   options.add_options()("ncodes", po::value<int>()->required(), "codes per family (N >= 1)")(
       "length", po::value<long long>(),
@@ -20,8 +38,11 @@ int run_search(arguments args) {
       "lengths A:B in bits (default: shortest length with N candidates to 2N+2)")(
       "constant-weight", po::bool_switch(), "every code of a family has the same number of ones")(
       "min-distance", po::value<int>()->default_value(0),
-      "least cyclic Hamming distance between two codes")("top", po::value<int>()->default_value(10),
-                                                         "ranks to print")(
+      "least cyclic Hamming distance between two codes")(
+      "count-ties", po::value<std::string>()->implicit_value("0"),
+      "[LIMIT] count the families tied with each one shown exactly (stop at LIMIT; 0: no limit); "
+      "under pairwise constraints the default shows only the ties the search saw (\">= k\")")(
+      "top", po::value<int>()->default_value(10), "ranks to print")(
       "window-range", po::value<std::string>(),
       "window widths A:B in ticks (default: one period above each code's longest gap)")(
       "threads", po::value<int>()->default_value(0),
@@ -42,6 +63,15 @@ int run_search(arguments args) {
   settings.query.constant_weight = values["constant-weight"].as<bool>();
   settings.query.min_distance = values["min-distance"].as<int>();
   settings.query.top = values["top"].as<int>();
+  if (values.count("count-ties")) {
+    const std::string text = values["count-ties"].as<std::string>();
+    settings.query.count_ties = true;
+    if (text.empty() || text.size() > 19 ||
+        text.find_first_not_of("0123456789") != std::string::npos)
+      throw input_error(fmt::format(
+          "invalid --count-ties '{}': expected a limit of families >= 0 (0: no limit)", text));
+    settings.query.tie_limit = std::stoull(text);
+  }
   if (values.count("length") && values.count("length-range"))
     throw input_error("give --length or --length-range, not both");
   if (values.count("length")) {

@@ -69,11 +69,17 @@ void show_progress(const progress& p) {
   if (p.total > 0 && p.done > 0 && p.done < p.total && p.elapsed_seconds >= 2)
     eta = fmt::format(", ETA {:.0f} s", p.elapsed_seconds * static_cast<double>(p.total - p.done) /
                                             static_cast<double>(p.done));
+  const std::string rate =
+      p.total == 0 && p.elapsed_seconds > 0
+          ? fmt::format(" ({:.3g}/s)", static_cast<double>(p.done) / p.elapsed_seconds)
+          : std::string();
+  const std::string note = p.note.empty() ? std::string() : "; " + p.note;
   const std::string line =
       p.total > 0
-          ? fmt::format("\rbeams-design: {} {}/{} ({:.1f}%){}\033[K", p.stage, p.done, p.total,
-                        100.0 * static_cast<double>(p.done) / static_cast<double>(p.total), eta)
-          : fmt::format("\rbeams-design: {} {}\033[K", p.stage, p.done);
+          ? fmt::format("\rbeams-design: {} {}/{} ({:.1f}%){}{}\033[K", p.stage, p.done, p.total,
+                        100.0 * static_cast<double>(p.done) / static_cast<double>(p.total), eta,
+                        note)
+          : fmt::format("\rbeams-design: {} {}{}{}\033[K", p.stage, p.done, rate, note);
   std::fputs(line.c_str(), stderr);
   progress_shown = true;
 }

@@ -114,6 +114,9 @@ std::vector<brute_class> brute_families(std::span<const scored_pool> pools, cons
                 string_distance(text[static_cast<std::size_t>(i)],
                                 text[static_cast<std::size_t>(j)]) < q.min_distance)
               return;
+            if (q.compatible && !q.compatible(*order[static_cast<std::size_t>(i)],
+                                              *order[static_cast<std::size_t>(j)]))
+              return;
           }
         }
         const auto key = std::make_tuple(worst, sum, pool.length);
@@ -161,14 +164,25 @@ std::vector<brute_class> brute_front(const std::vector<brute_class>& sorted) {
   return front;
 }
 
-void check_same(const std::vector<family>& got, const std::vector<brute_class>& expected) {
+/// Ties must be exact when said so (capped at `tie_limit` when counting with a limit), and a
+/// lower bound of at least 1 (the family shown) otherwise.
+void check_same(const std::vector<family>& got, const std::vector<brute_class>& expected,
+                std::uint64_t tie_limit = 0) {
   REQUIRE(got.size() == expected.size());
   for (std::size_t k = 0; k < got.size(); ++k) {
     CAPTURE(k);
     CHECK(got[k].worst == expected[k].worst);
     CHECK(got[k].mean == expected[k].mean);
     CHECK(got[k].length == expected[k].length);
-    CHECK(got[k].ties == expected[k].ties);
+    if (tie_limit > 0) {
+      CHECK(got[k].ties == std::min(expected[k].ties, big_int(tie_limit)));
+      CHECK(got[k].ties_exact == (expected[k].ties < tie_limit));
+    } else if (got[k].ties_exact) {
+      CHECK(got[k].ties == expected[k].ties);
+    } else {
+      CHECK(got[k].ties >= 1);
+      CHECK(got[k].ties <= expected[k].ties);
+    }
     REQUIRE(got[k].codes.size() == expected[k].shown.size());
     for (std::size_t i = 0; i < got[k].codes.size(); ++i)
       CHECK(got[k].codes[i].bits == expected[k].shown[i].bits);
@@ -187,7 +201,22 @@ void check_against_brute_force(std::span<const scored_pool> pools, const family_
                                all.begin() + std::min<std::ptrdiff_t>(q.top, std::ssize(all)));
   check_same(ranking.ranked, top);
   check_same(ranking.pareto, brute_front(all));
-  if (q.min_distance <= 1 && !all.empty()) {
+  if (q.pairwise()) {
+    // Exact counts on request, and a limit that caps them.
+    family_query counted = q;
+    counted.count_ties = true;
+    const family_ranking exact = rank_families(pools, counted, run_control{});
+    for (const family& f : exact.ranked) CHECK(f.ties_exact);
+    check_same(exact.ranked, top);
+    check_same(exact.pareto, brute_front(all));
+    counted.tie_limit = 2;
+    const family_ranking capped = rank_families(pools, counted, run_control{});
+    check_same(capped.ranked, top, 2);
+    check_same(capped.pareto, brute_front(all), 2);
+  } else {
+    for (const family& f : ranking.ranked) CHECK(f.ties_exact);
+  }
+  if (!q.pairwise() && !all.empty()) {
     // families_with_worst and best_mean, by counting the listed subsets.
     const exact_real& w = all.front().worst;
     big_int with_worst = 0;
@@ -278,6 +307,14 @@ TEST_SUITE("family") {
       q.top = 1 + static_cast<int>(random() % 8);
       q.constant_weight = random() % 3 == 0;
       q.min_distance = std::vector<int>{0, 0, 2, 3}[random() % 4];
+      if (random() % 3 == 0) {
+        // An arbitrary symmetric edge predicate, standing for identification: pairs whose
+        // bit patterns hash to a multiple of 3 are incompatible.
+        q.compatible = [](const scored_code& a, const scored_code& b) {
+          const std::uint64_t x = std::min(a.bits, b.bits), y = std::max(a.bits, b.bits);
+          return (x * 7919 + y * 104729) % 3 != 0;
+        };
+      }
       check_against_brute_force(pools, q);
     }
   }
@@ -360,6 +397,62 @@ TEST_SUITE("family") {
     const search_result b = run_search(s, run_control{});
     CHECK(b.partial);
     CHECK(b.partial_reason.find("clique search stopped") != std::string::npos);
+  }
+
+  TEST_CASE("an interrupted clique search returns feasible families, not proven optimal") {
+    // A budget that stops the search part way (as Ctrl-C does): every family it returns must
+    // still meet the constraints, with its scores those of its codes.
+    search_settings s;
+    s.query.ncodes = 8;
+    s.query.min_distance = 3;
+    s.query.top = 5;
+    s.lengths = length_range{14, 16};
+    const search_result full = run_search(s, run_control{});
+    CHECK_FALSE(full.partial);
+    const std::uint64_t nodes = full.families.nodes;
+    REQUIRE(nodes > 40);
+    for (std::uint64_t budget : {nodes / 20, nodes / 4, nodes / 2, nodes - 1}) {
+      CAPTURE(budget);
+      s.query.clique_budget = budget;
+      const search_result r = run_search(s, run_control{});
+      CHECK(r.partial);
+      CHECK(r.partial_reason.find("not proven optimal") != std::string::npos);
+      for (const family& f : r.families.ranked) {
+        REQUIRE(f.codes.size() == 8);
+        exact_real worst = f.codes[0].worst;
+        rational sum = 0;
+        for (std::size_t a = 0; a < f.codes.size(); ++a) {
+          if (f.codes[a].worst > worst) worst = f.codes[a].worst;
+          sum += f.codes[a].mean;
+          for (std::size_t b = a + 1; b < f.codes.size(); ++b)
+            CHECK(string_distance(to_bits(f.codes[a].bits, f.length),
+                                  to_bits(f.codes[b].bits, f.length)) >= 3);
+        }
+        CHECK(worst == f.worst);
+        CHECK(sum / 8 == f.mean);
+      }
+    }
+  }
+
+  TEST_CASE("pairwise searches too large for the clique graph are refused before scoring") {
+    // 36-bit codes: hundreds of thousands of candidates, far above the graph's limit. The
+    // stop flag is raised, so scoring would end at once and return a partial result instead of
+    // the refusal: the refusal therefore comes before any scoring.
+    std::atomic<bool> stop{true};
+    run_control control;
+    control.stop = &stop;
+    search_settings s;
+    s.query.ncodes = 6;
+    s.query.min_distance = 3;
+    s.lengths = length_range{36, 36};
+    CHECK_THROWS_WITH_AS(run_search(s, control),
+                         doctest::Contains("the clique search takes at most"), input_error);
+    // Constant weight at long default lengths: the candidate limit is checked from the
+    // exact counts before any weight class is enumerated.
+    search_settings w;
+    w.query.ncodes = 26;
+    w.query.constant_weight = true;
+    CHECK_THROWS_WITH_AS(run_search(w, control), doctest::Contains("narrow"), input_error);
   }
 
   TEST_CASE("bad search input is refused with one line naming it") {

@@ -1,6 +1,8 @@
 // Code families: ranking by (worst, mean, length) with exact tie counts, and the Pareto front.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,22 +27,42 @@ struct family_query {
   bool constant_weight = false;  ///< every code has the same number of ones
   int min_distance = 0;  ///< min cyclic Hamming distance between two codes; <= 1 is no constraint
   int top = 10;          ///< ranks kept
-  /// Search nodes allowed to the clique search (--min-distance) before it stops and reports
-  /// an incomplete result; the tie-free search never needs it.
-  std::uint64_t clique_budget = 200'000'000;
+  /// A further pairwise constraint (e.g. identification: W_id(i | {i, j}) <= W_lo both
+  /// ways), an edge predicate of the compatibility graph; it must be symmetric. Combined by
+  /// AND with min_distance (and constant weight). Empty: none.
+  std::function<bool(const scored_code&, const scored_code&)> compatible;
+  /// Count the families of each shown class exactly (--count-ties). Without a pairwise
+  /// constraint ties are always exact (binomials); with one, the branch and bound reports
+  /// only the families it saw (family::ties_exact false) unless this is set.
+  bool count_ties = false;
+  /// With count_ties: stop counting a class at this many families (0: no limit); a class
+  /// that reaches it reports ties = tie_limit, ties_exact false.
+  std::uint64_t tie_limit = 0;
+  /// Search nodes allowed to the clique search before it stops and reports an incomplete
+  /// result (the best families found, not proven optimal); the pairwise-free search never
+  /// needs it.
+  std::uint64_t clique_budget = 2'000'000'000;
+  /// Whether some pairwise constraint is on (min_distance > 1 or `compatible`).
+  bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
+
+/// Most candidates per pool (one length, one weight class under constant weight) the clique
+/// search takes: its graph is an n x n bit matrix. run_search checks it before scoring.
+inline constexpr std::uint64_t max_clique_vertices = 8000;
 
 /// One rank: a score class (worst, mean, length) and one family of it.
 /// worst = max of the codes' worst, mean = average of the codes' means, exact, ticks^2.
-/// `ties` counts every family of the class exactly (this one included); the family shown is
-/// the first of the class in candidate order: its codes, listed by (mean, worst, bit string),
-/// are lexicographically first.
+/// `ties` counts the families of the class (this one included): exactly when `ties_exact`,
+/// else a lower bound (the families the branch and bound saw: "1 shown, >= ties tied").
+/// The family shown is the first of the class in candidate order: its codes, listed by
+/// (mean, worst, bit string), are lexicographically first (in either case).
 struct family {
   int length = 0;
   std::vector<scored_code> codes;  ///< in candidate order (mean, worst, bits)
   exact_real worst;
   rational mean;
   big_int ties = 1;
+  bool ties_exact = true;
 };
 
 struct family_ranking {
@@ -48,6 +70,8 @@ struct family_ranking {
   std::vector<family> pareto;  ///< non-dominated classes in (worst, mean, length), by worst
   bool complete = true;        ///< false when stopped early (stop flag, clique budget)
   std::string incomplete_reason;
+  /// Nodes of the clique branch and bound (0 without a pairwise constraint).
+  std::uint64_t nodes = 0;
 };
 
 /// The tie-break rule in words, for outputs.
@@ -61,9 +85,12 @@ extern const char* const tie_break_rule;
 /// families whose worst is exactly w are streamed in increasing mean by a best-first search
 /// over these choices (moving one code to the next group in mean order never lowers the
 /// sum, and reaches every choice), split by the first group of level w used, so each family
-/// appears once. With --min-distance the families are the cliques of the compatibility
-/// graph (cliques.cpp). With constant weight each weight class is ranked on its own; equal
-/// classes of different weights merge (ties add).
+/// appears once. With a pairwise
+/// constraint the families are the cliques of the compatibility graph, ranked by a branch and
+/// bound that proves the optimum (cliques.cpp). With constant weight each weight class is
+/// ranked on its own; equal classes of different weights merge (ties add). When stopped
+/// early (control.stop, clique budget) the result holds the best families found, is marked
+/// incomplete, and every family in it is feasible.
 /// REQUIRES: query.ncodes >= 1, query.top >= 1.
 family_ranking rank_families(std::span<const scored_pool> pools, const family_query& query,
                              const run_control& control);
