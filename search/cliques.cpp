@@ -165,7 +165,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
     });
   };
   if (control.threads > 0)
-    tbb::task_arena(control.threads).execute(fill);
+    tbb::task_arena(control.arena_threads()).execute(fill);
   else
     fill();
   for (std::size_t i = 0; i < n; ++i)
