@@ -193,7 +193,7 @@ symbol_ticks to_ticks(const receiver_limits& limits) {
     throw input_error(
         fmt::format("invalid {} '{}': must be > 0", param("tick_us"), to_string(limits.tick_us)));
   auto whole = [&](const rational& us, std::string_view what) {
-    if (us <= 0) throw input_error(fmt::format("invalid {} '{}': must be > 0", what, us_text(us)));
+    if (us <= 0) throw input_error(fmt::format("invalid {} '{}': must be > 0", what, to_decimal(us)));
     rational q = us / limits.tick_us;
     if (denominator(q) != 1)
       throw input_error(fmt::format("invalid {} '{}': not a whole number of {} us ticks ({} ticks)",

@@ -113,9 +113,10 @@ ticks unit_system::whole_turret_period_ticks() const {
   const rational t = turret_period_ticks();
   if (denominator(t) != 1 || t > rational(std::numeric_limits<ticks>::max() / 2))
     throw input_error(fmt::format(
-        "invalid turret_period = {} ticks ({} us with tick_us = {} us): the turret lattice needs a "
-        "whole number of ticks",
-        to_string(t), to_string(turret_->period_us), to_string(timing_.tick_us)));
+        "invalid {} '{}' ticks ({} us with tick_us = {} us): the turret lattice needs a whole "
+        "number of ticks",
+        param("turret_period"), to_decimal(t), to_decimal(turret_->period_us),
+        to_decimal(timing_.tick_us)));
   return static_cast<ticks>(numerator(t));
 }
 

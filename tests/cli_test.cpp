@@ -1,4 +1,5 @@
 // End-to-end tests of the beams-design executable: JSON/CSV against the library, bad input.
+#include <algorithm>
 #include <doctest/doctest.h>
 
 #include <sstream>
@@ -261,10 +262,14 @@ TEST_SUITE("cli") {
     CHECK(run({"curve", "--help"}).out.find("--from") != std::string::npos);
   }
 
-  TEST_CASE("no arguments prints the usage on stderr and exits 2") {
+  TEST_CASE("no arguments prints one error line and one hint line on stderr and exits 2") {
     const outcome r = run({});
     CHECK(r.status == 2);
-    CHECK(r.err.find("usage: beams-design") != std::string::npos);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("beams-design: error: ", 0) == 0);
+    CHECK(r.err.find("\nbeams-design: hint: ") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
+    CHECK(r.err.find("usage:") == std::string::npos);
   }
 
   TEST_CASE("bad codes exit 2 with one line naming the code") {

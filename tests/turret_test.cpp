@@ -248,7 +248,7 @@ TEST_SUITE("turret") {
           std::string::npos);
     o.windows.reset();
     o.codes.clear();
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("--codes") != std::string::npos);
+    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid codes: no code given") != std::string::npos);
     CHECK(message([&] {
             beams::worst_lattice_excess(code::paper(1, 5, 308, 308), 5, {rational(400)});
           }).find("g = 5") != std::string::npos);

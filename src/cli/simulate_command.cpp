@@ -13,12 +13,6 @@
 
 namespace beams::cli {
 
-namespace {
-
-}
-
-}  // namespace
-
 int run_simulate(arguments args) {
   po::options_description options("simulate options");
   add_code_list_options(options, false);
