@@ -9,6 +9,7 @@
 #include <set>
 
 #include "beams/error.hpp"
+#include "beams/identification.hpp"
 
 namespace beams {
 
@@ -112,6 +113,20 @@ std::vector<code> family_file::codes() const {
   for (const family_beacon& b : beacons)
     out.push_back(code::from_bits(b.bits, timing.t1, timing.t0));
   return out;
+}
+
+void set_identification_windows(family_file& family) {
+  const std::vector<code> codes = family.codes();
+  family.w_id.reset();
+  bool all_known = true;
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    family.beacons[i].w_id = identification_window(codes, i);
+    if (!family.beacons[i].w_id)
+      all_known = false;
+    else if (!family.w_id || *family.beacons[i].w_id > *family.w_id)
+      family.w_id = family.beacons[i].w_id;
+  }
+  if (!all_known) family.w_id.reset();
 }
 
 std::vector<run> transmitted_runs(std::string_view bits, const symbol_timing& timing) {

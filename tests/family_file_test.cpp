@@ -339,6 +339,28 @@ TEST_SUITE("family_file") {
     CHECK(rank.at("rank").number_text() != "1");
   }
 
+  TEST_CASE("a saved family carries W_id, and identify reads the file as it reads the codes") {
+    scratch dir;
+    const std::string fam = dir.path("report.json");
+    REQUIRE(run_cli({"verify", "--ncodes", "5", "--save", fam}).status == 0);
+    const family_file f = parse_family_text(read_text(fam), fam);
+    // DESIGN.md section 6: every code of the report's Nc = 5 family is identified from 11 bits.
+    REQUIRE(f.w_id.has_value());
+    CHECK(*f.w_id == rational(11 * 308));
+    for (const family_beacon& b : f.beacons) CHECK(b.w_id == std::optional<rational>(11 * 308));
+    const auto from_file = run_cli({"identify", "--family", fam, "--format", "json"});
+    const auto from_codes = run_cli({"identify", "--family", "paper:1", "paper:2", "paper:3",
+                                     "paper:4", "paper:5", "--format", "json"});
+    REQUIRE(from_file.status == 0);
+    REQUIRE(from_codes.status == 0);
+    CHECK(json::parse(from_file.out).at("family_w_id_ticks").as_string() ==
+          json::parse(from_codes.out).at("family_w_id_ticks").as_string());
+    // A family file's timing is its own: the timing options would contradict it.
+    const auto both = run_cli({"identify", "--family", fam, "--t1", "1"});
+    CHECK(both.status == 2);
+    CHECK(both.err.find(fam) != std::string::npos);
+  }
+
   TEST_CASE("check reports broken limits, rotations and the least distance of a user's family") {
     scratch dir;
     const std::string fam = dir.path("mine.json");

@@ -61,6 +61,11 @@ struct family_file {
   std::vector<code> codes() const;
 };
 
+/// Sets every beacon's w_id to W_id(i | F) and the family's w_id to their maximum, exactly
+/// (identification.hpp, timing tolerance 0). A beacon that some phase never identifies (a code
+/// that is a rotation of another) leaves its w_id and the family's empty.
+void set_identification_windows(family_file& family);
+
 /// The file as JSON: `format`, `version`, `provenance`, `timing` (tick_us, t1/t0 in ticks
 /// and us), `limits`, `window`, `scores` (worst, mean exact with floats beside), `w_id`, and
 /// `beacons`, each with `id`, `bits`, `length`, `weight`, `mask` (hex, MSB = first symbol,

@@ -157,6 +157,7 @@ family_file family_from_search(const search::search_result& r, std::size_t rank,
   f.worst = fam.worst;
   f.mean = fam.mean;
   f.provenance = std::move(provenance);
+  set_identification_windows(f);
   return f;
 }
 
@@ -169,14 +170,12 @@ family_file family_from_verify(const search::verify_result& r, family_provenance
   f.worst = r.worst;
   f.mean = r.mean;
   f.provenance = std::move(provenance);
+  set_identification_windows(f);
   return f;
 }
 
 void write_file_option(const std::string& path, const std::string& text, std::string_view option) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file) file << text;
-  if (file) file.flush();
-  if (!file) throw input_error(fmt::format("cannot write {} '{}'", option, path));
+  write_output_file(std::string(option), path, text);
 }
 
 }  // namespace beams::cli

@@ -52,8 +52,8 @@ family_file family_from_search(const search::search_result& result, std::size_t 
 /// The report's family C_1..C_NC as verify scored it (codes as the report writes them).
 family_file family_from_verify(const search::verify_result& result, family_provenance provenance);
 
-/// Writes a file that an option (`option`, for messages) names. Goes through the atomic
-/// writer (temporary file, then rename) once src/output/atomic_file.hpp has landed.
+/// Writes a file that an option (`option`, for messages) names, through write_output_file()
+/// (atomically; "-" is standard output).
 void write_file_option(const std::string& path, const std::string& text, std::string_view option);
 
 }  // namespace beams::cli

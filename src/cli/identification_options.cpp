@@ -5,6 +5,7 @@
 
 #include "beams/error.hpp"
 #include "beams/search/candidates.hpp"
+#include "cli/family_options.hpp"
 
 namespace beams::cli {
 
@@ -15,7 +16,7 @@ std::optional<rational> identification_setup::degrees_per_tick() const {
 
 void add_identification_options(po::options_description& options) {
   options.add_options()("family", po::value<std::vector<std::string>>()->multitoken(),
-                        "the codes: bit strings or paper:I (one word each)")(
+                        "the codes: bit strings or paper:I (one word each), or one family file (search --save)")(
       "t1-us", po::value<std::string>()->default_value("30.8"), "duration of a 1 symbol, us")(
       "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
       "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
@@ -25,6 +26,16 @@ void add_identification_options(po::options_description& options) {
       "timing tolerance delta of the receiver, us")("turret-period-us", po::value<std::string>(),
                                                     "turret period, us (for degrees)");
 }
+
+namespace {
+
+/// Whether `text` is a code (bits, paper:I, paper:I/NC) rather than the path of a file.
+bool is_code_spec(std::string_view text) {
+  if (text.starts_with("paper:")) return true;
+  return !text.empty() && text.find_first_not_of("01") == std::string_view::npos;
+}
+
+}  // namespace
 
 identification_setup identification_from(const po::variables_map& values) {
   identification_setup setup;
@@ -62,6 +73,23 @@ identification_setup identification_from(const po::variables_map& values) {
       throw input_error(fmt::format("invalid --turret-period-us '{}': must be > 0", text));
   }
   setup.specs = values["family"].as<std::vector<std::string>>();
+  // One word that is not a code is a family file (search --save, verify --save): its codes
+  // come with its own timing, which the timing options must not contradict.
+  if (setup.specs.size() == 1 && !is_code_spec(setup.specs.front())) {
+    if (!values["t1-us"].defaulted() || values.count("t0-us") || values.count("t1") ||
+        values.count("t0") || !values["tick-us"].defaulted())
+      throw input_error(fmt::format(
+          "--family '{}' is a family file with its own timing: drop --t1/--t0/--t1-us/--t0-us/"
+          "--tick-us", setup.specs.front()));
+    const family_file file = load_family(setup.specs.front());
+    setup.tick_us = file.timing.tick_us;
+    setup.tolerance = tolerance_us / setup.tick_us;
+    setup.bit_ticks = file.timing.t1;
+    setup.family = file.codes();
+    setup.specs.clear();
+    for (const family_beacon& b : file.beacons) setup.specs.push_back(b.bits);
+    return setup;
+  }
   for (const std::string& spec : setup.specs)
     setup.family.push_back(code::parse(spec, symbols.t1, symbols.t0));
   return setup;
