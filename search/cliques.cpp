@@ -450,7 +450,11 @@ class clique_ranker {
     std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
       return compare(worst_of(a), worst_of(b)) < 0;
     });
-    for (const auto& [p, level] : order) {
+    for (const auto& entry : order) {
+      // Plain names, not a structured binding: lambdas below capture them (clang 14 cannot
+      // capture structured bindings).
+      const auto p = entry.first;
+      const auto level = entry.second;
       const pool_graph& g = graphs_[p];
       {
         if (state_.stopped) return;

@@ -71,7 +71,7 @@ turret_speed turret_from_period_ticks(const rational& period_ticks, const ration
 
 const char* unit_name(unit u) {
   switch (u) {
-    case unit::ticks:
+    case unit::tick:
       return "ticks";
     case unit::us:
       return "us";
@@ -81,8 +81,8 @@ const char* unit_name(unit u) {
   return "?";
 }
 
-rational unit_system::us_from_ticks(const rational& ticks) const {
-  return ticks * timing_.tick_us;
+rational unit_system::us_from_ticks(const rational& duration) const {
+  return duration * timing_.tick_us;
 }
 
 rational unit_system::ticks_from_us(const rational& us) const {
@@ -97,8 +97,8 @@ rational unit_system::degrees_per_tick(std::string_view quantity) const {
   return 360 * timing_.tick_us / turret_->period_us;
 }
 
-rational unit_system::degrees_from_ticks(const rational& ticks) const {
-  return ticks * degrees_per_tick();
+rational unit_system::degrees_from_ticks(const rational& duration) const {
+  return duration * degrees_per_tick();
 }
 
 rational unit_system::ticks_from_degrees(const rational& degrees, std::string_view quantity) const {
@@ -126,22 +126,22 @@ rational unit_system::to_ticks(const rational& value, unit u, std::string_view q
       return ticks_from_us(value);
     case unit::deg:
       return ticks_from_degrees(value, quantity);
-    case unit::ticks:
+    case unit::tick:
       break;
   }
   return value;
 }
 
-rational unit_system::from_ticks(const rational& ticks, unit u) const {
+rational unit_system::from_ticks(const rational& duration, unit u) const {
   switch (u) {
     case unit::us:
-      return us_from_ticks(ticks);
+      return us_from_ticks(duration);
     case unit::deg:
-      return degrees_from_ticks(ticks);
-    case unit::ticks:
+      return degrees_from_ticks(duration);
+    case unit::tick:
       break;
   }
-  return ticks;
+  return duration;
 }
 
 }  // namespace beams

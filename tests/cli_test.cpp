@@ -1,7 +1,7 @@
 // End-to-end tests of the beams-design executable: JSON/CSV against the library, bad input.
-#include <algorithm>
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <utility>

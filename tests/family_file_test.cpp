@@ -17,6 +17,7 @@
 #include "beams/curve.hpp"
 #include "beams/error.hpp"
 #include "cli_runner.hpp"
+#include "output/family_output.hpp"
 
 using namespace beams;
 
@@ -72,15 +73,6 @@ family_file sample_family() {
   f.provenance.command_line = "beams-design search --ncodes 3 --title '*/ x'";
   f.provenance.source = "a test";
   return f;
-}
-
-/// The codes and scores of a family file, as a comparable text.
-std::string codes_and_scores(const family_file& f) {
-  std::string out;
-  for (const family_beacon& b : f.beacons)
-    out += fmt::format("{} {} {} {}\n", b.id, b.bits, b.worst ? b.worst->to_string() : "-",
-                       b.mean ? to_string(*b.mean) : "-");
-  return out;
 }
 
 }  // namespace
@@ -183,7 +175,7 @@ TEST_SUITE("family_file") {
       "the firmware header compiles as C99 with every warning an error, and holds the values") {
     scratch dir;
     const family_file f = sample_family();
-    write_text(dir.path("fam.h"), family_c_header(f, "my_fam"));
+    write_text(dir.path("fam.h"), beams::output::family_c_header(f, "my_fam"));
     // A C program checks the tables against values computed here independently.
     std::string main_c =
         "#include \"fam.h\"\n#include <stdio.h>\n#include <string.h>\n"
@@ -227,7 +219,8 @@ TEST_SUITE("family_file") {
     // The provenance's "*/" cannot close the comment early (the compile above proves it too).
     const std::string header = read_text(dir.path("fam.h"));
     CHECK(header.find("worst sigma^2 = 7/3 + 1/2*sqrt(5)") != std::string::npos);
-    CHECK(error_of([&] { family_c_header(f, "1x"); }).find("'1x'") != std::string::npos);
+    CHECK(error_of([&] { beams::output::family_c_header(f, "1x"); }).find("'1x'") !=
+          std::string::npos);
   }
 
   TEST_CASE("search --save, then every consumer of --family sees the same codes and scores") {

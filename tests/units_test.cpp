@@ -103,7 +103,7 @@ TEST_SUITE("units") {
     const unit_system u(timing_in_ticks(3, 5, rational(7, 10)), turret_from_rps(rational(37, 3)));
     for (int k = 0; k < 200; ++k) {
       const rational value(numerator(random), denominator(random));
-      for (unit unit_kind : {unit::ticks, unit::us, unit::deg}) {
+      for (unit unit_kind : {unit::tick, unit::us, unit::deg}) {
         CHECK(u.to_ticks(u.from_ticks(value, unit_kind), unit_kind, "x") == value);
         CHECK(u.from_ticks(u.to_ticks(value, unit_kind, "x"), unit_kind) == value);
       }

@@ -90,12 +90,4 @@ exact_real parse_exact_real(std::string_view text, std::string_view what);
 /// ends with the same symbol, those two runs join on the loop). Durations in ticks.
 std::vector<run> transmitted_runs(std::string_view bits, const symbol_timing& timing);
 
-/// A C99 header with one `static const struct PREFIX_beacon PREFIX_beacon_K` per beacon
-/// (ID, bit string, MSB-first mask, length, the transmitted ON/OFF runs in ticks and in us,
-/// worst and mean sigma^2 as doubles in ticks^2 with the exact values in comments), a table
-/// of pointers to them, the timing as macros, and the provenance in a comment. Clean under
-/// -std=c99 -Wall -Wextra -pedantic. REQUIRES: `prefix` is a C identifier (input_error
-/// naming the prefix otherwise) and every code has at most 64 bits (for the mask).
-std::string family_c_header(const family_file& family, std::string_view prefix);
-
 }  // namespace beams

@@ -49,7 +49,7 @@ turret_speed turret_from_period_us(const rational& period_us);
 turret_speed turret_from_period_ticks(const rational& period_ticks, const rational& tick_us);
 
 /// The three units a window, a time or an angle can be given in.
-enum class unit { ticks, us, deg };
+enum class unit { tick, us, deg };
 /// "ticks", "us", "deg".
 const char* unit_name(unit u);
 
@@ -67,13 +67,13 @@ class unit_system {
   bool has_degrees() const { return turret_.has_value(); }
 
   /// ticks * tick_us; exact.
-  rational us_from_ticks(const rational& ticks) const;
+  rational us_from_ticks(const rational& duration) const;
   /// us / tick_us; exact (not necessarily a whole number of ticks).
   rational ticks_from_us(const rational& us) const;
   /// 360 * tick_us / turret period in us; exact. Throws input_error (naming `quantity`)
   /// when no turret speed is known: degrees need one.
   rational degrees_per_tick(std::string_view quantity = "an angle") const;
-  rational degrees_from_ticks(const rational& ticks) const;
+  rational degrees_from_ticks(const rational& duration) const;
   rational ticks_from_degrees(const rational& degrees,
                               std::string_view quantity = "an angle") const;
   /// The turret revolution in ticks, exact (REQUIRES: has_degrees(), else input_error).
@@ -85,7 +85,7 @@ class unit_system {
   /// `value` in unit `u` converted to ticks (exact); `quantity` names it in errors.
   rational to_ticks(const rational& value, unit u, std::string_view quantity) const;
   /// `ticks` in unit `u` (exact).
-  rational from_ticks(const rational& ticks, unit u) const;
+  rational from_ticks(const rational& duration, unit u) const;
 
   friend bool operator==(const unit_system&, const unit_system&) = default;
 

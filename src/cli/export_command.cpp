@@ -5,6 +5,7 @@
 #include "beams/family_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
+#include "output/family_output.hpp"
 
 namespace beams::cli {
 
@@ -30,7 +31,7 @@ int run_export(arguments args) {
   if (format == output_format::header) {
     const std::string prefix = values["prefix"].as<std::string>();
     try {
-      text = family_c_header(family, prefix);
+      text = output::family_c_header(family, prefix);
     } catch (const overflow_error&) {
       throw;
     } catch (const input_error& e) {

@@ -15,8 +15,9 @@ std::optional<rational> identification_setup::degrees_per_tick() const {
 }
 
 void add_identification_options(po::options_description& options) {
-  options.add_options()("family", po::value<std::vector<std::string>>()->multitoken(),
-                        "the codes: bit strings or paper:I (one word each), or one family file (search --save)")(
+  options.add_options()(
+      "family", po::value<std::vector<std::string>>()->multitoken(),
+      "the codes: bit strings or paper:I (one word each), or one family file (search --save)")(
       "t1-us", po::value<std::string>()->default_value("30.8"), "duration of a 1 symbol, us")(
       "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
       "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
@@ -80,7 +81,8 @@ identification_setup identification_from(const po::variables_map& values) {
         values.count("t0") || !values["tick-us"].defaulted())
       throw input_error(fmt::format(
           "--family '{}' is a family file with its own timing: drop --t1/--t0/--t1-us/--t0-us/"
-          "--tick-us", setup.specs.front()));
+          "--tick-us",
+          setup.specs.front()));
     const family_file file = load_family(setup.specs.front());
     setup.tick_us = file.timing.tick_us;
     setup.tolerance = tolerance_us / setup.tick_us;

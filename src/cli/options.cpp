@@ -115,20 +115,6 @@ output_format parse_format(std::string_view text, std::initializer_list<output_f
   throw input_error(fmt::format("invalid --format '{}': expected {}", text, choices));
 }
 
-void add_code_options(po::options_description& options) {
-  options.add_options()(
-      "code", po::value<std::string>()->required(),
-      "the code: bits such as 111101111110, or paper:I / paper:I/NC for the report's C_I")(
-      "t1", po::value<long long>()->default_value(1), "duration of a 1 symbol, ticks")(
-      "t0", po::value<long long>()->default_value(1), "duration of a 0 symbol, ticks");
-}
-
-code code_from(const po::variables_map& values) {
-  ticks t1 = checked_symbol_ticks(values["t1"].as<long long>(), "--t1");
-  ticks t0 = checked_symbol_ticks(values["t0"].as<long long>(), "--t0");
-  return code::parse(values["code"].as<std::string>(), t1, t0);
-}
-
 rational rational_option(const po::variables_map& values, const std::string& name) {
   return parse_rational(values[name].as<std::string>(), "--" + name);
 }
@@ -148,27 +134,6 @@ std::uint64_t unsigned_option(const po::variables_map& values, const std::string
     throw input_error(fmt::format("invalid --{} '{}': expected a whole number 0..{}", name, text,
                                   std::numeric_limits<std::uint64_t>::max()));
   return value;
-}
-
-void add_unit_options(po::options_description& options) {
-  options.add_options()("tick-us", po::value<std::string>(),
-                        "duration of one tick in microseconds (BeAMS: 0.1)")(
-      "turret-period-us", po::value<std::string>(),
-      "turret revolution time in microseconds (BeAMS: 99840); with --tick-us, angles in degrees");
-}
-
-units units_from(const po::variables_map& values) {
-  units u;
-  u.tick_us = optional_rational(values, "tick-us");
-  u.turret_period_us = optional_rational(values, "turret-period-us");
-  if (u.tick_us && *u.tick_us <= 0)
-    throw input_error(fmt::format("invalid --tick-us '{}': must be > 0", to_string(*u.tick_us)));
-  if (u.turret_period_us && *u.turret_period_us <= 0)
-    throw input_error(fmt::format("invalid --turret-period-us '{}': must be > 0",
-                                  to_string(*u.turret_period_us)));
-  if (u.turret_period_us && !u.tick_us)
-    throw input_error("--turret-period-us needs --tick-us to turn ticks into degrees");
-  return u;
 }
 
 void print(std::string_view text) {

@@ -52,10 +52,6 @@ enum class output_format { text, json, csv, md, header };
 output_format parse_format(std::string_view text, std::initializer_list<output_format> allowed);
 const char* format_name(output_format format);
 
-/// --code, --t1, --t0 shared by the subcommands that take one code.
-void add_code_options(po::options_description& options);
-code code_from(const po::variables_map& values);
-
 /// Reads a rational option (W in ticks and the like); `name` is the option, for messages.
 rational rational_option(const po::variables_map& values, const std::string& name);
 std::optional<rational> optional_rational(const po::variables_map& values, const std::string& name);
@@ -63,12 +59,6 @@ std::optional<rational> optional_rational(const po::variables_map& values, const
 /// Reads a whole number 0..2^64-1 written in decimal digits only (no sign: "-1" does not wrap).
 std::uint64_t unsigned_option(const po::variables_map& values, const std::string& name);
 
-
-/// Physical units: --tick-us and --turret-period-us turn ticks into microseconds and degrees
-/// (the library's one units struct).
-using units = table_units;
-void add_unit_options(po::options_description& options);
-units units_from(const po::variables_map& values);
 
 /// Exact values as text and JSON: the output layer's (output/text.hpp).
 using output::exact_json;

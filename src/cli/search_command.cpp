@@ -9,8 +9,8 @@
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
-#include "output/search_output.hpp"
 #include "cli/unit_options.hpp"
+#include "output/search_output.hpp"
 
 namespace beams::cli {
 

@@ -8,8 +8,8 @@
 #include "beams/error.hpp"
 #include "beams/simulation.hpp"
 #include "cli/commands.hpp"
-#include "output/simulate_output.hpp"
 #include "cli/family_options.hpp"
+#include "output/simulate_output.hpp"
 
 namespace beams::cli {
 
@@ -100,9 +100,8 @@ int run_simulate(arguments args) {
         compute_curve(c, report.rows.front().window, report.rows.back().window);
     write_output_file("--plot", values["plot"].as<std::string>(),
                       output::simulate_svg(report, curve,
-                                           values.count("title")
-                                               ? values["title"].as<std::string>()
-                                               : std::string()));
+                                           values.count("title") ? values["title"].as<std::string>()
+                                                                 : std::string()));
   }
   switch (format) {
     case output_format::json:

@@ -4,8 +4,8 @@
 #include "beams/error.hpp"
 #include "beams/table.hpp"
 #include "cli/commands.hpp"
-#include "output/table_output.hpp"
 #include "cli/family_options.hpp"
+#include "output/table_output.hpp"
 
 namespace beams::cli {
 
@@ -53,11 +53,11 @@ int run_table(arguments args) {
   const code_list list = read_code_list(values, false);
   std::vector<table_code> codes = table_codes(list);
   const unit_system& u = list.units;
-  unit out_unit = u.has_degrees() ? unit::deg : unit::ticks;
+  unit out_unit = u.has_degrees() ? unit::deg : unit::tick;
   if (values.count("unit")) {
     const std::string name = values["unit"].as<std::string>();
     if (name == "ticks")
-      out_unit = unit::ticks;
+      out_unit = unit::tick;
     else if (name == "us")
       out_unit = unit::us;
     else if (name == "deg")
@@ -75,7 +75,7 @@ int run_table(arguments args) {
       throw input_error("--summary writes CSV only: drop --format header");
     if (has_quantity(values, "step"))
       throw input_error("--step has no meaning with --summary (the range is exact)");
-    if (values.count("unit") && out_unit != unit::ticks)
+    if (values.count("unit") && out_unit != unit::tick)
       throw input_error("--summary is in ticks^2: drop --unit");
     print(output::summary_csv(
         summarize_codes(codes, read_quantity(values, "from", u), read_quantity(values, "to", u))));
@@ -85,13 +85,14 @@ int run_table(arguments args) {
     if (!has_quantity(values, name))
       throw input_error(fmt::format("table: missing --{} (the grid of windows)", name));
   table_units table_unit;
-  if (out_unit != unit::ticks) table_unit.tick_us = u.tick_us();
+  if (out_unit != unit::tick) table_unit.tick_us = u.tick_us();
   if (out_unit == unit::deg) table_unit.turret_period_us = u.turret()->period_us;
   variance_table table =
       sample_table(codes, *read_quantity(values, "from", u), *read_quantity(values, "to", u),
                    *read_quantity(values, "step", u), table_unit);
-  print(format == output_format::header ? output::table_header(table, values["prefix"].as<std::string>())
-                                        : output::table_csv(table));
+  print(format == output_format::header
+            ? output::table_header(table, values["prefix"].as<std::string>())
+            : output::table_csv(table));
   return 0;
 }
 

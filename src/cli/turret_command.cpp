@@ -7,8 +7,8 @@
 #include "beams/error.hpp"
 #include "beams/turret.hpp"
 #include "cli/commands.hpp"
-#include "cli/flag_names.hpp"
 #include "cli/family_options.hpp"
+#include "cli/flag_names.hpp"
 #include "cli/search_options.hpp"
 #include "output/turret_output.hpp"
 
@@ -110,13 +110,13 @@ int run_turret(arguments args) {
       has_quantity(values, "window-step")) {
     if (!has_quantity(values, "window-from") || !has_quantity(values, "window-to"))
       throw input_error("a window range needs both --window-from and --window-to");
-    o.windows = window_sweep{{*read_quantity(values, "window-from", u),
-                              *read_quantity(values, "window-to", u)},
-                             read_quantity(values, "window-step", u).value_or(rational(1))};
+    o.windows = window_sweep{
+        {*read_quantity(values, "window-from", u), *read_quantity(values, "window-to", u)},
+        read_quantity(values, "window-step", u).value_or(rational(1))};
     if (o.windows->to <= 0)
-      throw input_error(fmt::format(
-          "invalid --window-to '{}': must be > 0 (a window of width 0 detects nothing)",
-          to_string(o.windows->to)));
+      throw input_error(
+          fmt::format("invalid --window-to '{}': must be > 0 (a window of width 0 detects nothing)",
+                      to_string(o.windows->to)));
   }
   o.threshold = rational_option(values, "threshold");
   if (o.threshold <= -1)

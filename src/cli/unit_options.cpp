@@ -36,7 +36,7 @@ std::vector<std::pair<std::string, unit>> quantity_forms(const po::variables_map
                                                          const std::string& name) {
   std::vector<std::pair<std::string, unit>> forms;
   for (auto [suffix, u] :
-       {std::pair<const char*, unit>{"", unit::ticks}, {"-us", unit::us}, {"-deg", unit::deg}})
+       {std::pair<const char*, unit>{"", unit::tick}, {"-us", unit::us}, {"-deg", unit::deg}})
     if (values.count(name + suffix)) forms.emplace_back(name + suffix, u);
   if (forms.size() > 1)
     throw input_error(fmt::format("give only one of --{} and --{}: they set the same quantity",

@@ -5,6 +5,7 @@
 add_library(beams_output
   atomic_file.cpp
   c_header.cpp
+  family_output.cpp
   printable.cpp
   search_output.cpp
   simulate_output.cpp

@@ -31,10 +31,15 @@ std::string c_string(std::string_view text) {
 }
 
 std::string c_double(double value) {
-  return fmt::format("{:.17g}", value);
+  std::string text = fmt::format("{:.17g}", value);
+  // A whole number gets ".0" so that the literal is a double in C ("1" would be an int).
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
 }
 
 std::string comment_safe(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
   for (std::size_t at; (at = text.find("*/")) != std::string::npos;) text.replace(at, 2, "* /");
   return text;
 }

@@ -14,7 +14,7 @@ bool is_c_identifier(std::string_view text);
 /// so user text (code names, labels) cannot end the literal.
 std::string c_string(std::string_view text);
 
-/// A double as C source, exact to the last bit ("%.17g").
+/// A double as a C double literal, exact to the last bit ("%.17g", "1.0" for a whole number).
 std::string c_double(double value);
 
 /// Builds a C99 header piece by piece. Every comment line goes through comment_safe
@@ -42,7 +42,7 @@ class c_header {
   std::string out_, guard_;
 };
 
-/// `text` with every "*/" broken up, safe inside a C comment.
+/// `text` safe inside a C comment: control characters become spaces and every "*/" is broken up.
 std::string comment_safe(std::string text);
 
 }  // namespace beams::output
