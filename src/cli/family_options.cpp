@@ -10,22 +10,6 @@
 
 namespace beams::cli {
 
-namespace {
-
-/// Code specs given as several --code options and/or comma-separated.
-std::vector<std::string> split_specs(const std::vector<std::string>& tokens) {
-  std::vector<std::string> items;
-  for (const std::string& token : tokens) {
-    std::stringstream stream(token);
-    std::string item;
-    while (std::getline(stream, item, ','))
-      if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
-}  // namespace
-
 void add_code_list_options(po::options_description& options, bool many) {
   if (many)
     options.add_options()(
@@ -89,7 +73,7 @@ code_list read_code_list(const po::variables_map& values, bool single,
   std::vector<std::string> specs;
   if (has_code)
     specs = single ? std::vector<std::string>{values["code"].as<std::string>()}
-                   : split_specs(values["code"].as<std::vector<std::string>>());
+                   : split_list(values["code"].as<std::vector<std::string>>());
   else if (!fallback.empty())
     specs = fallback;
   else

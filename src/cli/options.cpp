@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstdio>
+#include <sstream>
 #include <iostream>
 #include <limits>
 
@@ -113,6 +114,17 @@ output_format parse_format(std::string_view text, std::initializer_list<output_f
     choices += f == output_format::text ? "text|table" : format_name(f);
   }
   throw input_error(fmt::format("invalid --format '{}': expected {}", text, choices));
+}
+
+std::vector<std::string> split_list(const std::vector<std::string>& tokens) {
+  std::vector<std::string> items;
+  for (const std::string& token : tokens) {
+    std::stringstream stream(token);
+    std::string item;
+    while (std::getline(stream, item, ','))
+      if (!item.empty()) items.push_back(item);
+  }
+  return items;
 }
 
 rational rational_option(const po::variables_map& values, const std::string& name) {

@@ -52,6 +52,10 @@ enum class output_format { text, json, csv, md, header };
 output_format parse_format(std::string_view text, std::initializer_list<output_format> allowed);
 const char* format_name(output_format format);
 
+/// The items of a list option given as several tokens and/or comma-separated ("a,b" "c");
+/// empty items are dropped.
+std::vector<std::string> split_list(const std::vector<std::string>& tokens);
+
 /// Reads a rational option (W in ticks and the like); `name` is the option, for messages.
 rational rational_option(const po::variables_map& values, const std::string& name);
 std::optional<rational> optional_rational(const po::variables_map& values, const std::string& name);

@@ -16,18 +16,6 @@ namespace beams::cli {
 
 namespace {
 
-/// Splits list options given as several tokens and/or comma-separated.
-std::vector<std::string> split_list(const std::vector<std::string>& tokens) {
-  std::vector<std::string> items;
-  for (const std::string& token : tokens) {
-    std::stringstream stream(token);
-    std::string item;
-    while (std::getline(stream, item, ','))
-      if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 ticks parse_ticks(const std::string& text, std::string_view what) {
   rational value = parse_rational(text, what);
   constexpr ticks most = std::numeric_limits<ticks>::max() / 2;
