@@ -8,6 +8,7 @@
 
 #include "beams/error.hpp"
 #include "beams/range.hpp"
+#include "beams/search/identified.hpp"
 
 namespace beams::search {
 
@@ -103,7 +104,8 @@ length_range default_lengths(const family_query& query, const run_limits& runs) 
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
                                      symbol_ticks durations,
                                      const std::optional<window_option>& window,
-                                     const run_control& control, bool& complete) {
+                                     const run_control& control, bool& complete,
+                                     const candidate_filter& keep) {
   // At most 2^L / L + 2^(L/2) necklaces of length L: over L <= 64 the sum stays below 2^60.
   std::uint64_t total = 0;
   for (int length = lengths.from; length <= lengths.to; ++length)
@@ -113,17 +115,24 @@ std::vector<scored_pool> score_pools(length_range lengths, const run_limits& run
   complete = true;
   for (int length = lengths.from; length <= lengths.to && complete; ++length) {
     std::vector<std::uint64_t> candidates;
+    std::uint64_t skipped = 0;
     for_each_candidate(length, runs, [&](std::uint64_t bits) {
-      candidates.push_back(bits);
+      if (!keep || keep(bits, length))
+        candidates.push_back(bits);
+      else
+        ++skipped;
       return !control.stopped();
     });
     if (control.stopped()) {
       complete = false;
       break;
     }
+    meter.add(skipped);
     bool scored_all = true;
-    pools.push_back({length, score_candidates(candidates, length, durations, window, control,
-                                              &meter, scored_all)});
+    pools.push_back({length,
+                     score_candidates(candidates, length, durations, window, control, &meter,
+                                      scored_all),
+                     skipped});
     complete = scored_all;
   }
   return pools;
@@ -135,8 +144,22 @@ search_result run_search(const search_settings& settings, const run_control& con
   result.settings = settings;
   result.durations = to_ticks(settings.limits);
   result.runs = to_run_limits(settings.limits);
-  const family_query& query = settings.query;
+  family_query query = settings.query;
   result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs);
+  std::optional<identification_constraint> identified;
+  if (settings.identify_from) {
+    identified.emplace(*settings.identify_from, result.durations);
+    if (settings.window && *settings.identify_from > settings.window->from)
+      throw input_error(fmt::format(
+          "invalid {} {}: above the start {} of the {}; below W_id sigma^2_id depends on the "
+          "whole family, so start the range at {} or identify from {}",
+          param("identify_from"), to_string(*settings.identify_from),
+          to_string(settings.window->from), param("window_range"),
+          to_string(*settings.identify_from), to_string(settings.window->from)));
+    query.compatible = [&c = *identified](const scored_code& a, const scored_code& b) {
+      return c.compatible(a, b);
+    };
+  }
 
   // Limits first, from exact counts (Burnside), before anything is enumerated or scored.
   std::uint64_t total = 0;
@@ -163,7 +186,8 @@ search_result run_search(const search_settings& settings, const run_control& con
       if (searched.from == 0) searched.from = length;
       searched.to = length;
     }
-    if (enough && query.pairwise() && fit > max_clique_vertices)
+    // Under identification the codes identified alone are fewer; the graph checks its size.
+    if (enough && query.pairwise() && !identified && fit > max_clique_vertices)
       throw input_error(fmt::format(
           "{}: length {} has {} candidates{}, the clique search takes at most {} per length; "
           "narrow --length-range or the limits",
@@ -186,14 +210,18 @@ search_result run_search(const search_settings& settings, const run_control& con
   }
 
   bool complete = true;
-  std::vector<scored_pool> pools =
-      score_pools(searched, result.runs, result.durations, settings.window, control, complete);
+  candidate_filter keep;
+  if (identified)
+    keep = [&c = *identified](std::uint64_t bits, int length) { return c.admits(bits, length); };
+  std::vector<scored_pool> pools = score_pools(searched, result.runs, result.durations,
+                                               settings.window, control, complete, keep);
   // Lengths with too few codes are skipped by rank_families; keep only the searched ones.
   if (!complete) {
     result.partial = true;
     result.partial_reason =
         "interrupted while scoring: the families are the best among the candidates scored";
   }
+  if (identified) identified->prepare(pools);
   // After an interrupted scoring, still rank what was scored: without the stop flag (the
   // tie-free ranking is fast; the clique search keeps its node budget).
   run_control ranking_control = control;
@@ -205,14 +233,25 @@ search_result run_search(const search_settings& settings, const run_control& con
   }
   for (length_summary& s : result.per_length)
     for (const scored_pool& p : pools)
-      if (p.length == s.length) s.scored = p.codes.size();
+      if (p.length == s.length) {
+        s.scored = p.codes.size() + p.filtered_out;
+        s.identified = p.codes.size();
+      }
+  for (family& f : result.families.ranked)
+    f.identification_window = family_identification_window(f, result.durations);
+  result.families.pareto =
+      identification_front(pools, settings.query, result.durations, result.families,
+                           ranking_control, result.front_complete, result.front_explored_to);
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(
-        fmt::format("no family of {} codes meets these constraints at lengths {}..{}{}",
+        fmt::format("no family of {} codes meets these constraints at lengths {}..{}{}{}",
                     query.ncodes, result.lengths.from, result.lengths.to,
                     query.min_distance > 1
                         ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
-                        : ""));
+                        : "",
+                    identified ? fmt::format(", identified from {} ticks",
+                                             to_string(identified->from()))
+                               : ""));
   return result;
 }
 

@@ -38,26 +38,14 @@
 
 namespace beams {
 
-namespace {
-
-/// The cyclic burst/gap sequence of a code: burst k starts at start[k] (absolute time in
-/// [origin, origin + P)), lasts burst[k], and is followed by gap[k]. A code without a gap
-/// has one burst and an empty `gap`.
-struct burst_sequence {
-  std::vector<ticks> burst, gap, start;
-  ticks period = 0;
-  std::size_t size() const { return burst.size(); }
-  bool has_gap() const { return !gap.empty(); }
-};
-
-burst_sequence sequence_of(const code& c) {
-  burst_sequence s;
+burst_profile::burst_profile(const code& c) {
+  burst_profile& s = *this;
   s.period = c.period();
   const auto& runs = c.runs();
   if (runs.size() == 1) {
     s.burst.push_back(runs.front().duration);
     s.start.push_back(c.origin());
-    return s;
+    return;
   }
   // Begin at the first ON run.
   std::size_t first = runs.front().on ? 0 : 1;
@@ -73,8 +61,9 @@ burst_sequence sequence_of(const code& c) {
     t += r.duration;
   }
   assert(s.burst.size() == s.gap.size());
-  return s;
 }
+
+namespace {
 
 void check_tolerance(const rational& tolerance) {
   if (tolerance < 0)
@@ -87,7 +76,7 @@ rational abs_difference(const rational& a, const rational& b) {
 }
 
 /// The predicate of the header's `consistent`, on a precomputed sequence.
-bool consistent_with(const burst_sequence& j, const observed_durations& o,
+bool consistent_with(const burst_profile& j, const observed_durations& o,
                      const rational& tolerance) {
   const std::size_t n = o.bursts.size();
   if (n == 0) return false;
@@ -108,7 +97,7 @@ bool consistent_with(const burst_sequence& j, const observed_durations& o,
   return false;
 }
 
-decoding decode_with(const std::vector<burst_sequence>& family, const observed_durations& o,
+decoding decode_with(const std::vector<burst_profile>& family, const observed_durations& o,
                      const rational& tolerance) {
   decoding d;
   for (std::size_t j = 0; j < family.size(); ++j)
@@ -144,8 +133,10 @@ struct alignment {
 };
 
 template <class T>
-std::optional<T> pairwise_window(const burst_sequence& si, const burst_sequence& sj,
-                                 const T& tolerance) {
+std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& sj,
+                                 const T& tolerance, const std::optional<T>& limit = {}) {
+  // Past `limit` the exact value no longer matters: return as soon as it is exceeded.
+  auto over = [&](const T& w) { return limit && w > *limit; };
   if (!si.has_gap()) return std::nullopt;
   const std::size_t mi = si.size();
   // R(s, t): from the start of burst s to the start of burst s + t of i.
@@ -158,7 +149,7 @@ std::optional<T> pairwise_window(const burst_sequence& si, const burst_sequence&
   // The self term: every window must show a gap.
   for (std::size_t s = 0; s < mi; ++s)
     result = std::max(result, T(si.gap[(s + mi - 1) % mi]) + reach(s, 1));
-  if (!sj.has_gap()) return result;  // j never shows a gap: only the self term
+  if (!sj.has_gap() || over(result)) return result;  // j never shows a gap: only the self term
   const std::size_t mj = sj.size();
 
   // Match lengths M(s, k); -1: infinite.
@@ -232,6 +223,7 @@ std::optional<T> pairwise_window(const burst_sequence& si, const burst_sequence&
       best = std::max(best, T(latest - offset));
     }
     result = std::max(result, best);
+    if (over(result)) return result;
   }
   return result;
 }
@@ -300,15 +292,15 @@ observed_durations observe_window(const code& c, const rational& tau, const rati
 bool consistent(const code& j, const observed_durations& o, const rational& tolerance) {
   check_tolerance(tolerance);
   check_observation(o);
-  return consistent_with(sequence_of(j), o, tolerance);
+  return consistent_with(burst_profile(j), o, tolerance);
 }
 
 decoding decode(const std::vector<code>& family, const observed_durations& o,
                 const rational& tolerance) {
   check_tolerance(tolerance);
   check_observation(o);
-  std::vector<burst_sequence> sequences;
-  for (const code& c : family) sequences.push_back(sequence_of(c));
+  std::vector<burst_profile> sequences;
+  for (const code& c : family) sequences.push_back(burst_profile(c));
   return decode_with(sequences, o, tolerance);
 }
 
@@ -329,14 +321,14 @@ struct threshold_cuts {
   std::vector<rational> fixed, moving;
 };
 
-threshold_cuts cuts_of(const std::vector<burst_sequence>& family, std::size_t i,
+threshold_cuts cuts_of(const std::vector<burst_profile>& family, std::size_t i,
                        const rational& tolerance, bool with_edges) {
   std::vector<rational> thresholds;
-  for (const burst_sequence& s : family)
+  for (const burst_profile& s : family)
     for (ticks b : s.burst) thresholds.push_back(rational(b) + tolerance);
   std::sort(thresholds.begin(), thresholds.end());
   thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
-  const burst_sequence& si = family[i];
+  const burst_profile& si = family[i];
   threshold_cuts cuts;
   for (std::size_t s = 0; s < si.size(); ++s) {
     const rational start(si.start[s]), length(si.burst[s]);
@@ -356,7 +348,7 @@ threshold_cuts cuts_of(const std::vector<burst_sequence>& family, std::size_t i,
 }
 
 identification_analysis analyze_with(const std::vector<code>& family,
-                                     const std::vector<burst_sequence>& sequences, std::size_t i,
+                                     const std::vector<burst_profile>& sequences, std::size_t i,
                                      const rational& window, const rational& tolerance) {
   identification_analysis out;
   out.window = window;
@@ -374,9 +366,9 @@ identification_analysis analyze_with(const std::vector<code>& family,
   return out;
 }
 
-std::vector<burst_sequence> sequences_of(const std::vector<code>& family) {
-  std::vector<burst_sequence> out;
-  for (const code& c : family) out.push_back(sequence_of(c));
+std::vector<burst_profile> sequences_of(const std::vector<code>& family) {
+  std::vector<burst_profile> out;
+  for (const code& c : family) out.push_back(burst_profile(c));
   return out;
 }
 
@@ -624,7 +616,7 @@ identification_curve compute_identification_curve(const std::vector<code>& famil
   if (to - from > rational(max_curve_periods) * c.period())
     throw input_error(fmt::format("invalid range [{}, {}]: longer than {} code periods",
                                   to_string(from), to_string(to), max_curve_periods));
-  const std::vector<burst_sequence> sequences = sequences_of(family);
+  const std::vector<burst_profile> sequences = sequences_of(family);
   const rational period(c.period());
 
   // W-breakpoints: W = moving - fixed (mod P).
@@ -715,7 +707,7 @@ identification_value identification_value_at(const identification_curve& curve,
 // ---- identification windows -------------------------------------------------------------
 
 std::optional<ticks> self_identification_window(const code& c) {
-  const burst_sequence s = sequence_of(c);
+  const burst_profile s = burst_profile(c);
   if (!s.has_gap()) return std::nullopt;
   ticks best = 0;
   for (std::size_t k = 0; k < s.size(); ++k)
@@ -726,19 +718,24 @@ std::optional<ticks> self_identification_window(const code& c) {
 std::optional<ticks> pairwise_identification_window(const code& i, const code& j, ticks tolerance) {
   if (tolerance < 0)
     throw input_error(fmt::format("invalid tolerance '{}': must be >= 0 ticks", tolerance));
-  return pairwise_window<ticks>(sequence_of(i), sequence_of(j), tolerance);
+  return pairwise_window<ticks>(burst_profile(i), burst_profile(j), tolerance);
+}
+
+bool identified_within(const burst_profile& i, const burst_profile& j, ticks limit) {
+  const std::optional<ticks> w = pairwise_window<ticks>(i, j, 0, limit);
+  return w && *w <= limit;
 }
 
 std::optional<rational> pairwise_identification_window(const code& i, const code& j,
                                                        const rational& tolerance) {
   check_tolerance(tolerance);
   if (denominator(tolerance) == 1 && tolerance <= rational(max_period_ticks)) {
-    auto w = pairwise_window<ticks>(sequence_of(i), sequence_of(j),
+    auto w = pairwise_window<ticks>(burst_profile(i), burst_profile(j),
                                     static_cast<ticks>(numerator(tolerance)));
     if (!w) return std::nullopt;
     return rational(*w);
   }
-  return pairwise_window<rational>(sequence_of(i), sequence_of(j), tolerance);
+  return pairwise_window<rational>(burst_profile(i), burst_profile(j), tolerance);
 }
 
 std::optional<rational> identification_window(const std::vector<code>& family, std::size_t i,

@@ -14,6 +14,18 @@
 
 namespace beams {
 
+/// The cyclic burst/gap sequence of a code: burst k starts at start[k] (absolute time in
+/// [origin, origin + P)), lasts burst[k], and is followed by gap[k]. A code without a gap
+/// has one burst and an empty `gap`. Every identification question is asked of it; build
+/// it once when asking many (a search's compatibility graph).
+struct burst_profile {
+  std::vector<ticks> burst, gap, start;
+  ticks period = 0;
+  explicit burst_profile(const code& c);
+  std::size_t size() const { return burst.size(); }
+  bool has_gap() const { return !gap.empty(); }
+};
+
 // ---- the predicate ----------------------------------------------------------------------
 
 /// What a window shows: the ON intervals clipped to it, b_1, g_1, b_2, ..., g_(n-1), b_n, in
@@ -140,6 +152,10 @@ std::optional<ticks> self_identification_window(const code& c);
 /// REQUIRES: tolerance >= 0 (input_error otherwise).
 std::optional<ticks> pairwise_identification_window(const code& i, const code& j,
                                                     ticks tolerance = 0);
+
+/// Whether W_id(i | {i, j}) <= limit (tolerance 0): the same computation, stopped as soon
+/// as the window is known to exceed the limit. On prepared profiles: no allocation.
+bool identified_within(const burst_profile& i, const burst_profile& j, ticks limit);
 
 /// The same with a rational tolerance (exact; slower).
 std::optional<rational> pairwise_identification_window(const code& i, const code& j,

@@ -54,7 +54,13 @@ int run_search(arguments raw_args) {
       "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
   add_quantity_range_option(
       options, "window-range",
-      "window widths scored (default: one period above each code's longest gap)");
+      "the operating range: window widths scored (default: one period above each code's "
+      "longest gap); every code is then identified from its start unless --no-identify");
+  add_quantity_option(options, "identify-from",
+                      "every code identified from this window width on (default: the start of "
+                      "--window-range; none without one)");
+  options.add_options()("no-identify", po::bool_switch(),
+                        "no identification constraint, even with --window-range");
   add_limit_options(options);
   add_turret_speed_options(options, "for --window-range-deg");
   po::variables_map values;
@@ -91,7 +97,9 @@ int run_search(arguments raw_args) {
   }
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
-  if (auto range = read_quantity_range(values, "window-range", read_units(values).units)) {
+  const unit_system units = read_units(values).units;
+  settings.turret = units.turret();
+  if (auto range = read_quantity_range(values, "window-range", units)) {
     if (!range->from || !range->to)
       throw input_error("invalid --window-range: expected A:B with both ends");
     settings.window = search::window_option{*range->from, *range->to};
@@ -101,6 +109,12 @@ int run_search(arguments raw_args) {
       throw input_error(fmt::format(
           "invalid --window-range: B = {} ticks is above {} ticks, the widest window supported",
           to_string(settings.window->to), widest));
+  }
+  if (values["no-identify"].as<bool>() && has_quantity(values, "identify-from"))
+    throw input_error("give --identify-from or --no-identify, not both");
+  if (!values["no-identify"].as<bool>()) {
+    settings.identify_from = read_quantity(values, "identify-from", units);
+    if (!settings.identify_from && settings.window) settings.identify_from = settings.window->from;
   }
   const search::search_result result =
       long_run(values["threads"].as<int>(),

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "beams/analysis.hpp"
+#include "beams/search/identified.hpp"
 #include "output/c_header.hpp"
 #include "output/text.hpp"
 
@@ -18,6 +19,48 @@ namespace {
 /// sigma in microseconds for a variance in ticks^2 (for reading only).
 double sigma_us(const exact_real& variance, const rational& tick_us) {
   return std::sqrt(std::max(0.0, approx(variance))) * approx(tick_us);
+}
+
+/// The physical units of scores: ticks^2 times (us per tick)^2, and times (deg per tick)^2
+/// when the turret speed is known.
+struct score_units {
+  rational us2;
+  std::optional<rational> deg2;
+};
+
+score_units units_of(const receiver_limits& limits, const std::optional<turret_speed>& turret) {
+  score_units u{limits.tick_us * limits.tick_us, std::nullopt};
+  if (turret) {
+    const rational deg = unit_system(symbol_timing{limits.tick_us}, turret).degrees_per_tick();
+    u.deg2 = deg * deg;
+  }
+  return u;
+}
+
+/// A variance in ticks^2 in the result's display unit: deg^2 with a turret, else us^2.
+double display_variance(const exact_real& v, const score_units& u) {
+  return approx(v) * approx(u.deg2 ? *u.deg2 : u.us2);
+}
+const char* display_unit(const score_units& u) {
+  return u.deg2 ? "deg^2" : "us^2";
+}
+
+/// {"ticks2": ..., "us2": ..., "deg2": ...} with floats beside (exact: "p/q" or surd).
+json physical_json(const exact_real& v, const score_units& u) {
+  json out = json::make_object();
+  out.set("ticks2", exact(v)).set("ticks2_approx", approx(v));
+  const exact_real us2 = v * exact_real(u.us2);
+  out.set("us2", exact(us2)).set("us2_approx", approx(us2));
+  if (u.deg2) {
+    const exact_real deg2 = v * exact_real(*u.deg2);
+    out.set("deg2", exact(deg2)).set("deg2_approx", approx(deg2));
+  }
+  return out;
+}
+
+/// A family's W_id in ticks, or "never" (some code is never identified against another).
+std::string w_id_text(const family& f) {
+  return f.identification_window ? std::to_string(*f.identification_window) : "never";
 }
 
 std::string readable(const rational& v) {
@@ -63,7 +106,8 @@ std::vector<std::string> code_masks(const family& f) {
   return out;
 }
 
-json family_json(const family& f, int rank, symbol_ticks durations, const rational& tick_us) {
+json family_json(const family& f, int rank, symbol_ticks durations, const rational& tick_us,
+                 const score_units& units) {
   json out = json::make_object();
   if (rank > 0) out.set("rank", rank);
   out.set("length", f.length).set("ties", json::raw_number(f.ties.str()));
@@ -71,6 +115,9 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
   out.set("worst", exact(f.worst)).set("worst_approx", approx(f.worst));
   out.set("mean", exact(f.mean)).set("mean_approx", approx(f.mean));
   out.set("worst_sigma_us_approx", sigma_us(f.worst, tick_us));
+  out.set("worst_units", physical_json(f.worst, units))
+      .set("mean_units", physical_json(exact_real(f.mean), units));
+  out.set("w_id_ticks", f.identification_window ? json(*f.identification_window) : json(nullptr));
   json codes = json::make_array(), masks = json::make_array(), per_code = json::make_array();
   for (const scored_code& c : f.codes) {
     codes.push(to_bits(c.bits, c.length));
@@ -92,14 +139,32 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
   return out;
 }
 
-std::string family_row_text(const family& f, const std::string& first) {
-  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>6}  {}\n", first, f.length, readable(f.worst),
-                     readable(f.mean), ties_text(f), join(code_bits(f), " "));
+std::string family_row_text(const family& f, const std::string& first, const score_units& u) {
+  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11.5g}  {:>11.5g}  {:>6}  {:>6}  {}\n", first,
+                     f.length, readable(f.worst), readable(f.mean), display_variance(f.worst, u),
+                     display_variance(exact_real(f.mean), u), w_id_text(f), ties_text(f),
+                     join(code_bits(f), " "));
 }
 
-std::string md_row(const family& f, const std::string& first) {
-  return fmt::format("| {}{} | {} | {} | {} | {} |\n", first, f.length, readable(f.worst),
-                     readable(f.mean), ties_text(f), join(code_bits(f), " "));
+std::string family_header_text(const std::string& first, const score_units& u) {
+  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11}  {:>11}  {:>6}  {:>6}  {}\n", first,
+                     "length", "worst sigma^2", "mean sigma^2",
+                     fmt::format("worst {}", display_unit(u)),
+                     fmt::format("mean {}", display_unit(u)), "W_id", "ties", "codes");
+}
+
+std::string md_row(const family& f, const std::string& first, const score_units& u) {
+  return fmt::format("| {}{} | {} | {} | {:.5g} | {:.5g} | {} | {} | {} |\n", first, f.length,
+                     readable(f.worst), readable(f.mean), display_variance(f.worst, u),
+                     display_variance(exact_real(f.mean), u), w_id_text(f), ties_text(f),
+                     join(code_bits(f), " "));
+}
+
+std::string md_header(const std::string& first, const score_units& u) {
+  return fmt::format(
+      "| {}length | worst sigma^2 (ticks^2) | mean sigma^2 (ticks^2) | worst ({}) | mean ({}) | "
+      "W_id (ticks) | ties | codes |\n|{}---|---|---|---|---|---|---|---|\n",
+      first, display_unit(u), display_unit(u), first.empty() ? "" : "---|");
 }
 
 }  // namespace
@@ -166,41 +231,65 @@ std::string search_command_line(const search_result& r) {
   return cmd;
 }
 
+/// "2777 ticks (277.7 us, 1 deg)": a width with its physical values, for reading.
+std::string width_text(const rational& w, const search_settings& s) {
+  const unit_system u(symbol_timing{s.limits.tick_us}, s.turret);
+  std::string out = fmt::format("{} ticks ({} us", exact(w), float_text(u.us_from_ticks(w)));
+  if (u.has_degrees()) out += fmt::format(", {} deg", float_text(u.degrees_from_ticks(w)));
+  return out + ")";
+}
+
 std::string search_text(const search_result& r) {
   const search_settings& s = r.settings;
+  const score_units units = units_of(s.limits, s.turret);
   std::string out = fmt::format(
       "search: families of {} code{}, lengths {}..{}{}{}\n", s.query.ncodes,
       s.query.ncodes == 1 ? "" : "s", r.lengths.from, r.lengths.to,
       s.query.constant_weight ? ", constant weight" : "",
       s.query.min_distance > 1 ? fmt::format(", cyclic distance >= {}", s.query.min_distance) : "");
-  out += fmt::format("symbols: 1 = {} us ({} ticks), 0 = {} us ({} ticks), tick {} us\n",
+  out += fmt::format("symbols: 1 = {} us ({} ticks), 0 = {} us ({} ticks), tick {} us{}\n",
                      decimal_text(s.limits.t1_us), r.durations.t1, decimal_text(s.limits.t0_us),
-                     r.durations.t0, decimal_text(s.limits.tick_us));
+                     r.durations.t0, decimal_text(s.limits.tick_us),
+                     s.turret ? fmt::format(", turret {} rev/s",
+                                            float_text(s.turret->revolutions_per_second()))
+                              : "");
   out +=
       fmt::format("limits: ON runs {} (bursts {} us), OFF runs {} (gaps {} us, max zero run {})\n",
                   bits_range(r.runs.min_on, r.runs.max_on), limits_range(s.limits.burst_us),
                   bits_range(r.runs.min_off, r.runs.max_off), limits_range(s.limits.gap_us),
                   max_zero_run_text(s.limits.max_zero_run));
-  out += fmt::format(
-      "scores: exact sigma^2 in ticks^2 over {}\n",
-      s.window ? fmt::format("W in [{}, {}] ticks", exact(s.window->from), exact(s.window->to))
-               : "one period of W above each code's longest gap");
+  out += fmt::format("scores: exact sigma^2 in ticks^2 over {}; {} beside\n",
+                     s.window ? fmt::format("W from {} to {}", width_text(s.window->from, s),
+                                            width_text(s.window->to, s))
+                              : "one period of W above each code's longest gap",
+                     display_unit(units));
+  out += s.identify_from
+             ? fmt::format("identification: every code identified from {} on (W_id <= it){}\n",
+                           width_text(*s.identify_from, s),
+                           s.window ? "; so on the whole range sigma^2_id = sigma^2, the variance "
+                                      "of the measurements kept"
+                                    : "")
+             : "identification: not required; W_id: each family's own, in ticks\n";
   std::vector<std::string> counts;
-  for (const length_summary& l : r.per_length)
-    counts.push_back(l.searched && l.scored < l.candidates
-                         ? fmt::format("{}:{} (scored {})", l.length, l.candidates, l.scored)
-                         : fmt::format("{}:{}{}", l.length, l.candidates, l.searched ? "" : "*"));
+  for (const length_summary& l : r.per_length) {
+    std::string text = fmt::format("{}:{}", l.length, l.candidates);
+    if (!l.searched)
+      text += "*";
+    else if (s.identify_from)
+      text += fmt::format(" ({} identified)", l.identified);
+    if (l.searched && l.scored < l.candidates) text += fmt::format(" (scored {})", l.scored);
+    counts.push_back(text);
+  }
   bool skipped = false;
   for (const length_summary& l : r.per_length) skipped = skipped || !l.searched;
   out += fmt::format(
       "candidates per length: {}{}\n", join(counts, " "),
       skipped ? fmt::format("   (* fewer than {} usable: not searched)", s.query.ncodes) : "");
   if (r.partial) out += fmt::format("PARTIAL RESULT: {}\n", r.partial_reason);
-  out += fmt::format("\n{:>4}  {:>6}  {:<26}  {:<26}  {:>6}  {}\n", "rank", "length",
-                     "worst sigma^2", "mean sigma^2", "ties", "codes");
+  out += "\n" + family_header_text(fmt::format("{:>4}  ", "rank"), units);
   int rank = 0;
   for (const family& f : r.families.ranked)
-    out += family_row_text(f, fmt::format("{:>4}  ", ++rank));
+    out += family_row_text(f, fmt::format("{:>4}  ", ++rank), units);
   out += fmt::format("ties: {}\n", tie_break_rule);
   bool seen_only = false;
   for (const family& f : r.families.ranked) seen_only = seen_only || !f.ties_exact;
@@ -209,14 +298,24 @@ std::string search_text(const search_result& r) {
     out +=
         "ties >=k: 1 shown, at least k tied (the families the search saw; --count-ties counts "
         "them exactly)\n";
-  if (s.query.pairwise())
-    out += r.partial ? "optimality: NOT proven optimal (the search stopped early)\n"
-                     : fmt::format("optimality: proven by branch and bound ({} nodes)\n",
-                                   r.families.nodes);
-  out += "\nPareto front over (worst, mean, length):\n";
-  out += fmt::format("{:>6}  {:<26}  {:<26}  {:>6}  {}\n", "length", "worst sigma^2",
-                     "mean sigma^2", "ties", "codes");
-  for (const family& f : r.families.pareto) out += family_row_text(f, "");
+  if (r.partial)
+    out += "optimality: NOT proven optimal (the search stopped early)\n";
+  else if (s.query.pairwise() || s.identify_from)
+    out += fmt::format(
+        "optimality: proven: the branch and bound over every clique of the compatibility graph "
+        "finished ({} nodes)\n",
+        r.families.nodes);
+  else
+    out += "optimality: proven: every family is ranked (exhaustive, exact)\n";
+  out += "\nPareto front over (worst, mean, W_id), length a column (ties not counted):\n";
+  if (!r.front_complete)
+    out += r.front_explored_to > 0
+               ? fmt::format("(incomplete: W_id explored down to {} ticks; the pair budget of {} "
+                             "ran out below)\n",
+                             r.front_explored_to, max_front_pairs)
+               : "(incomplete: the search stopped early)\n";
+  out += family_header_text("", units);
+  for (const family& f : r.families.pareto) out += family_row_text(f, "", units);
   return out;
 }
 
@@ -233,14 +332,18 @@ json search_json(const search_result& r) {
                     .set("searched", l.searched));
   json ranked = json::make_array(), pareto = json::make_array();
   int rank = 0;
+  const score_units units = units_of(r.settings.limits, r.settings.turret);
   for (const family& f : r.families.ranked)
-    ranked.push(family_json(f, ++rank, r.durations, r.settings.limits.tick_us));
+    ranked.push(family_json(f, ++rank, r.durations, r.settings.limits.tick_us, units));
   for (const family& f : r.families.pareto)
-    pareto.push(family_json(f, 0, r.durations, r.settings.limits.tick_us));
+    pareto.push(family_json(f, 0, r.durations, r.settings.limits.tick_us, units));
   json out = json::make_object();
   out.set("parameters", std::move(params)).set("candidates", std::move(counts));
   out.set("tie_break", tie_break_rule);
   out.set("ranked", std::move(ranked)).set("pareto", std::move(pareto));
+  out.set("pareto_axes", json::make_array().push("worst").push("mean").push("w_id"));
+  out.set("pareto_complete", r.front_complete);
+  if (!r.front_complete) out.set("pareto_w_id_explored_to", r.front_explored_to);
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", !r.partial);
@@ -255,12 +358,20 @@ std::string search_csv(const search_result& r) {
   if (r.partial) out += fmt::format("# partial: {}\n", r.partial_reason);
   out +=
       "table,rank,length,ties,worst,worst_approx,mean,mean_approx,worst_sigma_us_approx,codes,"
-      "masks\n";
+      "masks,w_id_ticks,worst_us2_approx,mean_us2_approx,worst_deg2_approx,mean_deg2_approx\n";
+  const score_units units = units_of(r.settings.limits, r.settings.turret);
+  auto scaled = [](const exact_real& v, const std::optional<rational>& unit2) {
+    return unit2 ? fmt::format("{:.9g}", approx(v) * approx(*unit2)) : std::string();
+  };
   auto row = [&](const char* table, int rank, const family& f) {
-    out += fmt::format("{},{},{},{},{},{:.17g},{},{:.17g},{:.6g},{},{}\n", table, rank, f.length,
-                       ties_text(f), exact(f.worst), approx(f.worst), exact(f.mean), approx(f.mean),
-                       sigma_us(f.worst, r.settings.limits.tick_us), join(code_bits(f), " "),
-                       join(code_masks(f), " "));
+    const exact_real mean(f.mean);
+    out += fmt::format("{},{},{},{},{},{:.17g},{},{:.17g},{:.6g},{},{},{},{},{},{},{}\n", table,
+                       rank, f.length, ties_text(f), exact(f.worst), approx(f.worst),
+                       exact(f.mean), approx(f.mean), sigma_us(f.worst, r.settings.limits.tick_us),
+                       join(code_bits(f), " "), join(code_masks(f), " "),
+                       f.identification_window ? std::to_string(*f.identification_window) : "",
+                       scaled(f.worst, units.us2), scaled(mean, units.us2),
+                       scaled(f.worst, units.deg2), scaled(mean, units.deg2));
   };
   int rank = 0;
   for (const family& f : r.families.ranked) row("ranked", ++rank, f);
@@ -278,17 +389,20 @@ std::string search_markdown(const search_result& r) {
   for (const length_summary& l : r.per_length)
     counts.push_back(fmt::format("{}: {}", l.length, l.candidates));
   out += fmt::format("\nCandidates per length: {}.\n\n## Ranked families\n\n", join(counts, ", "));
-  out +=
-      "| rank | length | worst sigma^2 (ticks^2) | mean sigma^2 (ticks^2) | ties | codes "
-      "|\n|---|---|---|---|---|---|\n";
+  const score_units units = units_of(r.settings.limits, r.settings.turret);
+  out += md_header("rank | ", units);
   int rank = 0;
-  for (const family& f : r.families.ranked) out += md_row(f, fmt::format("{} | ", ++rank));
+  for (const family& f : r.families.ranked)
+    out += md_row(f, fmt::format("{} | ", ++rank), units);
   out +=
-      fmt::format("\nTies: {}.\n\n## Pareto front over (worst, mean, length)\n\n", tie_break_rule);
-  out +=
-      "| length | worst sigma^2 (ticks^2) | mean sigma^2 (ticks^2) | ties | codes "
-      "|\n|---|---|---|---|---|\n";
-  for (const family& f : r.families.pareto) out += md_row(f, "");
+      fmt::format("\nTies: {}.\n\n## Pareto front over (worst, mean, W_id)\n\nLength is a column; "
+                  "ties on the front are not counted.{}\n\n",
+                  tie_break_rule,
+                  r.front_complete ? ""
+                                   : fmt::format(" Incomplete: W_id explored down to {} ticks.",
+                                                 r.front_explored_to));
+  out += md_header("", units);
+  for (const family& f : r.families.pareto) out += md_row(f, "", units);
   return out;
 }
 
@@ -453,6 +567,7 @@ std::string verify_text(const verify_result& r) {
 
 json verify_json(const verify_result& r) {
   const rational& tick = r.limits.tick_us;
+  const score_units units = units_of(r.limits, std::nullopt);
   json codes = json::make_array();
   for (const report_code& c : r.codes)
     codes.push(json::make_object()
@@ -471,9 +586,9 @@ json verify_json(const verify_result& r) {
       json beaten_on = json::make_array();
       if (b.on_worst) beaten_on.push("worst");
       if (b.on_mean) beaten_on.push("mean");
-      better.push(family_json(b.f, 0, r.durations, tick).set("beats_on", std::move(beaten_on)));
+      better.push(family_json(b.f, 0, r.durations, tick, units).set("beats_on", std::move(beaten_on)));
     }
-    for (const family& f : v.front) front.push(family_json(f, 0, r.durations, tick));
+    for (const family& f : v.front) front.push(family_json(f, 0, r.durations, tick, units));
     json set = json::make_object();
     set.set("name", v.name).set("description", v.description);
     set.set("lengths", json::make_array().push(v.lengths.from).push(v.lengths.to));
@@ -483,7 +598,7 @@ json verify_json(const verify_result& r) {
     set.set("optimal_worst", v.optimal_worst).set("optimal_mean", v.optimal_mean);
     set.set("optimal", v.optimal).set("unique", v.unique).set("on_front", v.on_front);
     if (v.best) {
-      set.set("best", family_json(*v.best, 1, r.durations, tick));
+      set.set("best", family_json(*v.best, 1, r.durations, tick, units));
       auto count = [](const std::optional<big_int>& n) {
         return n ? json::raw_number(n->str()) : json(nullptr);
       };

@@ -3,10 +3,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "beams/code.hpp"
 #include "beams/exact_real.hpp"
 #include "beams/rational.hpp"
 #include "beams/run_control.hpp"
@@ -18,6 +20,7 @@ namespace beams::search {
 struct scored_pool {
   int length = 0;
   std::vector<scored_code> codes;
+  std::uint64_t filtered_out = 0;  ///< candidates a search's filter left out (not scored)
 };
 
 /// What a family must satisfy. A family is `ncodes` distinct necklaces of one length (so no
@@ -63,11 +66,16 @@ struct family {
   rational mean;
   big_int ties = 1;
   bool ties_exact = true;
+  /// W_id of the family in ticks (identified.hpp), set by the search for every family it
+  /// shows; nullopt when some code is never identified against another.
+  std::optional<ticks> identification_window;
 };
 
 struct family_ranking {
   std::vector<family> ranked;  ///< the best `top` classes, by (worst, mean, length)
-  std::vector<family> pareto;  ///< non-dominated classes in (worst, mean, length), by worst
+  /// Non-dominated classes in (worst, mean, length), by worst. A search replaces it by its
+  /// front over (worst, mean, W_id) (search.hpp).
+  std::vector<family> pareto;
   bool complete = true;        ///< false when stopped early (stop flag, clique budget)
   std::string incomplete_reason;
   /// Nodes of the clique branch and bound (0 without a pairwise constraint).

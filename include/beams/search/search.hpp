@@ -1,6 +1,7 @@
 // The whole search: candidates per length, exact scores in parallel, ranked families, front.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "beams/run_control.hpp"
 #include "beams/search/family.hpp"
 #include "beams/search/scoring.hpp"
+#include "beams/units.hpp"
 
 namespace beams::search {
 
@@ -32,6 +34,13 @@ struct search_settings {
   /// weight class under constant weight) up to the report's 2 * ncodes + 2.
   std::optional<length_range> lengths;
   std::optional<window_option> window;
+  /// Identification required from this width on (ticks; DESIGN.md section 7): every code
+  /// of a family has W_id(i | F) <= identify_from. With a window range it must not exceed
+  /// the range's start, so that sigma^2_id = sigma^2 on the whole range and the scores
+  /// are those of the measurements the robot keeps. None: no identification constraint.
+  std::optional<rational> identify_from;
+  /// The turret speed, when known: outputs then give the scores in degrees^2 too.
+  std::optional<turret_speed> turret;
 };
 
 struct length_summary {
@@ -39,6 +48,7 @@ struct length_summary {
   std::uint64_t candidates = 0;  ///< exact count (Burnside)
   std::uint64_t scored = 0;      ///< candidates scored (all of them unless interrupted)
   bool searched = false;         ///< false: fewer than ncodes usable candidates
+  std::uint64_t identified = 0;  ///< of those scored, identified alone from identify_from
 };
 
 struct search_result {
@@ -47,7 +57,12 @@ struct search_result {
   run_limits runs;
   length_range lengths;
   std::vector<length_summary> per_length;
+  /// `families.pareto` is the front over (worst, mean, W_id), length a column: ties there are
+  /// not counted (">= 1"). Exact unless `front_complete` is false: then it covers W_id down
+  /// to `front_explored_to` ticks only (the pairwise budget ran out below it).
   family_ranking families;
+  bool front_complete = true;
+  ticks front_explored_to = 0;
   bool partial = false;  ///< stopped early: the families are the best among what was scored
   std::string partial_reason;
 };
@@ -56,12 +71,17 @@ struct search_result {
 /// naming how many candidates exist when no length up to 2N+2 has N of them.
 length_range default_lengths(const family_query& query, const run_limits& runs);
 
-/// Enumerates and scores the candidates of each length, parallel where work fans out.
-/// When control.stop rises, returns the pools scored so far and sets `complete` to false.
+/// Which candidates a search scores: all of them, or those `keep` admits.
+using candidate_filter = std::function<bool(std::uint64_t bits, int length)>;
+
+/// Enumerates and scores the candidates of each length (those `keep` admits, when given),
+/// parallel where work fans out. When control.stop rises, returns the pools scored so far
+/// and sets `complete` to false.
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
                                      symbol_ticks durations,
                                      const std::optional<window_option>& window,
-                                     const run_control& control, bool& complete);
+                                     const run_control& control, bool& complete,
+                                     const candidate_filter& keep = {});
 
 /// Runs a search. Throws input_error for bad settings: ncodes < 1, more codes than
 /// candidates (saying how many exist), lengths outside 1..64, too many candidates.
