@@ -11,26 +11,34 @@ namespace beams {
 
 namespace {
 
-void require_positive(const rational& value, std::string_view parameter) {
+// Every message names its parameters through param(), so the command line can say the flag
+// (--t1-us) and the library's what() says the key (t1_us); values are quoted as decimals.
+
+void require_positive(const rational& value, std::string_view key) {
   if (value <= 0)
-    throw input_error(fmt::format("invalid {} = {}: must be > 0", parameter, to_string(value)));
+    throw input_error(
+        fmt::format("invalid {} '{}': must be > 0", param(key), to_decimal(value)));
 }
 
-ticks symbol_ticks(const rational& value, std::string_view parameter) {
+ticks symbol_ticks(const rational& value, std::string_view key) {
   if (denominator(value) != 1 || value < 1 || value > max_symbol_ticks)
-    throw input_error(fmt::format("invalid {} = {} ticks: expected a whole number in 1..{}",
-                                  parameter, to_string(value), max_symbol_ticks));
+    throw input_error(fmt::format("invalid {} '{}' ticks: expected a whole number in 1..{}",
+                                  param(key), to_decimal(value), max_symbol_ticks));
   return static_cast<ticks>(numerator(value));
 }
 
-ticks whole_symbol(const rational& us, const rational& tick_us, std::string_view parameter) {
-  require_positive(us, parameter);
+ticks whole_symbol(const rational& us, const rational& tick_us, std::string_view key) {
+  require_positive(us, key);
   const rational n = us / tick_us;
   if (denominator(n) != 1)
-    throw input_error(
-        fmt::format("invalid {} = {} us: not a whole number of ticks of tick_us = {} us ({} ticks)",
-                    parameter, to_string(us), to_string(tick_us), to_string(n)));
-  return symbol_ticks(n, parameter);
+    throw input_error(fmt::format(
+        "invalid {} '{}' us: not a whole number of ticks of {} = {} us ({} ticks)", param(key),
+        to_decimal(us), param("tick_us"), to_decimal(tick_us), to_string(n)));
+  if (n > max_symbol_ticks)
+    throw input_error(fmt::format("invalid {} '{}' us: {} ticks of {} = {} us, at most {}",
+                                  param(key), to_decimal(us), to_string(n), param("tick_us"),
+                                  to_decimal(tick_us), max_symbol_ticks));
+  return static_cast<ticks>(numerator(n));
 }
 
 }  // namespace
@@ -92,8 +100,8 @@ rational unit_system::ticks_from_us(const rational& us) const {
 rational unit_system::degrees_per_tick(std::string_view quantity) const {
   if (!turret_)
     throw input_error(fmt::format(
-        "{} in degrees needs a turret speed (turret_rps, turret_period_us or turret_period)",
-        quantity));
+        "{} in degrees needs a turret speed ({}, {} or {})", quantity, param("turret_rps"),
+        param("turret_period_us"), param("turret_period")));
   return 360 * timing_.tick_us / turret_->period_us;
 }
 
@@ -113,9 +121,9 @@ ticks unit_system::whole_turret_period_ticks() const {
   const rational t = turret_period_ticks();
   if (denominator(t) != 1 || t > rational(std::numeric_limits<ticks>::max() / 2))
     throw input_error(fmt::format(
-        "invalid {} '{}' ticks ({} us with tick_us = {} us): the turret lattice needs a whole "
+        "invalid {} '{}' ticks ({} us with {} = {} us): the turret lattice needs a whole "
         "number of ticks",
-        param("turret_period"), to_decimal(t), to_decimal(turret_->period_us),
+        param("turret_period"), to_decimal(t), to_decimal(turret_->period_us), param("tick_us"),
         to_decimal(timing_.tick_us)));
   return static_cast<ticks>(numerator(t));
 }

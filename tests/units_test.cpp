@@ -29,6 +29,15 @@ std::string error_of(auto&& f) {
   return "(nothing thrown)";
 }
 
+std::vector<std::string> parameters_of(auto&& f) {
+  try {
+    f();
+  } catch (const input_error& e) {
+    return e.parameters();
+  }
+  return {"(nothing thrown)"};
+}
+
 json run_json(std::vector<std::string> args) {
   args.push_back("--format");
   args.push_back("json");
@@ -58,22 +67,32 @@ TEST_SUITE("units") {
     CHECK(timing_in_ticks(250, 350, q("0.1")) == u);
   }
 
-  TEST_CASE("timing errors name the parameter, never a command-line flag") {
-    const std::string not_whole = error_of([] { timing_in_us(q("30.85"), q("30.8"), q("0.1")); });
-    CHECK(not_whole.find("t1_us") != std::string::npos);
-    CHECK(not_whole.find("not a whole number of ticks") != std::string::npos);
-    CHECK(not_whole.find("--") == std::string::npos);
-    CHECK(error_of([] { timing_in_us(q("30.8"), q("0"), q("0.1")); }).find("t0_us") !=
-          std::string::npos);
-    CHECK(error_of([] { timing_in_ticks(0, 1, q("0.1")); }).find("t1") != std::string::npos);
-    CHECK(error_of([] { timing_in_ticks(1, 1, q("0")); }).find("tick_us") != std::string::npos);
-    CHECK(error_of([] { turret_from_rps(q("0")); }).find("turret_rps") != std::string::npos);
-    CHECK(error_of([] { turret_from_period_us(q("-1")); }).find("turret_period_us") !=
-          std::string::npos);
+  TEST_CASE("unit errors name their parameters through param(), never a command-line flag") {
+    using keys = std::vector<std::string>;
+    const auto not_whole = [] { timing_in_us(q("30.85"), q("30.8"), q("0.1")); };
+    CHECK(parameters_of(not_whole) == keys{"t1_us", "tick_us"});
+    const std::string message = error_of(not_whole);
+    CHECK(message.rfind("invalid t1_us '30.85' us: not a whole number of ticks", 0) == 0);
+    CHECK(message.find("--") == std::string::npos);
+    CHECK(parameters_of([] { timing_in_us(q("30.8"), q("0"), q("0.1")); }) == keys{"t0_us"});
+    CHECK(parameters_of([] { timing_in_us(q("30.8"), q("30.8"), q("0")); }) == keys{"tick_us"});
+    // 200000 us of 0.1 us ticks is 2000000 ticks, above max_symbol_ticks.
+    CHECK(parameters_of([] { timing_in_us(q("200000"), q("30.8"), q("0.1")); }) ==
+          keys{"t1_us", "tick_us"});
+    CHECK(parameters_of([] { timing_in_ticks(0, 1, q("0.1")); }) == keys{"t1"});
+    CHECK(parameters_of([] { timing_in_ticks(1, max_symbol_ticks + 1, q("0.1")); }) ==
+          keys{"t0"});
+    CHECK(parameters_of([] { timing_in_ticks(1, 1, q("0")); }) == keys{"tick_us"});
+    CHECK(parameters_of([] { turret_from_rps(q("0")); }) == keys{"turret_rps"});
+    CHECK(error_of([] { turret_from_rps(q("-0.5")); }).find("'-0.5'") != std::string::npos);
+    CHECK(parameters_of([] { turret_from_period_us(q("-1")); }) == keys{"turret_period_us"});
+    CHECK(parameters_of([] { turret_from_period_ticks(q("0"), q("0.1")); }) ==
+          keys{"turret_period"});
+    CHECK(parameters_of([] { turret_from_period_ticks(q("9"), q("0")); }) == keys{"tick_us"});
     const unit_system no_turret;
-    CHECK(error_of([&] {
-            no_turret.ticks_from_degrees(q("1"), "W");
-          }).find("W in degrees needs a turret speed") != std::string::npos);
+    const auto no_speed = [&] { no_turret.ticks_from_degrees(q("1"), "W"); };
+    CHECK(error_of(no_speed).rfind("W in degrees needs a turret speed", 0) == 0);
+    CHECK(parameters_of(no_speed) == keys{"turret_rps", "turret_period_us", "turret_period"});
   }
 
   TEST_CASE("degrees per tick is 360 tick_us / revolution time, whichever way the speed is given") {
@@ -92,9 +111,9 @@ TEST_SUITE("units") {
     // One revolution is 360 degrees; a 308-tick bit is 308 * 36 * 3 / 250000 deg.
     CHECK(twelve.degrees_from_ticks(twelve.turret_period_ticks()) == 360);
     CHECK(twelve.degrees_from_ticks(308) == rational(308 * 36 * 3, 250000));
-    // Not whole ticks: the turret lattice refuses it, naming the parameter.
-    CHECK(error_of([&] { twelve.whole_turret_period_ticks(); }).find("turret_period") !=
-          std::string::npos);
+    // Not whole ticks: the turret lattice refuses it, naming the parameters.
+    CHECK(parameters_of([&] { twelve.whole_turret_period_ticks(); }) ==
+          std::vector<std::string>{"turret_period", "tick_us"});
   }
 
   TEST_CASE("ticks, us and degrees convert both ways exactly") {
@@ -191,7 +210,7 @@ TEST_SUITE("units") {
              {{"--window", "3", "--window-us", "3"}, "--window-us"},
              {{"--window-deg", "1"}, "turret speed"},
              {{"--window", "3", "--t1", "308", "--t1-us", "30.8"}, "not both"},
-             {{"--window", "3", "--t1-us", "30.85"}, "t1_us"},
+             {{"--window", "3", "--t1-us", "30.85"}, "--t1-us '30.85'"},
              {{"--window", "3", "--tick-us", "0"}, "--tick-us '0'"},
              {{"--window", "3", "--turret-rps", "12", "--turret-period", "9"}, "one turret speed"},
              {{"--window", "3", "--turret-rps", "-1"}, "--turret-rps '-1'"},
@@ -206,6 +225,46 @@ TEST_SUITE("units") {
       CHECK(r.err.find(b.names) != std::string::npos);
       CHECK(r.err.find('\n') == r.err.size() - 1);
     }
+  }
+
+  TEST_CASE("the command line names each unit parameter by its flag, with no prefix") {
+    struct bad {
+      std::vector<std::string> args;
+      std::string message_start;  ///< the message after "beams-design: error: "
+      std::string also;           ///< another flag the message names ("" for none)
+    };
+    for (const bad& b : std::vector<bad>{
+             {{"--t1-us", "30.85"}, "invalid --t1-us '30.85' us: not a whole number", "--tick-us"},
+             {{"--t0-us", "0"}, "invalid --t0-us '0': must be > 0", ""},
+             {{"--tick-us", "0.3"}, "invalid --t1-us '30.8' us: not a whole number", "--tick-us"},
+             {{"--t1-us", "200000"}, "invalid --t1-us '200000' us", "--tick-us"},
+             {{"--turret-rps", "0"}, "invalid --turret-rps '0': must be > 0", ""},
+             {{"--turret-period-us", "-9"}, "invalid --turret-period-us '-9': must be > 0", ""},
+             {{"--turret-period", "0"}, "invalid --turret-period '0': must be > 0", ""},
+             {{"--window-deg", "1"},
+              "--window-deg '1' in degrees needs a turret speed (--turret-rps, --turret-period-us "
+              "or --turret-period)",
+              ""},
+         }) {
+      std::vector<std::string> args{"analyze", "--code", "paper:1"};
+      if (b.message_start.find("--window-deg") == std::string::npos)
+        args.insert(args.end(), {"--window", "3"});
+      args.insert(args.end(), b.args.begin(), b.args.end());
+      const beams::testing::cli_outcome r = beams::testing::run_cli(args);
+      CAPTURE(r.err);
+      CHECK(r.status == 2);
+      CHECK(r.err.rfind("beams-design: error: " + b.message_start, 0) == 0);
+      if (!b.also.empty()) CHECK(r.err.find(b.also) != std::string::npos);
+      for (const char* key : {"t1_us", "t0_us", "tick_us", "turret_rps", "turret_period"})
+        CHECK(r.err.find(key) == std::string::npos);
+      CHECK(r.err.find('\n') == r.err.size() - 1);
+    }
+    // The lattice needs a whole turret period: 12 rev/s is 2500000/3 ticks of 0.1 us.
+    const beams::testing::cli_outcome r = beams::testing::run_cli(
+        {"simulate", "--code", "paper:1", "--turret-rps", "12", "--window", "3"});
+    CHECK(r.status == 2);
+    CHECK(r.err.rfind("beams-design: error: invalid --turret-period '2500000/3' ticks", 0) == 0);
+    CHECK(r.err.find("with --tick-us = 0.1 us") != std::string::npos);
   }
 
   TEST_CASE("every subcommand's --help states its units") {

@@ -24,12 +24,14 @@ struct symbol_timing {
   friend bool operator==(const symbol_timing&, const symbol_timing&) = default;
 };
 
-/// Timing from symbol durations in ticks. Throws input_error naming `tick_us`, `t1` or `t0`
-/// when tick_us <= 0 or a duration is outside 1..max_symbol_ticks.
+/// Timing from symbol durations in ticks. Throws input_error naming param("tick_us"),
+/// param("t1") or param("t0") when tick_us <= 0 or a duration is outside 1..max_symbol_ticks.
+/// (Every error of this header names its parameters through param(), see beams/error.hpp:
+/// what() spells the key, a front end its own name for it.)
 symbol_timing timing_in_ticks(ticks t1, ticks t0, const rational& tick_us = beams_tick_us);
 /// Timing from symbol durations in microseconds, exactly: t1_us / tick_us must be a whole
-/// number of ticks (30.8 us with 0.1 us ticks is 308). Throws input_error naming `t1_us`,
-/// `t0_us` or `tick_us` otherwise.
+/// number of ticks (30.8 us with 0.1 us ticks is 308). Throws input_error naming
+/// param("t1_us"), param("t0_us") and/or param("tick_us") otherwise.
 symbol_timing timing_in_us(const rational& t1_us, const rational& t0_us,
                            const rational& tick_us = beams_tick_us);
 
@@ -41,11 +43,13 @@ struct turret_speed {
   rational revolutions_per_second() const { return rational(1000000) / period_us; }
   friend bool operator==(const turret_speed&, const turret_speed&) = default;
 };
-/// From revolutions per second (`turret_rps` > 0, else input_error naming it).
+/// From revolutions per second (> 0, else input_error naming param("turret_rps")).
 turret_speed turret_from_rps(const rational& rps);
-/// From the revolution time in microseconds (`turret_period_us` > 0, else input_error).
+/// From the revolution time in microseconds (> 0, else input_error naming
+/// param("turret_period_us")).
 turret_speed turret_from_period_us(const rational& period_us);
-/// From the revolution time in ticks of `tick_us` (`turret_period` > 0, else input_error).
+/// From the revolution time in ticks of `tick_us` (both > 0, else input_error naming
+/// param("turret_period") or param("tick_us")).
 turret_speed turret_from_period_ticks(const rational& period_ticks, const rational& tick_us);
 
 /// The three units a window, a time or an angle can be given in.
@@ -70,8 +74,10 @@ class unit_system {
   rational us_from_ticks(const rational& duration) const;
   /// us / tick_us; exact (not necessarily a whole number of ticks).
   rational ticks_from_us(const rational& us) const;
-  /// 360 * tick_us / turret period in us; exact. Throws input_error (naming `quantity`)
-  /// when no turret speed is known: degrees need one.
+  /// 360 * tick_us / turret period in us; exact. Throws input_error when no turret speed is
+  /// known (degrees need one): the message starts with `quantity`, the caller's text for what
+  /// was asked in degrees, and names param("turret_rps"), param("turret_period_us") and
+  /// param("turret_period") as the ways to give the speed.
   rational degrees_per_tick(std::string_view quantity = "an angle") const;
   rational degrees_from_ticks(const rational& duration) const;
   rational ticks_from_degrees(const rational& degrees,
@@ -79,7 +85,7 @@ class unit_system {
   /// The turret revolution in ticks, exact (REQUIRES: has_degrees(), else input_error).
   rational turret_period_ticks() const;
   /// The same as a whole number of ticks, which the turret lattice needs; input_error
-  /// naming `turret_period` when it is not one or does not fit.
+  /// naming param("turret_period") and param("tick_us") when it is not one or does not fit.
   ticks whole_turret_period_ticks() const;
 
   /// `value` in unit `u` converted to ticks (exact); `quantity` names it in errors.

@@ -19,16 +19,9 @@ std::optional<rational> rational_flag(const po::variables_map& values, const std
   return parse_rational(values[name].as<std::string>(), "--" + name);
 }
 
-/// Re-raises a library unit error with the flag that carried the value.
-template <class F>
-auto naming(const std::string& flag, F&& f) {
-  try {
-    return f();
-  } catch (const overflow_error&) {
-    throw;
-  } catch (const input_error& e) {
-    throw input_error(fmt::format("{}: {}", flag, e.what()));
-  }
+/// "--window-deg '3'": how a quantity's errors (degrees without a turret speed) name it.
+std::string quoted_flag(const std::string& flag, const std::string& text) {
+  return fmt::format("--{} '{}'", flag, text);
 }
 
 /// The flags of one quantity that were given, in the order ticks, us, deg.
@@ -95,13 +88,11 @@ unit_choice read_units(const po::variables_map& values) {
     const ticks one =
         t1 ? checked_symbol_ticks(*t1, "--t1") : static_cast<ticks>(numerator(default_t1));
     const ticks zero = t0 ? checked_symbol_ticks(*t0, "--t0") : one;
-    timing = naming("--tick-us", [&] { return timing_in_ticks(one, zero, tick_us); });
+    timing = timing_in_ticks(one, zero, tick_us);
   } else {
     const rational t1_us = rational_flag(values, "t1-us").value_or(beams_symbol_us);
     const rational t0_us = rational_flag(values, "t0-us").value_or(t1_us);
-    timing = naming(
-        values.count("t1-us") || values.count("t0-us") ? "--t1-us/--t0-us/--tick-us" : "--tick-us",
-        [&] { return timing_in_us(t1_us, t0_us, tick_us); });
+    timing = timing_in_us(t1_us, t0_us, tick_us);
   }
   std::optional<turret_speed> turret;
   std::vector<std::string> speeds;
@@ -113,14 +104,12 @@ unit_choice read_units(const po::variables_map& values) {
   if (!speeds.empty()) {
     const std::string& name = speeds.front();
     const rational value = *rational_flag(values, name);
-    if (value <= 0)
-      throw input_error(
-          fmt::format("invalid --{} '{}': must be > 0", name, values[name].as<std::string>()));
-    turret = naming("--" + name, [&] {
-      if (name == "turret-rps") return turret_from_rps(value);
-      if (name == "turret-period-us") return turret_from_period_us(value);
-      return turret_from_period_ticks(value, tick_us);
-    });
+    if (name == "turret-rps")
+      turret = turret_from_rps(value);
+    else if (name == "turret-period-us")
+      turret = turret_from_period_us(value);
+    else
+      turret = turret_from_period_ticks(value, tick_us);
     choice.turret_given = true;
   }
   choice.units = unit_system(timing, turret);
@@ -147,8 +136,8 @@ std::optional<rational> read_quantity(const po::variables_map& values, const std
   const auto forms = quantity_forms(values, name);
   if (forms.empty()) return std::nullopt;
   const auto& [flag, u] = forms.front();
-  const rational value = parse_rational(values[flag].as<std::string>(), "--" + flag);
-  return naming("--" + flag, [&] { return units.to_ticks(value, u, "a window"); });
+  const std::string& text = values[flag].as<std::string>();
+  return units.to_ticks(parse_rational(text, "--" + flag), u, quoted_flag(flag, text));
 }
 
 void add_quantity_range_option(po::options_description& options, const std::string& name,
@@ -173,8 +162,7 @@ std::optional<quantity_range> read_quantity_range(const po::variables_map& value
         fmt::format("invalid --{} '{}': expected A:B in {}", flag, text, unit_name(u)));
   auto end = [&](const std::string& part) -> std::optional<rational> {
     if (part.empty()) return std::nullopt;
-    const rational value = parse_rational(part, "--" + flag);
-    return naming("--" + flag, [&] { return units.to_ticks(value, u, "a window"); });
+    return units.to_ticks(parse_rational(part, "--" + flag), u, quoted_flag(flag, text));
   };
   quantity_range range{end(text.substr(0, colon)), end(text.substr(colon + 1))};
   if (range.from && range.to && *range.from > *range.to)
