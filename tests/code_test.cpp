@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "beams/error.hpp"
+#include "input_errors.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_codes.hpp"
 
@@ -16,14 +17,7 @@ namespace {
 using beams::code;
 using beams::run;
 
-std::string error_of(auto&& make) {
-  try {
-    make();
-  } catch (const beams::input_error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using beams::testing::error_of;
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

@@ -17,6 +17,7 @@
 #include "beams/curve.hpp"
 #include "beams/error.hpp"
 #include "cli_runner.hpp"
+#include "input_errors.hpp"
 #include "output/family_output.hpp"
 
 using namespace beams;
@@ -25,14 +26,7 @@ namespace {
 
 using beams::testing::run_cli;
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const input_error& e) {
-    return e.what();
-  }
-  return "(nothing thrown)";
-}
+using beams::testing::error_of;
 
 /// A fresh scratch directory under /tmp, removed at the end of the test.
 struct scratch {

@@ -20,6 +20,7 @@
 #include "beams/error.hpp"
 #include "beams/json.hpp"
 #include "cli_runner.hpp"
+#include "input_errors.hpp"
 
 namespace {
 
@@ -125,14 +126,7 @@ beams::big_int random_big(std::mt19937_64& rng, unsigned bits) {
 using outcome = beams::testing::cli_outcome;
 using beams::testing::run_cli;
 
-std::string thrown_message(auto&& f) {
-  try {
-    f();
-  } catch (const beams::input_error& e) {
-    return e.what();
-  }
-  return "(nothing thrown)";
-}
+using beams::testing::error_of;
 
 }  // namespace
 
@@ -467,50 +461,50 @@ TEST_SUITE("simulation") {
 
   TEST_CASE("bad simulation input is refused and names the input") {
     const code c = code::paper(1, 5, 308, 308);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{0, 0, {}}, rational(400));
           }).find("invalid turret_period '0'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{-5, 0, {}}, rational(400));
           }).find("invalid turret_period '-5'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, 0}, rational(400));
           }).find("invalid turns '0'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, beams::max_turns + 1},
                                     rational(400));
           }).find("turns") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 3696, {}}, rational(400));
           }).find("invalid offset '3696'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, -1, {}}, rational(400));
           }).find("invalid offset '-1'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, {}}, rational(-1, 2));
           }).find("window '-1/2'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, {}},
                                     beams::window_sweep{rational(1), rational(5), rational(0)});
           }).find("invalid step '0'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(c, beams::turret_lattice{998400, 0, {}},
                                     beams::window_sweep{rational(-1), rational(5), rational(1)});
           }).find("invalid from '-1'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(
                 c, beams::turret_lattice{998400, 0, {}},
                 beams::window_sweep{rational(0), rational(1'000'000), rational(1, 10)});
           }).find("invalid step '1/10'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_lattice(
                 c, beams::turret_lattice{998401, 0, {}},
                 beams::window_sweep{rational(0), rational(999'999), rational(1)});
           }).find("too much work: 3696 distinct phases x 1000000 windows") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_random(c, beams::random_phases{0, 1}, rational(400));
           }).find("invalid random '0'") != std::string::npos);
-    CHECK(thrown_message([&] {
+    CHECK(error_of([&] {
             beams::simulate_random(c, beams::random_phases{beams::max_random_samples + 1, 1},
                                    rational(400));
           }).find("invalid random '100000001'") != std::string::npos);

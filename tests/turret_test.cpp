@@ -18,6 +18,7 @@
 #include "beams/json.hpp"
 #include "beams/simulation.hpp"
 #include "cli_runner.hpp"
+#include "input_errors.hpp"
 
 namespace {
 
@@ -224,32 +225,25 @@ TEST_SUITE("turret") {
   }
 
   TEST_CASE("bad turret input is refused and names the input; the command exits 2") {
-    auto message = [](auto&& f) -> std::string {
-      try {
-        f();
-      } catch (const beams::input_error& e) {
-        return e.what();
-      }
-      return "(nothing thrown)";
-    };
+    using beams::testing::error_of;
     beams::turret_options o;
     o.codes = paper_codes(308);
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("turret periods") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("turret periods") !=
           std::string::npos);
     o.turret_periods = {0};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("turret period '0'") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("turret period '0'") !=
           std::string::npos);
     o.turret_periods = {998400};
     o.windows = beams::window_sweep{rational(10), rational(20), rational(0)};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid step '0'") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("invalid step '0'") !=
           std::string::npos);
     o.windows = beams::window_sweep{rational(-3), rational(20), rational(1)};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid from '-3'") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("invalid from '-3'") !=
           std::string::npos);
     o.windows.reset();
     o.codes.clear();
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid codes: no code given") != std::string::npos);
-    CHECK(message([&] {
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("invalid codes: no code given") != std::string::npos);
+    CHECK(error_of([&] {
             beams::worst_lattice_excess(code::paper(1, 5, 308, 308), 5, {rational(400)});
           }).find("g = 5") != std::string::npos);
 

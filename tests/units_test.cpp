@@ -11,6 +11,7 @@
 #include "beams/error.hpp"
 #include "beams/json.hpp"
 #include "cli_runner.hpp"
+#include "input_errors.hpp"
 
 using namespace beams;
 
@@ -20,23 +21,8 @@ rational q(const char* text) {
   return parse_rational(text, "test value");
 }
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const input_error& e) {
-    return e.what();
-  }
-  return "(nothing thrown)";
-}
-
-std::vector<std::string> parameters_of(auto&& f) {
-  try {
-    f();
-  } catch (const input_error& e) {
-    return e.parameters();
-  }
-  return {"(nothing thrown)"};
-}
+using beams::testing::error_of;
+using beams::testing::parameters_of;
 
 json run_json(std::vector<std::string> args) {
   args.push_back("--format");
