@@ -567,4 +567,52 @@ TEST_SUITE("simulation") {
       CHECK(r.err.find(message) != std::string::npos);
     }
   }
+
+  TEST_CASE("simulate gives us and degrees beside ticks: ticks * tick_us, ticks * 360 / T") {
+    // 0.2 us ticks: the BeAMS 30.8 us bits are 154 ticks; the turret turns in T = 499200 ticks.
+    const rational tick(1, 5), turret(499200);
+    auto q = [](const beams::json& v) { return beams::parse_rational(v.as_string(), "json"); };
+    outcome o = run_cli({"simulate", "--code", "paper:2", "--tick-us", "0.2", "--turret-period",
+                         "499200", "--window", "168", "--format", "json"});
+    REQUIRE(o.status == 0);
+    beams::json j = beams::json::parse(o.out);
+    CHECK(q(j.at("units").at("tick_us")) == tick);
+    CHECK(j.at("units").at("t1_ticks").number_text() == "154");
+    const rational period = beams::parse_rational(j.at("period").number_text(), "json");
+    CHECK(q(j.at("period_units").at("us")) == period * tick);
+    const rational window = q(j.at("window"));
+    CHECK(window == 168);
+    CHECK(q(j.at("window_units").at("us")) == window * tick);
+    CHECK(q(j.at("window_units").at("deg")) == window * 360 / turret);
+    CHECK(q(j.at("turret_period_units").at("us")) == turret * tick);
+    CHECK(q(j.at("turret_period_units").at("deg")) == 360);
+    const rational variance = q(j.at("variance")), stationary = q(j.at("stationary"));
+    CHECK(q(j.at("variance_units").at("us2")) == variance * tick * tick);
+    CHECK(q(j.at("variance_units").at("deg2")) ==
+          variance * (rational(360) / turret) * (rational(360) / turret));
+    CHECK(j.at("variance_units").at("sigma_us_approx").as_double() ==
+          doctest::Approx(std::sqrt(beams::to_double(variance)) * 0.2));
+    CHECK(q(j.at("stationary_units").at("us2")) == stationary * tick * tick);
+
+    o = run_cli({"simulate", "--code", "paper:2", "--tick-us", "0.2", "--turret-period", "499200",
+                 "--window", "168"});
+    REQUIRE(o.status == 0);
+    CHECK(o.out.find("W = 168 ticks = " + beams::to_decimal(168 * tick) + " us = ") !=
+          std::string::npos);
+    CHECK(o.out.find("T = 499200 ticks = " + beams::to_decimal(turret * tick) + " us = 360 deg") !=
+          std::string::npos);
+    CHECK(o.out.find("units       1 tick = 0.2 us") != std::string::npos);
+
+    // A Monte Carlo sweep has no turret speed: us beside every window, no degrees.
+    o = run_cli({"simulate", "--code", "paper:2", "--tick-us", "0.2", "--random", "200", "--from",
+                 "100", "--to", "110", "--step", "5/2", "--format", "json"});
+    REQUIRE(o.status == 0);
+    j = beams::json::parse(o.out);
+    REQUIRE(j.at("windows").size() == 5);
+    for (const beams::json& row : j.at("windows").items()) {
+      CHECK(q(row.at("window_units").at("us")) == q(row.at("window")) * tick);
+      CHECK_FALSE(row.at("window_units").contains("deg"));
+    }
+    CHECK(j.at("units").at("turret_period_us").is_null());
+  }
 }

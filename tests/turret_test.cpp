@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -289,5 +290,44 @@ TEST_SUITE("turret") {
     outcome t = run_cli({"turret", "--code", "paper:2,paper:4", "--periods", "998400"});
     REQUIRE(t.status == 0);
     CHECK(t.out.find("2 code x class computations") != std::string::npos);
+  }
+
+  TEST_CASE("turret gives us (and degrees with a nominal speed) beside its periods in ticks") {
+    const rational tick(1, 5);
+    auto q = [](const beams::json& v) { return beams::parse_rational(v.as_string(), "json"); };
+    const std::vector<std::string> args{"turret", "--code",  "paper:1",  "--tick-us", "0.2",
+                                        "--periods", "499200", "499201", "--turret-rps", "20"};
+    std::vector<std::string> json_args = args;
+    json_args.insert(json_args.end(), {"--format", "json"});
+    outcome o = run_cli(json_args);
+    REQUIRE(o.status == 0);
+    const beams::json j = beams::json::parse(o.out);
+    CHECK(q(j.at("units").at("tick_us")) == tick);
+    const beams::json& c = j.at("codes").at(0);
+    CHECK(q(c.at("period_units").at("us")) ==
+          beams::parse_rational(c.at("period").number_text(), "json") * tick);
+    // 20 rev/s: a revolution is 50000 us = 250000 ticks of 0.2 us.
+    CHECK(q(j.at("units").at("turret_period_ticks")) == rational(50000) / tick);
+    REQUIRE(j.at("top").size() == 2);
+    for (const beams::json& p : j.at("top").items()) {
+      const rational t = beams::parse_rational(p.at("turret_period").number_text(), "json");
+      CHECK(q(p.at("turret_period_units").at("us")) == t * tick);
+      CHECK(q(p.at("turret_period_units").at("deg")) == t * tick * 360 / 50000);
+    }
+    o = run_cli(args);
+    REQUIRE(o.status == 0);
+    CHECK(o.out.find("units      1 tick = 0.2 us") != std::string::npos);
+    // The ranking's rows: rank, T in ticks, T in us, excess, gcd, code, pass.
+    int rows = 0;
+    std::istringstream lines(o.out.substr(o.out.find("T ticks")));
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream cells(line);
+      std::string rank, t, us;
+      if (!(cells >> rank >> t >> us) || t == "ticks") continue;
+      CAPTURE(line);
+      CHECK(us == beams::to_decimal(beams::parse_rational(t, "T") * tick));
+      ++rows;
+    }
+    CHECK(rows == 2);
   }
 }

@@ -7,6 +7,7 @@
 #include "beams/error.hpp"
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::cli {
 
@@ -31,8 +32,8 @@ json analysis_json(const code& c, const window_analysis& a, const unit_system& u
   json out = json::make_object();
   out.set("code", c.label()).set("bits", c.bits()).set("period", c.period());
   out.set("window", exact_json(a.window)).set("window_approx", to_double(a.window));
-  out.set("window_units", quantity_json(a.window, u))
-      .set("period_units", quantity_json(c.period(), u));
+  out.set("window_units", output::quantity_json(a.window, u))
+      .set("period_units", output::quantity_json(c.period(), u));
   out.set("p_detect", exact_json(a.p_detect));
   out.set("bound", exact_json(a.bound)).set("bound_approx", to_double(a.bound));
   out.set("old_bound", exact_json(cauchy_schwarz_bound(c)));
@@ -52,7 +53,7 @@ json analysis_json(const code& c, const window_analysis& a, const unit_system& u
                          .set("var_leaving", exact_json(m.var_leaving))
                          .set("covariance", exact_json(m.covariance)));
   out.set("support", support_json(a));
-  json units = units_json(u);
+  json units = output::units_json(u);
   const rational us2 = u.tick_us() * u.tick_us();
   units.set("variance_us2", exact_json(m.var_error * us2))
       .set("sigma_us_approx", std::sqrt(to_double(m.var_error * us2)));
@@ -69,9 +70,9 @@ json analysis_json(const code& c, const window_analysis& a, const unit_system& u
 
 std::string analysis_text(const code& c, const window_analysis& a, const unit_system& u) {
   std::string out = fmt::format("code      {}  (period {}, longest gap {} ticks)\n", c.label(),
-                                quantity_text(c.period(), u), c.longest_gap());
-  out += fmt::format("units     {}\n", units_text(u));
-  out += fmt::format("window    W = {}\n", quantity_text(a.window, u));
+                                output::quantity_text(c.period(), u), c.longest_gap());
+  out += fmt::format("units     {}\n", output::units_text(u));
+  out += fmt::format("window    W = {}\n", output::quantity_text(a.window, u));
   out += fmt::format("detected  p = {}\n", exact_text(a.p_detect));
   if (!a.detected()) return out + "nothing is detected at this width: no error statistics\n";
   const error_moments& m = a.moments;

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::cli {
 
@@ -34,7 +35,7 @@ json family_codes_json(const search::family& f) {
 std::string check_json(const checked& c) {
   const search::family_check& r = c.result;
   json out = json::make_object();
-  out.set("family", c.path).set("units", units_json(c.units));
+  out.set("family", c.path).set("units", output::units_json(c.units));
   out.set("window", c.request.window
                         ? json::make_object()
                               .set("from", exact_json(c.request.window->from))
@@ -91,7 +92,7 @@ std::string check_json(const checked& c) {
 std::string check_text(const checked& c) {
   const search::family_check& r = c.result;
   std::string out = fmt::format("family    {} ({} beacons)\n", c.path, r.beacons.size());
-  out += fmt::format("units     {}\n", units_text(c.units));
+  out += fmt::format("units     {}\n", output::units_text(c.units));
   out += fmt::format(
       "limits    ON runs {}..{} bits, OFF runs {}..{} bits\n", r.runs.min_on,
       r.runs.max_on >= search::max_length ? std::string("any") : std::to_string(r.runs.max_on),

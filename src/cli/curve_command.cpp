@@ -5,6 +5,7 @@
 #include "beams/curve.hpp"
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::cli {
 
@@ -42,10 +43,10 @@ json curve_json(const code& c, const variance_curve& curve, const unit_system& u
       .set("longest_gap", c.longest_gap())
       .set("from", exact_json(curve.from))
       .set("to", exact_json(curve.to))
-      .set("units", units_json(u))
-      .set("period_units", quantity_json(c.period(), u))
-      .set("from_units", quantity_json(curve.from, u))
-      .set("to_units", quantity_json(curve.to, u))
+      .set("units", output::units_json(u))
+      .set("period_units", output::quantity_json(c.period(), u))
+      .set("from_units", output::quantity_json(curve.from, u))
+      .set("to_units", output::quantity_json(curve.to, u))
       .set("bound", exact_json(variance_bound(c)))
       .set("formula",
            "sigma^2(W) = (n0 + n1 W + n2 W^2 + n3 W^3) / (d0 + d1 W), W in ticks, [from, to)")
@@ -74,11 +75,11 @@ std::string polynomial_text(const curve_piece& p) {
 std::string curve_text(const code& c, const variance_curve& curve, const unit_system& u) {
   std::string out =
       fmt::format("code   {}  (period {}, longest gap {} ticks, bound {} ticks^2)\n", c.label(),
-                  quantity_text(c.period(), u), c.longest_gap(), exact_text(variance_bound(c)));
-  out += fmt::format("units  {}\n", units_text(u));
+                  output::quantity_text(c.period(), u), c.longest_gap(), exact_text(variance_bound(c)));
+  out += fmt::format("units  {}\n", output::units_text(u));
   out += fmt::format("range  W in [{}, {}] ticks ([{}] .. [{}]), {} pieces\n",
-                     to_string(curve.from), to_string(curve.to), quantity_text(curve.from, u),
-                     quantity_text(curve.to, u), curve.pieces.size());
+                     to_string(curve.from), to_string(curve.to), output::quantity_text(curve.from, u),
+                     output::quantity_text(curve.to, u), curve.pieces.size());
   out += fmt::format(
       "worst  sigma^2 = {} at W = {}{}\n", exact_text(curve.worst.value),
       exact_text(curve.worst.where),

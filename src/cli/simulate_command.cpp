@@ -105,13 +105,13 @@ int run_simulate(arguments args) {
   }
   switch (format) {
     case output_format::json:
-      print(output::simulate_json(report).dump() + "\n");
+      print(output::simulate_json(report, u).dump() + "\n");
       break;
     case output_format::csv:
       print(output::simulate_csv(report));
       break;
     default:
-      print(output::simulate_text(report));
+      print(output::simulate_text(report, u));
   }
   return 0;
 }

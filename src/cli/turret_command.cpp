@@ -128,13 +128,13 @@ int run_turret(arguments args) {
       threads, [&](const run_control& control) { return rank_turret_periods(o, control); });
   switch (format) {
     case output_format::json:
-      print(output::turret_json(o, ranking, static_cast<std::size_t>(top)).dump() + "\n");
+      print(output::turret_json(o, ranking, static_cast<std::size_t>(top), u).dump() + "\n");
       break;
     case output_format::csv:
       print(output::turret_csv(o, ranking));
       break;
     default:
-      print(output::turret_text(o, ranking, static_cast<std::size_t>(top)));
+      print(output::turret_text(o, ranking, static_cast<std::size_t>(top), u));
   }
   return ranking.partial ? 1 : 0;
 }

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include "beams/error.hpp"
-#include "beams/search/candidates.hpp"
 
 namespace beams::cli {
 
@@ -168,61 +167,6 @@ std::optional<quantity_range> read_quantity_range(const po::variables_map& value
   if (range.from && range.to && *range.from > *range.to)
     throw input_error(fmt::format("contradictory --{} '{}': A is above B", flag, text));
   return range;
-}
-
-json units_json(const unit_system& units) {
-  const symbol_timing& t = units.timing();
-  json out = json::make_object()
-                 .set("tick_us", exact_json(t.tick_us))
-                 .set("t1_ticks", t.t1)
-                 .set("t0_ticks", t.t0)
-                 .set("t1_us", exact_json(t.t1_us()))
-                 .set("t0_us", exact_json(t.t0_us()));
-  if (units.has_degrees()) {
-    out.set("turret_period_us", exact_json(units.turret()->period_us))
-        .set("turret_period_ticks", exact_json(units.turret_period_ticks()))
-        .set("turret_rps", exact_json(units.turret()->revolutions_per_second()))
-        .set("degrees_per_tick", exact_json(units.degrees_per_tick()))
-        .set("degrees_per_tick_approx", to_double(units.degrees_per_tick()));
-  } else {
-    out.set("turret_period_us", nullptr);
-  }
-  return out;
-}
-
-std::string units_text(const unit_system& units) {
-  const symbol_timing& t = units.timing();
-  std::string out = fmt::format("1 tick = {} us; t1 = {} ticks = {} us, t0 = {} ticks = {} us",
-                                search::to_decimal(t.tick_us), t.t1, search::to_decimal(t.t1_us()),
-                                t.t0, search::to_decimal(t.t0_us()));
-  if (units.has_degrees())
-    out +=
-        fmt::format("; turret {} rev/s, period {} us = {} ticks, 1 tick = {} deg",
-                    exact_text(units.turret()->revolutions_per_second()),
-                    search::to_decimal(units.turret()->period_us),
-                    exact_text(units.turret_period_ticks()), exact_text(units.degrees_per_tick()));
-  else
-    out += "; no turret speed (no degrees)";
-  return out;
-}
-
-json quantity_json(const rational& ticks, const unit_system& units) {
-  json out = json::make_object()
-                 .set("ticks", exact_json(ticks))
-                 .set("us", exact_json(units.us_from_ticks(ticks)));
-  if (units.has_degrees()) {
-    const rational deg = units.degrees_from_ticks(ticks);
-    out.set("deg", exact_json(deg)).set("deg_approx", to_double(deg));
-  }
-  return out;
-}
-
-std::string quantity_text(const rational& ticks, const unit_system& units) {
-  std::string out = fmt::format("{} ticks = {} us", exact_text(ticks),
-                                search::to_decimal(units.us_from_ticks(ticks)));
-  if (units.has_degrees())
-    out += fmt::format(" = {:.6g} deg", to_double(units.degrees_from_ticks(ticks)));
-  return out;
 }
 
 }  // namespace beams::cli

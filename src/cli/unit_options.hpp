@@ -50,15 +50,4 @@ std::optional<quantity_range> read_quantity_range(const po::variables_map& value
                                                   const std::string& name,
                                                   const unit_system& units);
 
-/// The units as JSON: tick_us, t1/t0 in ticks and us, and the turret (period in us and in
-/// ticks, rev/s, degrees per tick) when known. Exact values as "p/q" strings.
-json units_json(const unit_system& units);
-/// The same as one text line ("units   1 tick = 1/10 us; t1 = 308 ticks = 30.8 us; ...").
-std::string units_text(const unit_system& units);
-/// A duration or window given in ticks, with its value in us (and degrees when known):
-/// {"ticks": "336", "us": "168/5", "deg": "..."}.
-json quantity_json(const rational& ticks, const unit_system& units);
-/// "336 ticks = 33.6 us = 0.121154 deg" (the us and deg values exact, with a float beside).
-std::string quantity_text(const rational& ticks, const unit_system& units);
-
 }  // namespace beams::cli

@@ -12,6 +12,7 @@ add_library(beams_output
   table_output.cpp
   text.cpp
   turret_output.cpp
+  units_output.cpp
 )
 add_library(beams::output ALIAS beams_output)
 target_compile_features(beams_output PUBLIC cxx_std_20)

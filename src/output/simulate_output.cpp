@@ -8,12 +8,13 @@
 #include "beams/analysis.hpp"
 #include "beams/plot.hpp"
 #include "output/text.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::output {
 
 namespace {
 
-void lattice_members(json& out, const lattice_statistics& s) {
+void lattice_members(json& out, const lattice_statistics& s, const unit_system& u) {
   out.set("turns", s.turns)
       .set("detections", s.detections)
       .set("distinct_phases", s.distinct_phases);
@@ -21,7 +22,8 @@ void lattice_members(json& out, const lattice_statistics& s) {
   out.set("bias", seen ? exact_json(s.bias) : json())
       .set("bias_approx", seen ? json(to_double(s.bias)) : json());
   out.set("variance", seen ? exact_json(s.variance) : json())
-      .set("variance_approx", seen ? json(to_double(s.variance)) : json());
+      .set("variance_approx", seen ? json(to_double(s.variance)) : json())
+      .set("variance_units", seen ? variance_units_json(s.variance, u) : json());
   out.set("mean_square", seen ? exact_json(s.mean_square) : json());
   out.set("ratio_to_bound", exact_or_null(s.ratio_to_bound))
       .set("ratio_to_bound_approx", approx_or_null(s.ratio_to_bound));
@@ -47,22 +49,27 @@ json random_json(const random_statistics& s) {
   return out;
 }
 
-void row_members(json& out, const simulation_row& r, const rational& bound) {
+void row_members(json& out, const simulation_row& r, const rational& bound,
+                 const unit_system& u) {
   out.set("window", exact_json(r.window)).set("window_approx", to_double(r.window));
+  out.set("window_units", quantity_json(r.window, u));
   out.set("stationary", exact_or_null(r.stationary))
-      .set("stationary_approx", approx_or_null(r.stationary));
+      .set("stationary_approx", approx_or_null(r.stationary))
+      .set("stationary_units", r.stationary ? variance_units_json(*r.stationary, u) : json());
   out.set("bound", exact_json(bound)).set("bound_approx", to_double(bound));
-  if (r.lattice) lattice_members(out, *r.lattice);
+  if (r.lattice) lattice_members(out, *r.lattice, u);
   if (r.random) out.set("random", random_json(*r.random));
 }
 
-json header_json(const simulation_report& q) {
+json header_json(const simulation_report& q, const unit_system& u) {
   json out = json::make_object();
   out.set("code", q.c.label()).set("bits", q.c.bits()).set("period", q.c.period());
   out.set("longest_gap", q.c.longest_gap());
+  out.set("units", units_json(u)).set("period_units", quantity_json(q.c.period(), u));
   if (q.lattice) {
     out.set("mode", q.random ? "lattice+random" : "lattice");
     out.set("turret_period", q.lattice->turret_period)
+        .set("turret_period_units", quantity_json(q.lattice->turret_period, u))
         .set("gcd", std::gcd(q.c.period(), q.lattice->turret_period));
     out.set("offset", q.lattice->offset);
     out.set("full_cycle_turns", full_cycle_turns(q.c.period(), q.lattice->turret_period));
@@ -74,23 +81,23 @@ json header_json(const simulation_report& q) {
 }
 
 json output_json(const simulation_report& q, const std::vector<simulation_row>& rows,
-                 const rational& bound) {
-  json out = header_json(q);
+                 const rational& bound, const unit_system& u) {
+  json out = header_json(q, u);
   if (!q.sweep) {
-    row_members(out, rows.front(), bound);
+    row_members(out, rows.front(), bound, u);
     return out;
   }
   json list = json::make_array();
   for (const simulation_row& r : rows) {
     json item = json::make_object();
-    row_members(item, r, bound);
+    row_members(item, r, bound, u);
     list.push(item);
   }
   out.set("bound", exact_json(bound)).set("bound_approx", to_double(bound));
   out.set("windows", list);
   if (auto w = q.worst) {
     json item = json::make_object();
-    row_members(item, rows[*w], bound);
+    row_members(item, rows[*w], bound, u);
     out.set("worst", item);
   } else {
     out.set("worst", nullptr);
@@ -140,18 +147,20 @@ std::string output_csv(const simulation_report& q, const std::vector<simulation_
   return out;
 }
 
-std::string header_text(const simulation_report& q, const rational& bound) {
+std::string header_text(const simulation_report& q, const rational& bound, const unit_system& u) {
   const code& c = q.c;
-  std::string out = fmt::format("code        {}  (period {} ticks, longest gap {})\n", c.label(),
-                                c.period(), c.longest_gap());
-  out += fmt::format("bound       sum(g^3)/(6P) = {} ticks^2\n", exact_text(bound));
+  std::string out = fmt::format("code        {}  (period {}, longest gap {} ticks)\n", c.label(),
+                                quantity_text(c.period(), u), c.longest_gap());
+  out += fmt::format("units       {}\n", units_text(u));
+  out += fmt::format("bound       sum(g^3)/(6P) = {} ticks^2   {}\n", exact_text(bound),
+                     sigma_text(bound, u));
   if (q.lattice) {
     const turret_lattice& l = *q.lattice;
     ticks g = std::gcd(c.period(), l.turret_period);
     std::int64_t cycle = full_cycle_turns(c.period(), l.turret_period);
     out += fmt::format(
-        "lattice     T = {} ticks, gcd(P, T) = {}, offset tau0 = {}, phases tau0 + k T mod P\n",
-        l.turret_period, g, l.offset);
+        "lattice     T = {}, gcd(P, T) = {}, offset tau0 = {}, phases tau0 + k T mod P\n",
+        quantity_text(l.turret_period, u), g, l.offset);
     if (l.turns)
       out += fmt::format("turns       {} (a full cycle is P/gcd(P, T) = {}, eq. 116)\n", *l.turns,
                          cycle);
@@ -169,12 +178,12 @@ std::string header_text(const simulation_report& q, const rational& bound) {
 }
 
 std::string single_text(const simulation_report& q, const simulation_row& r,
-                        const rational& bound) {
-  std::string out = header_text(q, bound);
-  out += fmt::format("window      W = {} ticks\n", exact_text(r.window));
+                        const rational& bound, const unit_system& u) {
+  std::string out = header_text(q, bound, u);
+  out += fmt::format("window      W = {}\n", quantity_text(r.window, u));
   if (r.stationary)
-    out += fmt::format("stationary  sigma^2 = {} ticks^2 (exact, uniform phases)\n",
-                       exact_text(*r.stationary));
+    out += fmt::format("stationary  sigma^2 = {} ticks^2 (exact, uniform phases)   {}\n",
+                       exact_text(*r.stationary), sigma_text(*r.stationary, u));
   else
     out += "stationary  nothing is detected at this width\n";
   if (r.lattice) {
@@ -183,7 +192,8 @@ std::string single_text(const simulation_report& q, const simulation_row& r,
                        s.turns, s.distinct_phases);
     if (s.detections > 0) {
       out += fmt::format("  bias      E[e] = {} ticks\n", exact_text(s.bias));
-      out += fmt::format("  variance  sigma^2 = {} ticks^2\n", exact_text(s.variance));
+      out += fmt::format("  variance  sigma^2 = {} ticks^2   {}\n", exact_text(s.variance),
+                         sigma_text(s.variance, u));
       if (s.ratio_to_bound)
         out += fmt::format("  vs bound  ratio {} ({} of the bound)\n",
                            exact_text(*s.ratio_to_bound), percent_of(s.ratio_to_bound));
@@ -210,12 +220,12 @@ std::string single_text(const simulation_report& q, const simulation_row& r,
 }
 
 std::string sweep_text(const simulation_report& q, const std::vector<simulation_row>& rows,
-                       const rational& bound) {
-  std::string out = header_text(q, bound);
+                       const rational& bound, const unit_system& u) {
+  std::string out = header_text(q, bound, u);
   out += fmt::format(
-      "windows     W = {} .. {}, {} values (floats for reading; --format json|csv for exact "
-      "values)\n",
-      to_string(rows.front().window), to_string(rows.back().window), rows.size());
+      "windows     W = {} .. {}, {} values, W and sigma^2 in ticks (floats for reading; --format "
+      "json|csv for exact values)\n",
+      quantity_text(rows.front().window, u), quantity_text(rows.back().window, u), rows.size());
   out += fmt::format("\n{:>12} {:>14}", "W", "stationary");
   if (q.lattice)
     out +=
@@ -241,12 +251,12 @@ std::string sweep_text(const simulation_report& q, const std::vector<simulation_
   if (auto w = q.worst) {
     const simulation_row& r = rows[*w];
     if (r.lattice)
-      out += fmt::format("\nworst       lattice sigma^2 = {} at W = {} ({} of the bound)\n",
-                         exact_text(r.lattice->variance), to_string(r.window),
-                         percent_of(r.lattice->ratio_to_bound));
+      out += fmt::format("\nworst       lattice sigma^2 = {} at W = {} ({} of the bound)   {}\n",
+                         exact_text(r.lattice->variance), quantity_text(r.window, u),
+                         percent_of(r.lattice->ratio_to_bound), sigma_text(r.lattice->variance, u));
     else
       out += fmt::format("\nworst       sampled sigma^2 ~ {:.6g} at W = {}\n", r.random->variance,
-                         to_string(r.window));
+                         quantity_text(r.window, u));
   }
   return out;
 }
@@ -280,13 +290,13 @@ std::string sweep_svg(const simulation_report& q, const std::vector<simulation_r
 
 }  // namespace
 
-std::string simulate_text(const simulation_report& report) {
-  return report.sweep ? sweep_text(report, report.rows, report.bound)
-                      : single_text(report, report.rows.front(), report.bound);
+std::string simulate_text(const simulation_report& report, const unit_system& units) {
+  return report.sweep ? sweep_text(report, report.rows, report.bound, units)
+                      : single_text(report, report.rows.front(), report.bound, units);
 }
 
-json simulate_json(const simulation_report& report) {
-  return output_json(report, report.rows, report.bound);
+json simulate_json(const simulation_report& report, const unit_system& units) {
+  return output_json(report, report.rows, report.bound, units);
 }
 
 std::string simulate_csv(const simulation_report& report) {

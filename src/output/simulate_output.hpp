@@ -6,16 +6,21 @@
 #include "beams/curve.hpp"
 #include "beams/json.hpp"
 #include "beams/simulation.hpp"
+#include "beams/units.hpp"
 
 namespace beams::output {
 
-/// Text: the code, bound, lattice and sampling settings, then one W (exact values with
-/// floats beside them) or a sweep table (floats for reading) and its worst row.
-std::string simulate_text(const simulation_report& report);
-/// JSON: `code`, `bits`, `period`, `mode`, lattice settings; for one W the row's members
-/// (`window`, `stationary`, `bound`, lattice statistics, `random`), for a sweep `windows`
-/// (a list of rows), `bound` and `worst`. Exact values are "p/q" strings.
-json simulate_json(const simulation_report& report);
+/// Text: the code, the units, bound, lattice and sampling settings, then one W (exact values
+/// with floats beside them) or a sweep table (floats for reading) and its worst row. Periods
+/// and windows in ticks with us (and degrees when `units` know a turret speed) beside; the
+/// variances in ticks^2 with sigma in us (and degrees) beside.
+std::string simulate_text(const simulation_report& report, const unit_system& units);
+/// JSON: `code`, `bits`, `period`, `units` and `period_units` (output/units_output.hpp),
+/// `mode`, lattice settings (with `turret_period_units`); for one W the row's members
+/// (`window`, `window_units`, `stationary`, `bound`, lattice statistics, `random`), for a
+/// sweep `windows` (a list of rows), `bound` and `worst`. A row's exact variances carry their
+/// us^2 (and deg^2) in `stationary_units` and `variance_units`. Exact values are "p/q" strings.
+json simulate_json(const simulation_report& report, const unit_system& units);
 /// CSV: one row per window, exact values with floats beside them.
 std::string simulate_csv(const simulation_report& report);
 /// SVG: `curve` (the exact sigma^2(W) over the sweep) as a line, the lattice and sampled

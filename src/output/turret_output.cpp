@@ -7,6 +7,7 @@
 
 #include "beams/analysis.hpp"
 #include "output/text.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::output {
 
@@ -24,8 +25,10 @@ json class_json(const turret_options& o, const lattice_worst& w) {
   return out;
 }
 
-json output_json(const turret_options& o, const turret_ranking& r, std::size_t top) {
+json output_json(const turret_options& o, const turret_ranking& r, std::size_t top,
+                 const unit_system& u) {
   json out = json::make_object();
+  out.set("units", units_json(u));
   json codes = json::make_array();
   for (std::size_t ci = 0; ci < o.codes.size(); ++ci) {
     const code& c = o.codes[ci];
@@ -33,6 +36,7 @@ json output_json(const turret_options& o, const turret_ranking& r, std::size_t t
                    .set("code", c.label())
                    .set("bits", c.bits())
                    .set("period", c.period())
+                   .set("period_units", quantity_json(c.period(), u))
                    .set("longest_gap", c.longest_gap())
                    .set("bound", exact_json(variance_bound(c)))
                    .set("windows", r.windows[ci].size())
@@ -69,6 +73,7 @@ json output_json(const turret_options& o, const turret_ranking& r, std::size_t t
     ranked.push(json::make_object()
                     .set("rank", p.rank)
                     .set("turret_period", p.turret_period)
+                    .set("turret_period_units", quantity_json(p.turret_period, u))
                     .set("excess", exact_json(p.excess))
                     .set("excess_approx", to_double(p.excess))
                     .set("passes", p.passes)
@@ -105,24 +110,26 @@ std::string output_csv(const turret_options& o, const turret_ranking& r) {
   return out;
 }
 
-std::string output_text(const turret_options& o, const turret_ranking& r, std::size_t top) {
+std::string output_text(const turret_options& o, const turret_ranking& r, std::size_t top,
+                        const unit_system& u) {
   std::string out;
   if (r.partial) out += fmt::format("PARTIAL RESULT: {}\n", r.partial_reason);
+  out += fmt::format("units      {}\n", units_text(u));
   bool one_period = true;
   for (const code& c : o.codes) one_period = one_period && c.period() == o.codes.front().period();
   out += fmt::format("codes      {}\n", o.codes.size());
   for (std::size_t ci = 0; ci < o.codes.size(); ++ci) {
     const code& c = o.codes[ci];
     out += fmt::format(
-        "  [{}] {}  period {}, longest gap {}, bound {}; W = {} .. {} ({} windows)\n", ci,
-        c.label(), c.period(), c.longest_gap(), exact_text(variance_bound(c)),
+        "  [{}] {}  period {}, longest gap {} ticks, bound {}; W = {} .. {} ticks ({} windows)\n", ci,
+        c.label(), quantity_text(c.period(), u), c.longest_gap(), exact_text(variance_bound(c)),
         to_string(r.windows[ci].front()), to_string(r.windows[ci].back()), r.windows[ci].size());
   }
   auto [lowest, highest] = std::minmax_element(o.turret_periods.begin(), o.turret_periods.end());
   out += fmt::format(
       "periods    {} turret periods, {} .. {}; every start offset; full cycles of P/gcd(P, T) "
       "turns\n",
-      r.periods.size(), *lowest, *highest);
+      r.periods.size(), quantity_text(*lowest, u), quantity_text(*highest, u));
   out += fmt::format(
       "metric     {} (excess = worst {} / bound - 1, over codes, windows and offsets)\n",
       to_string(r.metric), r.metric == turret_metric::variance ? "variance" : "E[e^2]");
@@ -167,13 +174,13 @@ std::string output_text(const turret_options& o, const turret_ranking& r, std::s
       }
   }
 
-  out += fmt::format("\n{:>5} {:>12} {:>11} {:>6} {:>5}  {}\n", "rank", "T", "excess", "gcd",
-                     "code", "pass");
+  out += fmt::format("\n{:>5} {:>12} {:>14} {:>11} {:>6} {:>5}  {}\n", "rank", "T ticks", "T us",
+                     "excess", "gcd", "code", "pass");
   for (std::size_t k = 0; k < std::min(top, r.periods.size()); ++k) {
     const turret_period_result& p = r.periods[k];
     const lattice_worst& w = r.classes[p.worst_class];
-    out += fmt::format("{:>5} {:>12} {:>11} {:>6} {:>5}  {}\n", p.rank, p.turret_period,
-                       w.detected ? percent_excess(p.excess) : "none", w.gcd, w.code_index,
+    out += fmt::format("{:>5} {:>12} {:>14} {:>11} {:>6} {:>5}  {}\n", p.rank, p.turret_period,
+                       decimal_text(u.us_from_ticks(p.turret_period)), w.detected ? percent_excess(p.excess) : "none", w.gcd, w.code_index,
                        p.passes ? "yes" : "no");
   }
   return out;
@@ -182,12 +189,13 @@ std::string output_text(const turret_options& o, const turret_ranking& r, std::s
 }  // namespace
 
 std::string turret_text(const turret_options& options, const turret_ranking& ranking,
-                        std::size_t top) {
-  return output_text(options, ranking, top);
+                        std::size_t top, const unit_system& units) {
+  return output_text(options, ranking, top, units);
 }
 
-json turret_json(const turret_options& options, const turret_ranking& ranking, std::size_t top) {
-  return output_json(options, ranking, top);
+json turret_json(const turret_options& options, const turret_ranking& ranking, std::size_t top,
+                 const unit_system& units) {
+  return output_json(options, ranking, top, units);
 }
 
 std::string turret_csv(const turret_options& options, const turret_ranking& ranking) {

@@ -1,0 +1,31 @@
+// Physical units beside ticks: the timing and turret speed, durations and variances in us and degrees.
+#pragma once
+
+#include <string>
+
+#include "beams/json.hpp"
+#include "beams/rational.hpp"
+#include "beams/units.hpp"
+
+namespace beams::output {
+
+/// The units as JSON: tick_us, t1/t0 in ticks and us, and the turret (period in us and in
+/// ticks, rev/s, degrees per tick) when known, else `turret_period_us` null. Exact values as
+/// "p/q" strings.
+json units_json(const unit_system& units);
+/// The same as one text line ("1 tick = 0.1 us; t1 = 308 ticks = 30.8 us, ...").
+std::string units_text(const unit_system& units);
+
+/// A duration or window given in ticks, with its value in us (and degrees when known):
+/// {"ticks": "336", "us": "168/5", "deg": "...", "deg_approx": ...}.
+json quantity_json(const rational& ticks, const unit_system& units);
+/// "336 ticks = 33.6 us = 0.121154 deg" (us as an exact decimal or p/q, degrees rounded).
+std::string quantity_text(const rational& ticks, const unit_system& units);
+
+/// A variance given in ticks^2 in us^2 (and deg^2 when known), with sigma beside:
+/// {"us2": "p/q", "sigma_us_approx": ..., "deg2": "p/q", "sigma_deg_approx": ...}.
+json variance_units_json(const rational& ticks2, const unit_system& units);
+/// "sigma ~ 1.23 us = 0.00443 deg" for a variance in ticks^2 (floats, for reading).
+std::string sigma_text(const rational& ticks2, const unit_system& units);
+
+}  // namespace beams::output
