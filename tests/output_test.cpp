@@ -1,8 +1,15 @@
-// Tests for the output layer's shared pieces: exact text, ranges, CSV fields, the C-header writer.
+// Tests for the output layer's shared pieces: exact text, ranges, CSV fields, the C-header writer,
+// the streamed candidate listing.
 #include <doctest/doctest.h>
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "beams/error.hpp"
+#include "beams/json.hpp"
 #include "output/c_header.hpp"
+#include "output/candidates_output.hpp"
 #include "output/text.hpp"
 
 using namespace beams;
@@ -39,5 +46,48 @@ TEST_SUITE("output") {
     CHECK_THROWS_AS(c_header().open_guard("9lives"), input_error);
     CHECK(is_c_identifier("beams_paper"));
     CHECK_FALSE(is_c_identifier("a-b"));
+  }
+
+  TEST_CASE("a candidate listing streamed row by row is one document holding every candidate") {
+    const int length = 10;
+    const search::receiver_limits limits;
+    const search::run_limits runs = search::to_run_limits(limits);
+    std::vector<std::uint64_t> seen;
+    search::for_each_candidate(length, runs, [&](std::uint64_t bits) {
+      seen.push_back(bits);
+      return true;
+    });
+    // The enumeration against Burnside's count, before its listing is checked against it.
+    REQUIRE(seen.size() == search::count_candidates(length, runs));
+    REQUIRE(seen.size() > 1);
+    using listing = candidate_listing;
+    for (listing::format kind : {listing::format::json, listing::format::csv, listing::format::text}) {
+      listing writer(kind, length, limits, runs, seen.size());
+      std::string out = writer.head();
+      for (std::uint64_t bits : seen) writer.append_row(out, bits);
+      out += writer.tail();
+      std::vector<std::string> rows;
+      if (kind == listing::format::json) {
+        const json doc = json::parse(out);
+        CHECK(doc.at("count").number_text() == std::to_string(seen.size()));
+        CHECK(doc.at("length").number_text() == "10");
+        for (const json& code : doc.at("codes").items()) rows.push_back(code.as_string());
+      } else {
+        std::size_t start = 0;
+        for (std::size_t end; (end = out.find('\n', start)) != std::string::npos; start = end + 1)
+          rows.push_back(out.substr(start, out.find(',', start) < end ? out.find(',', start) - start
+                                                                        : end - start));
+        if (kind == listing::format::csv) {
+          REQUIRE_FALSE(rows.empty());
+          CHECK(rows.front() == "bits");
+          rows.erase(rows.begin());
+        }
+      }
+      REQUIRE(rows.size() == seen.size());
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        CAPTURE(k);
+        CHECK(rows[k] == search::to_bits(seen[k], length));
+      }
+    }
   }
 }

@@ -1,10 +1,8 @@
 // beams-design candidates: list or count the necklaces allowed by the receiver limits.
-#include <fmt/format.h>
-
 #include "beams/search/candidates.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
-#include "output/search_output.hpp"
+#include "output/candidates_output.hpp"
 
 namespace beams::cli {
 
@@ -32,49 +30,29 @@ int run_candidates(arguments args) {
 
   if (values["count"].as<bool>()) {
     if (format == output_format::json)
-      print(json::make_object()
-                .set("length", length)
-                .set("limits", output::limits_json(limits, runs))
-                .set("count", count)
-                .dump() +
-            "\n");
+      print(output::candidates_count_json(length, limits, runs, count).dump() + "\n");
     else if (format == output_format::csv)
-      print(fmt::format("length,count\n{},{}\n", length, count));
+      print(output::candidates_count_csv(length, count));
     else
-      print(fmt::format("{}\n", count));
+      print(output::candidates_count_text(count));
     return 0;
   }
+  using listing = output::candidate_listing;
+  listing writer(format == output_format::json  ? listing::format::json
+                 : format == output_format::csv ? listing::format::csv
+                                                : listing::format::text,
+                 length, limits, runs, count);
   // Listing streams: at 64 bits there are far too many candidates to hold.
-  std::string buffer;
-  if (format == output_format::json) {
-    json head = json::make_object()
-                    .set("length", length)
-                    .set("limits", output::limits_json(limits, runs))
-                    .set("count", count);
-    std::string text = head.dump(-1);
-    text.pop_back();  // reopen the object to stream the codes
-    buffer = text + ",\"codes\":[";
-  } else if (format == output_format::csv) {
-    buffer = "bits,mask,weight\n";
-  }
-  bool first = true;
+  std::string buffer = writer.head();
   search::for_each_candidate(length, runs, [&](std::uint64_t bits) {
-    const std::string text = search::to_bits(bits, length);
-    if (format == output_format::json)
-      buffer += fmt::format("{}\n\"{}\"", first ? "" : ",", text);
-    else if (format == output_format::csv)
-      buffer += fmt::format("{},0x{:X},{}\n", text, bits, search::weight(bits));
-    else
-      buffer += text + "\n";
-    first = false;
+    writer.append_row(buffer, bits);
     if (buffer.size() > (1u << 16)) {
       print(buffer);
       buffer.clear();
     }
     return true;
   });
-  if (format == output_format::json) buffer += "]}\n";
-  print(buffer);
+  print(buffer + writer.tail());
   return 0;
 }
 

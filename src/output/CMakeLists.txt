@@ -3,8 +3,11 @@
 # the CLI calls this. Code includes its headers as "output/<name>.hpp": the public include
 # directory is src/, so the folder name is part of every include.
 add_library(beams_output
+  analysis_output.cpp
   atomic_file.cpp
   c_header.cpp
+  candidates_output.cpp
+  curve_output.cpp
   family_output.cpp
   printable.cpp
   search_output.cpp
