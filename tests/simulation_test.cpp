@@ -587,12 +587,12 @@ TEST_SUITE("simulation") {
     CHECK(q(j.at("turret_period_units").at("us")) == turret * tick);
     CHECK(q(j.at("turret_period_units").at("deg")) == 360);
     const rational variance = q(j.at("variance")), stationary = q(j.at("stationary"));
-    CHECK(q(j.at("variance_units").at("us2")) == variance * tick * tick);
-    CHECK(q(j.at("variance_units").at("deg2")) ==
+    CHECK(q(j.at("variance_units").at("variance_us2")) == variance * tick * tick);
+    CHECK(q(j.at("variance_units").at("variance_deg2")) ==
           variance * (rational(360) / turret) * (rational(360) / turret));
     CHECK(j.at("variance_units").at("sigma_us_approx").as_double() ==
           doctest::Approx(std::sqrt(beams::to_double(variance)) * 0.2));
-    CHECK(q(j.at("stationary_units").at("us2")) == stationary * tick * tick);
+    CHECK(q(j.at("stationary_units").at("variance_us2")) == stationary * tick * tick);
 
     o = run_cli({"simulate", "--code", "paper:2", "--tick-us", "0.2", "--turret-period", "499200",
                  "--window", "168"});

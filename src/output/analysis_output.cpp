@@ -55,14 +55,10 @@ json analysis_json(const code& c, const window_analysis& a, const unit_system& u
                          .set("covariance", exact_json(m.covariance)));
   out.set("support", support_json(a));
   json units = units_json(u);
-  const rational us2 = u.tick_us() * u.tick_us();
-  units.set("variance_us2", exact_json(m.var_error * us2))
-      .set("sigma_us_approx", std::sqrt(to_double(m.var_error * us2)));
+  set_variance_units(units, m.var_error, u);
   if (u.has_degrees()) {
     const rational deg = u.degrees_per_tick(), deg2 = deg * deg;
-    units.set("variance_deg2", exact_json(m.var_error * deg2))
-        .set("sigma_deg_approx", std::sqrt(to_double(m.var_error * deg2)))
-        .set("bound_sigma_deg_approx", std::sqrt(to_double(a.bound * deg2)))
+    units.set("bound_sigma_deg_approx", std::sqrt(to_double(a.bound * deg2)))
         .set("old_bound_sigma_deg_approx", std::sqrt(to_double(cauchy_schwarz_bound(c) * deg2)));
   }
   out.set("units", units);

@@ -19,7 +19,8 @@ std::string simulate_text(const simulation_report& report, const unit_system& un
 /// `mode`, lattice settings (with `turret_period_units`); for one W the row's members
 /// (`window`, `window_units`, `stationary`, `bound`, lattice statistics, `random`), for a
 /// sweep `windows` (a list of rows), `bound` and `worst`. A row's exact variances carry their
-/// us^2 (and deg^2) in `stationary_units` and `variance_units`. Exact values are "p/q" strings.
+/// us^2 (and deg^2) in `stationary_units` and `variance_units`
+/// (output/units_output's variance_units_json). Exact values are "p/q" strings.
 json simulate_json(const simulation_report& report, const unit_system& units);
 /// CSV: one row per window, exact values with floats beside them.
 std::string simulate_csv(const simulation_report& report);

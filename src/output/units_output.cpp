@@ -64,17 +64,21 @@ std::string quantity_text(const rational& ticks, const unit_system& units) {
   return out;
 }
 
-json variance_units_json(const rational& ticks2, const unit_system& units) {
-  const rational us = units.tick_us();
-  json out = json::make_object()
-                 .set("us2", exact_json(ticks2 * us * us))
-                 .set("sigma_us_approx", std::sqrt(approx(ticks2 * us * us)));
+json& set_variance_units(json& out, const rational& ticks2, const unit_system& units) {
+  const rational us2 = units.tick_us() * units.tick_us();
+  out.set("variance_us2", exact_json(ticks2 * us2))
+      .set("sigma_us_approx", std::sqrt(approx(ticks2 * us2)));
   if (units.has_degrees()) {
-    const rational deg = units.degrees_per_tick();
-    out.set("deg2", exact_json(ticks2 * deg * deg))
-        .set("sigma_deg_approx", std::sqrt(approx(ticks2 * deg * deg)));
+    const rational deg = units.degrees_per_tick(), deg2 = deg * deg;
+    out.set("variance_deg2", exact_json(ticks2 * deg2))
+        .set("sigma_deg_approx", std::sqrt(approx(ticks2 * deg2)));
   }
   return out;
+}
+
+json variance_units_json(const rational& ticks2, const unit_system& units) {
+  json out = json::make_object();
+  return set_variance_units(out, ticks2, units);
 }
 
 std::string sigma_text(const rational& ticks2, const unit_system& units) {

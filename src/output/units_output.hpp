@@ -22,8 +22,11 @@ json quantity_json(const rational& ticks, const unit_system& units);
 /// "336 ticks = 33.6 us = 0.121154 deg" (us as an exact decimal or p/q, degrees rounded).
 std::string quantity_text(const rational& ticks, const unit_system& units);
 
-/// A variance given in ticks^2 in us^2 (and deg^2 when known), with sigma beside:
-/// {"us2": "p/q", "sigma_us_approx": ..., "deg2": "p/q", "sigma_deg_approx": ...}.
+/// Sets a variance given in ticks^2 in us^2 (and deg^2 when degrees are known), with sigma
+/// beside, as members of `out`: `variance_us2` ("p/q"), `sigma_us_approx`, `variance_deg2`,
+/// `sigma_deg_approx`. Returns `out`.
+json& set_variance_units(json& out, const rational& ticks2, const unit_system& units);
+/// The same members in an object of their own.
 json variance_units_json(const rational& ticks2, const unit_system& units);
 /// "sigma ~ 1.23 us = 0.00443 deg" for a variance in ticks^2 (floats, for reading).
 std::string sigma_text(const rational& ticks2, const unit_system& units);
