@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "beams/json.hpp"
 #include "beams/simulation.hpp"
 #include "cli_runner.hpp"
+#include "input_errors.hpp"
 
 namespace {
 
@@ -224,32 +226,25 @@ TEST_SUITE("turret") {
   }
 
   TEST_CASE("bad turret input is refused and names the input; the command exits 2") {
-    auto message = [](auto&& f) -> std::string {
-      try {
-        f();
-      } catch (const beams::input_error& e) {
-        return e.what();
-      }
-      return "(nothing thrown)";
-    };
+    using beams::testing::error_of;
     beams::turret_options o;
     o.codes = paper_codes(308);
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("turret periods") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("turret periods") !=
           std::string::npos);
     o.turret_periods = {0};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("turret period '0'") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("turret period '0'") !=
           std::string::npos);
     o.turret_periods = {998400};
     o.windows = beams::window_sweep{rational(10), rational(20), rational(0)};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid step '0'") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("invalid step '0'") !=
           std::string::npos);
     o.windows = beams::window_sweep{rational(-3), rational(20), rational(1)};
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid from '-3'") !=
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("invalid from '-3'") !=
           std::string::npos);
     o.windows.reset();
     o.codes.clear();
-    CHECK(message([&] { beams::rank_turret_periods(o); }).find("invalid codes: no code given") != std::string::npos);
-    CHECK(message([&] {
+    CHECK(error_of([&] { beams::rank_turret_periods(o); }).find("invalid codes: no code given") != std::string::npos);
+    CHECK(error_of([&] {
             beams::worst_lattice_excess(code::paper(1, 5, 308, 308), 5, {rational(400)});
           }).find("g = 5") != std::string::npos);
 
@@ -295,5 +290,44 @@ TEST_SUITE("turret") {
     outcome t = run_cli({"turret", "--code", "paper:2,paper:4", "--periods", "998400"});
     REQUIRE(t.status == 0);
     CHECK(t.out.find("2 code x class computations") != std::string::npos);
+  }
+
+  TEST_CASE("turret gives us (and degrees with a nominal speed) beside its periods in ticks") {
+    const rational tick(1, 5);
+    auto q = [](const beams::json& v) { return beams::parse_rational(v.as_string(), "json"); };
+    const std::vector<std::string> args{"turret", "--code",  "paper:1",  "--tick-us", "0.2",
+                                        "--periods", "499200", "499201", "--turret-rps", "20"};
+    std::vector<std::string> json_args = args;
+    json_args.insert(json_args.end(), {"--format", "json"});
+    outcome o = run_cli(json_args);
+    REQUIRE(o.status == 0);
+    const beams::json j = beams::json::parse(o.out);
+    CHECK(q(j.at("units").at("tick_us")) == tick);
+    const beams::json& c = j.at("codes").at(0);
+    CHECK(q(c.at("period_units").at("us")) ==
+          beams::parse_rational(c.at("period").number_text(), "json") * tick);
+    // 20 rev/s: a revolution is 50000 us = 250000 ticks of 0.2 us.
+    CHECK(q(j.at("units").at("turret_period_ticks")) == rational(50000) / tick);
+    REQUIRE(j.at("top").size() == 2);
+    for (const beams::json& p : j.at("top").items()) {
+      const rational t = beams::parse_rational(p.at("turret_period").number_text(), "json");
+      CHECK(q(p.at("turret_period_units").at("us")) == t * tick);
+      CHECK(q(p.at("turret_period_units").at("deg")) == t * tick * 360 / 50000);
+    }
+    o = run_cli(args);
+    REQUIRE(o.status == 0);
+    CHECK(o.out.find("units      1 tick = 0.2 us") != std::string::npos);
+    // The ranking's rows: rank, T in ticks, T in us, excess, gcd, code, pass.
+    int rows = 0;
+    std::istringstream lines(o.out.substr(o.out.find("T ticks")));
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream cells(line);
+      std::string rank, t, us;
+      if (!(cells >> rank >> t >> us) || t == "ticks") continue;
+      CAPTURE(line);
+      CHECK(us == beams::to_decimal(beams::parse_rational(t, "T") * tick));
+      ++rows;
+    }
+    CHECK(rows == 2);
   }
 }

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include "beams/error.hpp"
-#include "beams/search/candidates.hpp"
 
 namespace beams::cli {
 
@@ -19,16 +18,9 @@ std::optional<rational> rational_flag(const po::variables_map& values, const std
   return parse_rational(values[name].as<std::string>(), "--" + name);
 }
 
-/// Re-raises a library unit error with the flag that carried the value.
-template <class F>
-auto naming(const std::string& flag, F&& f) {
-  try {
-    return f();
-  } catch (const overflow_error&) {
-    throw;
-  } catch (const input_error& e) {
-    throw input_error(fmt::format("{}: {}", flag, e.what()));
-  }
+/// "--window-deg '3'": how a quantity's errors (degrees without a turret speed) name it.
+std::string quoted_flag(const std::string& flag, const std::string& text) {
+  return fmt::format("--{} '{}'", flag, text);
 }
 
 /// The flags of one quantity that were given, in the order ticks, us, deg.
@@ -95,13 +87,11 @@ unit_choice read_units(const po::variables_map& values) {
     const ticks one =
         t1 ? checked_symbol_ticks(*t1, "--t1") : static_cast<ticks>(numerator(default_t1));
     const ticks zero = t0 ? checked_symbol_ticks(*t0, "--t0") : one;
-    timing = naming("--tick-us", [&] { return timing_in_ticks(one, zero, tick_us); });
+    timing = timing_in_ticks(one, zero, tick_us);
   } else {
     const rational t1_us = rational_flag(values, "t1-us").value_or(beams_symbol_us);
     const rational t0_us = rational_flag(values, "t0-us").value_or(t1_us);
-    timing = naming(
-        values.count("t1-us") || values.count("t0-us") ? "--t1-us/--t0-us/--tick-us" : "--tick-us",
-        [&] { return timing_in_us(t1_us, t0_us, tick_us); });
+    timing = timing_in_us(t1_us, t0_us, tick_us);
   }
   std::optional<turret_speed> turret;
   std::vector<std::string> speeds;
@@ -113,14 +103,12 @@ unit_choice read_units(const po::variables_map& values) {
   if (!speeds.empty()) {
     const std::string& name = speeds.front();
     const rational value = *rational_flag(values, name);
-    if (value <= 0)
-      throw input_error(
-          fmt::format("invalid --{} '{}': must be > 0", name, values[name].as<std::string>()));
-    turret = naming("--" + name, [&] {
-      if (name == "turret-rps") return turret_from_rps(value);
-      if (name == "turret-period-us") return turret_from_period_us(value);
-      return turret_from_period_ticks(value, tick_us);
-    });
+    if (name == "turret-rps")
+      turret = turret_from_rps(value);
+    else if (name == "turret-period-us")
+      turret = turret_from_period_us(value);
+    else
+      turret = turret_from_period_ticks(value, tick_us);
     choice.turret_given = true;
   }
   choice.units = unit_system(timing, turret);
@@ -147,8 +135,8 @@ std::optional<rational> read_quantity(const po::variables_map& values, const std
   const auto forms = quantity_forms(values, name);
   if (forms.empty()) return std::nullopt;
   const auto& [flag, u] = forms.front();
-  const rational value = parse_rational(values[flag].as<std::string>(), "--" + flag);
-  return naming("--" + flag, [&] { return units.to_ticks(value, u, "a window"); });
+  const std::string& text = values[flag].as<std::string>();
+  return units.to_ticks(parse_rational(text, "--" + flag), u, quoted_flag(flag, text));
 }
 
 void add_quantity_range_option(po::options_description& options, const std::string& name,
@@ -173,68 +161,12 @@ std::optional<quantity_range> read_quantity_range(const po::variables_map& value
         fmt::format("invalid --{} '{}': expected A:B in {}", flag, text, unit_name(u)));
   auto end = [&](const std::string& part) -> std::optional<rational> {
     if (part.empty()) return std::nullopt;
-    const rational value = parse_rational(part, "--" + flag);
-    return naming("--" + flag, [&] { return units.to_ticks(value, u, "a window"); });
+    return units.to_ticks(parse_rational(part, "--" + flag), u, quoted_flag(flag, text));
   };
   quantity_range range{end(text.substr(0, colon)), end(text.substr(colon + 1))};
   if (range.from && range.to && *range.from > *range.to)
     throw input_error(fmt::format("contradictory --{} '{}': A is above B", flag, text));
   return range;
-}
-
-json units_json(const unit_system& units) {
-  const symbol_timing& t = units.timing();
-  json out = json::make_object()
-                 .set("tick_us", exact_json(t.tick_us))
-                 .set("t1_ticks", t.t1)
-                 .set("t0_ticks", t.t0)
-                 .set("t1_us", exact_json(t.t1_us()))
-                 .set("t0_us", exact_json(t.t0_us()));
-  if (units.has_degrees()) {
-    out.set("turret_period_us", exact_json(units.turret()->period_us))
-        .set("turret_period_ticks", exact_json(units.turret_period_ticks()))
-        .set("turret_rps", exact_json(units.turret()->revolutions_per_second()))
-        .set("degrees_per_tick", exact_json(units.degrees_per_tick()))
-        .set("degrees_per_tick_approx", to_double(units.degrees_per_tick()));
-  } else {
-    out.set("turret_period_us", nullptr);
-  }
-  return out;
-}
-
-std::string units_text(const unit_system& units) {
-  const symbol_timing& t = units.timing();
-  std::string out = fmt::format("1 tick = {} us; t1 = {} ticks = {} us, t0 = {} ticks = {} us",
-                                search::to_decimal(t.tick_us), t.t1, search::to_decimal(t.t1_us()),
-                                t.t0, search::to_decimal(t.t0_us()));
-  if (units.has_degrees())
-    out +=
-        fmt::format("; turret {} rev/s, period {} us = {} ticks, 1 tick = {} deg",
-                    exact_text(units.turret()->revolutions_per_second()),
-                    search::to_decimal(units.turret()->period_us),
-                    exact_text(units.turret_period_ticks()), exact_text(units.degrees_per_tick()));
-  else
-    out += "; no turret speed (no degrees)";
-  return out;
-}
-
-json quantity_json(const rational& ticks, const unit_system& units) {
-  json out = json::make_object()
-                 .set("ticks", exact_json(ticks))
-                 .set("us", exact_json(units.us_from_ticks(ticks)));
-  if (units.has_degrees()) {
-    const rational deg = units.degrees_from_ticks(ticks);
-    out.set("deg", exact_json(deg)).set("deg_approx", to_double(deg));
-  }
-  return out;
-}
-
-std::string quantity_text(const rational& ticks, const unit_system& units) {
-  std::string out = fmt::format("{} ticks = {} us", exact_text(ticks),
-                                search::to_decimal(units.us_from_ticks(ticks)));
-  if (units.has_degrees())
-    out += fmt::format(" = {:.6g} deg", to_double(units.degrees_from_ticks(ticks)));
-  return out;
 }
 
 }  // namespace beams::cli

@@ -3,8 +3,11 @@
 # the CLI calls this. Code includes its headers as "output/<name>.hpp": the public include
 # directory is src/, so the folder name is part of every include.
 add_library(beams_output
+  analysis_output.cpp
   atomic_file.cpp
   c_header.cpp
+  candidates_output.cpp
+  curve_output.cpp
   family_output.cpp
   printable.cpp
   search_output.cpp
@@ -12,6 +15,7 @@ add_library(beams_output
   table_output.cpp
   text.cpp
   turret_output.cpp
+  units_output.cpp
 )
 add_library(beams::output ALIAS beams_output)
 target_compile_features(beams_output PUBLIC cxx_std_20)
