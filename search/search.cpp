@@ -146,6 +146,10 @@ search_result run_search(const search_settings& settings, const run_control& con
   result.runs = to_run_limits(settings.limits);
   family_query query = settings.query;
   result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs);
+  if (settings.window && (settings.window->from < 0 || settings.window->from > settings.window->to))
+    throw input_error(fmt::format("invalid {} {}:{}: expected 0 <= A <= B", param("window_range"),
+                                  to_string(settings.window->from),
+                                  to_string(settings.window->to)));
   std::optional<identification_constraint> identified;
   if (settings.identify_from) {
     identified.emplace(*settings.identify_from, result.durations);
