@@ -147,6 +147,7 @@ if(BEAMS_TESTS)
     tests/family_file_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
+    tests/search/identified_test.cpp
     tests/search/verify_test.cpp
     tests/search/export_test.cpp
     tests/output/atomic_file_test.cpp

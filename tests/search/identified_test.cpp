@@ -1,0 +1,272 @@
+// Tests for the operating-range search (DESIGN.md section 7): identification as a search
+// constraint, against brute force over every subset with the tick-string identification
+// reference (which checks whole families, not pairs), and the (worst, mean, W_id) front.
+#include "beams/search/identified.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <functional>
+#include <random>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "beams/identification.hpp"
+#include "beams/search/search.hpp"
+#include "reference/identification_brute.hpp"
+#include "search/search_test_util.hpp"
+
+namespace {
+
+using namespace beams;
+using namespace beams::search;
+using beams::search::testing::string_distance;
+namespace ref = beams_test::reference;
+
+/// Small symbols with t1 != t0 and runs of two zeros: short tick strings for the reference.
+search_settings small_settings() {
+  search_settings s;
+  s.limits.t1_us = rational(3, 10);
+  s.limits.t0_us = rational(2, 10);
+  s.limits.tick_us = rational(1, 10);
+  s.limits.burst_us = {};
+  s.limits.gap_us = {};
+  s.limits.max_zero_run = 2;
+  return s;
+}
+
+/// Whether every code of the family is identified at width w (whole ticks) from every
+/// phase, by the tick-string reference on the whole family.
+bool brute_identified(const std::vector<std::string>& bits, symbol_ticks d, long w) {
+  ref::id_family f{bits, d.t1, d.t0};
+  for (std::size_t i = 0; i < bits.size(); ++i)
+    if (ref::analyze_identification(f, i, ref::id_rational(w), 0).p_identify != 1) return false;
+  return true;
+}
+
+using key = std::tuple<exact_real, rational, int>;
+
+/// Every feasible family's (worst, mean, length), sorted, by listing all N-subsets of every
+/// length's candidates (scored by the library on the range), feasibility by the reference.
+std::vector<key> brute_keys(const search_settings& s, int ncodes, int min_distance, long w_lo) {
+  const symbol_ticks d = to_ticks(s.limits);
+  std::vector<key> out;
+  for (int length = s.lengths->from; length <= s.lengths->to; ++length) {
+    std::vector<scored_code> codes;
+    for_each_candidate(length, to_run_limits(s.limits), [&](std::uint64_t bits) {
+      const code c = to_code(bits, length, d);
+      // The range must start above the longest gap to be scored; a code whose gap is that
+      // long shows no gap in some window of width w_lo, so it is never identified there.
+      if (c.longest_gap() < w_lo) {
+        code_score sc = score(bits, length, d, s.window);
+        codes.push_back({bits, length, sc.worst, sc.mean});
+      }
+      return true;
+    });
+    const std::size_t n = codes.size(), k = static_cast<std::size_t>(ncodes);
+    if (n < k) continue;
+    std::vector<std::size_t> pick(k);
+    std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
+                                                               std::size_t from) {
+      if (depth == k) {
+        std::vector<std::string> bits;
+        for (std::size_t a : pick) bits.push_back(to_bits(codes[a].bits, length));
+        for (std::size_t a = 0; a < k; ++a)
+          for (std::size_t b = a + 1; b < k; ++b)
+            if (min_distance > 1 && string_distance(bits[a], bits[b]) < min_distance) return;
+        if (!brute_identified(bits, d, w_lo)) return;
+        exact_real worst = codes[pick[0]].worst;
+        rational sum = 0;
+        for (std::size_t a : pick) worst = std::max(worst, codes[a].worst), sum += codes[a].mean;
+        out.emplace_back(worst, sum / ncodes, length);
+        return;
+      }
+      for (std::size_t i = from; i + (k - depth) <= n; ++i) {
+        pick[depth] = i;
+        choose(depth + 1, i + 1);
+      }
+    };
+    choose(0, 0);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST_SUITE("identified") {
+  TEST_CASE("the fast compatibility test agrees with the exact pairwise W_id") {
+    // The stretch-hash path may only accept pairs the exact computation accepts.
+    std::mt19937 rng(20261214);
+    const symbol_ticks d{3, 2};
+    std::uniform_int_distribution<int> length_of(4, 14);
+    int accepted = 0, rejected = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+      auto draw = [&] {
+        const int length = length_of(rng);
+        std::uint64_t bits = 0;
+        do bits = std::uniform_int_distribution<std::uint64_t>(1, (1ULL << length) - 2)(rng);
+        while (bits == 0);
+        return scored_code{bits, length, exact_real(rational(0)), rational(0)};
+      };
+      const scored_code a = draw(), b = draw();
+      const code ca = to_code(a.bits, a.length, d), cb = to_code(b.bits, b.length, d);
+      for (ticks limit : {8, 14, 20, 30, 45}) {
+        const auto wa = pairwise_identification_window(ca, cb);
+        const auto wb = pairwise_identification_window(cb, ca);
+        const bool exact = wa && wb && *wa <= limit && *wb <= limit;
+        identification_constraint c(rational(limit), d);
+        CAPTURE(to_bits(a.bits, a.length));
+        CAPTURE(to_bits(b.bits, b.length));
+        CAPTURE(limit);
+        CHECK(c.compatible(a, b) == exact);  // profiled on the fly
+        std::vector<scored_pool> pools{{a.length, {a}, 0}, {b.length, {b}, 0}};
+        c.prepare(pools);
+        CHECK(c.compatible(a, b) == exact);  // prepared: the stretch test first
+        (exact ? accepted : rejected) += 1;
+      }
+    }
+    CHECK(accepted > 100);  // both verdicts well represented
+    CHECK(rejected > 100);
+  }
+
+  TEST_CASE("identified from W_lo on a range: ranking matches brute force over all subsets") {
+    int with_families = 0, cut = 0;
+    for (long w_lo : {10L, 13L, 16L}) {
+      for (int ncodes : {2, 3}) {
+        for (int min_distance : {0, 2}) {
+          CAPTURE(w_lo);
+          CAPTURE(ncodes);
+          CAPTURE(min_distance);
+          search_settings s = small_settings();
+          s.lengths = length_range{5, 8};
+          s.window = window_range{rational(w_lo), rational(w_lo + 12)};
+          s.identify_from = rational(w_lo);
+          s.query.ncodes = ncodes;
+          s.query.min_distance = min_distance;
+          s.query.top = 6;
+          const std::vector<key> expected = brute_keys(s, ncodes, min_distance, w_lo);
+          // The constraint must bite: without it, more families (any W_id) exist.
+          search_settings plain = s;
+          plain.identify_from.reset();
+          plain.query.top = 1'000'000;
+          if (!expected.empty()) {
+            ++with_families;
+            if (run_search(plain, run_control{}).families.ranked.size() > expected.size()) ++cut;
+          }
+          if (expected.empty()) {
+            CHECK_THROWS_AS(run_search(s, run_control{}), input_error);
+            continue;
+          }
+          const search_result r = run_search(s, run_control{});
+          CHECK_FALSE(r.partial);
+          REQUIRE(r.families.ranked.size() == std::min<std::size_t>(6, expected.size()));
+          for (std::size_t k = 0; k < r.families.ranked.size(); ++k) {
+            const family& f = r.families.ranked[k];
+            CHECK(key{f.worst, f.mean, f.length} == expected[k]);
+            // The family shown is itself identified from W_lo, by the reference.
+            std::vector<std::string> bits;
+            for (const scored_code& c : f.codes) bits.push_back(to_bits(c.bits, c.length));
+            CHECK(brute_identified(bits, r.durations, w_lo));
+            REQUIRE(f.identification_window);
+            CHECK(*f.identification_window <= w_lo);
+          }
+        }
+      }
+    }
+    CHECK(with_families >= 6);
+    CHECK(cut >= 3);
+  }
+
+  TEST_CASE("identify_from above the range start is refused, naming both") {
+    search_settings s = small_settings();
+    s.lengths = length_range{5, 7};
+    s.window = window_range{rational(12), rational(20)};
+    s.identify_from = rational(13);
+    s.query.ncodes = 2;
+    try {
+      (void)run_search(s, run_control{});
+      FAIL("expected an input_error");
+    } catch (const input_error& e) {
+      const auto& p = e.parameters();
+      CHECK(std::find(p.begin(), p.end(), "identify_from") != p.end());
+      CHECK(std::find(p.begin(), p.end(), "window_range") != p.end());
+    }
+  }
+
+  TEST_CASE("the front over (worst, mean, W_id) matches a brute-force front") {
+    for (int ncodes : {2, 3}) {
+      CAPTURE(ncodes);
+      search_settings s = small_settings();
+      s.lengths = length_range{5, 7};
+      s.query.ncodes = ncodes;
+      const search_result r = run_search(s, run_control{});
+      REQUIRE(r.front_complete);
+      // Every family, with its W_id from the whole-family definition (max over ordered
+      // pairs of the exact pairwise window; never identified = infinite).
+      struct point {
+        exact_real worst;
+        rational mean;
+        std::optional<ticks> w_id;
+      };
+      std::vector<point> all;
+      bool complete = false;
+      const std::vector<scored_pool> pools =
+          score_pools(*s.lengths, r.runs, r.durations, std::nullopt, run_control{}, complete);
+      for (const scored_pool& p : pools) {
+        const std::size_t n = p.codes.size(), k = static_cast<std::size_t>(ncodes);
+        if (n < k) continue;
+        std::vector<std::size_t> pick(k);
+        std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
+                                                                   std::size_t from) {
+          if (depth == k) {
+            point q{p.codes[pick[0]].worst, 0, 0};
+            for (std::size_t a : pick) {
+              q.worst = std::max(q.worst, p.codes[a].worst);
+              q.mean += p.codes[a].mean / ncodes;
+              for (std::size_t b : pick) {
+                if (a == b || !q.w_id) continue;
+                const auto w = pairwise_identification_window(
+                    to_code(p.codes[a].bits, p.length, r.durations),
+                    to_code(p.codes[b].bits, p.length, r.durations));
+                q.w_id = w ? std::optional<ticks>(std::max(*q.w_id, *w)) : std::nullopt;
+              }
+            }
+            all.push_back(q);
+            return;
+          }
+          for (std::size_t i = from; i + (k - depth) <= n; ++i) {
+            pick[depth] = i;
+            choose(depth + 1, i + 1);
+          }
+        };
+        choose(0, 0);
+      }
+      auto leq = [](const std::optional<ticks>& a, const std::optional<ticks>& b) {
+        return !b || (a && *a <= *b);
+      };
+      std::vector<std::tuple<exact_real, rational, std::optional<ticks>>> front;
+      for (const point& p : all) {
+        bool dominated = false;
+        for (const point& q : all)
+          dominated = dominated ||
+                      (q.worst <= p.worst && q.mean <= p.mean && leq(q.w_id, p.w_id) &&
+                       (q.worst < p.worst || q.mean < p.mean || q.w_id != p.w_id));
+        if (!dominated) front.emplace_back(p.worst, p.mean, p.w_id);
+      }
+      std::sort(front.begin(), front.end(), [&](const auto& a, const auto& b) {
+        return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
+      });
+      front.erase(std::unique(front.begin(), front.end()), front.end());
+      REQUIRE(r.families.pareto.size() == front.size());
+      for (std::size_t k = 0; k < front.size(); ++k) {
+        const family& f = r.families.pareto[k];
+        CHECK(f.worst == std::get<0>(front[k]));
+        CHECK(f.mean == std::get<1>(front[k]));
+        CHECK(f.identification_window == std::get<2>(front[k]));
+      }
+    }
+  }
+}
