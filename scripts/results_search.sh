@@ -27,6 +27,12 @@ tables families_n6_min_distance_2 --ncodes 6 --min-distance 2
 tables families_n8_lengths_16_24 --ncodes 8 --length-range 16:24
 
 verify="$root/results/verify.md"
+details=$(mktemp)
+trap 'rm -f "$details"' EXIT
+for nc in 3 4 5 6 7 8 9; do
+  echo
+  "$cli" verify --ncodes "$nc" --format md
+done >"$details"
 {
   echo "# Verdicts on the report's optimality claim"
   echo
@@ -35,10 +41,13 @@ verify="$root/results/verify.md"
   echo "they are \"the best ones that meet all our requirements, but we have no formal proof of it\"."
   echo "Each constraint set below is searched exhaustively and scored exactly (sigma^2 in ticks^2,"
   echo "30.8 us bits of 308 ticks); families rank by (worst, mean, length), ties are counted exactly."
-  for nc in 3 4 5 6 7 8 9; do
-    echo
-    "$cli" verify --ncodes "$nc" --format md
-  done
+  echo "The two identified sets require every code to be identified from the report family's own"
+  echo "W_id (DESIGN.md section 6) on: at its length, and over every length up to 2NC+6."
+  echo
+  echo "## The verdict per NC, one line each"
+  echo
+  grep '^\*\*Verdict\*\* ' "$details" | sed 's/^\*\*Verdict\*\* /- /'
+  cat "$details"
 } >"$verify.tmp"
 mv "$verify.tmp" "$verify"
 echo "wrote $out/ and $verify"

@@ -5,6 +5,8 @@
 
 #include "beams/analysis.hpp"
 #include "beams/error.hpp"
+#include "beams/identification.hpp"
+#include "beams/search/identified.hpp"
 #include "family_internal.hpp"
 
 namespace beams::search {
@@ -65,16 +67,27 @@ std::vector<scored_pool> pools_in(const std::vector<scored_pool>& pools, length_
   return out;
 }
 
+/// The constraints of one set beyond its lengths.
+struct set_constraints {
+  bool constant_weight = false;
+  int min_distance = 0;
+  /// Every code identified from this width on (the report family's own W_id).
+  std::optional<ticks> identify_from;
+};
+
 constraint_verdict judge(const verify_result& report, const std::vector<scored_pool>& all_pools,
                          std::string name, std::string description, length_range lengths,
-                         bool constant_weight, int min_distance, const run_control& control,
+                         const set_constraints& constraints, const run_control& control,
                          bool& complete) {
+  const bool constant_weight = constraints.constant_weight;
+  const int min_distance = constraints.min_distance;
   constraint_verdict v;
   v.name = std::move(name);
   v.description = std::move(description);
   v.lengths = lengths;
   v.constant_weight = constant_weight;
   v.min_distance = min_distance;
+  v.identify_from = constraints.identify_from;
   bool same_weight = true;
   for (const report_code& c : report.codes)
     same_weight = same_weight && c.scores.weight() == report.codes[0].scores.weight();
@@ -87,13 +100,24 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   v.report_admissible = report.within_limits && lengths.from <= report.length &&
                         report.length <= lengths.to && (!constant_weight || same_weight) &&
                         far_apart;
-  const std::vector<scored_pool> pools = pools_in(all_pools, lengths);
+  // The report's family is identified from its own W_id by definition.
+  std::vector<scored_pool> pools = pools_in(all_pools, lengths);
   family_query query;
   query.ncodes = report.ncodes;
   query.constant_weight = constant_weight;
   query.min_distance = min_distance;
   query.top = 1;
   query.count_ties = true;  // "uniquely" needs the exact count under a distance too
+  std::optional<identification_constraint> identified;
+  if (constraints.identify_from) {
+    identified.emplace(rational(*constraints.identify_from), report.durations);
+    for (scored_pool& p : pools)
+      std::erase_if(p.codes, [&](const scored_code& c) { return !identified->admits(c.bits, c.length); });
+    identified->prepare(pools);
+    query.compatible = [&c = *identified](const scored_code& a, const scored_code& b) {
+      return c.compatible(a, b);
+    };
+  }
   family_ranking ranking = rank_families(pools, query, control);
   if (!ranking.complete) complete = false;
   v.front = ranking.pareto;
@@ -102,14 +126,14 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   }
   v.best = ranking.ranked.front();
   v.best_worst = v.best->worst;
-  if (min_distance <= 1) {
+  if (!query.pairwise()) {
     v.worst_ties = families_with_worst(pools, query, v.best_worst);
     const mean_optimum m = best_mean(pools, query);
     v.best_mean = m.mean;
     v.mean_ties = m.ties;
   } else {
     // The front holds the least mean (with the least worst among such families); families
-    // reaching the optimal worst or mean are not counted under a distance constraint.
+    // reaching the optimal worst or mean are not counted under a pairwise constraint.
     v.best_mean = v.front.front().mean;
     for (const family& f : v.front) v.best_mean = std::min(v.best_mean, f.mean);
   }
@@ -167,6 +191,12 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
     r.codes.push_back(std::move(c));
   }
   r.mean /= ncodes;
+  std::vector<code> written;
+  for (const report_code& c : r.codes)
+    written.push_back(code::from_bits(c.written, r.durations.t1, r.durations.t0));
+  // W_id is a sum of whole-tick runs: an integer.
+  if (auto w = beams::family_identification_window(written))
+    r.identification_window = numerator(*w).convert_to<ticks>();
 
   family_query query;
   query.ncodes = ncodes;
@@ -188,29 +218,48 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
             fmt::format("the report's requirements at its length {}: distinct necklaces, no 00, "
                         "bursts 22..500 us, gaps >= 26 us, 30.8 us bits",
                         L),
-            {L, L}, false, 0, control, complete));
+            {L, L}, {}, control, complete));
   r.sets.push_back(
       judge(r, pools, "report-length-constant-weight",
             fmt::format("the same at length {}, every code with the same number of ones "
                         "(the report's checksum)",
                         L),
-            {L, L}, true, 0, control, complete));
+            {L, L}, {.constant_weight = true}, control, complete));
   r.sets.push_back(
       judge(r, pools, "report-length-min-distance-2",
             fmt::format("the same at length {}, any two codes at cyclic Hamming distance >= 2 "
                         "(noise immunity; implied by constant weight)",
                         L),
-            {L, L}, false, 2, control, complete));
+            {L, L}, {.min_distance = 2}, control, complete));
   r.sets.push_back(
       judge(r, pools, "lengths-up-to-report",
             fmt::format("the report's requirements, one length per family, any length {}..{}",
                         widest.from, L),
-            {widest.from, L}, false, 0, control, complete));
+            {widest.from, L}, {}, control, complete));
   r.sets.push_back(
       judge(r, pools, "pareto-up-to-2nc+6",
             fmt::format("the Pareto front in (worst, mean, length) over lengths {}..{}",
                         widest.from, widest.to),
-            widest, false, 0, control, complete));
+            widest, {}, control, complete));
+  if (r.identification_window) {
+    const ticks w = *r.identification_window;
+    const std::string from =
+        r.durations.t1 == r.durations.t0 && w % r.durations.t1 == 0
+            ? fmt::format("{} ticks ({} bits)", w, w / r.durations.t1)
+            : fmt::format("{} ticks", w);
+    r.sets.push_back(judge(
+        r, pools, "report-length-identified",
+        fmt::format("the report's requirements at its length {}, every code identified from the "
+                    "report family's own W_id = {} on",
+                    L, from),
+        {L, L}, {.identify_from = r.identification_window}, control, complete));
+    r.sets.push_back(judge(
+        r, pools, "identified-up-to-2nc+6",
+        fmt::format("one length per family, any length {}..{}, every code identified from the "
+                    "report family's own W_id = {} on",
+                    widest.from, widest.to, from),
+        widest, {.identify_from = r.identification_window}, control, complete));
+  }
   if (!complete) {
     r.partial = true;
     r.partial_reason = "interrupted: the verdicts cover only the candidates scored";

@@ -478,7 +478,7 @@ template <class T>
 std::string score_line(const char* what, const T& report, const T& best,
                        const std::optional<big_int>& ties, bool admissible) {
   const std::string reached = ties ? count_text(*ties, "family") + " reach it"
-                                   : "families reaching it are not counted under a distance";
+                                   : "families reaching it are not counted under a pairwise constraint";
   if (report < best)
     return fmt::format(
         "{}: {} is below every family here (best {}, {}), only because the report's "
@@ -540,12 +540,16 @@ std::string verify_text(const verify_result& r) {
       "us, tick {} us\n",
       r.ncodes, r.length, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
       decimal_text(r.limits.tick_us));
+  out += fmt::format("verdict: {}\n", verify_summary(r));
   for (const report_code& c : r.codes)
     out += fmt::format("  C_{:<2} = {}   necklace {}   worst {}   mean {}   bound {}\n", c.index,
                        c.written, to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
                        readable(c.scores.mean), readable(c.bound));
-  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2\n", readable(r.worst),
-                     readable(r.mean));
+  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2, W_id {}\n", readable(r.worst),
+                     readable(r.mean),
+                     r.identification_window
+                         ? fmt::format("{} ticks", *r.identification_window)
+                         : std::string("none (some code is never identified)"));
   if (r.within_limits)
     out += fmt::format("  receiver limits: met (ON runs {}, OFF runs {})\n",
                        bits_range(r.runs.min_on, r.runs.max_on),
@@ -593,6 +597,7 @@ json verify_json(const verify_result& r) {
     set.set("name", v.name).set("description", v.description);
     set.set("lengths", json::make_array().push(v.lengths.from).push(v.lengths.to));
     set.set("constant_weight", v.constant_weight).set("min_distance", v.min_distance);
+    set.set("identify_from_ticks", v.identify_from ? json(*v.identify_from) : json(nullptr));
     set.set("report_admissible", v.report_admissible);
     set.set("worst", exact(r.worst)).set("mean", exact(r.mean));
     set.set("optimal_worst", v.optimal_worst).set("optimal_mean", v.optimal_mean);
@@ -623,10 +628,37 @@ json verify_json(const verify_result& r) {
                                .set("worst", exact(r.worst))
                                .set("mean", exact(r.mean))
                                .set("within_limits", r.within_limits)
-                               .set("violations", std::move(violations)));
+                               .set("violations", std::move(violations))
+                               .set("w_id_ticks", r.identification_window
+                                                      ? json(*r.identification_window)
+                                                      : json(nullptr)));
+  out.set("verdict", verify_summary(r));
   out.set("sets", std::move(sets)).set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   return out;
+}
+
+std::string verify_summary(const verify_result& r) {
+  std::vector<std::string> parts;
+  for (const constraint_verdict& v : r.sets) {
+    std::string status;
+    if (!v.best)
+      status = "no family exists";
+    else if (!v.report_admissible)
+      status = "not a candidate";
+    else if (v.unique)
+      status = "rank 1, unique";
+    else if (v.optimal)
+      status = "rank 1, tied";
+    else if (v.optimal_worst)
+      status = "optimal worst, not mean";
+    else if (v.optimal_mean)
+      status = "optimal mean, not worst";
+    else
+      status = v.on_front ? "not optimal, on the front" : "not optimal";
+    parts.push_back(fmt::format("{}: {}", v.name, status));
+  }
+  return fmt::format("NC = {}: {}", r.ncodes, join(parts, "; "));
 }
 
 std::string verify_markdown(const verify_result& r) {
@@ -637,13 +669,16 @@ std::string verify_markdown(const verify_result& r) {
       r.ncodes, r.length, r.ncodes, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
       decimal_text(r.limits.tick_us), limits_range(r.limits.burst_us),
       limits_range(r.limits.gap_us), max_zero_run_text(r.limits.max_zero_run));
+  out += fmt::format("**Verdict** {}\n\n", verify_summary(r));
   if (r.partial) out += fmt::format("**Partial result**: {}.\n\n", r.partial_reason);
   out += "| code | as written | necklace | worst | mean | bound |\n|---|---|---|---|---|---|\n";
   for (const report_code& c : r.codes)
     out += fmt::format("| C_{} | {} | {} | {} | {} | {} |\n", c.index, c.written,
                        to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
                        readable(c.scores.mean), readable(c.bound));
-  out += fmt::format("\nFamily: worst {}, mean {}. ", readable(r.worst), readable(r.mean));
+  out += fmt::format("\nFamily: worst {}, mean {}, W_id {} ticks. ", readable(r.worst),
+                     readable(r.mean),
+                     r.identification_window ? std::to_string(*r.identification_window) : "none");
   out += r.within_limits ? "Receiver limits: met.\n" : "Receiver limits: **broken**:\n";
   for (const std::string& v : r.violations) out += fmt::format("- {}\n", v);
   out +=

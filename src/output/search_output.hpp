@@ -39,5 +39,7 @@ std::string search_c_header(const search::search_result& result);
 std::string verify_text(const search::verify_result& result);
 json verify_json(const search::verify_result& result);
 std::string verify_markdown(const search::verify_result& result);
+/// One line: "NC = 5: report-length: rank 1, unique; ..." (each set's verdict in a few words).
+std::string verify_summary(const search::verify_result& result);
 
 }  // namespace beams::output

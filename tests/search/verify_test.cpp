@@ -12,6 +12,7 @@
 #include "beams/curve.hpp"
 #include "beams/error.hpp"
 #include "output/search_output.hpp"
+#include "reference/identification_brute.hpp"
 #include "search/search_test_util.hpp"
 
 namespace {
@@ -164,9 +165,128 @@ void check_verdict(const verify_result& r, const constraint_verdict& v, const su
 
 }  // namespace
 
+/// Whether every code of the family (bit strings, symbols of one tick) is identified from
+/// every phase at width w, by the tick-string reference.
+bool brute_identified_at(const std::vector<std::string>& bits, long w) {
+  namespace ref = beams_test::reference;
+  const ref::id_family f{bits, 1, 1};
+  for (std::size_t i = 0; i < bits.size(); ++i)
+    if (ref::analyze_identification(f, i, ref::id_rational(w), 0).p_identify != 1) return false;
+  return true;
+}
+
+/// The least whole W (ticks) from which the family is identified; 0 if none <= cap.
+long brute_w_id(const std::vector<std::string>& bits, long cap) {
+  for (long w = 1; w <= cap; ++w)
+    if (brute_identified_at(bits, w)) return w;
+  return 0;
+}
+
+/// Rank 1 by (worst, mean, length) among the NC-code families of lengths from..to whose
+/// codes are identified from w bits on (at w, identification being monotone in W), by a
+/// clique listing over the pairs the reference accepts (W_id(i | F) is the max over pairs; symbols of one tick, since identification
+/// scales with the durations), with the families of that rank counted.
+struct identified_best {
+  exact_real worst;
+  rational mean;
+  int length = 0;
+  std::vector<std::string> codes;
+  int count = 0;
+};
+identified_best brute_identified_best(int nc, int from, int to, long w) {
+  const run_limits runs = to_run_limits(receiver_limits{});
+  identified_best best;
+  for (int length = from; length <= to; ++length) {
+    std::vector<std::string> codes;
+    std::vector<code_score> scores;
+    for (const std::string& c : brute_candidates(length, runs))
+      if (brute_identified_at({c}, w)) {
+        codes.push_back(c);
+        scores.push_back(score_code(code::from_bits(c, 308, 308)));
+      }
+    const std::size_t n = codes.size();
+    std::vector<std::vector<char>> ok(n, std::vector<char>(n, 0));
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        ok[a][b] = ok[b][a] = brute_identified_at({codes[a], codes[b]}, w);
+    std::vector<std::size_t> pick;
+    std::function<void(std::size_t)> grow = [&](std::size_t next) {
+      if (static_cast<int>(pick.size()) == nc) {
+        exact_real worst = scores[pick[0]].worst;
+        rational mean = 0;
+        for (std::size_t i : pick) worst = std::max(worst, scores[i].worst), mean += scores[i].mean;
+        mean /= nc;
+        const auto key = std::make_tuple(worst, mean, length);
+        const auto held = std::make_tuple(best.worst, best.mean, best.length);
+        if (best.count == 0 || key < held) {
+          best = {worst, mean, length, {}, 0};
+          for (std::size_t i : pick) best.codes.push_back(codes[i]);
+        }
+        if (key == std::make_tuple(best.worst, best.mean, best.length)) ++best.count;
+        return;
+      }
+      for (std::size_t i = next; i < n; ++i) {
+        bool fits = true;
+        for (std::size_t j : pick) fits = fits && ok[i][j];
+        if (!fits) continue;
+        pick.push_back(i);
+        grow(i + 1);
+        pick.pop_back();
+      }
+    };
+    grow(0);
+  }
+  return best;
+}
+
 TEST_SUITE("verify") {
+  TEST_CASE("Nc = 5 identified from its own W_id: derived here, the report's family is rank 1") {
+    // The report's family, its W_id by the reference: 11 bits (DESIGN.md section 6).
+    std::vector<std::string> report;
+    for (int i = 1; i <= 5; ++i)
+      report.push_back(std::string(static_cast<std::size_t>(i), '1') + "0" +
+                       std::string(static_cast<std::size_t>(10 - i), '1') + "0");
+    const long w = brute_w_id(report, 40);
+    CHECK(w == 11);
+    const verify_result r = verify_report(5, run_control{});
+    REQUIRE(r.identification_window);
+    CHECK(*r.identification_window == w * 308);
+    auto set_named = [&](const std::string& name) -> const constraint_verdict& {
+      for (const constraint_verdict& v : r.sets)
+        if (v.name == name) return v;
+      FAIL("no set " << name);
+      return r.sets.front();
+    };
+    // Rotations: the report's written codes as necklaces, to compare with the best found.
+    auto necklace = [](std::string c) {
+      std::string least = c;
+      for (std::size_t k = 1; k < c.size(); ++k) least = std::min(least, c.substr(k) + c.substr(0, k));
+      return least;
+    };
+    std::vector<std::string> report_necklaces;
+    for (const std::string& c : report) report_necklaces.push_back(necklace(c));
+    std::sort(report_necklaces.begin(), report_necklaces.end());
+    for (auto [name, from, to] : {std::tuple{"report-length-identified", 12, 12},
+                                  std::tuple{"identified-up-to-2nc+6", 8, 16}}) {
+      CAPTURE(name);
+      const identified_best b = brute_identified_best(5, from, to, w);
+      REQUIRE(b.count > 0);
+      std::vector<std::string> found = b.codes;
+      std::sort(found.begin(), found.end());
+      const bool report_is_best = found == report_necklaces && b.count == 1;
+      CHECK(report_is_best);  // the definite answer for Nc = 5
+      const constraint_verdict& v = set_named(name);
+      CHECK(v.unique == report_is_best);
+      CHECK(v.optimal);
+      REQUIRE(v.best);
+      CHECK(v.best->worst == b.worst);
+      CHECK(v.best->mean == b.mean);
+      CHECK(v.best->length == b.length);
+    }
+  }
+
   TEST_CASE("the report family's scores match the gap formulas and the window analysis") {
-    for (int nc : {3, 5, 9}) {
+    for (int nc : {3, 5, 7}) {
       CAPTURE(nc);
       const verify_result r = verify_report(nc, run_control{});
       REQUIRE(r.codes.size() == static_cast<std::size_t>(nc));
@@ -189,11 +309,11 @@ TEST_SUITE("verify") {
     }
   }
 
-  TEST_CASE("verdicts for Nc = 3 and 4 agree with listing every family, all four constraint sets") {
+  TEST_CASE("verdicts for Nc = 3 and 4 agree with listing every family, all five constraint sets") {
     for (int nc : {3, 4}) {
       CAPTURE(nc);
       const verify_result r = verify_report(nc, run_control{});
-      REQUIRE(r.sets.size() == 5);
+      REQUIRE(r.sets.size() == 7);  // and the two identified sets, tested for Nc = 5 above
       const int length = 2 * nc + 2, from = r.sets[3].lengths.from;
       check_verdict(r, r.sets[0], list_subsets(nc, length, length, false));
       check_verdict(r, r.sets[1], list_subsets(nc, length, length, true));

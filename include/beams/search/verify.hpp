@@ -31,6 +31,7 @@ struct constraint_verdict {
   length_range lengths;
   bool constant_weight = false;
   int min_distance = 0;               ///< least cyclic Hamming distance between codes (<= 1: none)
+  std::optional<ticks> identify_from;  ///< every code identified from this width on (W_id)
   bool report_admissible = false;     ///< the report's family is one of this set's families
   std::optional<family> best;         ///< rank 1 by (worst, mean, length); none if no family exists
   exact_real best_worst;              ///< the least worst of any family here
@@ -54,6 +55,8 @@ struct verify_result {
   run_limits runs;
   std::vector<report_code> codes;
   exact_real worst;  ///< the report family's worst (ticks^2)
+  /// The report family's W_id (ticks); nullopt when some code is never identified.
+  std::optional<ticks> identification_window;
   rational mean;     ///< the report family's mean
   bool within_limits = true;
   std::vector<std::string> violations;  ///< one line per broken limit, naming the code
@@ -65,8 +68,9 @@ struct verify_result {
 /// Scores the report's family for `ncodes` and rules on it under five constraint sets:
 /// its stated requirements at its length 2NC+2; the same with constant weight (its
 /// checksum); the same with noise immunity as a cyclic distance >= 2 between codes (which
-/// constant weight implies); any single length up to 2NC+2; and the Pareto front of lengths
-/// up to 2NC+6. Exact throughout.
+/// constant weight implies); any single length up to 2NC+2; the Pareto front of lengths
+/// up to 2NC+6; and two identification sets, every code identified from the report
+/// family's own W_id, at its length and over every length up to 2NC+6. Exact throughout.
 /// Throws input_error when ncodes < 1 or the lengths needed are beyond the search's limits.
 verify_result verify_report(int ncodes, const run_control& control,
                             const receiver_limits& limits = {});
