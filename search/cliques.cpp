@@ -460,6 +460,8 @@ class clique_ranker {
         if (state_.stopped) return;
         const exact_real& w = g.pool->levels[static_cast<std::size_t>(level)];
         if (ranked_.size() == top && compare(ranked_.back().f.worst, w) < 0) break;
+        // Every level below w is exhausted: a family not ranked yet has worst >= w.
+        worst_bound_ = w;
         stage_ = fmt::format("rank: length {}, worst level {} of {}", g.pool->length, level + 1,
                              g.pool->levels.size());
         auto limit = [&]() -> std::optional<big_int> {
@@ -494,6 +496,7 @@ class clique_ranker {
         }
       }
     }
+    if (!state_.stopped) ranks_proven_ = true;
   }
 
   void front() {
@@ -585,6 +588,8 @@ class clique_ranker {
     for (found_class& c : ranked_) out.ranked.push_back(std::move(c.f));
     for (found_class& c : front_) out.pareto.push_back(std::move(c.f));
     out.complete = !state_.stopped;
+    out.ranks_proven = ranks_proven_;
+    if (!ranks_proven_) out.worst_bound = worst_bound_;
     out.reason = state_.reason;
     out.nodes = state_.nodes;
     return out;
@@ -623,6 +628,8 @@ class clique_ranker {
   std::vector<pool_graph> graphs_;
   std::vector<found_class> ranked_, front_;
   std::string stage_;
+  bool ranks_proven_ = false;
+  std::optional<exact_real> worst_bound_;
 };
 
 }  // namespace

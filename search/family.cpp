@@ -419,10 +419,13 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
     result.complete = r.complete;
     result.incomplete_reason = r.reason;
     result.nodes = r.nodes;
+    result.ranks_proven = r.ranks_proven;
+    result.worst_bound = r.worst_bound;
   } else {
     for (const ordered_pool& pool : all) {
       if (control.stopped()) {
         result.complete = false;
+        result.ranks_proven = false;
         result.incomplete_reason = "interrupted during the family search";
         break;
       }

@@ -1,6 +1,7 @@
 // Shared by family.cpp and cliques.cpp: one pool of codes in candidate order, with worst levels.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@ family make_family(const ordered_pool& pool, const std::vector<int>& members, in
 struct clique_ranking {
   std::vector<family> ranked, pareto;
   bool complete = true;
+  bool ranks_proven = true;                ///< the ranking phase finished (front may not have)
+  std::optional<exact_real> worst_bound;   ///< when not: every unranked family has worst >= it
   std::string reason;
   std::uint64_t nodes = 0;
 };

@@ -179,7 +179,7 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
   std::vector<family> points;
   const family_ranking* pass = &first;
   family_ranking next;
-  std::uint64_t pairs = 0;
+  std::uint64_t pairs = 0, nodes = 0;
   while (true) {
     std::optional<ticks> widest = 0;  // M: the largest W_id on this pass's front
     for (const family& f : pass->pareto) {
@@ -206,7 +206,7 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
       kept.push_back(std::move(q));
     }
     if (pass_pairs == 0) break;  // no family has W_id <= threshold: the front is complete
-    if (pairs + pass_pairs > max_front_pairs || control.stopped()) {
+    if (pairs + pass_pairs > max_front_pairs || nodes >= max_front_nodes || control.stopped()) {
       complete = false;
       explored_to = threshold + 1;
       break;
@@ -216,11 +216,14 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     family_query q = query;
     q.top = 1;
     q.count_ties = false;
+    q.clique_budget = max_front_nodes - nodes;
     q.compatible = [&constraint, outer = query.compatible](const scored_code& a,
                                                           const scored_code& b) {
       return constraint.compatible(a, b) && (!outer || outer(a, b));
     };
     next = rank_families(kept, q, control);
+    nodes += next.nodes;
+    if (!next.complete) explored_to = threshold + 1;
     pass = &next;
   }
   return front_of(std::move(points));

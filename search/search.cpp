@@ -222,6 +222,7 @@ search_result run_search(const search_settings& settings, const run_control& con
   // Lengths with too few codes are skipped by rank_families; keep only the searched ones.
   if (!complete) {
     result.partial = true;
+    result.scored_all = false;
     result.partial_reason =
         "interrupted while scoring: the families are the best among the candidates scored";
   }
@@ -247,15 +248,17 @@ search_result run_search(const search_settings& settings, const run_control& con
       identification_front(pools, settings.query, result.durations, result.families,
                            ranking_control, result.front_complete, result.front_explored_to);
   if (result.families.ranked.empty() && !result.partial)
-    throw input_error(
-        fmt::format("no family of {} codes meets these constraints at lengths {}..{}{}{}",
-                    query.ncodes, result.lengths.from, result.lengths.to,
-                    query.min_distance > 1
-                        ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
-                        : "",
-                    identified ? fmt::format(", identified from {} ticks",
-                                             to_string(identified->from()))
-                               : ""));
+    throw input_error(fmt::format(
+        "no family of {} codes meets these constraints at lengths {}..{}{}{} (proven: every "
+        "candidate was scored and every clique searched){}",
+        query.ncodes, result.lengths.from, result.lengths.to,
+        query.min_distance > 1
+            ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
+            : "",
+        identified ? fmt::format(", identified from {} ticks", to_string(identified->from())) : "",
+        identified ? fmt::format("; fewer codes, a larger {} (the narrowest window) or looser receiver limits may allow one",
+                                 param("identify_from"))
+                   : ""));
   return result;
 }
 

@@ -163,8 +163,8 @@ int run_check(arguments args) {
       "min-distance", po::value<int>()->default_value(0),
       "rank against families with at least this cyclic Hamming distance")(
       "top", po::value<int>()->default_value(20), "ranks of the exhaustive search to compare with")(
-      "threads", po::value<int>()->default_value(0), "worker threads (0: all cores)")(
       "format", po::value<std::string>()->default_value("text"), "text|json");
+  add_long_run_options(options);
   po::variables_map values;
   if (!parse("check",
              "--family FILE [limits] [--window-range A:B] [options]\n\nUnits: the symbol timing "
@@ -193,16 +193,8 @@ int run_check(arguments args) {
   c.request.top = values["top"].as<int>();
   if (c.request.top < 1)
     throw input_error(fmt::format("invalid --top {}: must be >= 1", c.request.top));
-  {
-    const run_control control = begin_long_run(values["threads"].as<int>());
-    try {
-      c.result = search::check_family(c.request, control);
-    } catch (...) {
-      end_long_run();
-      throw;
-    }
-    end_long_run();
-  }
+  c.result = long_run(
+      values, [&](const run_control& control) { return search::check_family(c.request, control); });
   // Scores recorded in the file must be the ones computed here (same timing and range).
   const bool same_range = !values.count("window-range") && !values.count("window-range-us") &&
                           !values.count("window-range-deg");

@@ -46,8 +46,6 @@ int run_search(arguments raw_args) {
       "[LIMIT] count the families tied with each one shown exactly (stop at LIMIT; 0: no limit); "
       "under pairwise constraints the default shows only the ties the search saw (\">= k\")")(
       "top", po::value<int>()->default_value(10), "ranks to print")(
-      "threads", po::value<int>()->default_value(0),
-      "worker threads (0: all cores); results do not depend on it")(
       "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header")(
       "save", po::value<std::string>(),
       "also write the family of rank --save-rank as a family file (JSON) for --family FILE")(
@@ -63,6 +61,7 @@ int run_search(arguments raw_args) {
                         "no identification constraint, even with --window-range");
   add_limit_options(options);
   add_turret_speed_options(options, "for --window-range-deg");
+  add_long_run_options(options);
   po::variables_map values;
   if (!parse("search",
              "--ncodes N [--length L | --length-range A:B] [options]\n\nUnits: symbols and "
@@ -117,8 +116,7 @@ int run_search(arguments raw_args) {
     if (!settings.identify_from && settings.window) settings.identify_from = settings.window->from;
   }
   const search::search_result result =
-      long_run(values["threads"].as<int>(),
-               [&](const run_control& control) { return search::run_search(settings, control); });
+      long_run(values, [&](const run_control& control) { return search::run_search(settings, control); });
   if (values.count("save")) {
     const int rank = values["save-rank"].as<int>();
     if (rank < 1) throw input_error(fmt::format("invalid --save-rank {}: must be >= 1", rank));

@@ -5,8 +5,12 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 
 #include "beams/error.hpp"
 #include "cli/unit_options.hpp"
@@ -41,6 +45,18 @@ namespace {
 
 std::atomic<bool> interrupted{false};
 bool progress_shown = false;
+
+/// The --time-limit timer: a thread that raises `interrupted` when the limit passes,
+/// unless end_long_run wakes it first.
+struct run_timer {
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool ended = false;
+  bool expired = false;
+  double seconds = 0;
+  std::thread thread;
+};
+run_timer timer;
 
 extern "C" void on_interrupt(int) {
   interrupted.store(true);
@@ -79,9 +95,35 @@ int threads_option(long long requested) {
   return count.threads;
 }
 
-run_control begin_long_run(long long requested_threads) {
-  const int threads = threads_option(requested_threads);
+void add_long_run_options(po::options_description& options) {
+  options.add_options()("threads", po::value<long long>()->default_value(0),
+                        "worker threads (0: all cores); results do not depend on it")(
+      "time-limit", po::value<std::string>()->default_value("0"),
+      "stop after this many seconds, as Ctrl-C does: the best found so far, marked not proven "
+      "(0: no limit)");
+}
+
+run_control begin_long_run(const po::variables_map& values) {
+  const int threads = threads_option(values["threads"].as<long long>());
+  const std::string limit_text = values["time-limit"].as<std::string>();
+  const rational limit = parse_rational(limit_text, "--time-limit");
+  if (limit < 0 || limit > 1'000'000'000)
+    throw input_error(fmt::format(
+        "invalid --time-limit '{}': expected seconds in 0..1e9 (0: no limit)", limit_text));
   interrupted.store(false);
+  timer.ended = false;
+  timer.expired = false;
+  timer.seconds = to_double(limit);
+  if (limit > 0)
+    timer.thread = std::thread([] {
+      std::unique_lock lock(timer.mutex);
+      const auto until = std::chrono::steady_clock::now() +
+                         std::chrono::duration<double>(timer.seconds);
+      if (!timer.wake.wait_until(lock, until, [] { return timer.ended; })) {
+        timer.expired = true;
+        interrupted.store(true);
+      }
+    });
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   action.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
@@ -96,9 +138,23 @@ run_control begin_long_run(long long requested_threads) {
 
 void end_long_run() {
   std::signal(SIGINT, SIG_DFL);
+  if (timer.thread.joinable()) {
+    {
+      const std::lock_guard lock(timer.mutex);
+      timer.ended = true;
+    }
+    timer.wake.notify_all();
+    timer.thread.join();
+  }
   if (progress_shown) std::fputs("\r\033[K", stderr);
   progress_shown = false;
-  if (interrupted.load())
+  if (timer.expired)
+    std::fputs(fmt::format("beams-design: time limit of {:g} s reached: the output is a partial "
+                           "result\n",
+                           timer.seconds)
+                   .c_str(),
+               stderr);
+  else if (interrupted.load())
     std::fputs("beams-design: interrupted: the output is a partial result\n", stderr);
 }
 

@@ -22,17 +22,22 @@ search::receiver_limits limits_from(const po::variables_map& values,
 /// stderr. 0 means all cores.
 int threads_option(long long requested);
 
-/// Starts a long run: Ctrl-C requests a clean stop, progress shows on a terminal.
-/// The thread count goes through threads_option.
-run_control begin_long_run(long long requested_threads);
-/// Ends it: restores Ctrl-C, clears the progress line, says when the result is partial.
+/// Adds the options of every long run: --threads (0: all cores; results never depend on
+/// it) and --time-limit SECONDS (0: none), which stops the run as Ctrl-C does.
+void add_long_run_options(po::options_description& options);
+
+/// Starts a long run with the options above: Ctrl-C (or the time limit) requests a clean
+/// stop, progress shows on a terminal. The thread count goes through threads_option.
+run_control begin_long_run(const po::variables_map& values);
+/// Ends it: restores Ctrl-C, stops the timer, clears the progress line, says when the
+/// result is partial and why.
 void end_long_run();
 
 /// Runs work(control) as a long run: between begin_long_run and end_long_run, also when
 /// it throws. Returns what work returns.
 template <class Work>
-auto long_run(long long requested_threads, Work&& work) {
-  const run_control control = begin_long_run(requested_threads);
+auto long_run(const po::variables_map& values, Work&& work) {
+  const run_control control = begin_long_run(values);
   try {
     auto result = work(control);
     end_long_run();

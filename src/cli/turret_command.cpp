@@ -54,8 +54,8 @@ int run_turret(arguments args) {
       "metric", po::value<std::string>()->default_value("variance"), "variance|mse")(
       "top", po::value<long long>()->default_value(10),
       "how many ranked periods to show (text, json)")(
-      "threads", po::value<long long>()->default_value(0), "worker threads (0: all cores)")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+  add_long_run_options(options);
   po::variables_map values;
   if (!parse("turret",
              "(--period-from A --period-to B | --periods T...) [--code C... | --family FILE] "
@@ -122,10 +122,8 @@ int run_turret(arguments args) {
   if (top < 0) throw input_error(fmt::format("invalid --top '{}': must be >= 0", top));
   if (!values["top"].defaulted() && format == output_format::csv)
     throw input_error("--top has no effect with --format csv (every period is a row): drop it");
-  const int threads = threads_option(values["threads"].as<long long>());
-
   const turret_ranking ranking = long_run(
-      threads, [&](const run_control& control) { return rank_turret_periods(o, control); });
+      values, [&](const run_control& control) { return rank_turret_periods(o, control); });
   switch (format) {
     case output_format::json:
       print(output::turret_json(o, ranking, static_cast<std::size_t>(top), u).dump() + "\n");

@@ -14,12 +14,11 @@ int run_verify(arguments args) {
   po::options_description options("verify options");
   options.add_options()("ncodes", po::value<int>()->default_value(5),
                         "the report's family size NC (codes of 2NC+2 bits)")(
-      "threads", po::value<int>()->default_value(0),
-      "worker threads (0: all cores); results do not depend on it")(
       "format", po::value<std::string>()->default_value("text"), "text|json|md")(
       "save", po::value<std::string>(),
       "also write the report's family C_1..C_NC, scored, as a family file (JSON)");
   add_limit_options(options);
+  add_long_run_options(options);
   po::variables_map values;
   if (!parse("verify",
              "[--ncodes NC] [limits] [--format text|json|md]\n\nUnits: symbols and receiver "
@@ -31,7 +30,7 @@ int run_verify(arguments args) {
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
   const search::verify_result result =
-      long_run(values["threads"].as<int>(), [&](const run_control& control) {
+      long_run(values, [&](const run_control& control) {
         return search::verify_report(values["ncodes"].as<int>(), control, limits_from(values));
       });
   if (values.count("save"))

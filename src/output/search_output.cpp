@@ -298,7 +298,20 @@ std::string search_text(const search_result& r) {
     out +=
         "ties >=k: 1 shown, at least k tied (the families the search saw; --count-ties counts "
         "them exactly)\n";
-  if (r.partial)
+  if (r.partial && r.ranks_proven())
+    out += fmt::format(
+        "optimality: the ranks are proven (the branch and bound finished ranking, {} nodes); "
+        "the Pareto front below is incomplete\n",
+        r.families.nodes);
+  else if (r.partial && r.scored_all && r.families.worst_bound && !r.families.ranked.empty())
+    out += fmt::format(
+        "optimality: NOT proven optimal; every family not yet ranked has worst >= {}: the gap to "
+        "rank 1 is at most {} ticks^2 ({} of its worst)\n",
+        readable(*r.families.worst_bound),
+        float_text(approx(r.families.ranked.front().worst) - approx(*r.families.worst_bound)),
+        fmt::format("{:.3g}%", 100 * (1 - approx(*r.families.worst_bound) /
+                                          approx(r.families.ranked.front().worst))));
+  else if (r.partial)
     out += "optimality: NOT proven optimal (the search stopped early)\n";
   else if (s.query.pairwise() || s.identify_from)
     out += fmt::format(
@@ -310,9 +323,9 @@ std::string search_text(const search_result& r) {
   out += "\nPareto front over (worst, mean, W_id), length a column (ties not counted):\n";
   if (!r.front_complete)
     out += r.front_explored_to > 0
-               ? fmt::format("(incomplete: W_id explored down to {} ticks; the pair budget of {} "
-                             "ran out below)\n",
-                             r.front_explored_to, max_front_pairs)
+               ? fmt::format("(incomplete: W_id explored down to {} ticks; the budget of the "
+                             "threshold passes ({} pairs, {} nodes) ran out below)\n",
+                             r.front_explored_to, max_front_pairs, max_front_nodes)
                : "(incomplete: the search stopped early)\n";
   out += family_header_text("", units);
   for (const family& f : r.families.pareto) out += family_row_text(f, "", units);
@@ -346,7 +359,10 @@ json search_json(const search_result& r) {
   if (!r.front_complete) out.set("pareto_w_id_explored_to", r.front_explored_to);
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
-  out.set("proven_optimal", !r.partial);
+  out.set("proven_optimal", r.ranks_proven());
+  if (!r.ranks_proven() && r.scored_all && r.families.worst_bound)
+    out.set("worst_lower_bound", exact(*r.families.worst_bound))
+        .set("worst_lower_bound_approx", approx(*r.families.worst_bound));
   out.set("search_nodes", json::raw_number(std::to_string(r.families.nodes)));
   return out;
 }

@@ -80,6 +80,11 @@ struct family_ranking {
   std::string incomplete_reason;
   /// Nodes of the clique branch and bound (0 without a pairwise constraint).
   std::uint64_t nodes = 0;
+  /// When stopped early: whether the ranks were already proven (only the front stopped),
+  /// and if not, a lower bound on the worst of every family not ranked (the worst level
+  /// being searched; all levels below it are exhausted): the gap to the incumbent.
+  bool ranks_proven = true;
+  std::optional<exact_real> worst_bound;
 };
 
 /// The tie-break rule in words, for outputs.

@@ -72,7 +72,9 @@ std::optional<ticks> family_identification_window(const family& f, symbol_ticks 
 
 /// Pairwise identification windows the (worst, mean, W_id) front may evaluate beyond the
 /// search itself, summed over its threshold passes (n^2 / 2 per pool and pass).
-inline constexpr std::uint64_t max_front_pairs = 3'000'000;
+inline constexpr std::uint64_t max_front_pairs = 1'000'000;
+/// Branch-and-bound nodes the front's threshold passes may visit in all.
+inline constexpr std::uint64_t max_front_nodes = 5'000'000;
 
 /// The Pareto front over (worst, mean, W_id) of the families of `pools` under `query`
 /// (`pools` already filtered and `first` ranked under any identification requirement; the
@@ -81,7 +83,8 @@ inline constexpr std::uint64_t max_front_pairs = 3'000'000;
 /// T = M - 1, until no family is left. The front of each pass is constant for every T
 /// between two passes, so the union of the passes, filtered, is the exact front.
 /// `first` is the ranking of the first pass (T = from), already computed by the caller.
-/// Sets `complete` false (and `explored_to`) when the pair budget or control stops it.
+/// Sets `complete` false (and `explored_to`, the least W_id threshold fully explored) when
+/// the pair or node budget, or control, stops it.
 std::vector<family> identification_front(std::span<const scored_pool> pools,
                                          const family_query& query, symbol_ticks durations,
                                          const family_ranking& first, const run_control& control,

@@ -64,6 +64,10 @@ struct search_result {
   bool front_complete = true;
   ticks front_explored_to = 0;
   bool partial = false;  ///< stopped early: the families are the best among what was scored
+  bool scored_all = true;  ///< every candidate was scored (the stop came later, if at all)
+  /// Whether the ranks shown are proven optimal: the search finished, or it was stopped
+  /// only after the branch and bound had finished ranking (during the front).
+  bool ranks_proven() const { return !partial || (scored_all && families.ranks_proven); }
   std::string partial_reason;
 };
 
