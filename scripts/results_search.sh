@@ -26,6 +26,22 @@ tables families_n6_constant_weight --ncodes 6 --constant-weight
 tables families_n6_min_distance_2 --ncodes 6 --min-distance 2
 tables families_n8_lengths_16_24 --ncodes 8 --length-range 16:24
 
+# Operating ranges (DESIGN.md section 7): every code identified from the range's start, scored
+# on the range. The report's hardware (turret period 998400 ticks, about 10 rev/s) at 1..10
+# degrees; 8 beacons of 25/35 us symbols on a 12 rev/s turret, at 2..10 degrees.
+tables range_report_hardware_1_10deg --ncodes 5 --window-range-deg 1:10 --turret-period 998400
+tables range_8_beacons_25_35us_2_10deg --ncodes 8 --t1-us 25 --t0-us 35 --window-range-deg 2:10 \
+  --turret-rps 12
+# Ranges no family meets: the search proves it and says so (exit status 2); the line is kept.
+infeasible() {
+  local name=$1
+  shift
+  { echo "\$ beams-design search $*"; "$cli" search "$@" 2>&1 || true; } >"$out/$name.txt"
+}
+infeasible range_8_beacons_1_10deg_10rps --ncodes 8 --window-range-deg 1:10 --turret-rps 10
+infeasible range_8_beacons_25_35us_1_10deg --ncodes 8 --t1-us 25 --t0-us 35 --window-range-deg 1:10 \
+  --turret-rps 12
+
 verify="$root/results/verify.md"
 details=$(mktemp)
 trap 'rm -f "$details"' EXIT

@@ -116,6 +116,8 @@ const std::vector<subcommand_spec>& subcommands() {
         {"min-distance", "integer"},
         {"top", "integer"},
         {"threads", "integer"},
+        {"time-limit", "rational"},
+        {"identify-from", "rational"},
         {"format", "format"},
         {"t1-us", "rational"},
         {"burst-us", "us_range"}}},
@@ -283,6 +285,8 @@ std::vector<hostile_case> hostile_cases() {
       {{"turret", "--code", "1101", "--periods", "5", "--format", "csv", "--top", "3"}, "--top"},
       {{"turret", "--code", "1101", "--periods", "5", "--window-step", "1"}, "--window-from"},
       {{"search", "--ncodes", "2", "--length", "8", "--length-range", "8:9"}, "--length-range"},
+      {{"search", "--ncodes", "2", "--length", "8", "--identify-from", "5", "--no-identify"},
+       "--identify-from"},
       {{"turret", "--code", "", "--periods", "5"}, "--code"},
   };
   for (const auto& [args, name] : conflicts)

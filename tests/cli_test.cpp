@@ -63,6 +63,37 @@ void check_usage_error(const std::vector<std::string>& args, const std::string& 
 }  // namespace
 
 TEST_SUITE("cli") {
+  TEST_CASE("search over an operating range: identified, proven, scores in degrees^2") {
+    // The report's hardware (turret period 998400 ticks) at 1..10 degrees: 1 degree is
+    // 998400 / 360 ticks. The JSON's deg^2 must be the ticks^2 score times (360/998400)^2.
+    const outcome o = run({"search", "--ncodes", "5", "--window-range-deg", "1:10",
+                           "--turret-period", "998400", "--top", "2", "--format", "json"});
+    REQUIRE(o.status == 0);
+    const json j = json::parse(o.out);
+    CHECK(j.at("proven_optimal").as_bool());
+    const json& best = j.at("ranked").at(std::size_t{0});
+    const rational deg = rational(360, 998400);
+    CHECK(exact(best.at("worst_units").at("deg2")) == exact(best.at("worst")) * deg * deg);
+    CHECK(exact(best.at("mean_units").at("us2")) == exact(best.at("mean")) * rational(1, 100));
+    // Identified from 1 degree on: W_id <= 998400 / 360 ticks.
+    CHECK(rational(std::stoll(best.at("w_id_ticks").number_text())) <= rational(998400, 360));
+    const outcome text = run({"search", "--ncodes", "5", "--window-range-deg", "1:10",
+                              "--turret-period", "998400", "--top", "1"});
+    CHECK(text.out.find("optimality: proven") != std::string::npos);
+    CHECK(text.out.find("deg^2") != std::string::npos);
+  }
+
+  TEST_CASE("search --time-limit stops like Ctrl-C: a partial result, said so") {
+    const outcome o = run({"search", "--ncodes", "12", "--min-distance", "3", "--length-range",
+                           "16:20", "--time-limit", "0.01", "--top", "1"});
+    CHECK(o.status == 1);
+    CHECK(o.err.find("time limit of 0.01 s reached") != std::string::npos);
+    CHECK(o.out.find("optimality:") != std::string::npos);
+    const outcome bad = run({"search", "--ncodes", "2", "--time-limit", "-1"});
+    CHECK(bad.status == 2);
+    CHECK(bad.err.find("--time-limit") != std::string::npos);
+  }
+
   TEST_CASE("analyze --format json carries the library's exact values") {
     struct probe {
       std::string spec;

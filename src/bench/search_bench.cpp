@@ -17,6 +17,7 @@
 
 #include "beams/search/candidates.hpp"
 #include "beams/search/search.hpp"
+#include "beams/units.hpp"
 #include "bench/bench.hpp"
 
 extern char** environ;
@@ -140,8 +141,9 @@ section search_bench() {
   struct run {
     std::vector<std::string> args;
     search::search_settings settings;
+    int repeats = 5;
   };
-  std::vector<run> runs(4);
+  std::vector<run> runs(7);
   runs[0].args = {"search", "--ncodes", "6"};
   runs[0].settings.query.ncodes = 6;
   runs[1].args = {"search", "--ncodes", "8", "--length-range", "16:24"};
@@ -158,11 +160,39 @@ section search_bench() {
   runs[3].settings.query.ncodes = 12;
   runs[3].settings.query.min_distance = 3;
   runs[3].settings.lengths = search::length_range{16, 20};
+  // The operating-range targets: identified from 11 bits (the report family's W_id) over
+  // lengths 8..24 (< 5 s), and 32 codes at distance 2 identified over 2..10 degrees at
+  // 10 rev/s (proven, or its gap, within 60 s; one run: it is the longest).
+  runs[4].args = {"search", "--ncodes", "8", "--identify-from", "3388", "--length-range", "8:24"};
+  runs[4].settings.query.ncodes = 8;
+  runs[4].settings.identify_from = rational(3388);
+  runs[4].settings.lengths = search::length_range{8, 24};
+  runs[4].repeats = 3;
+  const turret_speed ten_rps = turret_from_rps(10);
+  const unit_system units(symbol_timing{}, ten_rps);
+  runs[5].args = {"search",           "--ncodes",     "32", "--min-distance",
+                  "2",                "--window-range-deg", "2:10", "--turret-rps",
+                  "10",               "--length-range",     "16:20"};
+  runs[5].settings.query.ncodes = 32;
+  runs[5].settings.query.min_distance = 2;
+  runs[5].settings.window =
+      window_range{units.ticks_from_degrees(2), units.ticks_from_degrees(10)};
+  runs[5].settings.identify_from = runs[5].settings.window->from;
+  runs[5].settings.turret = ten_rps;
+  runs[5].settings.lengths = search::length_range{16, 20};
+  runs[5].repeats = 1;
+  runs[6].args = {"search", "--ncodes", "5", "--window-range-deg", "1:10", "--turret-rps", "10"};
+  runs[6].settings.query.ncodes = 5;
+  runs[6].settings.window =
+      window_range{units.ticks_from_degrees(1), units.ticks_from_degrees(10)};
+  runs[6].settings.identify_from = runs[6].settings.window->from;
+  runs[6].settings.turret = ten_rps;
   for (const run& r : runs) {
-    const measured m = time_search(r.args, r.settings, 5);
+    const measured m = time_search(r.args, r.settings, r.repeats);
     std::string cmd = "beams-design";
     for (const std::string& a : r.args) cmd += " " + a;
-    md += fmt::format("| `{}` | {:.3f} | {:.1f}{} |\n", cmd, m.seconds,
+    md += fmt::format("| `{}` | {:.3f}{} | {:.1f}{} |\n", cmd, m.seconds,
+                      r.repeats == 1 ? " (1 run)" : fmt::format(" (median of {})", r.repeats),
                       static_cast<double>(m.peak_kb) / 1024.0,
                       m.spawned ? "" : " (in process: peak of the whole bench)");
   }

@@ -234,8 +234,8 @@ std::string search_command_line(const search_result& r) {
 /// "2777 ticks (277.7 us, 1 deg)": a width with its physical values, for reading.
 std::string width_text(const rational& w, const search_settings& s) {
   const unit_system u(symbol_timing{s.limits.tick_us}, s.turret);
-  std::string out = fmt::format("{} ticks ({} us", exact(w), float_text(u.us_from_ticks(w)));
-  if (u.has_degrees()) out += fmt::format(", {} deg", float_text(u.degrees_from_ticks(w)));
+  std::string out = fmt::format("{} ticks ({:.6g} us", exact(w), approx(u.us_from_ticks(w)));
+  if (u.has_degrees()) out += fmt::format(", {:.6g} deg", approx(u.degrees_from_ticks(w)));
   return out + ")";
 }
 
