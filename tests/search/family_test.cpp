@@ -322,13 +322,7 @@ TEST_SUITE("family") {
 
   TEST_CASE(
       "exact engine scores: ranking and front match brute force (t1 != t0, runs of two zeros)") {
-    search_settings s;
-    s.limits.t1_us = rational(3, 10);
-    s.limits.t0_us = rational(1, 5);
-    s.limits.tick_us = rational(1, 10);
-    s.limits.burst_us = {};
-    s.limits.gap_us = {};
-    s.limits.max_zero_run = 2;
+    const search_settings s = beams::search::testing::small_symbol_settings();
     bool complete = false;
     const std::vector<scored_pool> pools = score_pools(
         {6, 9}, to_run_limits(s.limits), to_ticks(s.limits), std::nullopt, run_control{}, complete);

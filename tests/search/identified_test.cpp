@@ -24,18 +24,6 @@ using namespace beams::search;
 using beams::search::testing::string_distance;
 namespace ref = beams_test::reference;
 
-/// Small symbols with t1 != t0 and runs of two zeros: short tick strings for the reference.
-search_settings small_settings() {
-  search_settings s;
-  s.limits.t1_us = rational(3, 10);
-  s.limits.t0_us = rational(2, 10);
-  s.limits.tick_us = rational(1, 10);
-  s.limits.burst_us = {};
-  s.limits.gap_us = {};
-  s.limits.max_zero_run = 2;
-  return s;
-}
-
 /// Whether every code of the family is identified at width w (whole ticks) from every
 /// phase, by the tick-string reference on the whole family.
 bool brute_identified(const std::vector<std::string>& bits, symbol_ticks d, long w) {
@@ -140,7 +128,7 @@ TEST_SUITE("identified") {
           CAPTURE(w_lo);
           CAPTURE(ncodes);
           CAPTURE(min_distance);
-          search_settings s = small_settings();
+          search_settings s = beams::search::testing::small_symbol_settings();
           s.lengths = length_range{5, 8};
           s.window = window_range{rational(w_lo), rational(w_lo + 12)};
           s.identify_from = rational(w_lo);
@@ -181,7 +169,7 @@ TEST_SUITE("identified") {
   }
 
   TEST_CASE("identify_from above the range start is refused, naming both") {
-    search_settings s = small_settings();
+    search_settings s = beams::search::testing::small_symbol_settings();
     s.lengths = length_range{5, 7};
     s.window = window_range{rational(12), rational(20)};
     s.identify_from = rational(13);
@@ -199,7 +187,7 @@ TEST_SUITE("identified") {
   TEST_CASE("the front over (worst, mean, W_id) matches a brute-force front") {
     for (int ncodes : {2, 3}) {
       CAPTURE(ncodes);
-      search_settings s = small_settings();
+      search_settings s = beams::search::testing::small_symbol_settings();
       s.lengths = length_range{5, 7};
       s.query.ncodes = ncodes;
       const search_result r = run_search(s, run_control{});

@@ -14,12 +14,26 @@
 #include <vector>
 
 #include "beams/search/candidates.hpp"
+#include "beams/search/search.hpp"
 #include "cli_runner.hpp"
 
 namespace beams::search::testing {
 
 using cli_result = beams::testing::cli_outcome;
 using beams::testing::run_cli;
+
+/// Small symbols with t1 != t0 (3 and 2 ticks), runs of two zeros allowed and no duration
+/// limits: few, short candidates with varied gaps, for brute-force comparisons.
+inline search_settings small_symbol_settings() {
+  search_settings s;
+  s.limits.t1_us = rational(3, 10);
+  s.limits.t0_us = rational(1, 5);
+  s.limits.tick_us = rational(1, 10);
+  s.limits.burst_us = {};
+  s.limits.gap_us = {};
+  s.limits.max_zero_run = 2;
+  return s;
+}
 
 /// Minimum Hamming distance between a and any rotation of b, on strings (independent of
 /// the library's bit tricks).
