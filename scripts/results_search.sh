@@ -26,7 +26,7 @@ tables families_n6_constant_weight --ncodes 6 --constant-weight
 tables families_n6_min_distance_2 --ncodes 6 --min-distance 2
 tables families_n8_lengths_16_24 --ncodes 8 --length-range 16:24
 
-# Operating ranges (DESIGN.md section 7): every code identified from the range's start, scored
+# Operating ranges (docs/design.md, section 5): every code identified from the range's start, scored
 # on the range. The report's hardware (turret period 998400 ticks, about 10 rev/s) at 1..10
 # degrees; 8 beacons of 25/35 us symbols on a 12 rev/s turret, at 2..10 degrees.
 tables range_report_hardware_1_10deg --ncodes 5 --window-range-deg 1:10 --turret-period 998400
@@ -58,7 +58,7 @@ done >"$details"
   echo "Each constraint set below is searched exhaustively and scored exactly (sigma^2 in ticks^2,"
   echo "30.8 us bits of 308 ticks); families rank by (worst, mean, length), ties are counted exactly."
   echo "The two identified sets require every code to be identified from the report family's own"
-  echo "W_id (DESIGN.md section 6) on: at its length, and over every length up to 2NC+6."
+  echo "W_id (docs/design.md, section 4) on: at its length, and over every length up to 2NC+6."
   echo
   echo "## The verdict per NC, one line each"
   echo

@@ -620,7 +620,12 @@ class clique_ranker {
       incumbent =
           fmt::format("worst {:.6g}, mean {:.6g} (length {})", ranked_.front().f.worst.to_double(),
                       to_double(ranked_.front().f.mean), ranked_.front().f.length);
-    return fmt::format("{}; incumbent {}", stage_, incumbent);
+    // The gap: every family not ranked yet has worst >= the level being searched.
+    const std::string bound =
+        worst_bound_ && !ranks_proven_
+            ? fmt::format("; bound worst >= {:.6g}", worst_bound_->to_double())
+            : std::string();
+    return fmt::format("{}; incumbent {}{}", stage_, incumbent, bound);
   }
 
   const family_query& query_;

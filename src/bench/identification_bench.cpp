@@ -83,7 +83,7 @@ section identification_bench() {
   const double exact_rate = pairs / exact_seconds;
   const double brute_rate = static_cast<double>(sample) / brute_seconds;
   std::string md = fmt::format(
-      "Pairwise identification windows W_id(i | {{i, j}}) (DESIGN.md section 6) over all {} "
+      "Pairwise identification windows W_id(i | {{i, j}}) (docs/design.md, section 4) over all {} "
       "ordered pairs of the {} candidates of L = {} bits (default limits, t1 = t0 = 1 tick: W_id "
       "scales with the bit), against the brute force of the tests "
       "(tests/reference/identification_brute.hpp: tick strings, every integer W from 1 until "

@@ -135,8 +135,13 @@ section search_bench() {
   }
   md +=
       "\nWhole searches (`beams-design search`, table output to /dev/null), median wall time and "
-      "peak "
-      "resident memory (ru_maxrss of the child process from wait4):\n\n"
+      "peak resident memory (ru_maxrss of the child process from wait4; Linux keeps the "
+      "parent's high-water mark across exec, so a value equal to the bench's own resident size, "
+      "about 23 MB, means at most that). Targets of the operating-range issue: the two "
+      "distance searches below 10 s and 2 s, 8 codes identified from 11 bits over 8..24 below "
+      "5 s, 32 codes at distance 2 over 2..10 degrees proven or with its gap within 60 s. The "
+      "times include the (worst, mean, W_id) front's threshold passes, capped at 10^6 pairs and "
+      "5 x 10^6 nodes.\n\n"
       "| command | wall (s) | peak memory (MB) |\n|---|---|---|\n";
   struct run {
     std::vector<std::string> args;

@@ -70,6 +70,15 @@ std::string readable(const exact_real& v) {
   return exact_text(v);
 }
 
+/// A decimal when the value has one ("100000"), else the exact "p/q".
+std::string decimal_or_exact(const rational& v) {
+  const big_int d = boost::multiprecision::denominator(v);
+  big_int rest = d;
+  while (rest % 2 == 0) rest /= 2;
+  while (rest % 5 == 0) rest /= 5;
+  return rest == 1 ? decimal_text(v) : exact(v);
+}
+
 std::string limits_range(const us_range& r) {
   return range_text(r.min, r.max);
 }
@@ -207,7 +216,13 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   p.emplace_back("window_range",
                  s.window ? fmt::format("{}:{} ticks", exact(s.window->from), exact(s.window->to))
                           : "one period of W above each code's longest gap");
-  p.emplace_back("units", "sigma^2 in ticks^2");
+  p.emplace_back("identify_from", s.identify_from
+                                     ? fmt::format("{} ticks", exact(*s.identify_from))
+                                     : std::string("none (no identification constraint)"));
+  p.emplace_back("turret_period_us",
+                 s.turret ? decimal_or_exact(s.turret->period_us) : std::string("none"));
+  p.emplace_back("units", s.turret ? "sigma^2 in ticks^2, us^2 and deg^2 beside"
+                                   : "sigma^2 in ticks^2, us^2 beside");
   p.emplace_back("ranking", "by (worst, mean, length)");
   p.emplace_back("tie_break", tie_break_rule);
   p.emplace_back("periodic_necklaces", "included (each is a distinct necklace)");
@@ -227,6 +242,11 @@ std::string search_command_line(const search_result& r) {
   if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
   if (s.window)
     cmd += fmt::format(" --window-range {}:{}", exact(s.window->from), exact(s.window->to));
+  if (s.identify_from)
+    cmd += fmt::format(" --identify-from {}", exact(*s.identify_from));
+  else if (s.window)
+    cmd += " --no-identify";
+  if (s.turret) cmd += fmt::format(" --turret-period-us {}", decimal_or_exact(s.turret->period_us));
   cmd += fmt::format(" --top {}", s.query.top);
   return cmd;
 }
