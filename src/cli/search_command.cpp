@@ -52,8 +52,8 @@ int run_search(arguments raw_args) {
       "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
   add_quantity_range_option(
       options, "window-range",
-      "the operating range: window widths scored (default: one period above each code's "
-      "longest gap); every code is then identified from its start unless --no-identify");
+      "the operating range, the window widths scored (every code identified from its start "
+      "unless --no-identify; default: one period above each code's longest gap), as");
   add_quantity_option(options, "identify-from",
                       "every code identified from this window width on (default: the start of "
                       "--window-range; none without one)");
@@ -66,7 +66,8 @@ int run_search(arguments raw_args) {
   if (!parse("search",
              "--ncodes N [--length L | --length-range A:B] [options]\n\nUnits: symbols and "
              "receiver limits in us (BeAMS defaults), or symbols in ticks (--t1/--t0);\nwindows "
-             "in ticks, us or degrees; scores sigma^2 in ticks^2 with sigma in us beside.",
+             "in ticks, us or degrees; scores sigma^2 in ticks^2 with us^2 (deg^2 given a turret "
+             "speed) beside.",
              options, args, values))
     return 0;
   const output_format format =

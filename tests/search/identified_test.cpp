@@ -168,6 +168,31 @@ TEST_SUITE("identified") {
     CHECK(cut >= 3);
   }
 
+  TEST_CASE("an identified search gives the same result for any thread count") {
+    search_settings s;
+    s.query.ncodes = 5;
+    s.lengths = length_range{8, 14};
+    s.window = window_range{rational(2772), rational(27720)};
+    s.identify_from = rational(2772);
+    s.query.min_distance = 2;
+    run_control one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const search_result a = run_search(s, one), b = run_search(s, two);
+    REQUIRE_FALSE(a.families.ranked.empty());
+    REQUIRE(a.families.ranked.size() == b.families.ranked.size());
+    for (std::size_t k = 0; k < a.families.ranked.size(); ++k) {
+      CHECK(a.families.ranked[k].worst == b.families.ranked[k].worst);
+      CHECK(a.families.ranked[k].mean == b.families.ranked[k].mean);
+      CHECK(a.families.ranked[k].codes.size() == b.families.ranked[k].codes.size());
+      for (std::size_t c = 0; c < a.families.ranked[k].codes.size(); ++c)
+        CHECK(a.families.ranked[k].codes[c].bits == b.families.ranked[k].codes[c].bits);
+    }
+    REQUIRE(a.families.pareto.size() == b.families.pareto.size());
+    for (std::size_t k = 0; k < a.families.pareto.size(); ++k)
+      CHECK(a.families.pareto[k].identification_window == b.families.pareto[k].identification_window);
+  }
+
   TEST_CASE("identify_from above the range start is refused, naming both") {
     search_settings s = beams::search::testing::small_symbol_settings();
     s.lengths = length_range{5, 7};
