@@ -240,6 +240,70 @@ identified_best brute_identified_best(int nc, int from, int to, long w) {
 }
 
 TEST_SUITE("verify") {
+  TEST_CASE("verdicts for Nc = 3 and 4 agree with listing every family, all five constraint sets") {
+    for (int nc : {3, 4}) {
+      CAPTURE(nc);
+      const verify_result r = verify_report(nc, run_control{});
+      REQUIRE(r.sets.size() == 7);  // and the two identified sets, tested for Nc = 5 above
+      const int length = 2 * nc + 2, from = r.sets[3].lengths.from;
+      check_verdict(r, r.sets[0], list_subsets(nc, length, length, false));
+      check_verdict(r, r.sets[1], list_subsets(nc, length, length, true));
+      check_verdict(r, r.sets[2], list_subsets(nc, length, length, false, 2));
+      check_verdict(r, r.sets[3], list_subsets(nc, from, length, false));
+      check_verdict(r, r.sets[4], list_subsets(nc, from, length + 4, false));
+    }
+  }
+
+  TEST_CASE(
+      "the verdict for Nc = 5: optimal on worst in a tie, beaten on mean, unique with constant "
+      "weight") {
+    const verify_result r = verify_report(5, run_control{});
+    CHECK(r.within_limits);
+    check_verdict(r, r.sets[0], list_subsets(5, 12, 12, false));
+    check_verdict(r, r.sets[1], list_subsets(5, 12, 12, true));
+    check_verdict(r, r.sets[2], list_subsets(5, 12, 12, false, 2));
+    const constraint_verdict& plain = r.sets[0];
+    CHECK(plain.optimal_worst);
+    CHECK(*plain.worst_ties == 6);  // 1^11 0 and the five codes with two zeros: C(6, 5)
+    CHECK(!plain.optimal_mean);
+    CHECK(!plain.unique);
+    CHECK(plain.best->ties == 5);  // 1^11 0 with four of the five report codes
+    const constraint_verdict& checksum = r.sets[1];
+    CHECK(checksum.unique);
+    CHECK(r.sets[2].unique);     // 1^11 0 is one bit away from every two-zero code
+    CHECK(!r.sets[4].on_front);  // longer codes with fewer zeros per bit dominate
+  }
+
+  TEST_CASE("bad verify input is refused") {
+    CHECK_THROWS_WITH_AS(verify_report(0, run_control{}), doctest::Contains("invalid ncodes 0"),
+                         input_error);
+    CHECK_THROWS_AS(verify_report(30, run_control{}), input_error);
+    const auto r = beams::search::testing::run_cli("verify --ncodes 0");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--ncodes 0") != std::string::npos);
+  }
+
+  TEST_CASE("beams-design verify --format json carries the verdict fields") {
+    const auto r = beams::search::testing::run_cli("verify --ncodes 5 --format json");
+    REQUIRE(r.status == 0);
+    const json doc = json::parse(r.out);
+    const json& first = doc.at("sets").at(0);
+    CHECK(first.at("name").as_string() == "report-length");
+    CHECK(first.at("worst").as_string() == "23716/9");
+    CHECK(first.at("mean").as_string() == "41503/18");
+    CHECK(first.at("optimal_worst").as_bool());
+    CHECK(!first.at("optimal_mean").as_bool());
+    CHECK(!first.at("unique").as_bool());
+    CHECK(first.at("better").size() >= 1);
+    CHECK(doc.at("sets").at(1).at("unique").as_bool());
+    CHECK(doc.at("sets").at(2).at("unique").as_bool());
+    CHECK(doc.at("sets").at(2).at("worst_ties").is_null());
+  }
+}
+
+// The slow verdicts in suites of their own, so that ctest runs them in parallel (each verify
+// of NC = 7..9 searches lengths up to 24 under identification).
+TEST_SUITE("verify_identified") {
   TEST_CASE("Nc = 5 identified from its own W_id: derived here, the report's family is rank 1") {
     // The report's family, its W_id by the reference: 11 bits (DESIGN.md section 6).
     std::vector<std::string> report;
@@ -284,7 +348,9 @@ TEST_SUITE("verify") {
       CHECK(v.best->length == b.length);
     }
   }
+}
 
+TEST_SUITE("verify_scores") {
   TEST_CASE("the report family's scores match the gap formulas and the window analysis") {
     for (int nc : {3, 5, 7}) {
       CAPTURE(nc);
@@ -308,41 +374,9 @@ TEST_SUITE("verify") {
       }
     }
   }
+}
 
-  TEST_CASE("verdicts for Nc = 3 and 4 agree with listing every family, all five constraint sets") {
-    for (int nc : {3, 4}) {
-      CAPTURE(nc);
-      const verify_result r = verify_report(nc, run_control{});
-      REQUIRE(r.sets.size() == 7);  // and the two identified sets, tested for Nc = 5 above
-      const int length = 2 * nc + 2, from = r.sets[3].lengths.from;
-      check_verdict(r, r.sets[0], list_subsets(nc, length, length, false));
-      check_verdict(r, r.sets[1], list_subsets(nc, length, length, true));
-      check_verdict(r, r.sets[2], list_subsets(nc, length, length, false, 2));
-      check_verdict(r, r.sets[3], list_subsets(nc, from, length, false));
-      check_verdict(r, r.sets[4], list_subsets(nc, from, length + 4, false));
-    }
-  }
-
-  TEST_CASE(
-      "the verdict for Nc = 5: optimal on worst in a tie, beaten on mean, unique with constant "
-      "weight") {
-    const verify_result r = verify_report(5, run_control{});
-    CHECK(r.within_limits);
-    check_verdict(r, r.sets[0], list_subsets(5, 12, 12, false));
-    check_verdict(r, r.sets[1], list_subsets(5, 12, 12, true));
-    check_verdict(r, r.sets[2], list_subsets(5, 12, 12, false, 2));
-    const constraint_verdict& plain = r.sets[0];
-    CHECK(plain.optimal_worst);
-    CHECK(*plain.worst_ties == 6);  // 1^11 0 and the five codes with two zeros: C(6, 5)
-    CHECK(!plain.optimal_mean);
-    CHECK(!plain.unique);
-    CHECK(plain.best->ties == 5);  // 1^11 0 with four of the five report codes
-    const constraint_verdict& checksum = r.sets[1];
-    CHECK(checksum.unique);
-    CHECK(r.sets[2].unique);     // 1^11 0 is one bit away from every two-zero code
-    CHECK(!r.sets[4].on_front);  // longer codes with fewer zeros per bit dominate
-  }
-
+TEST_SUITE("verify_limits") {
   TEST_CASE("from Nc = 9 the report family breaks the 500 us burst limit, and verify says so") {
     for (int nc : {8, 9}) {
       CAPTURE(nc);
@@ -361,31 +395,5 @@ TEST_SUITE("verify") {
         }
       }
     }
-  }
-
-  TEST_CASE("bad verify input is refused") {
-    CHECK_THROWS_WITH_AS(verify_report(0, run_control{}), doctest::Contains("invalid ncodes 0"),
-                         input_error);
-    CHECK_THROWS_AS(verify_report(30, run_control{}), input_error);
-    const auto r = beams::search::testing::run_cli("verify --ncodes 0");
-    CHECK(r.status == 2);
-    CHECK(r.err.find("--ncodes 0") != std::string::npos);
-  }
-
-  TEST_CASE("beams-design verify --format json carries the verdict fields") {
-    const auto r = beams::search::testing::run_cli("verify --ncodes 5 --format json");
-    REQUIRE(r.status == 0);
-    const json doc = json::parse(r.out);
-    const json& first = doc.at("sets").at(0);
-    CHECK(first.at("name").as_string() == "report-length");
-    CHECK(first.at("worst").as_string() == "23716/9");
-    CHECK(first.at("mean").as_string() == "41503/18");
-    CHECK(first.at("optimal_worst").as_bool());
-    CHECK(!first.at("optimal_mean").as_bool());
-    CHECK(!first.at("unique").as_bool());
-    CHECK(first.at("better").size() >= 1);
-    CHECK(doc.at("sets").at(1).at("unique").as_bool());
-    CHECK(doc.at("sets").at(2).at("unique").as_bool());
-    CHECK(doc.at("sets").at(2).at("worst_ties").is_null());
   }
 }
