@@ -73,35 +73,9 @@ int run_decode(arguments args) {
         "missing --observed: give the durations, e.g. --observed \"b 20, g 30.8, b 5\"");
   const observed_durations o = parse_observed(values["observed"].as<std::string>(), s.tick_us);
   const decoding d = decode(s.family, o, s.tolerance);
-  json consistent = json::make_array();
-  std::string names;
-  for (std::size_t j : d.consistent) {
-    consistent.push(s.specs[j]);
-    names += fmt::format("{}{}", names.empty() ? "" : ", ", s.specs[j]);
-  }
-  const bool shows_gap = o.bursts.size() >= 2;
-  if (format == output_format::json) {
-    json bursts = json::make_array(), gaps = json::make_array();
-    for (const rational& b : o.bursts) bursts.push(exact_json(b));
-    for (const rational& g : o.gaps) gaps.push(exact_json(g));
-    print(json::make_object()
-              .set("bursts_ticks", bursts)
-              .set("gaps_ticks", gaps)
-              .set("tolerance_ticks", exact_json(s.tolerance))
-              .set("consistent", consistent)
-              .set("identified", d.identified ? json(s.specs[*d.identified]) : json(nullptr))
-              .dump() +
-          "\n");
-    return 0;
-  }
-  std::string text = fmt::format("consistent codes: {}\n", names.empty() ? "none" : names);
-  if (d.identified)
-    text += fmt::format("identified: {}\n", s.specs[*d.identified]);
-  else if (!shows_gap)
-    text += "not identified: the window shows no gap (the report's case 0)\n";
-  else
-    text += fmt::format("not identified: {} codes fit\n", d.consistent.size());
-  print(text);
+  const output::identification_family f = output_family(s);
+  print(format == output_format::json ? output::decoding_json(f, o, d).dump() + "\n"
+                                      : output::decoding_text(f, o, d));
   return 0;
 }
 

@@ -97,4 +97,13 @@ identification_setup identification_from(const po::variables_map& values) {
   return setup;
 }
 
+output::identification_family output_family(const identification_setup& s) {
+  return output::identification_family{.codes = s.family,
+                                       .specs = s.specs,
+                                       .tick_us = s.tick_us,
+                                       .tolerance = s.tolerance,
+                                       .bit_ticks = s.bit_ticks,
+                                       .degrees_per_tick = s.degrees_per_tick()};
+}
+
 }  // namespace beams::cli

@@ -6,6 +6,7 @@
 #include "beams/code.hpp"
 #include "beams/rational.hpp"
 #include "cli/options.hpp"
+#include "output/identification_output.hpp"
 
 namespace beams::cli {
 
@@ -27,5 +28,7 @@ void add_identification_options(po::options_description& options);
 /// REQUIRES: --family given. Durations must be whole ticks; the tolerance may be any
 /// non-negative number of microseconds (input_error otherwise, naming the option).
 identification_setup identification_from(const po::variables_map& values);
+/// The family and units as the output layer (output/identification_output) takes them.
+output::identification_family output_family(const identification_setup& setup);
 
 }  // namespace beams::cli

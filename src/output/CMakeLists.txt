@@ -7,8 +7,10 @@ add_library(beams_output
   atomic_file.cpp
   c_header.cpp
   candidates_output.cpp
+  check_output.cpp
   curve_output.cpp
   family_output.cpp
+  identification_output.cpp
   printable.cpp
   search_output.cpp
   simulate_output.cpp

@@ -1,0 +1,161 @@
+// check's result as text and JSON.
+#include "output/check_output.hpp"
+
+#include <fmt/format.h>
+
+#include "output/text.hpp"
+#include "output/units_output.hpp"
+
+namespace beams::output {
+
+namespace {
+
+json family_codes_json(const search::family& f) {
+  json codes = json::make_array();
+  for (const search::scored_code& s : f.codes) codes.push(search::to_bits(s.bits, s.length));
+  return codes;
+}
+
+}  // namespace
+
+std::vector<std::string> file_score_disagreements(const family_file& file,
+                                                  const search::family_check& r) {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < file.beacons.size(); ++k) {
+    const family_beacon& b = file.beacons[k];
+    if (b.worst && *b.worst != r.beacons[k].worst)
+      out.push_back(fmt::format("id {}: the file's worst {} is not {}", b.id, b.worst->to_string(),
+                                r.beacons[k].worst.to_string()));
+    if (b.mean && *b.mean != r.beacons[k].mean)
+      out.push_back(fmt::format("id {}: the file's mean {} is not {}", b.id, to_string(*b.mean),
+                                to_string(r.beacons[k].mean)));
+  }
+  if (file.worst && *file.worst != r.worst)
+    out.push_back(fmt::format("the file's family worst {} is not {}", file.worst->to_string(),
+                              r.worst.to_string()));
+  if (file.mean && *file.mean != r.mean)
+    out.push_back(fmt::format("the file's family mean {} is not {}", to_string(*file.mean),
+                              to_string(r.mean)));
+  return out;
+}
+
+bool check_passes(const check_report& c) {
+  return c.result.within_limits && c.result.distinct;
+}
+
+json check_json(const check_report& c) {
+  const search::family_check& r = c.result;
+  json out = json::make_object();
+  out.set("family", c.path).set("units", units_json(c.units));
+  out.set("window", c.request.window
+                        ? json::make_object()
+                              .set("from", exact_json(c.request.window->from))
+                              .set("to", exact_json(c.request.window->to))
+                        : json("default: one period of W above each code's longest gap"));
+  json beacons = json::make_array();
+  for (std::size_t k = 0; k < r.beacons.size(); ++k) {
+    const search::beacon_check& b = r.beacons[k];
+    json v = json::make_array();
+    for (const std::string& s : b.violations) v.push(s);
+    beacons.push(json::make_object()
+                     .set("id", c.file.beacons[k].id)
+                     .set("bits", b.bits)
+                     .set("necklace", search::to_bits(b.necklace, b.length))
+                     .set("within_limits", b.violations.empty())
+                     .set("violations", v)
+                     .set("worst", exact_json(b.worst))
+                     .set("worst_approx", b.worst.to_double())
+                     .set("mean", exact_json(b.mean))
+                     .set("mean_approx", to_double(b.mean)));
+  }
+  out.set("beacons", beacons);
+  out.set("within_limits", r.within_limits).set("distinct_under_rotation", r.distinct);
+  json rotations = json::make_array();
+  for (auto [i, j] : r.rotations)
+    rotations.push(json::make_array().push(c.file.beacons[i].id).push(c.file.beacons[j].id));
+  out.set("rotation_pairs", rotations);
+  out.set("min_cyclic_distance", r.min_distance ? json(*r.min_distance) : json());
+  out.set("constant_weight", r.constant_weight);
+  out.set("worst", exact_json(r.worst)).set("worst_approx", r.worst.to_double());
+  out.set("mean", exact_json(r.mean)).set("mean_approx", to_double(r.mean));
+  json d = json::make_array();
+  for (const std::string& s : c.disagreements) d.push(s);
+  out.set("file_scores_agree", c.disagreements.empty()).set("file_score_disagreements", d);
+  json rank = json::make_object().set("ranked", r.ranked);
+  if (r.ranked) {
+    rank.set("rank", r.rank).set("beyond_top", r.rank_beyond_top).set("top", c.request.top);
+    rank.set("ties_optimum", r.ties_optimum).set("partial", r.partial);
+    rank.set("constant_weight", c.request.constant_weight)
+        .set("min_distance", c.request.min_distance);
+    if (r.optimum)
+      rank.set("optimum", json::make_object()
+                              .set("codes", family_codes_json(*r.optimum))
+                              .set("worst", exact_json(r.optimum->worst))
+                              .set("mean", exact_json(r.optimum->mean))
+                              .set("ties", r.optimum->ties.str()));
+  } else {
+    rank.set("reason", r.not_ranked);
+  }
+  out.set("rank", rank).set("passes", check_passes(c));
+  return out;
+}
+
+std::string check_text(const check_report& c) {
+  const search::family_check& r = c.result;
+  std::string out = fmt::format("family    {} ({} beacons)\n", c.path, r.beacons.size());
+  out += fmt::format("units     {}\n", units_text(c.units));
+  out += fmt::format(
+      "limits    ON runs {}..{} bits, OFF runs {}..{} bits\n", r.runs.min_on,
+      r.runs.max_on >= search::max_length ? std::string("any") : std::to_string(r.runs.max_on),
+      r.runs.min_off,
+      r.runs.max_off >= search::max_length ? std::string("any") : std::to_string(r.runs.max_off));
+  out += c.request.window
+             ? fmt::format("window    W in [{}, {}] ticks\n", to_string(c.request.window->from),
+                           to_string(c.request.window->to))
+             : "window    one period of W above each code's longest gap\n";
+  for (std::size_t k = 0; k < r.beacons.size(); ++k) {
+    const search::beacon_check& b = r.beacons[k];
+    out += fmt::format("  id {:<4} {}  worst {}  mean {}  {}\n", c.file.beacons[k].id, b.bits,
+                       exact_text(b.worst), exact_text(b.mean),
+                       b.violations.empty() ? "within limits" : "BREAKS LIMITS");
+    for (const std::string& v : b.violations) out += fmt::format("           {}\n", v);
+  }
+  if (r.distinct) out += "rotation  distinct: no code is a rotation of another\n";
+  for (auto [i, j] : r.rotations)
+    out += fmt::format("rotation  NOT DISTINCT: ids {} and {} are rotations of each other\n",
+                       c.file.beacons[i].id, c.file.beacons[j].id);
+  out += r.min_distance
+             ? fmt::format("distance  least cyclic Hamming distance {}\n", *r.min_distance)
+             : "distance  n/a (one code, or codes of different lengths)\n";
+  out += fmt::format("scores    worst {}  mean {} (ticks^2){}\n", exact_text(r.worst),
+                     exact_text(r.mean), r.constant_weight ? ", constant weight" : "");
+  for (const std::string& d : c.disagreements) out += fmt::format("file      DISAGREES: {}\n", d);
+  if (!r.ranked) {
+    out += fmt::format("rank      not ranked: {}\n", r.not_ranked);
+  } else {
+    std::string constraints =
+        fmt::format("{} codes of {} bits", r.beacons.size(), r.beacons.front().length);
+    if (c.request.constant_weight) constraints += ", constant weight";
+    if (c.request.min_distance > 1)
+      constraints += fmt::format(", cyclic distance >= {}", c.request.min_distance);
+    if (r.rank_beyond_top)
+      out += fmt::format("rank      beyond the best {} classes of the exhaustive search ({})\n",
+                         c.request.top, constraints);
+    else
+      out += fmt::format("rank      {} of the exhaustive search ({}){}{}\n", r.rank, constraints,
+                         r.ties_optimum ? ": optimal" : "", r.partial ? " (partial search)" : "");
+    if (r.optimum) {
+      std::string codes;
+      for (const search::scored_code& s : r.optimum->codes)
+        codes += (codes.empty() ? "" : " ") + search::to_bits(s.bits, s.length);
+      out += fmt::format("optimum   worst {}  mean {}  ({} famil{}), e.g. {}\n",
+                         exact_text(r.optimum->worst), exact_text(r.optimum->mean),
+                         r.optimum->ties.str(), r.optimum->ties == 1 ? "y" : "ies", codes);
+    }
+  }
+  out += check_passes(c) ? "verdict   OK: within the receiver limits and distinct under rotation\n"
+                         : "verdict   FAILS: see above\n";
+  return out;
+}
+
+}  // namespace beams::output

@@ -1,0 +1,43 @@
+// check's result (a family file against the receiver limits and the exhaustive optimum) as
+// text and JSON.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "beams/family_file.hpp"
+#include "beams/json.hpp"
+#include "beams/search/check.hpp"
+#include "beams/units.hpp"
+
+namespace beams::output {
+
+/// A checked family: the file as read, what was asked and what check_family found.
+struct check_report {
+  std::string path;  ///< the family file, as given
+  family_file file;
+  unit_system units;
+  search::check_request request;
+  search::family_check result;
+  /// The scores recorded in the file that differ from the computed ones
+  /// (file_score_disagreements); empty when they agree or were not compared.
+  std::vector<std::string> disagreements;
+};
+
+/// One line per score of the file (each beacon's worst and mean, the family's) that is not the
+/// one computed in `result`: "id 2: the file's worst 1/2 is not 23716/15". Scores the file
+/// does not give are not compared.
+std::vector<std::string> file_score_disagreements(const family_file& file,
+                                                  const search::family_check& result);
+
+/// Whether the family is within the receiver limits and distinct under rotation.
+bool check_passes(const check_report& report);
+
+/// JSON: `family`, `units`, `window`, `beacons` (limits, violations, scores), the family's
+/// rotations, distance and scores, `file_scores_agree` with the disagreements, `rank` (against
+/// the exhaustive search, with the optimum) and `passes`. Exact values are "p/q" strings.
+json check_json(const check_report& report);
+/// Text: one labelled line per result, the beacons indented, and a closing verdict line.
+std::string check_text(const check_report& report);
+
+}  // namespace beams::output

@@ -1,0 +1,229 @@
+// Identification (identify) and decoding (decode) as text, JSON and CSV.
+#include "output/identification_output.hpp"
+
+#include <fmt/format.h>
+
+#include "output/text.hpp"
+
+namespace beams::output {
+
+namespace {
+
+/// W_id of one code in every unit.
+json window_json(const std::optional<rational>& w, const identification_family& f) {
+  if (!w) return json(nullptr);
+  json out = json::make_object()
+                 .set("ticks", exact_json(*w))
+                 .set("us", exact_json(*w * f.tick_us))
+                 .set("bits", exact_json(*w / f.bit_ticks));
+  if (f.degrees_per_tick) out.set("degrees", exact_json(*w * *f.degrees_per_tick));
+  return out;
+}
+
+std::string window_text(const std::optional<rational>& w, const identification_family& f) {
+  if (!w) return "never (some phase is never identified)";
+  std::string out = fmt::format("{} ticks = {} us = {} bits", to_string(*w),
+                                exact_text(*w * f.tick_us), exact_text(*w / f.bit_ticks));
+  if (f.degrees_per_tick) out += fmt::format(" = {} deg", exact_text(*w * *f.degrees_per_tick));
+  return out;
+}
+
+json optional_json(const std::optional<rational>& v) {
+  return v ? exact_json(*v) : json(nullptr);
+}
+
+json window_analysis_json(json entry, const rational& window, const identification_analysis& a) {
+  const bool kept = a.p_identify > 0, seen = a.all.p_detect > 0;
+  entry.set("window", exact_json(window))
+      .set("p_detect", exact_json(a.all.p_detect))
+      .set("p_identify", exact_json(a.p_identify))
+      .set("bias", kept ? exact_json(a.identified.moments.mean_error) : json(nullptr))
+      .set("variance_identified", kept ? exact_json(a.identified.moments.var_error) : json(nullptr))
+      .set("variance", seen ? exact_json(a.all.moments.var_error) : json(nullptr));
+  return entry;
+}
+
+json range_json(json entry, const code_identification& ci) {
+  const identification_curve& curve = *ci.curve;
+  const variance_curve& plain = *ci.plain;
+  json pieces = json::make_array();
+  for (const identification_piece& p : curve.pieces) {
+    json l = json::make_array(), f = json::make_array(), g = json::make_array();
+    for (const rational& k : p.length) l.push(exact_json(k));
+    for (const rational& k : p.first) f.push(exact_json(k));
+    for (const rational& k : p.second) g.push(exact_json(k));
+    pieces.push(json::make_object()
+                    .set("from", exact_json(p.from))
+                    .set("to", exact_json(p.to))
+                    .set("length", l)
+                    .set("first", f)
+                    .set("second", g));
+  }
+  const identification_summary& sum = curve.summary;
+  json summary = json::make_object()
+                     .set("min_p_identify", exact_json(sum.min_p_identify))
+                     .set("mean_p_identify", exact_json(sum.mean_p_identify));
+  if (sum.worst)
+    summary.set("worst_variance_identified", json::make_object()
+                                                 .set("exact", sum.worst->exact)
+                                                 .set("value", exact_json(sum.worst->value))
+                                                 .set("value_approx", sum.worst->approx)
+                                                 .set("where", exact_json(sum.worst->where)));
+  if (sum.mean)
+    summary.set("mean_variance_identified",
+                json::make_object()
+                    .set("exact", sum.mean->exact)
+                    .set("value", sum.mean->exact ? exact_json(sum.mean->value) : json(nullptr))
+                    .set("value_approx", sum.mean->approx));
+  entry.set("from", exact_json(ci.from))
+      .set("to", exact_json(ci.to))
+      .set("formula",
+           "L = l0 + l1 W (identified phases, ticks), S1 = sum first[k] W^k, S2 = sum "
+           "second[k] W^k; P_id = L / period, bias = S1 / L, sigma^2_id = S2 / L - bias^2")
+      .set("pieces", pieces)
+      .set("summary", summary)
+      .set("variance_worst", exact_json(plain.worst.value))
+      .set("variance_mean", plain.mean.exact ? exact_json(plain.mean.value) : json(nullptr));
+  return entry;
+}
+
+std::string window_analysis_text(const rational& window, const identification_analysis& a) {
+  const bool kept = a.p_identify > 0, seen = a.all.p_detect > 0;
+  std::string text = fmt::format("  W = {} ticks: P_detect {}, P_id {}\n", to_string(window),
+                                 exact_text(a.all.p_detect), exact_text(a.p_identify));
+  if (kept)
+    text += fmt::format("  bias_id {}, sigma^2_id {} ticks^2\n",
+                        exact_text(a.identified.moments.mean_error),
+                        exact_text(a.identified.moments.var_error));
+  if (seen)
+    text += fmt::format("  sigma^2  {} ticks^2 (all detected windows)\n",
+                        exact_text(a.all.moments.var_error));
+  return text;
+}
+
+std::string range_text(const code_identification& ci) {
+  const identification_summary& sum = ci.curve->summary;
+  const variance_curve& plain = *ci.plain;
+  std::string text = fmt::format("  W in [{}, {}] ticks: P_id from {}, mean {}\n",
+                                 to_string(ci.from), to_string(ci.to),
+                                 exact_text(sum.min_p_identify), exact_text(sum.mean_p_identify));
+  if (sum.worst)
+    text += fmt::format("  worst sigma^2_id {} at W = {}{}\n", exact_text(sum.worst->value),
+                        exact_text(sum.worst->where),
+                        sum.worst->exact ? "" : " (numeric: a root of a quartic, not exact)");
+  if (sum.mean)
+    text += sum.mean->exact ? fmt::format("  mean sigma^2_id {}\n", exact_text(sum.mean->value))
+                            : fmt::format(
+                                  "  mean sigma^2_id ~ {:.12g} (floating point: P_id varies, a "
+                                  "logarithm appears)\n",
+                                  sum.mean->approx);
+  text += fmt::format("  sigma^2 over the same range: worst {}, mean {}\n",
+                      exact_text(plain.worst.value),
+                      plain.mean.exact ? exact_text(plain.mean.value)
+                                       : fmt::format("~ {:.12g}", plain.mean.approx));
+  return text;
+}
+
+}  // namespace
+
+json identification_json(const identification_report& r) {
+  const identification_family& f = r.family;
+  json codes = json::make_array();
+  for (std::size_t i = 0; i < r.codes.size(); ++i) {
+    const code& c = f.codes[i];
+    const code_identification& ci = r.codes[i];
+    json row = json::make_array();
+    for (const std::optional<rational>& w : ci.pairwise) row.push(optional_json(w));
+    json entry = json::make_object()
+                     .set("code", f.specs[i])
+                     .set("label", c.label())
+                     .set("period", c.period())
+                     .set("w_id", window_json(ci.w_id, f))
+                     .set("pairwise_w_id_ticks", row);
+    codes.push(r.window ? window_analysis_json(std::move(entry), *r.window, *ci.at_window)
+                        : range_json(std::move(entry), ci));
+  }
+  return json::make_object()
+      .set("tick_us", exact_json(f.tick_us))
+      .set("tolerance_ticks", exact_json(f.tolerance))
+      .set("family_w_id_ticks", optional_json(r.family_w_id))
+      .set("codes", codes);
+}
+
+std::string identification_text(const identification_report& r) {
+  const identification_family& f = r.family;
+  std::string text = fmt::format("family W_id: {}  (bits of t1 = {} ticks)\n",
+                                 window_text(r.family_w_id, f), f.bit_ticks);
+  for (std::size_t i = 0; i < r.codes.size(); ++i) {
+    const code& c = f.codes[i];
+    const code_identification& ci = r.codes[i];
+    text += fmt::format("\ncode {} ({}), period {} ticks\n  W_id  {}\n", f.specs[i], c.label(),
+                        c.period(), window_text(ci.w_id, f));
+    text += r.window ? window_analysis_text(*r.window, *ci.at_window) : range_text(ci);
+  }
+  text += "\npairwise W_id(row | {row, column}), ticks (diagonal: W_id(i | {i}))\n";
+  for (std::size_t i = 0; i < r.codes.size(); ++i) {
+    text += fmt::format("  {:<16}", f.specs[i]);
+    for (const std::optional<rational>& w : r.codes[i].pairwise)
+      text += fmt::format(" {:>8}", w ? to_string(*w) : "never");
+    text += "\n";
+  }
+  return text;
+}
+
+std::string identification_csv(const identification_report& r) {
+  const identification_family& f = r.family;
+  std::string csv = r.window ? "code,window,p_identify,bias,variance_identified,variance\n"
+                             : "code,from,to,l0,l1,s1_0,s1_1,s1_2,s2_0,s2_1,s2_2,s2_3\n";
+  for (std::size_t i = 0; i < r.codes.size(); ++i) {
+    const code_identification& ci = r.codes[i];
+    if (r.window) {
+      const identification_analysis& a = *ci.at_window;
+      const bool kept = a.p_identify > 0, seen = a.all.p_detect > 0;
+      csv += fmt::format("{},{},{},{},{},{}\n", f.specs[i], to_string(*r.window),
+                         to_string(a.p_identify),
+                         kept ? to_string(a.identified.moments.mean_error) : "",
+                         kept ? to_string(a.identified.moments.var_error) : "",
+                         seen ? to_string(a.all.moments.var_error) : "");
+      continue;
+    }
+    for (const identification_piece& p : ci.curve->pieces)
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", f.specs[i], to_string(p.from),
+                         to_string(p.to), to_string(p.length[0]), to_string(p.length[1]),
+                         to_string(p.first[0]), to_string(p.first[1]), to_string(p.first[2]),
+                         to_string(p.second[0]), to_string(p.second[1]), to_string(p.second[2]),
+                         to_string(p.second[3]));
+  }
+  return csv;
+}
+
+json decoding_json(const identification_family& f, const observed_durations& o, const decoding& d) {
+  json consistent = json::make_array();
+  for (std::size_t j : d.consistent) consistent.push(f.specs[j]);
+  json bursts = json::make_array(), gaps = json::make_array();
+  for (const rational& b : o.bursts) bursts.push(exact_json(b));
+  for (const rational& g : o.gaps) gaps.push(exact_json(g));
+  return json::make_object()
+      .set("bursts_ticks", bursts)
+      .set("gaps_ticks", gaps)
+      .set("tolerance_ticks", exact_json(f.tolerance))
+      .set("consistent", consistent)
+      .set("identified", d.identified ? json(f.specs[*d.identified]) : json(nullptr));
+}
+
+std::string decoding_text(const identification_family& f, const observed_durations& o,
+                          const decoding& d) {
+  std::string names;
+  for (std::size_t j : d.consistent)
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", f.specs[j]);
+  std::string text = fmt::format("consistent codes: {}\n", names.empty() ? "none" : names);
+  if (d.identified)
+    text += fmt::format("identified: {}\n", f.specs[*d.identified]);
+  else if (o.bursts.size() < 2)
+    text += "not identified: the window shows no gap (the report's case 0)\n";
+  else
+    text += fmt::format("not identified: {} codes fit\n", d.consistent.size());
+  return text;
+}
+
+}  // namespace beams::output
