@@ -255,7 +255,9 @@ search_result run_search(const search_settings& settings, const run_control& con
         query.min_distance > 1
             ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
             : "",
-        identified ? fmt::format(", identified from {} ticks", to_string(identified->from())) : "",
+        identified ? fmt::format(", identified from {} ticks (~{:.6g})", to_string(identified->from()),
+                                 to_double(identified->from()))
+                   : "",
         identified ? fmt::format("; fewer codes, a larger {} (the narrowest window) or looser receiver limits may allow one",
                                  param("identify_from"))
                    : ""));
