@@ -120,19 +120,22 @@ bool identification_constraint::compatible(const scored_code& a, const scored_co
   return identified(fa, fb) && identified(fb, fa);
 }
 
+void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query) {
+  for (scored_pool& p : pools)
+    std::erase_if(p.codes, [&](const scored_code& c) { return !admits(c.bits, c.length); });
+  prepare(pools);
+  query.compatible = [this, outer = query.compatible](const scored_code& a, const scored_code& b) {
+    return compatible(a, b) && (!outer || outer(a, b));
+  };
+}
+
 std::optional<ticks> family_identification_window(const family& f, symbol_ticks durations) {
   std::vector<code> codes;
   for (const scored_code& c : f.codes) codes.push_back(to_code(c.bits, c.length, durations));
-  if (codes.size() == 1) return self_identification_window(codes.front());
-  ticks widest = 0;
-  for (const code& a : codes)
-    for (const code& b : codes) {
-      if (&a == &b) continue;
-      const std::optional<ticks> w = pairwise_identification_window(a, b);
-      if (!w) return std::nullopt;
-      widest = std::max(widest, *w);
-    }
-  return widest;
+  // The core definition; with whole-tick runs W_id is an integer.
+  const std::optional<rational> w = beams::family_identification_window(codes);
+  if (!w) return std::nullopt;
+  return numerator(*w).convert_to<ticks>();
 }
 
 namespace {
@@ -195,15 +198,16 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     const ticks threshold = widest ? *widest - 1 : max_period_ticks;
     if (threshold < 0) break;
     identification_constraint constraint(threshold, durations);
-    std::vector<scored_pool> kept;
+    std::vector<scored_pool> kept(pools.begin(), pools.end());
+    family_query q = query;
+    q.top = 1;
+    q.count_ties = false;
+    q.clique_budget = max_front_nodes - nodes;
+    constraint.restrict(kept, q);
     std::uint64_t pass_pairs = 0;
-    for (const scored_pool& p : pools) {
-      scored_pool q{p.length, {}, 0};
-      for (const scored_code& c : p.codes)
-        if (constraint.admits(c.bits, c.length)) q.codes.push_back(c);
-      const std::uint64_t n = q.codes.size();
+    for (const scored_pool& p : kept) {
+      const std::uint64_t n = p.codes.size();
       if (n >= static_cast<std::uint64_t>(query.ncodes)) pass_pairs += n * (n - 1) / 2;
-      kept.push_back(std::move(q));
     }
     if (pass_pairs == 0) break;  // no family has W_id <= threshold: the front is complete
     if (pairs + pass_pairs > max_front_pairs || nodes >= max_front_nodes || control.stopped()) {
@@ -212,15 +216,6 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
       break;
     }
     pairs += pass_pairs;
-    constraint.prepare(kept);
-    family_query q = query;
-    q.top = 1;
-    q.count_ties = false;
-    q.clique_budget = max_front_nodes - nodes;
-    q.compatible = [&constraint, outer = query.compatible](const scored_code& a,
-                                                          const scored_code& b) {
-      return constraint.compatible(a, b) && (!outer || outer(a, b));
-    };
     next = rank_families(kept, q, control);
     nodes += next.nodes;
     if (!next.complete) explored_to = threshold + 1;

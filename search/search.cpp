@@ -160,9 +160,6 @@ search_result run_search(const search_settings& settings, const run_control& con
           param("identify_from"), to_string(*settings.identify_from),
           to_string(settings.window->from), param("window_range"),
           to_string(*settings.identify_from), to_string(settings.window->from)));
-    query.compatible = [&c = *identified](const scored_code& a, const scored_code& b) {
-      return c.compatible(a, b);
-    };
   }
 
   // Limits first, from exact counts (Burnside), before anything is enumerated or scored.
@@ -226,7 +223,9 @@ search_result run_search(const search_settings& settings, const run_control& con
     result.partial_reason =
         "interrupted while scoring: the families are the best among the candidates scored";
   }
-  if (identified) identified->prepare(pools);
+  // The pools hold only admitted codes already (filtered before scoring): this prepares them
+  // and adds the edges.
+  if (identified) identified->restrict(pools, query);
   // After an interrupted scoring, still rank what was scored: without the stop flag (the
   // tie-free ranking is fast; the clique search keeps its node budget).
   run_control ranking_control = control;

@@ -111,12 +111,7 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   std::optional<identification_constraint> identified;
   if (constraints.identify_from) {
     identified.emplace(rational(*constraints.identify_from), report.durations);
-    for (scored_pool& p : pools)
-      std::erase_if(p.codes, [&](const scored_code& c) { return !identified->admits(c.bits, c.length); });
-    identified->prepare(pools);
-    query.compatible = [&c = *identified](const scored_code& a, const scored_code& b) {
-      return c.compatible(a, b);
-    };
+    identified->restrict(pools, query);
   }
   family_ranking ranking = rank_families(pools, query, control);
   if (!ranking.complete) complete = false;
@@ -224,13 +219,13 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
             fmt::format("the same at length {}, every code with the same number of ones "
                         "(the report's checksum)",
                         L),
-            {L, L}, {.constant_weight = true}, control, complete));
+            {L, L}, {.constant_weight = true, .min_distance = 0, .identify_from = std::nullopt}, control, complete));
   r.sets.push_back(
       judge(r, pools, "report-length-min-distance-2",
             fmt::format("the same at length {}, any two codes at cyclic Hamming distance >= 2 "
                         "(noise immunity; implied by constant weight)",
                         L),
-            {L, L}, {.min_distance = 2}, control, complete));
+            {L, L}, {.constant_weight = false, .min_distance = 2, .identify_from = std::nullopt}, control, complete));
   r.sets.push_back(
       judge(r, pools, "lengths-up-to-report",
             fmt::format("the report's requirements, one length per family, any length {}..{}",
@@ -252,13 +247,13 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
         fmt::format("the report's requirements at its length {}, every code identified from the "
                     "report family's own W_id = {} on",
                     L, from),
-        {L, L}, {.identify_from = r.identification_window}, control, complete));
+        {L, L}, {.constant_weight = false, .min_distance = 0, .identify_from = r.identification_window}, control, complete));
     r.sets.push_back(judge(
         r, pools, "identified-up-to-2nc+6",
         fmt::format("one length per family, any length {}..{}, every code identified from the "
                     "report family's own W_id = {} on",
                     widest.from, widest.to, from),
-        widest, {.identify_from = r.identification_window}, control, complete));
+        widest, {.constant_weight = false, .min_distance = 0, .identify_from = r.identification_window}, control, complete));
   }
   if (!complete) {
     r.partial = true;

@@ -36,6 +36,10 @@ class identification_constraint {
   /// Builds the burst profiles of every code of `pools` once, so that compatible() on
   /// them allocates nothing. Call before the graph is built (not thread-safe).
   void prepare(std::span<const scored_pool> pools);
+  /// Applies the constraint to a ranking's input: drops the codes it does not admit,
+  /// prepares the rest, and ANDs compatible() into query.compatible. The query then refers
+  /// to this object, which must outlive its use.
+  void restrict(std::vector<scored_pool>& pools, family_query& query);
   /// W_id(a | {a, b}) <= from and W_id(b | {a, b}) <= from. Symmetric; thread-safe after
   /// prepare() (codes not prepared are profiled on the fly).
   bool compatible(const scored_code& a, const scored_code& b) const;
