@@ -35,89 +35,30 @@ void identification_constraint::prepare(std::span<const scored_pool> pools) {
   for (const scored_pool& pool : pools)
     for (const scored_code& c : pool.codes)
       if (!prepared_.contains({c.length, c.bits}))
-        prepared_.emplace(std::pair{c.length, c.bits}, prepare_code(c));
+        prepared_.emplace(std::pair{c.length, c.bits}, profile_of(c));
 }
 
-namespace {
+burst_profile identification_constraint::profile_of(const scored_code& c) const {
+  return burst_profile(to_code(c.bits, c.length, durations_));
+}
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  // splitmix64 of the running value: equal stretches hash equal, which is all the test needs
-  // (a collision only sends a pair to the exact computation).
-  std::uint64_t z = h ^ (v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2));
+std::size_t identification_constraint::code_key_hash::operator()(
+    const std::pair<int, std::uint64_t>& key) const {
+  // splitmix64 of the bits, offset by the length
+  std::uint64_t z = key.second + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(key.first + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
-identification_constraint::prepared identification_constraint::prepare_code(
-    const scored_code& c) const {
-  prepared p{burst_profile(to_code(c.bits, c.length, durations_)), 0, {}};
-  const burst_profile& s = p.profile;
-  const std::size_t n = s.size();
-  if (!s.has_gap()) return p;
-  // The stretch from gap k: G_k, B_(k+1), G_(k+1), ..., B_(k+m), G_(k+m) (indices mod n).
-  for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t h = mix(0, static_cast<std::uint64_t>(s.gap[k]));
-    for (int m = 1; m <= max_stretch; ++m) {
-      const std::size_t at = (k + static_cast<std::size_t>(m)) % n;
-      h = mix(mix(h, static_cast<std::uint64_t>(s.burst[at])),
-              static_cast<std::uint64_t>(s.gap[at]));
-      p.stretches[static_cast<std::size_t>(m)].push_back(h);
-    }
-  }
-  for (auto& list : p.stretches) std::sort(list.begin(), list.end());
-  // A window starting in G_(k-1) or B_k shows the stretch from gap k with m exact bursts
-  // when it reaches past the start of B_(k+m+1): the start of G_(k-1) plus
-  // D_k(m) = G_(k-1) + B_k + G_k + sum_(t=1..m) (B_(k+t) + G_(k+t)) < limit suffices.
-  int shown = max_stretch;
-  for (std::size_t k = 0; k < n && shown > 0; ++k) {
-    ticks reach = s.gap[(k + n - 1) % n] + s.burst[k] + s.gap[k];
-    int m = 0;
-    while (m < shown) {
-      const std::size_t at = (k + static_cast<std::size_t>(m) + 1) % n;
-      reach += s.burst[at] + s.gap[at];  // at most 7 * 2 runs of <= max_period_ticks: no overflow
-      if (reach >= limit_) break;
-      ++m;
-    }
-    shown = std::min(shown, m);
-  }
-  p.shown = shown;
-  return p;
-}
-
-const identification_constraint::prepared* identification_constraint::prepared_of(
-    const scored_code& c) const {
-  const auto it = prepared_.find({c.length, c.bits});
-  return it == prepared_.end() ? nullptr : &it->second;
-}
-
-bool identification_constraint::identified(const prepared& a, const prepared& b) const {
-  if (a.shown > 0) {
-    const auto& mine = a.stretches[static_cast<std::size_t>(a.shown)];
-    const auto& theirs = b.stretches[static_cast<std::size_t>(a.shown)];
-    std::size_t x = 0, y = 0;
-    bool shared = false;
-    while (x < mine.size() && y < theirs.size() && !shared) {
-      if (mine[x] == theirs[y])
-        shared = true;
-      else if (mine[x] < theirs[y])
-        ++x;
-      else
-        ++y;
-    }
-    if (!shared) return true;
-  }
-  return identified_within(a.profile, b.profile, limit_);
+  return static_cast<std::size_t>(z ^ (z >> 31));
 }
 
 bool identification_constraint::compatible(const scored_code& a, const scored_code& b) const {
-  const prepared* pa = prepared_of(a);
-  const prepared* pb = prepared_of(b);
-  if (pa && pb) return identified(*pa, *pb) && identified(*pb, *pa);
-  const prepared fa = prepare_code(a), fb = prepare_code(b);
-  return identified(fa, fb) && identified(fb, fa);
+  const auto pa = prepared_.find({a.length, a.bits});
+  const auto pb = prepared_.find({b.length, b.bits});
+  if (pa != prepared_.end() && pb != prepared_.end())
+    return identified_within(pa->second, pb->second, limit_) &&
+           identified_within(pb->second, pa->second, limit_);
+  const burst_profile fa = profile_of(a), fb = profile_of(b);
+  return identified_within(fa, fb, limit_) && identified_within(fb, fa, limit_);
 }
 
 void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query) {

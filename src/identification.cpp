@@ -124,19 +124,30 @@ T difference(const T& a, const T& b) {
   return a < b ? T(b - a) : T(a - b);
 }
 
-/// Where the window end must be (relative to the start of burst s of i) before alignment
-/// (s, k) is dead, and from which start offset x it is in play; see the file comment.
+/// When alignment (s, k) is dead: the window end position (from the start of burst s of i)
+/// past which it no longer fits, once its match ends at burst s + M of i and k + M of j,
+/// `reach` = R(s, M) and `next_reach` = R(s, M + 1). The end runs past burst s + M by more
+/// than B^j_(k+M) + tolerance, or reaches burst s + M + 1 (burst s + M is then exact).
 template <class T>
-struct alignment {
-  T in_play_offset;  // u = B_s - B^j_k - tolerance: in play for starts at offset >= u
-  T death;           // relative end position
-};
+T death_of(const T& burst_i, const T& burst_j, const T& reach, const T& next_reach,
+           const T& tolerance) {
+  const T threshold = burst_j + tolerance;
+  return burst_i > threshold ? T(reach + threshold) : next_reach;
+}
+
+/// The least start offset (from the start of burst s of i; the window may start in the gap
+/// `before` it) at which alignment (s, k) is in play: b_1 <= B^j_k + tolerance. A start at
+/// offset x needs the end past the death, so over the starts in play the alignment asks for
+/// a width of death - entry, attained at its entry.
+template <class T>
+T entry_of(const T& burst_s, const T& burst_k, const T& before, const T& tolerance) {
+  const T u = burst_s - burst_k - tolerance;
+  return u > 0 ? u : T(-before);
+}
 
 template <class T>
 std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& sj,
-                                 const T& tolerance, const std::optional<T>& limit = {}) {
-  // Past `limit` the exact value no longer matters: return as soon as it is exceeded.
-  auto over = [&](const T& w) { return limit && w > *limit; };
+                                 const T& tolerance) {
   if (!si.has_gap()) return std::nullopt;
   const std::size_t mi = si.size();
   // R(s, t): from the start of burst s to the start of burst s + t of i.
@@ -149,7 +160,7 @@ std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& s
   // The self term: every window must show a gap.
   for (std::size_t s = 0; s < mi; ++s)
     result = std::max(result, T(si.gap[(s + mi - 1) % mi]) + reach(s, 1));
-  if (!sj.has_gap() || over(result)) return result;  // j never shows a gap: only the self term
+  if (!sj.has_gap()) return result;  // j never shows a gap: only the self term
   const std::size_t mj = sj.size();
 
   // Match lengths M(s, k); -1: infinite.
@@ -198,32 +209,17 @@ std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& s
   for (std::int64_t m : match)
     if (m == infinite) return std::nullopt;
 
-  thread_local std::vector<alignment<T>> plays;
+  // The least identifying width for a start in the gap before burst s or inside it is the
+  // largest death - entry over the alignments of s (and the self term).
   for (std::size_t s = 0; s < mi; ++s) {
-    plays.clear();
+    const T before(si.gap[(s + mi - 1) % mi]);
     for (std::size_t k = 0; k < mj; ++k) {
       const std::size_t matched = static_cast<std::size_t>(match[index(s, k)]);
-      const T threshold = T(sj.burst[(k + matched) % mj]) + tolerance;
-      const T death = T(si.burst[(s + matched) % mi]) > threshold ? T(reach(s, matched) + threshold)
-                                                                  : reach(s, matched + 1);
-      plays.push_back({T(si.burst[s]) - T(sj.burst[k]) - tolerance, death});
+      const T death = death_of(T(si.burst[(s + matched) % mi]), T(sj.burst[(k + matched) % mj]),
+                               reach(s, matched), reach(s, matched + 1), tolerance);
+      result = std::max(result, T(death - entry_of(T(si.burst[s]), T(sj.burst[k]), before,
+                                                   tolerance)));
     }
-    std::sort(plays.begin(), plays.end(), [](const alignment<T>& a, const alignment<T>& b) {
-      return a.in_play_offset < b.in_play_offset;
-    });
-    T latest = reach(s, 1);  // a gap must be seen
-    std::size_t p = 0;
-    for (; p < plays.size() && plays[p].in_play_offset <= 0; ++p)
-      latest = std::max(latest, plays[p].death);
-    T best = T(si.gap[(s + mi - 1) % mi]) + latest;  // start at the gap before burst s
-    while (p < plays.size()) {
-      const T offset = plays[p].in_play_offset;
-      for (; p < plays.size() && plays[p].in_play_offset == offset; ++p)
-        latest = std::max(latest, plays[p].death);
-      best = std::max(best, T(latest - offset));
-    }
-    result = std::max(result, best);
-    if (over(result)) return result;
   }
   return result;
 }
@@ -721,9 +717,41 @@ std::optional<ticks> pairwise_identification_window(const code& i, const code& j
   return pairwise_window<ticks>(burst_profile(i), burst_profile(j), tolerance);
 }
 
-bool identified_within(const burst_profile& i, const burst_profile& j, ticks limit) {
-  const std::optional<ticks> w = pairwise_window<ticks>(i, j, 0, limit);
-  return w && *w <= limit;
+bool identified_within(const burst_profile& si, const burst_profile& sj, ticks limit) {
+  // pairwise_window's terms, each alignment's match followed only while it can still fit in
+  // `limit`: no match table, and the first term over the limit decides.
+  if (!si.has_gap()) return false;
+  const std::size_t mi = si.size();
+  auto after = [](std::size_t x, std::size_t m) { return x + 1 == m ? 0 : x + 1; };
+  for (std::size_t s = 0; s < mi; ++s)
+    if (si.gap[s == 0 ? mi - 1 : s - 1] + si.burst[s] + si.gap[s] > limit) return false;
+  if (!sj.has_gap()) return true;
+  const std::size_t mj = sj.size();
+  // A match of more than m_i m_j gaps repeats a state (s, k): it is infinite.
+  const std::size_t endless = mi * mj;
+  for (std::size_t s = 0; s < mi; ++s) {
+    const ticks before = si.gap[s == 0 ? mi - 1 : s - 1];
+    for (std::size_t k = 0; k < mj; ++k) {
+      const ticks entry = entry_of<ticks>(si.burst[s], sj.burst[k], before, 0);
+      // The match from (s, k): a, b are bursts s + t and k + t, reach = R(s, t). The death
+      // is past R(s, M) >= R(s, t), so reach - entry >= limit already settles it.
+      std::size_t a = s, b = k, matched = 0;
+      ticks reach = 0;
+      while (true) {
+        if (reach - entry >= limit || matched > endless) return false;
+        if (sj.gap[b] != si.gap[a]) break;
+        reach += si.burst[a] + si.gap[a];
+        a = after(a, mi);
+        b = after(b, mj);
+        ++matched;
+        if (sj.burst[b] != si.burst[a]) break;
+      }
+      const ticks death =
+          death_of<ticks>(si.burst[a], sj.burst[b], reach, reach + si.burst[a] + si.gap[a], 0);
+      if (death - entry > limit) return false;
+    }
+  }
+  return true;
 }
 
 std::optional<rational> pairwise_identification_window(const code& i, const code& j,

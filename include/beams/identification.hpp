@@ -146,15 +146,17 @@ std::optional<ticks> self_identification_window(const code& c);
 /// W_id(i | {i, j}), exactly, in ticks: the least W from which (almost) every phase of i's
 /// window identifies i against j. nullopt when no width does (j repeats a stretch of i's
 /// burst/gap sequence forever within the tolerance, e.g. j is a rotation of i, or i has no
-/// gap). Fast: integer arithmetic, O(m_i m_j log m_j) for m bursts, no allocation beyond a
+/// gap). Fast: integer arithmetic, O(m_i m_j) for m bursts, no allocation beyond a
 /// few small vectors; meant for all pairs of thousands of candidates (a compatibility
 /// graph: edge {i, j} when both W_id(i | {i, j}) and W_id(j | {i, j}) are <= W_lo).
 /// REQUIRES: tolerance >= 0 (input_error otherwise).
 std::optional<ticks> pairwise_identification_window(const code& i, const code& j,
                                                     ticks tolerance = 0);
 
-/// Whether W_id(i | {i, j}) <= limit (tolerance 0): the same computation, stopped as soon
-/// as the window is known to exceed the limit. On prepared profiles: no allocation.
+/// Whether W_id(i | {i, j}) <= limit (tolerance 0): the same terms, each alignment followed
+/// only while it can still fit in `limit`, and the first term over it decides. No table, no
+/// allocation: O(m_i m_j t), t the bursts of i a window of width `limit` spans (at most
+/// m_i m_j: a longer match is infinite).
 bool identified_within(const burst_profile& i, const burst_profile& j, ticks limit);
 
 /// The same with a rational tolerance (exact; slower).

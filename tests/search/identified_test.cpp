@@ -85,39 +85,47 @@ std::vector<key> brute_keys(const search_settings& s, int ncodes, int min_distan
 }  // namespace
 
 TEST_SUITE("identified") {
-  TEST_CASE("the fast compatibility test agrees with the exact pairwise W_id") {
-    // The stretch-hash path may only accept pairs the exact computation accepts.
+  TEST_CASE("the bounded compatibility test agrees with the exact pairwise W_id") {
+    // identified_within follows each alignment only while it fits in the limit; the exact
+    // W_id (match table, checked against brute force in the identification suite) decides.
+    // Limits at W_id - 1, W_id, W_id + 1 catch an off-by-one in either cut.
     std::mt19937 rng(20261214);
     const symbol_ticks d{3, 2};
     std::uniform_int_distribution<int> length_of(4, 14);
-    int accepted = 0, rejected = 0;
+    int accepted = 0, rejected = 0, never = 0;
     for (int trial = 0; trial < 600; ++trial) {
       auto draw = [&] {
         const int length = length_of(rng);
-        std::uint64_t bits = 0;
-        do bits = std::uniform_int_distribution<std::uint64_t>(1, (1ULL << length) - 2)(rng);
-        while (bits == 0);
+        const std::uint64_t bits =
+            std::uniform_int_distribution<std::uint64_t>(1, (1ULL << length) - 2)(rng);
         return scored_code{bits, length, exact_real(rational(0)), rational(0)};
       };
       const scored_code a = draw(), b = draw();
       const code ca = to_code(a.bits, a.length, d), cb = to_code(b.bits, b.length, d);
-      for (ticks limit : {8, 14, 20, 30, 45}) {
-        const auto wa = pairwise_identification_window(ca, cb);
-        const auto wb = pairwise_identification_window(cb, ca);
-        const bool exact = wa && wb && *wa <= limit && *wb <= limit;
-        identification_constraint c(rational(limit), d);
+      const auto wa = pairwise_identification_window(ca, cb);
+      const auto wb = pairwise_identification_window(cb, ca);
+      if (!wa) ++never;
+      std::vector<ticks> limits{8, 14, 20, 30, 45};
+      for (const auto& w : {wa, wb})
+        if (w) limits.insert(limits.end(), {*w - 1, *w, *w + 1});
+      for (ticks limit : limits) {
         CAPTURE(to_bits(a.bits, a.length));
         CAPTURE(to_bits(b.bits, b.length));
         CAPTURE(limit);
+        CHECK(identified_within(burst_profile(ca), burst_profile(cb), limit) ==
+              (wa && *wa <= limit));
+        const bool exact = wa && wb && *wa <= limit && *wb <= limit;
+        identification_constraint c(rational(limit), d);
         CHECK(c.compatible(a, b) == exact);  // profiled on the fly
         std::vector<scored_pool> pools{{a.length, {a}, 0}, {b.length, {b}, 0}};
         c.prepare(pools);
-        CHECK(c.compatible(a, b) == exact);  // prepared: the stretch test first
+        CHECK(c.compatible(a, b) == exact);  // prepared profiles
         (exact ? accepted : rejected) += 1;
       }
     }
     CHECK(accepted > 100);  // both verdicts well represented
     CHECK(rejected > 100);
+    CHECK(never > 0);  // and pairs no width identifies (an endless match)
   }
 
   TEST_CASE("identified from W_lo on a range: ranking matches brute force over all subsets") {

@@ -2,9 +2,8 @@
 // identified from W_lo on, as a vertex filter and the edges of a compatibility graph.
 #pragma once
 
-#include <array>
 #include <cstdint>
-#include <map>
+#include <unordered_map>
 #include <optional>
 #include <span>
 #include <utility>
@@ -45,29 +44,16 @@ class identification_constraint {
   bool compatible(const scored_code& a, const scored_code& b) const;
 
  private:
-  /// Most exact bursts a stretch of the fast test holds.
-  static constexpr int max_stretch = 6;
-  /// A code prepared for many pairs: its profile, and for the fast test the number m of
-  /// exact interior bursts every window of width limit shows (0..max_stretch) and the
-  /// sorted hashes of its cyclic stretches of m bursts with their m + 1 gaps (for a code as
-  /// the first of a pair) and of every length 1..max_stretch (as the second).
-  struct prepared {
-    burst_profile profile;
-    int shown = 0;
-    std::array<std::vector<std::uint64_t>, max_stretch + 1> stretches;
-  };
-  prepared prepare_code(const scored_code& c) const;
-  const prepared* prepared_of(const scored_code& c) const;
-  /// W_id(a | {a, b}) <= limit: the fast sufficient test (every window of `a` shows one of
-  /// its m-stretches; when b holds none of them, no window of `a` is consistent with b),
-  /// else the exact computation.
-  bool identified(const prepared& a, const prepared& b) const;
+  burst_profile profile_of(const scored_code& c) const;
 
   rational from_;
   ticks limit_;  ///< floor(from), capped at max_period_ticks (no W_id is wider)
   symbol_ticks durations_;
-  /// Prepared codes by (length, bits).
-  std::map<std::pair<int, std::uint64_t>, prepared> prepared_;
+  /// Prepared profiles by (length, bits).
+  struct code_key_hash {
+    std::size_t operator()(const std::pair<int, std::uint64_t>& key) const;
+  };
+  std::unordered_map<std::pair<int, std::uint64_t>, burst_profile, code_key_hash> prepared_;
 };
 
 /// The family's W_id in ticks (max over its codes of W_id(i | F)), exactly; nullopt when
