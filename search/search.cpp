@@ -83,22 +83,29 @@ length_range parse_length_range(std::string_view text) {
   return r;
 }
 
-length_range default_lengths(const family_query& query, const run_limits& runs) {
+length_range default_lengths(const family_query& query, const run_limits& runs,
+                             bool identified) {
   check_query(query);
-  const int upper = std::min(2 * query.ncodes + 2, max_length);  // ncodes <= 5 * 10^6 (checked)
+  const int report = std::min(2 * query.ncodes + 2, max_length);  // ncodes <= 5 * 10^6 (checked)
+  const int upper = identified ? max_length : report;
   std::uint64_t most = 0;
   int most_at = 1;
   for (int length = 1; length <= upper; ++length) {
     const std::uint64_t n = usable(length, query, runs);
-    if (n >= static_cast<std::uint64_t>(query.ncodes)) return {length, upper};
     if (n > most) most = n, most_at = length;
+    if (n < static_cast<std::uint64_t>(query.ncodes)) continue;
+    if (!identified) return {length, report};
+    // Identified: on while every candidate of the next length fits the clique search.
+    int to = length;
+    while (to < max_length && count_candidates(to + 1, runs) <= max_clique_vertices) ++to;
+    return {length, to};
   }
   throw input_error(fmt::format(
-      "{} {}: no length up to 2N+2 = {} has {} candidates{} (at most {}, at length {}); "
+      "{} {}: no length up to {} has {} candidates{} (at most {}, at length {}); "
       "give {} or {}",
-      param("ncodes"), query.ncodes, upper, query.ncodes,
-      query.constant_weight ? " of one weight" : "", most, most_at, param("length"),
-      param("length_range")));
+      param("ncodes"), query.ncodes, identified ? "64" : fmt::format("2N+2 = {}", report),
+      query.ncodes, query.constant_weight ? " of one weight" : "", most, most_at,
+      param("length"), param("length_range")));
 }
 
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
@@ -145,7 +152,9 @@ search_result run_search(const search_settings& settings, const run_control& con
   result.durations = to_ticks(settings.limits);
   result.runs = to_run_limits(settings.limits);
   family_query query = settings.query;
-  result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs);
+  result.lengths = settings.lengths ? *settings.lengths
+                                    : default_lengths(query, result.runs,
+                                                      settings.identify_from.has_value());
   if (settings.window && (settings.window->from < 0 || settings.window->from > settings.window->to))
     throw input_error(fmt::format("invalid {} {}:{}: expected 0 <= A <= B", param("window_range"),
                                   to_string(settings.window->from),

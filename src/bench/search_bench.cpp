@@ -142,7 +142,9 @@ section search_bench() {
       "parent's high-water mark across exec, so a value equal to the bench's own resident size, "
       "about 23 MB, means at most that). Targets of the operating-range issue: the two "
       "distance searches below 10 s and 2 s, 8 codes identified from 11 bits over 8..24 below "
-      "5 s, 32 codes at distance 2 over 2..10 degrees proven or with its gap within 60 s. The "
+      "5 s, 32 codes at distance 2 over 2..10 degrees proven or with its gap within 60 s. Under "
+      "a window range the default lengths run to the longest the clique search takes (25 bits "
+      "here). The "
       "times include the (worst, mean, W_id) front's threshold passes, capped at 10^6 pairs and "
       "5 x 10^6 nodes.\n\n"
       "| command | wall (s) | peak memory (MB) |\n|---|---|---|\n";
@@ -151,7 +153,7 @@ section search_bench() {
     search::search_settings settings;
     int repeats = 5;
   };
-  std::vector<run> runs(7);
+  std::vector<run> runs(8);
   runs[0].args = {"search", "--ncodes", "6"};
   runs[0].settings.query.ncodes = 6;
   runs[1].args = {"search", "--ncodes", "8", "--length-range", "16:24"};
@@ -178,16 +180,14 @@ section search_bench() {
   runs[4].repeats = 3;
   const turret_speed ten_rps = turret_from_rps(10);
   const unit_system units(symbol_timing{}, ten_rps);
-  runs[5].args = {"search",           "--ncodes",     "32", "--min-distance",
-                  "2",                "--window-range-deg", "2:10", "--turret-rps",
-                  "10",               "--length-range",     "16:20"};
+  runs[5].args = {"search",       "--ncodes",       "32", "--min-distance", "2",
+                  "--window-range-deg", "2:10", "--turret-rps", "10"};
   runs[5].settings.query.ncodes = 32;
   runs[5].settings.query.min_distance = 2;
   runs[5].settings.window =
       window_range{units.ticks_from_degrees(2), units.ticks_from_degrees(10)};
   runs[5].settings.identify_from = runs[5].settings.window->from;
   runs[5].settings.turret = ten_rps;
-  runs[5].settings.lengths = search::length_range{16, 20};
   runs[5].repeats = 1;
   runs[6].args = {"search", "--ncodes", "5", "--window-range-deg", "1:10", "--turret-rps", "10"};
   runs[6].settings.query.ncodes = 5;
@@ -195,6 +195,11 @@ section search_bench() {
       window_range{units.ticks_from_degrees(1), units.ticks_from_degrees(10)};
   runs[6].settings.identify_from = runs[6].settings.window->from;
   runs[6].settings.turret = ten_rps;
+  // The most beacons the report's limits allow at 1..10 degrees (8 are proven impossible).
+  runs[7] = runs[6];
+  runs[7].args = {"search", "--ncodes", "7", "--window-range-deg", "1:10", "--turret-rps", "10"};
+  runs[7].settings.query.ncodes = 7;
+  runs[7].repeats = 3;
   for (const run& r : runs) {
     const measured m = time_search(r.args, r.settings, r.repeats);
     std::string cmd = "beams-design";

@@ -378,6 +378,19 @@ TEST_SUITE("family") {
     CHECK(default_lengths(q, runs).from > 8);
   }
 
+  TEST_CASE("identified, the default lengths go on while every candidate fits the clique search") {
+    // No run limits: 2^L / L necklaces, past 8000 from L = 18 on. Counted by brute force.
+    const run_limits runs{1, max_length, 1, max_length};
+    family_query q;
+    q.ncodes = 6;
+    const length_range r = default_lengths(q, runs, true);
+    CHECK(r.from == default_lengths(q, runs).from);
+    REQUIRE(r.to < 20);
+    CHECK(beams::search::testing::brute_candidates(r.to, runs).size() <= max_clique_vertices);
+    CHECK(beams::search::testing::brute_candidates(r.to + 1, runs).size() > max_clique_vertices);
+    CHECK(r.to > 2 * q.ncodes + 2);  // past the report's 2N+2
+  }
+
   TEST_CASE("a stop request or an exhausted clique budget gives a partial result, said so") {
     std::atomic<bool> stop{true};
     run_control control;

@@ -31,7 +31,10 @@ struct search_settings {
   receiver_limits limits;
   family_query query;
   /// Lengths to search; default: from the shortest length with ncodes candidates (in one
-  /// weight class under constant weight) up to the report's 2 * ncodes + 2.
+  /// weight class under constant weight) up to the report's 2 * ncodes + 2. Under
+  /// identification longer codes stop winning (they cannot all be told apart in a narrow
+  /// window), so the default goes on to the longest length whose every candidate fits the
+  /// clique search (max_clique_vertices; 25 bits under the report's limits).
   std::optional<length_range> lengths;
   std::optional<window_option> window;
   /// Identification required from this width on (ticks; DESIGN.md section 7): every code
@@ -72,8 +75,9 @@ struct search_result {
 };
 
 /// The lengths a query searches by default (see search_settings::lengths), or input_error
-/// naming how many candidates exist when no length up to 2N+2 has N of them.
-length_range default_lengths(const family_query& query, const run_limits& runs);
+/// naming how many candidates exist when no length up to the end has N of them.
+length_range default_lengths(const family_query& query, const run_limits& runs,
+                             bool identified = false);
 
 /// Which candidates a search scores: all of them, or those `keep` admits.
 using candidate_filter = std::function<bool(std::uint64_t bits, int length)>;
