@@ -16,6 +16,14 @@ section identification_bench();
 
 int main(int argc, char** argv) {
   using namespace beams::bench;
+  if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
+    const bool help = argc == 2 && std::string(argv[1]) == "--help";
+    std::fputs("usage: beams-bench [OUT.md]\n"
+               "Runs every benchmark (a few minutes on 2 cores) and writes the Markdown report to\n"
+               "OUT.md, or to standard output; progress on stderr.\n",
+               help ? stdout : stderr);
+    return help ? 0 : 2;
+  }
   std::vector<section (*)()> benches{engine_bench, turret_bench, search_bench,
                                      identification_bench};
   std::string out =

@@ -57,6 +57,30 @@ section identification_bench() {
       },
       3);
   const double pairs = static_cast<double>(n) * static_cast<double>(n - 1);
+  // The search's question, W_id(i | {i, j}) <= W_lo, at W_lo = 11 bits (the report family's
+  // W_id): the bounded test on profiles built once (as the search prepares them), its
+  // verdicts checked against the exact W_id on every pair.
+  const ticks w_lo = 11;
+  std::vector<burst_profile> profiles;
+  for (const code& c : codes) profiles.emplace_back(c);
+  std::uint64_t within = 0;
+  const double bounded_seconds = median_seconds(
+      [&] {
+        within = 0;
+        for (std::size_t a = 0; a < n; ++a)
+          for (std::size_t b = 0; b < n; ++b)
+            if (a != b && identified_within(profiles[a], profiles[b], w_lo)) ++within;
+        keep(within);
+      },
+      3);
+  std::uint64_t verdicts_differ = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) {
+      if (a == b) continue;
+      const auto w = pairwise_identification_window(codes[a], codes[b]);
+      const bool exact = w && *w <= w_lo;
+      if (exact != identified_within(profiles[a], profiles[b], w_lo)) ++verdicts_differ;
+    }
   // The brute force on a deterministic sample of pairs (it is far slower), checked equal.
   const std::size_t sample = 60;
   std::vector<std::pair<std::size_t, std::size_t>> chosen;
@@ -92,9 +116,15 @@ section identification_bench() {
       "| method | pairs/s | median time |\n|---|---|---|\n"
       "| exact pairwise (integer match lengths) | {:.3g} | {:.3f} s for all pairs |\n"
       "| brute force (tick strings) | {:.3g} | {:.3f} s for {} pairs |\n\n"
-      "Speed-up: {:.0f}x.\n",
+      "Speed-up: {:.0f}x.\n\n"
+      "The search asks only whether W_id(i | {{i, j}}) <= W_lo. `identified_within` at W_lo = "
+      "{} bits on the same pairs, profiles built once as the search does: {:.3g} pairs/s "
+      "({:.3f} s), {:.1f}x the exact W_id above. Its verdicts ({} pairs within) differ from "
+      "the exact W_id's on {} of the {} pairs.\n",
       static_cast<std::uint64_t>(pairs), n, length, sample, sample - disagreements, sample, largest,
-      never, exact_rate, exact_seconds, brute_rate, brute_seconds, sample, exact_rate / brute_rate);
+      never, exact_rate, exact_seconds, brute_rate, brute_seconds, sample, exact_rate / brute_rate,
+      w_lo, pairs / bounded_seconds, bounded_seconds, exact_seconds / bounded_seconds, within,
+      verdicts_differ, static_cast<std::uint64_t>(pairs));
   return {"Identification windows", md};
 }
 

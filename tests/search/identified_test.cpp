@@ -205,12 +205,13 @@ TEST_SUITE("identified") {
     search_settings s = beams::search::testing::small_symbol_settings();
     s.lengths = length_range{5, 7};
     s.window = window_range{rational(12), rational(20)};
-    s.identify_from = rational(13);
+    s.identify_from = rational(27, 2);
     s.query.ncodes = 2;
     try {
       (void)run_search(s, run_control{});
       FAIL("expected an input_error");
     } catch (const input_error& e) {
+      CHECK(std::string(e.what()).find("27/2 ticks (~13.5)") != std::string::npos);
       const auto& p = e.parameters();
       CHECK(std::find(p.begin(), p.end(), "identify_from") != p.end());
       CHECK(std::find(p.begin(), p.end(), "window_range") != p.end());
