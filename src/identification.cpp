@@ -18,8 +18,11 @@
 // B^j_(k+M) + tolerance, or when the end reaches burst s + M + 1. It is in play only when
 // B^j_k >= x - tolerance. The least identifying width for a start is the latest death
 // among the alignments in play (and never before the end reaches burst s + 1: a gap must
-// be seen), minus the start; the supremum over the starts is attained at the start of the
-// gap before burst s, or at the offsets inside burst s where another alignment enters play.
+// be seen), minus the start. An alignment asks the most of the earliest start where it is in
+// play (its entry: the start of the gap before burst s, or the offset inside burst s where
+// b_1 falls to B^j_k + tolerance), so W_id is the largest death - entry over all (s, k),
+// with the self term: a maximum, no sorting. Asked only whether W_id <= a limit, a match need
+// not be followed past the limit (identified_within): no table at all.
 // W_id(i | F) = max over j of W_id(i | {i, j}) because i is identified within F exactly
 // when it is identified against every j on its own.
 #include "beams/identification.hpp"

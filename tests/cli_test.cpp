@@ -66,8 +66,10 @@ TEST_SUITE("cli") {
   TEST_CASE("search over an operating range: identified, proven, scores in degrees^2") {
     // The report's hardware (turret period 998400 ticks) at 1..10 degrees: 1 degree is
     // 998400 / 360 ticks. The JSON's deg^2 must be the ticks^2 score times (360/998400)^2.
+    // Lengths 8..16: the default under identification runs to 25 bits, slow under sanitizers.
     const outcome o = run({"search", "--ncodes", "5", "--window-range-deg", "1:10",
-                           "--turret-period", "998400", "--top", "2", "--format", "json"});
+                           "--turret-period", "998400", "--length-range", "8:16", "--top", "2",
+                           "--format", "json"});
     REQUIRE(o.status == 0);
     const json j = json::parse(o.out);
     CHECK(j.at("proven_optimal").as_bool());
@@ -78,7 +80,8 @@ TEST_SUITE("cli") {
     // Identified from 1 degree on: W_id <= 998400 / 360 ticks.
     CHECK(rational(std::stoll(best.at("w_id_ticks").number_text())) <= rational(998400, 360));
     const outcome text = run({"search", "--ncodes", "5", "--window-range-deg", "1:10",
-                              "--turret-period", "998400", "--top", "1"});
+                              "--turret-period", "998400", "--length-range", "8:16", "--top",
+                              "1"});
     CHECK(text.out.find("optimality: proven") != std::string::npos);
     CHECK(text.out.find("deg^2") != std::string::npos);
   }
