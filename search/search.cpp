@@ -151,6 +151,22 @@ std::vector<scored_pool> score_pools(length_range lengths, const run_limits& run
   return pools;
 }
 
+void check_operating_range(const std::optional<window_option>& window,
+                           const std::optional<rational>& identify_from) {
+  if (window && (window->from < 0 || window->from > window->to))
+    throw input_error(fmt::format("invalid {} {}:{}: expected 0 <= A <= B", param("window_range"),
+                                  to_string(window->from), to_string(window->to)));
+  if (identify_from && *identify_from < 0)
+    throw input_error(fmt::format("invalid {} {}: a window width is >= 0 ticks",
+                                  param("identify_from"), to_string(*identify_from)));
+  if (window && identify_from && *identify_from > window->from)
+    throw input_error(fmt::format(
+        "invalid {} {}: above the start {} of the {}; below W_id sigma^2_id depends on the "
+        "whole family, so start the range at {} or identify from {}",
+        param("identify_from"), width_text(*identify_from), width_text(window->from),
+        param("window_range"), to_string(*identify_from), to_string(window->from)));
+}
+
 search_result run_search(const search_settings& settings, const run_control& control) {
   check_query(settings.query);
   search_result result;
@@ -161,21 +177,9 @@ search_result run_search(const search_settings& settings, const run_control& con
   result.lengths = settings.lengths ? *settings.lengths
                                     : default_lengths(query, result.runs,
                                                       settings.identify_from.has_value());
-  if (settings.window && (settings.window->from < 0 || settings.window->from > settings.window->to))
-    throw input_error(fmt::format("invalid {} {}:{}: expected 0 <= A <= B", param("window_range"),
-                                  to_string(settings.window->from),
-                                  to_string(settings.window->to)));
+  check_operating_range(settings.window, settings.identify_from);
   std::optional<identification_constraint> identified;
-  if (settings.identify_from) {
-    identified.emplace(*settings.identify_from, result.durations);
-    if (settings.window && *settings.identify_from > settings.window->from)
-      throw input_error(fmt::format(
-          "invalid {} {}: above the start {} of the {}; below W_id sigma^2_id depends on the "
-          "whole family, so start the range at {} or identify from {}",
-          param("identify_from"), width_text(*settings.identify_from),
-          width_text(settings.window->from), param("window_range"),
-          to_string(*settings.identify_from), to_string(settings.window->from)));
-  }
+  if (settings.identify_from) identified.emplace(*settings.identify_from, result.durations);
 
   // Limits first, from exact counts (Burnside), before anything is enumerated or scored.
   std::uint64_t total = 0;

@@ -71,7 +71,7 @@ std::vector<scored_pool> pools_in(const std::vector<scored_pool>& pools, length_
 struct set_constraints {
   bool constant_weight = false;
   int min_distance = 0;
-  /// Every code identified from this width on (the report family's own W_id).
+  /// Every code identified from this width on (the report family's own W_id, or a range's).
   std::optional<ticks> identify_from;
 };
 
@@ -97,10 +97,23 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
       far_apart = far_apart &&
                   detail_cyclic_distance(report.codes[a].scores.bits, report.codes[b].scores.bits,
                                          report.length) >= min_distance;
-  v.report_admissible = report.within_limits && lengths.from <= report.length &&
-                        report.length <= lengths.to && (!constant_weight || same_weight) &&
-                        far_apart;
-  // The report's family is identified from its own W_id by definition.
+  // Identified from the requirement: always so from its own W_id, not always from a range's.
+  const auto& w_id = report.identification_window;
+  if (!report.within_limits)
+    v.excluded = "it breaks the receiver limits";
+  else if (report.length < lengths.from || report.length > lengths.to)
+    v.excluded = fmt::format("its length {} is outside {}..{}", report.length, lengths.from,
+                             lengths.to);
+  else if (constant_weight && !same_weight)
+    v.excluded = "its codes differ in weight";
+  else if (!far_apart)
+    v.excluded = fmt::format("two of its codes are closer than cyclic distance {}", min_distance);
+  else if (constraints.identify_from && !w_id)
+    v.excluded = "one of its codes is never identified";
+  else if (constraints.identify_from && *w_id > *constraints.identify_from)
+    v.excluded = fmt::format("its W_id {} ticks is above {} ticks", *w_id,
+                             *constraints.identify_from);
+  v.report_admissible = v.excluded.empty();
   std::vector<scored_pool> pools = pools_in(all_pools, lengths);
   family_query query;
   query.ncodes = report.ncodes;
@@ -152,7 +165,8 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
 
 }  // namespace
 
-verify_result verify_report(int ncodes, const run_control& control, const receiver_limits& limits) {
+verify_result verify_report(int ncodes, const run_control& control, const receiver_limits& limits,
+                            const verify_range& range) {
   if (ncodes < 1)
     throw input_error(fmt::format("invalid {} {}: the report's family has NC >= 1 codes",
                                   param("ncodes"), ncodes));
@@ -160,8 +174,10 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
     throw input_error(
         fmt::format("invalid {} {}: the Pareto set reaches length 2NC+6 = {}, beyond {} bits",
                     param("ncodes"), ncodes, 2 * static_cast<long long>(ncodes) + 6, max_length));
+  check_operating_range(range.window, range.identify_from);
   verify_result r;
   r.ncodes = ncodes;
+  r.range = range;
   r.length = 2 * ncodes + 2;
   r.limits = limits;
   r.durations = to_ticks(limits);
@@ -173,7 +189,7 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
     c.written = std::string(static_cast<std::size_t>(i), '1') + "0" +
                 std::string(static_cast<std::size_t>(2 * ncodes - i), '1') + "0";
     const std::uint64_t canonical = canonical_rotation(from_bits(c.written), r.length);
-    code_score s = score(canonical, r.length, r.durations, std::nullopt);
+    code_score s = score(canonical, r.length, r.durations, range.window);
     c.scores = {canonical, r.length, s.worst, s.mean};
     c.bound = variance_bound(code::from_bits(c.written, r.durations.t1, r.durations.t0));
     if (i == 1 || c.scores.worst > r.worst) r.worst = c.scores.worst;
@@ -206,7 +222,7 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
         param("ncodes"), ncodes, widest.from, widest.to, total, max_search_candidates));
   bool complete = true;
   const std::vector<scored_pool> pools =
-      score_pools(widest, r.runs, r.durations, std::nullopt, control, complete);
+      score_pools(widest, r.runs, r.durations, range.window, control, complete);
   const int L = r.length;
   r.sets.push_back(
       judge(r, pools, "report-length",
@@ -236,24 +252,36 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
             fmt::format("the Pareto front in (worst, mean, length) over lengths {}..{}",
                         widest.from, widest.to),
             widest, {}, control, complete));
-  if (r.identification_window) {
+  // The identified sets: from range.identify_from, else from the report family's own W_id.
+  std::optional<ticks> from;
+  std::string from_text;
+  if (range.identify_from) {
+    from = floor(*range.identify_from).convert_to<ticks>();  // W_id is whole ticks
+    from_text = fmt::format("{} ticks", to_string(*range.identify_from));
+    if (denominator(*range.identify_from) != 1)
+      from_text += fmt::format(" (~{:.6g})", to_double(*range.identify_from));
+  } else if (r.identification_window) {
     const ticks w = *r.identification_window;
-    const std::string from =
+    from = w;
+    from_text = fmt::format(
+        "the report family's own W_id = {}",
         r.durations.t1 == r.durations.t0 && w % r.durations.t1 == 0
             ? fmt::format("{} ticks ({} bits)", w, w / r.durations.t1)
-            : fmt::format("{} ticks", w);
-    r.sets.push_back(judge(
-        r, pools, "report-length-identified",
-        fmt::format("the report's requirements at its length {}, every code identified from the "
-                    "report family's own W_id = {} on",
-                    L, from),
-        {L, L}, {.constant_weight = false, .min_distance = 0, .identify_from = r.identification_window}, control, complete));
-    r.sets.push_back(judge(
-        r, pools, "identified-up-to-2nc+6",
-        fmt::format("one length per family, any length {}..{}, every code identified from the "
-                    "report family's own W_id = {} on",
-                    widest.from, widest.to, from),
-        widest, {.constant_weight = false, .min_distance = 0, .identify_from = r.identification_window}, control, complete));
+            : fmt::format("{} ticks", w));
+  }
+  if (from && range.identified_sets) {
+    const set_constraints identified{
+        .constant_weight = false, .min_distance = 0, .identify_from = from};
+    r.sets.push_back(judge(r, pools, "report-length-identified",
+                           fmt::format("the report's requirements at its length {}, every code "
+                                       "identified from {} on",
+                                       L, from_text),
+                           {L, L}, identified, control, complete));
+    r.sets.push_back(judge(r, pools, "identified-up-to-2nc+6",
+                           fmt::format("one length per family, any length {}..{}, every code "
+                                       "identified from {} on",
+                                       widest.from, widest.to, from_text),
+                           widest, identified, control, complete));
   }
   if (!complete) {
     r.partial = true;

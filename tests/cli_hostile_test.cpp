@@ -366,6 +366,11 @@ std::vector<hostile_case> hostile_cases() {
       {{"verify", "--ncodes", "0"}, "--ncodes"},
       {{"verify", "--ncodes", "-5"}, "--ncodes"},
       {{"verify", "--threads", "-1"}, "--threads"},
+      {{"verify", "--ncodes", "3", "--window-range", "5:1"}, "--window-range"},
+      {{"verify", "--ncodes", "3", "--window-range", "-1:5"}, "--window-range"},
+      {{"verify", "--ncodes", "3", "--window-range", "100:200", "--identify-from", "150"},
+       "--identify-from"},
+      {{"verify", "--ncodes", "3", "--window-range-deg", "1:10"}, "--window-range-deg"},
   };
   for (const auto& [args, name] : ranges) cases.push_back({args, {name}, 2, "out of range"});
 

@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <cstdio>
-#include <limits>
 
 #include "beams/error.hpp"
 #include "beams/search/search.hpp"
@@ -50,17 +49,8 @@ int run_search(arguments raw_args) {
       "save", po::value<std::string>(),
       "also write the family of rank --save-rank as a family file (JSON) for --family FILE")(
       "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
-  add_quantity_range_option(
-      options, "window-range",
-      "the operating range, the window widths scored (every code identified from its start "
-      "unless --no-identify; default: one period above each code's longest gap), as");
-  add_quantity_option(options, "identify-from",
-                      "every code identified from this window width on (default: the start of "
-                      "--window-range; none without one)");
-  options.add_options()("no-identify", po::bool_switch(),
-                        "no identification constraint, even with --window-range");
   add_limit_options(options);
-  add_turret_speed_options(options, "for --window-range-deg");
+  add_operating_range_options(options, "one period above each code's longest gap");
   add_long_run_options(options);
   po::variables_map values;
   if (!parse("search",
@@ -97,25 +87,10 @@ int run_search(arguments raw_args) {
   }
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
-  const unit_system units = read_units(values).units;
-  settings.turret = units.turret();
-  if (auto range = read_quantity_range(values, "window-range", units)) {
-    if (!range->from || !range->to)
-      throw input_error("invalid --window-range: expected A:B with both ends");
-    settings.window = search::window_option{*range->from, *range->to};
-    // The curve engine's own limit, checked here so that the message names this option.
-    constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
-    if (settings.window->to > rational(widest))
-      throw input_error(fmt::format(
-          "invalid --window-range: B = {} ticks is above {} ticks, the widest window supported",
-          to_string(settings.window->to), widest));
-  }
-  if (values["no-identify"].as<bool>() && has_quantity(values, "identify-from"))
-    throw input_error("give --identify-from or --no-identify, not both");
-  if (!values["no-identify"].as<bool>()) {
-    settings.identify_from = read_quantity(values, "identify-from", units);
-    if (!settings.identify_from && settings.window) settings.identify_from = settings.window->from;
-  }
+  const operating_range range = read_operating_range(values);
+  settings.window = range.window;
+  settings.identify_from = range.identify_from;
+  settings.turret = range.turret;
   const search::search_result result =
       long_run(values, [&](const run_control& control) { return search::run_search(settings, control); });
   if (values.count("save")) {

@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -83,6 +84,45 @@ void show_progress(const progress& p) {
 }
 
 }  // namespace
+
+void add_operating_range_options(po::options_description& options, const std::string& scored) {
+  add_quantity_range_option(
+      options, "window-range",
+      fmt::format("the operating range, the window widths scored (every code identified from "
+                  "its start unless --no-identify; default: {}), as",
+                  scored));
+  add_quantity_option(options, "identify-from",
+                      "every code identified from this window width on (default: the start of "
+                      "--window-range; none without one)");
+  options.add_options()("no-identify", po::bool_switch(),
+                        "no identification constraint, even with --window-range");
+  add_turret_speed_options(options, "for --window-range-deg");
+}
+
+operating_range read_operating_range(const po::variables_map& values) {
+  operating_range r;
+  const unit_system units = read_units(values).units;
+  r.turret = units.turret();
+  if (auto range = read_quantity_range(values, "window-range", units)) {
+    if (!range->from || !range->to)
+      throw input_error("invalid --window-range: expected A:B with both ends");
+    r.window = search::window_option{*range->from, *range->to};
+    // The curve engine's own limit, checked here so that the message names this option.
+    constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
+    if (r.window->to > rational(widest))
+      throw input_error(fmt::format(
+          "invalid --window-range: B = {} ticks is above {} ticks, the widest window supported",
+          to_string(r.window->to), widest));
+  }
+  r.no_identify = values["no-identify"].as<bool>();
+  if (r.no_identify && has_quantity(values, "identify-from"))
+    throw input_error("give --identify-from or --no-identify, not both");
+  if (!r.no_identify) {
+    r.identify_from = read_quantity(values, "identify-from", units);
+    if (!r.identify_from && r.window) r.identify_from = r.window->from;
+  }
+  return r;
+}
 
 int threads_option(long long requested) {
   const thread_count count = checked_threads(requested, "--threads");

@@ -1,8 +1,12 @@
 // Options and plumbing shared by the search subcommands: receiver limits, long runs.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "beams/run_control.hpp"
 #include "beams/search/candidates.hpp"
+#include "beams/search/scoring.hpp"
 #include "beams/units.hpp"
 #include "cli/options.hpp"
 
@@ -16,6 +20,24 @@ void add_limit_options(po::options_description& options, bool timing = true);
 /// With `timing`, the symbol durations are those instead of the timing options.
 search::receiver_limits limits_from(const po::variables_map& values,
                                     const std::optional<symbol_timing>& timing = std::nullopt);
+
+/// The operating range options of search and verify (DESIGN.md section 7):
+/// --window-range[-us|-deg] A:B, --identify-from[-us|-deg] W, --no-identify and the turret
+/// speed (--turret-rps, --turret-period[-us]) that --window-range-deg needs. `scored` says
+/// what is scored without a range.
+void add_operating_range_options(po::options_description& options, const std::string& scored);
+
+/// What they say: the scored window range, the identification requirement (by default the
+/// range's start; none with --no-identify or without a range), and the turret speed.
+struct operating_range {
+  std::optional<search::window_option> window;
+  std::optional<rational> identify_from;
+  bool no_identify = false;
+  std::optional<turret_speed> turret;
+};
+/// Reads them (input_error naming the option: a range without both ends, one wider than
+/// the engine takes, --identify-from with --no-identify).
+operating_range read_operating_range(const po::variables_map& values);
 
 /// The value of a --threads option, through the library's one check (checked_threads):
 /// negative is an input_error, above the hardware threads it is capped with one note on

@@ -18,20 +18,27 @@ int run_verify(arguments args) {
       "save", po::value<std::string>(),
       "also write the report's family C_1..C_NC, scored, as a family file (JSON)");
   add_limit_options(options);
+  add_operating_range_options(options, "one period above each code's longest gap");
   add_long_run_options(options);
   po::variables_map values;
   if (!parse("verify",
-             "[--ncodes NC] [limits] [--format text|json|md]\n\nUnits: symbols and receiver "
-             "limits in us (the report's: 30.8 us bits of 0.1 us ticks), or symbols\nin ticks "
-             "(--t1/--t0); scores sigma^2 in ticks^2.",
+             "[--ncodes NC] [limits] [--window-range A:B] [--format text|json|md]\n\nUnits: "
+             "symbols and receiver limits in us (the report's: 30.8 us bits of 0.1 us ticks), "
+             "or symbols\nin ticks (--t1/--t0); windows in ticks, us or degrees; scores sigma^2 "
+             "in ticks^2.\nThe identified sets require identification from the report family's "
+             "own W_id, or from\nthe start of --window-range (or --identify-from).",
              options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
+  const operating_range given = read_operating_range(values);
+  const search::verify_range range{given.window, given.identify_from, !given.no_identify,
+                                   given.turret};
   const search::verify_result result =
       long_run(values, [&](const run_control& control) {
-        return search::verify_report(values["ncodes"].as<int>(), control, limits_from(values));
+        return search::verify_report(values["ncodes"].as<int>(), control, limits_from(values),
+                                     range);
       });
   if (values.count("save"))
     write_file_option(

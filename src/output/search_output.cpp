@@ -229,6 +229,21 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   return p;
 }
 
+/// The operating-range flags that reproduce a run: --window-range, --identify-from (or
+/// --no-identify under a range) and the turret period; empty without any.
+std::string range_flags(const std::optional<window_option>& window,
+                        const std::optional<rational>& identify_from,
+                        const std::optional<turret_speed>& turret) {
+  std::string out;
+  if (window) out += fmt::format(" --window-range {}:{}", exact(window->from), exact(window->to));
+  if (identify_from)
+    out += fmt::format(" --identify-from {}", exact(*identify_from));
+  else if (window)
+    out += " --no-identify";
+  if (turret) out += fmt::format(" --turret-period-us {}", decimal_or_exact(turret->period_us));
+  return out;
+}
+
 std::string search_command_line(const search_result& r) {
   const search_settings& s = r.settings;
   const receiver_limits& l = s.limits;
@@ -240,20 +255,16 @@ std::string search_command_line(const search_result& r) {
                      limits_range(l.gap_us), max_zero_run_text(l.max_zero_run));
   if (s.query.constant_weight) cmd += " --constant-weight";
   if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
-  if (s.window)
-    cmd += fmt::format(" --window-range {}:{}", exact(s.window->from), exact(s.window->to));
-  if (s.identify_from)
-    cmd += fmt::format(" --identify-from {}", exact(*s.identify_from));
-  else if (s.window)
-    cmd += " --no-identify";
-  if (s.turret) cmd += fmt::format(" --turret-period-us {}", decimal_or_exact(s.turret->period_us));
+  cmd += range_flags(s.window, s.identify_from, s.turret);
   cmd += fmt::format(" --top {}", s.query.top);
   return cmd;
 }
 
 /// "2777 ticks (277.7 us, 1 deg)": a width with its physical values, for reading.
-std::string width_text(const rational& w, const search_settings& s) {
-  const unit_system u(symbol_timing{s.limits.tick_us}, s.turret);
+/// A window width in ticks, with us (and degrees given a turret) beside.
+std::string width_text(const rational& w, const rational& tick_us,
+                       const std::optional<turret_speed>& turret) {
+  const unit_system u(symbol_timing{tick_us}, turret);
   std::string out = fmt::format("{} ticks ({:.6g} us", exact(w), approx(u.us_from_ticks(w)));
   if (u.has_degrees()) out += fmt::format(", {:.6g} deg", approx(u.degrees_from_ticks(w)));
   return out + ")";
@@ -279,13 +290,14 @@ std::string search_text(const search_result& r) {
                   bits_range(r.runs.min_off, r.runs.max_off), limits_range(s.limits.gap_us),
                   max_zero_run_text(s.limits.max_zero_run));
   out += fmt::format("scores: exact sigma^2 in ticks^2 over {}; {} beside\n",
-                     s.window ? fmt::format("W from {} to {}", width_text(s.window->from, s),
-                                            width_text(s.window->to, s))
+                     s.window ? fmt::format("W from {} to {}",
+                                            width_text(s.window->from, s.limits.tick_us, s.turret),
+                                            width_text(s.window->to, s.limits.tick_us, s.turret))
                               : "one period of W above each code's longest gap",
                      display_unit(units));
   out += s.identify_from
              ? fmt::format("identification: every code identified from {} on (W_id <= it){}\n",
-                           width_text(*s.identify_from, s),
+                           width_text(*s.identify_from, s.limits.tick_us, s.turret),
                            s.window ? "; so on the whole range sigma^2_id = sigma^2, the variance "
                                       "of the measurements kept"
                                     : "")
@@ -512,14 +524,15 @@ std::string count_text(const big_int& n, std::string_view what) {
 /// "worst"/"mean": how the report's value compares with the best of the set.
 template <class T>
 std::string score_line(const char* what, const T& report, const T& best,
-                       const std::optional<big_int>& ties, bool admissible) {
+                       const std::optional<big_int>& ties, const constraint_verdict& v) {
+  const bool admissible = v.report_admissible;
   const std::string reached = ties ? count_text(*ties, "family") + " reach it"
                                    : "families reaching it are not counted under a pairwise constraint";
-  if (report < best)
+  if (report < best)  // only possible for a family outside the set
     return fmt::format(
-        "{}: {} is below every family here (best {}, {}), only because the report's "
-        "family breaks the limits",
-        what, readable(report), readable(best), reached);
+        "{}: {} is below every family here (best {}, {}), only because the report's family is "
+        "not a candidate ({})",
+        what, readable(report), readable(best), reached, v.excluded);
   if (report == best) {
     if (admissible && ties && *ties == 1)
       return fmt::format("{}: optimal, uniquely: {}", what, readable(report));
@@ -538,16 +551,12 @@ std::vector<std::string> verdict_lines(const verify_result& r, const constraint_
     return lines;
   }
   if (!v.report_admissible)
-    lines.push_back(
-        r.within_limits
-            ? "the report's family is not one of these families"
-            : "the report's family breaks the receiver limits, so it is not a candidate here; "
-              "it is compared with the families that meet them");
-  if (v.min_distance > 1 && r.within_limits && !v.report_admissible)
-    lines.back() = fmt::format("the report's family has two codes closer than cyclic distance {}",
-                               v.min_distance);
-  lines.push_back(score_line("worst", r.worst, v.best_worst, v.worst_ties, v.report_admissible));
-  lines.push_back(score_line("mean", r.mean, v.best_mean, v.mean_ties, v.report_admissible));
+    lines.push_back(fmt::format(
+        "the report's family is not a candidate here ({}); it is compared with the families "
+        "that are",
+        v.excluded));
+  lines.push_back(score_line("worst", r.worst, v.best_worst, v.worst_ties, v));
+  lines.push_back(score_line("mean", r.mean, v.best_mean, v.mean_ties, v));
   if (v.unique)
     lines.push_back("rank 1 by (worst, mean, length), uniquely");
   else if (v.optimal)
@@ -570,12 +579,22 @@ std::string beats_text(const better_family& b) {
 
 }  // namespace
 
+/// What verify scores over, in words: the operating range, or one period above the gap.
+std::string verify_scoring_text(const verify_result& r) {
+  const verify_range& g = r.range;
+  if (!g.window) return "exact sigma^2 in ticks^2 over one period of W above each code's longest gap";
+  return fmt::format("exact sigma^2 in ticks^2 over W from {} to {}",
+                     width_text(g.window->from, r.limits.tick_us, g.turret),
+                     width_text(g.window->to, r.limits.tick_us, g.turret));
+}
+
 std::string verify_text(const verify_result& r) {
   std::string out = fmt::format(
       "verify: the report's family C_i = 1^i 0 1^(2Nc-i) 0, Nc = {} (length {}), 1 = {} us, 0 = {} "
       "us, tick {} us\n",
       r.ncodes, r.length, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
       decimal_text(r.limits.tick_us));
+  out += fmt::format("scores: {}\n", verify_scoring_text(r));
   out += fmt::format("verdict: {}\n", verify_summary(r));
   for (const report_code& c : r.codes)
     out += fmt::format("  C_{:<2} = {}   necklace {}   worst {}   mean {}   bound {}\n", c.index,
@@ -635,6 +654,7 @@ json verify_json(const verify_result& r) {
     set.set("constant_weight", v.constant_weight).set("min_distance", v.min_distance);
     set.set("identify_from_ticks", v.identify_from ? json(*v.identify_from) : json(nullptr));
     set.set("report_admissible", v.report_admissible);
+    set.set("excluded_because", v.excluded.empty() ? json(nullptr) : json(v.excluded));
     set.set("worst", exact(r.worst)).set("mean", exact(r.mean));
     set.set("optimal_worst", v.optimal_worst).set("optimal_mean", v.optimal_mean);
     set.set("optimal", v.optimal).set("unique", v.unique).set("on_front", v.on_front);
@@ -658,7 +678,15 @@ json verify_json(const verify_result& r) {
               .set("t1_ticks", r.durations.t1)
               .set("t0_ticks", r.durations.t0)
               .set("units", "sigma^2 in ticks^2")
-              .set("command", fmt::format("beams-design verify --ncodes {}", r.ncodes)));
+              .set("window_range", r.range.window
+                                       ? json::make_array()
+                                             .push(exact(r.range.window->from))
+                                             .push(exact(r.range.window->to))
+                                       : json(nullptr))
+              .set("scores", verify_scoring_text(r))
+              .set("command", fmt::format("beams-design verify --ncodes {}{}", r.ncodes,
+                                          range_flags(r.range.window, r.range.identify_from,
+                                                      r.range.turret))));
   out.set("report_family", json::make_object()
                                .set("codes", std::move(codes))
                                .set("worst", exact(r.worst))
@@ -699,12 +727,15 @@ std::string verify_summary(const verify_result& r) {
 
 std::string verify_markdown(const verify_result& r) {
   std::string out = fmt::format(
-      "## Nc = {} (length {})\n\nGenerated by `beams-design verify --ncodes {} --format md`; "
+      "## Nc = {} (length {})\n\nGenerated by `beams-design verify --ncodes {}{} --format md`; "
       "1 = {} us, 0 = {} us, tick {} us, bursts {} us, gaps {} us, max zero run {}; "
-      "sigma^2 in ticks^2.\n\n",
-      r.ncodes, r.length, r.ncodes, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
+      "{}.\n\n",
+      r.ncodes, r.length, r.ncodes,
+      range_flags(r.range.window, r.range.identify_from, r.range.turret),
+      decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
       decimal_text(r.limits.tick_us), limits_range(r.limits.burst_us),
-      limits_range(r.limits.gap_us), max_zero_run_text(r.limits.max_zero_run));
+      limits_range(r.limits.gap_us), max_zero_run_text(r.limits.max_zero_run),
+      verify_scoring_text(r));
   out += fmt::format("**Verdict** {}\n\n", verify_summary(r));
   if (r.partial) out += fmt::format("**Partial result**: {}.\n\n", r.partial_reason);
   out += "| code | as written | necklace | worst | mean | bound |\n|---|---|---|---|---|---|\n";

@@ -348,6 +348,73 @@ TEST_SUITE("verify_identified") {
       CHECK(v.best->length == b.length);
     }
   }
+
+  TEST_CASE("verify over an operating range: range scores, identified from its start") {
+    const verify_result plain = verify_report(3, run_control{});
+    REQUIRE(plain.identification_window);
+    const ticks w = *plain.identification_window;
+    auto set_named = [](const verify_result& r, const std::string& name) {
+      for (const constraint_verdict& v : r.sets)
+        if (v.name == name) return v;
+      FAIL("no set " << name);
+      return r.sets.front();
+    };
+    for (const ticks start : {w, w - 1}) {
+      CAPTURE(start);
+      verify_range range;
+      range.window = window_range{rational(start), rational(3 * w)};
+      range.identify_from = rational(start);
+      const verify_result r = verify_report(3, run_control{}, {}, range);
+      // Every score is the code's own over the range, not over one period above its gap.
+      int moved = 0;
+      for (const report_code& c : r.codes) {
+        const code_score on_range = score(c.scores.bits, c.scores.length, r.durations, range.window);
+        CHECK(c.scores.worst == on_range.worst);
+        CHECK(c.scores.mean == on_range.mean);
+        if (c.scores.mean != score(c.scores.bits, c.scores.length, r.durations, {}).mean) ++moved;
+      }
+      CHECK(moved > 0);
+      // Identified from the range's start: the report's family only when its W_id fits.
+      const constraint_verdict at_length = set_named(r, "report-length-identified");
+      CHECK(at_length.report_admissible == (start >= w));
+      CHECK((at_length.excluded.find("W_id") != std::string::npos) == (start < w));
+      // Rank 1 over the lengths equals the search of the same range and requirement.
+      const constraint_verdict over = set_named(r, "identified-up-to-2nc+6");
+      search_settings s;
+      s.query.ncodes = 3;
+      s.lengths = over.lengths;
+      s.window = range.window;
+      s.identify_from = range.identify_from;
+      if (over.best) {
+        const search_result searched = run_search(s, run_control{});
+        REQUIRE_FALSE(searched.families.ranked.empty());
+        CHECK(over.best->worst == searched.families.ranked.front().worst);
+        CHECK(over.best->mean == searched.families.ranked.front().mean);
+        CHECK(over.best->length == searched.families.ranked.front().length);
+      } else {
+        CHECK_THROWS_AS((void)run_search(s, run_control{}), input_error);  // none there either
+      }
+      // The output says what was scored and how to run it again.
+      const std::string text = verify_text(r);
+      CHECK(text.find("scores: exact sigma^2 in ticks^2 over W from") != std::string::npos);
+      CHECK(verify_json(r).at("parameters").at("command").as_string().find("--window-range") !=
+            std::string::npos);
+    }
+    verify_range no_sets;
+    no_sets.window = window_range{rational(w), rational(3 * w)};
+    no_sets.identified_sets = false;
+    CHECK(verify_report(3, run_control{}, {}, no_sets).sets.size() == plain.sets.size() - 2);
+    verify_range above;
+    above.window = window_range{rational(w), rational(3 * w)};
+    above.identify_from = rational(w + 1);
+    try {
+      (void)verify_report(3, run_control{}, {}, above);
+      FAIL("expected an input_error");
+    } catch (const input_error& e) {
+      const auto& p = e.parameters();
+      CHECK(std::find(p.begin(), p.end(), "identify_from") != p.end());
+    }
+  }
 }
 
 TEST_SUITE("verify_scores") {

@@ -91,6 +91,13 @@ std::vector<scored_pool> score_pools(length_range lengths, const run_limits& run
                                      const run_control& control, bool& complete,
                                      const candidate_filter& keep = {});
 
+/// Checks an operating range and its identification requirement (input_error naming
+/// window_range or identify_from): 0 <= A <= B, identify_from >= 0 and, with a range, at
+/// most its start, so that every code is identified on the whole range (sigma^2_id =
+/// sigma^2 there, per code, as the search scores it).
+void check_operating_range(const std::optional<window_option>& window,
+                           const std::optional<rational>& identify_from);
+
 /// Runs a search. Throws input_error for bad settings: ncodes < 1, more codes than
 /// candidates (saying how many exist), lengths outside 1..64, too many candidates.
 /// The result is identical for any control.threads. When control.stop rises during the

@@ -33,6 +33,7 @@ struct constraint_verdict {
   int min_distance = 0;               ///< least cyclic Hamming distance between codes (<= 1: none)
   std::optional<ticks> identify_from;  ///< every code identified from this width on (W_id)
   bool report_admissible = false;     ///< the report's family is one of this set's families
+  std::string excluded;  ///< why it is not, in words ("" when it is)
   std::optional<family> best;         ///< rank 1 by (worst, mean, length); none if no family exists
   exact_real best_worst;              ///< the least worst of any family here
   std::optional<big_int> worst_ties;  ///< families reaching it (not counted under a distance)
@@ -47,8 +48,21 @@ struct constraint_verdict {
   std::vector<better_family> better;  ///< front families beating the report on worst or mean
 };
 
+/// The operating range verify may rule under (DESIGN.md section 7), as search takes it.
+struct verify_range {
+  /// Scores over these windows; none: one period of W above each code's longest gap.
+  std::optional<window_option> window;
+  /// What the two identified sets require: every code identified from this width on. None:
+  /// the report family's own W_id. With a window it must not exceed the window's start (so
+  /// that sigma^2_id = sigma^2 on the whole range).
+  std::optional<rational> identify_from;
+  bool identified_sets = true;  ///< false: leave the two identified sets out
+  std::optional<turret_speed> turret;  ///< for the output's degrees only
+};
+
 struct verify_result {
   int ncodes = 0;
+  verify_range range;
   int length = 0;  ///< 2 NC + 2
   receiver_limits limits;
   symbol_ticks durations;
@@ -70,9 +84,11 @@ struct verify_result {
 /// checksum); the same with noise immunity as a cyclic distance >= 2 between codes (which
 /// constant weight implies); any single length up to 2NC+2; the Pareto front of lengths
 /// up to 2NC+6; and two identification sets, every code identified from the report
-/// family's own W_id, at its length and over every length up to 2NC+6. Exact throughout.
-/// Throws input_error when ncodes < 1 or the lengths needed are beyond the search's limits.
+/// family's own W_id (or range.identify_from), at its length and over every length up to
+/// 2NC+6. With range.window every score is over that range. Exact throughout.
+/// Throws input_error when ncodes < 1, the lengths needed are beyond the search's limits,
+/// or range.identify_from exceeds the window's start.
 verify_result verify_report(int ncodes, const run_control& control,
-                            const receiver_limits& limits = {});
+                            const receiver_limits& limits = {}, const verify_range& range = {});
 
 }  // namespace beams::search
