@@ -37,7 +37,8 @@ int run_search(arguments raw_args) {
       "length", po::value<long long>(),
       "code length in bits (default: a range, see --length-range)")(
       "length-range", po::value<std::string>(),
-      "lengths A:B in bits (default: shortest length with N candidates to 2N+2)")(
+      "lengths A:B in bits (default: shortest length with N candidates to 2N+2; under "
+      "identification, to the longest the clique search takes)")(
       "constant-weight", po::bool_switch(), "every code of a family has the same number of ones")(
       "min-distance", po::value<int>()->default_value(0),
       "least cyclic Hamming distance between two codes")(
