@@ -40,12 +40,6 @@ std::uint64_t usable(int length, const family_query& query, const run_limits& ru
   return largest_weight_class(length, runs);
 }
 
-/// A window width for a message: exact ticks, with a decimal beside a fraction.
-std::string width_text(const rational& w) {
-  if (denominator(w) == 1) return fmt::format("{} ticks", to_string(w));
-  return fmt::format("{} ticks (~{:.6g})", to_string(w), to_double(w));
-}
-
 void check_query(const family_query& query) {
   if (query.ncodes < 1)
     throw input_error(fmt::format("invalid {} {}: at least 1 code", param("ncodes"), query.ncodes));
@@ -163,7 +157,7 @@ void check_operating_range(const std::optional<window_option>& window,
     throw input_error(fmt::format(
         "invalid {} {}: above the start {} of the {}; below W_id sigma^2_id depends on the "
         "whole family, so start the range at {} or identify from {}",
-        param("identify_from"), width_text(*identify_from), width_text(window->from),
+        param("identify_from"), to_readable(*identify_from, "ticks"), to_readable(window->from, "ticks"),
         param("window_range"), to_string(*identify_from), to_string(window->from)));
 }
 
@@ -273,7 +267,7 @@ search_result run_search(const search_settings& settings, const run_control& con
         query.min_distance > 1
             ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
             : "",
-        identified ? fmt::format(", identified from {}", width_text(identified->from())) : "",
+        identified ? fmt::format(", identified from {}", to_readable(identified->from(), "ticks")) : "",
         identified ? fmt::format("; fewer codes, a larger {} (the narrowest window) or looser receiver limits may allow one",
                                  param("identify_from"))
                    : ""));

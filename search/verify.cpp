@@ -72,7 +72,7 @@ struct set_constraints {
   bool constant_weight = false;
   int min_distance = 0;
   /// Every code identified from this width on (the report family's own W_id, or a range's).
-  std::optional<ticks> identify_from;
+  std::optional<rational> identify_from;
 };
 
 constraint_verdict judge(const verify_result& report, const std::vector<scored_pool>& all_pools,
@@ -110,9 +110,9 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
     v.excluded = fmt::format("two of its codes are closer than cyclic distance {}", min_distance);
   else if (constraints.identify_from && !w_id)
     v.excluded = "one of its codes is never identified";
-  else if (constraints.identify_from && *w_id > *constraints.identify_from)
-    v.excluded = fmt::format("its W_id {} ticks is above {} ticks", *w_id,
-                             *constraints.identify_from);
+  else if (constraints.identify_from && rational(*w_id) > *constraints.identify_from)
+    v.excluded = fmt::format("its W_id {} ticks is above {}", *w_id,
+                             to_readable(*constraints.identify_from, "ticks"));
   v.report_admissible = v.excluded.empty();
   std::vector<scored_pool> pools = pools_in(all_pools, lengths);
   family_query query;
@@ -123,7 +123,7 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   query.count_ties = true;  // "uniquely" needs the exact count under a distance too
   std::optional<identification_constraint> identified;
   if (constraints.identify_from) {
-    identified.emplace(rational(*constraints.identify_from), report.durations);
+    identified.emplace(*constraints.identify_from, report.durations);
     identified->restrict(pools, query);
   }
   family_ranking ranking = rank_families(pools, query, control);
@@ -253,16 +253,14 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
                         widest.from, widest.to),
             widest, {}, control, complete));
   // The identified sets: from range.identify_from, else from the report family's own W_id.
-  std::optional<ticks> from;
+  std::optional<rational> from;
   std::string from_text;
   if (range.identify_from) {
-    from = floor(*range.identify_from).convert_to<ticks>();  // W_id is whole ticks
-    from_text = fmt::format("{} ticks", to_string(*range.identify_from));
-    if (denominator(*range.identify_from) != 1)
-      from_text += fmt::format(" (~{:.6g})", to_double(*range.identify_from));
+    from = range.identify_from;
+    from_text = to_readable(*from, "ticks");
   } else if (r.identification_window) {
     const ticks w = *r.identification_window;
-    from = w;
+    from = rational(w);
     from_text = fmt::format(
         "the report family's own W_id = {}",
         r.durations.t1 == r.durations.t0 && w % r.durations.t1 == 0

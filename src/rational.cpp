@@ -115,4 +115,10 @@ std::string to_decimal(const rational& value) {
   return to_string(value);
 }
 
+std::string to_readable(const rational& value, std::string_view unit) {
+  const std::string exact = unit.empty() ? to_string(value) : fmt::format("{} {}", to_string(value), unit);
+  if (denominator(value) == 1) return exact;
+  return fmt::format("{} (~{:.6g})", exact, to_double(value));
+}
+
 }  // namespace beams

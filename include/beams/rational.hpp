@@ -23,6 +23,10 @@ std::string to_string(const rational& value);
 /// "p/q": how physical inputs (microseconds) read back, in messages and outputs.
 std::string to_decimal(const rational& value);
 
+/// For messages and text: "p unit", or "p/q unit (~x)" with the nearest 6 digits beside a
+/// fraction (unit may be empty).
+std::string to_readable(const rational& value, std::string_view unit = {});
+
 /// Nearest double; for display only.
 double to_double(const rational& value);
 

@@ -652,7 +652,7 @@ json verify_json(const verify_result& r) {
     set.set("name", v.name).set("description", v.description);
     set.set("lengths", json::make_array().push(v.lengths.from).push(v.lengths.to));
     set.set("constant_weight", v.constant_weight).set("min_distance", v.min_distance);
-    set.set("identify_from_ticks", v.identify_from ? json(*v.identify_from) : json(nullptr));
+    set.set("identify_from_ticks", exact_or_null(v.identify_from));
     set.set("report_admissible", v.report_admissible);
     set.set("excluded_because", v.excluded.empty() ? json(nullptr) : json(v.excluded));
     set.set("worst", exact(r.worst)).set("mean", exact(r.mean));

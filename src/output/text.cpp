@@ -20,8 +20,7 @@ double approx(const exact_real& value) {
 }
 
 std::string exact_text(const rational& value) {
-  if (denominator(value) == 1) return exact(value);
-  return fmt::format("{} (~{:.6g})", exact(value), approx(value));
+  return to_readable(value);
 }
 
 std::string exact_text(const exact_real& value) {

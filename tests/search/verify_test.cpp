@@ -404,6 +404,12 @@ TEST_SUITE("verify_identified") {
     no_sets.window = window_range{rational(w), rational(3 * w)};
     no_sets.identified_sets = false;
     CHECK(verify_report(3, run_control{}, {}, no_sets).sets.size() == plain.sets.size() - 2);
+    // A requirement wider than any ticks value is kept exactly, not saturated.
+    verify_range wide;
+    wide.identify_from = rational(big_int("100000000000000000000000"));
+    const verify_result far = verify_report(3, run_control{}, {}, wide);
+    CHECK(set_named(far, "report-length-identified").identify_from == wide.identify_from);
+    CHECK(set_named(far, "report-length-identified").report_admissible);
     verify_range above;
     above.window = window_range{rational(w), rational(3 * w)};
     above.identify_from = rational(w + 1);

@@ -31,7 +31,7 @@ struct constraint_verdict {
   length_range lengths;
   bool constant_weight = false;
   int min_distance = 0;               ///< least cyclic Hamming distance between codes (<= 1: none)
-  std::optional<ticks> identify_from;  ///< every code identified from this width on (W_id)
+  std::optional<rational> identify_from;  ///< every code identified from this width on (W_id)
   bool report_admissible = false;     ///< the report's family is one of this set's families
   std::string excluded;  ///< why it is not, in words ("" when it is)
   std::optional<family> best;         ///< rank 1 by (worst, mean, length); none if no family exists
