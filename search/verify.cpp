@@ -166,7 +166,7 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
 }  // namespace
 
 verify_result verify_report(int ncodes, const run_control& control, const receiver_limits& limits,
-                            const verify_range& range) {
+                            const operating_range& range) {
   if (ncodes < 1)
     throw input_error(fmt::format("invalid {} {}: the report's family has NC >= 1 codes",
                                   param("ncodes"), ncodes));
@@ -267,7 +267,7 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
             ? fmt::format("{} ticks ({} bits)", w, w / r.durations.t1)
             : fmt::format("{} ticks", w));
   }
-  if (from && range.identified_sets) {
+  if (from && range.identify) {
     const set_constraints identified{
         .constant_weight = false, .min_distance = 0, .identify_from = from};
     r.sets.push_back(judge(r, pools, "report-length-identified",

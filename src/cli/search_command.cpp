@@ -88,7 +88,7 @@ int run_search(arguments raw_args) {
   }
   if (values.count("length-range"))
     settings.lengths = search::parse_length_range(values["length-range"].as<std::string>());
-  const operating_range range = read_operating_range(values);
+  const search::operating_range range = read_operating_range(values);
   settings.window = range.window;
   settings.identify_from = range.identify_from;
   settings.turret = range.turret;

@@ -99,8 +99,8 @@ void add_operating_range_options(po::options_description& options, const std::st
   add_turret_speed_options(options, "for --window-range-deg");
 }
 
-operating_range read_operating_range(const po::variables_map& values) {
-  operating_range r;
+search::operating_range read_operating_range(const po::variables_map& values) {
+  search::operating_range r;
   const unit_system units = read_units(values).units;
   r.turret = units.turret();
   if (auto range = read_quantity_range(values, "window-range", units)) {
@@ -114,10 +114,10 @@ operating_range read_operating_range(const po::variables_map& values) {
           "invalid --window-range: B = {} ticks is above {} ticks, the widest window supported",
           to_string(r.window->to), widest));
   }
-  r.no_identify = values["no-identify"].as<bool>();
-  if (r.no_identify && has_quantity(values, "identify-from"))
+  r.identify = !values["no-identify"].as<bool>();
+  if (!r.identify && has_quantity(values, "identify-from"))
     throw input_error("give --identify-from or --no-identify, not both");
-  if (!r.no_identify) {
+  if (r.identify) {
     r.identify_from = read_quantity(values, "identify-from", units);
     if (!r.identify_from && r.window) r.identify_from = r.window->from;
   }

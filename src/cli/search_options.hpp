@@ -6,7 +6,7 @@
 
 #include "beams/run_control.hpp"
 #include "beams/search/candidates.hpp"
-#include "beams/search/scoring.hpp"
+#include "beams/search/search.hpp"
 #include "beams/units.hpp"
 #include "cli/options.hpp"
 
@@ -29,15 +29,9 @@ void add_operating_range_options(po::options_description& options, const std::st
 
 /// What they say: the scored window range, the identification requirement (by default the
 /// range's start; none with --no-identify or without a range), and the turret speed.
-struct operating_range {
-  std::optional<search::window_option> window;
-  std::optional<rational> identify_from;
-  bool no_identify = false;
-  std::optional<turret_speed> turret;
-};
-/// Reads them (input_error naming the option: a range without both ends, one wider than
-/// the engine takes, --identify-from with --no-identify).
-operating_range read_operating_range(const po::variables_map& values);
+/// input_error naming the option: a range without both ends, one wider than the engine
+/// takes, --identify-from with --no-identify.
+search::operating_range read_operating_range(const po::variables_map& values);
 
 /// The value of a --threads option, through the library's one check (checked_threads):
 /// negative is an input_error, above the hardware threads it is capped with one note on

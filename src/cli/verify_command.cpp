@@ -32,9 +32,7 @@ int run_verify(arguments args) {
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
-  const operating_range given = read_operating_range(values);
-  const search::verify_range range{given.window, given.identify_from, !given.no_identify,
-                                   given.turret};
+  const search::operating_range range = read_operating_range(values);
   const search::verify_result result =
       long_run(values, [&](const run_control& control) {
         return search::verify_report(values["ncodes"].as<int>(), control, limits_from(values),

@@ -581,7 +581,7 @@ std::string beats_text(const better_family& b) {
 
 /// What verify scores over, in words: the operating range, or one period above the gap.
 std::string verify_scoring_text(const verify_result& r) {
-  const verify_range& g = r.range;
+  const operating_range& g = r.range;
   if (!g.window) return "exact sigma^2 in ticks^2 over one period of W above each code's longest gap";
   return fmt::format("exact sigma^2 in ticks^2 over W from {} to {}",
                      width_text(g.window->from, r.limits.tick_us, g.turret),

@@ -361,7 +361,7 @@ TEST_SUITE("verify_identified") {
     };
     for (const ticks start : {w, w - 1}) {
       CAPTURE(start);
-      verify_range range;
+      operating_range range;
       range.window = window_range{rational(start), rational(3 * w)};
       range.identify_from = rational(start);
       const verify_result r = verify_report(3, run_control{}, {}, range);
@@ -400,17 +400,17 @@ TEST_SUITE("verify_identified") {
       CHECK(verify_json(r).at("parameters").at("command").as_string().find("--window-range") !=
             std::string::npos);
     }
-    verify_range no_sets;
+    operating_range no_sets;
     no_sets.window = window_range{rational(w), rational(3 * w)};
-    no_sets.identified_sets = false;
+    no_sets.identify = false;
     CHECK(verify_report(3, run_control{}, {}, no_sets).sets.size() == plain.sets.size() - 2);
     // A requirement wider than any ticks value is kept exactly, not saturated.
-    verify_range wide;
+    operating_range wide;
     wide.identify_from = rational(big_int("100000000000000000000000"));
     const verify_result far = verify_report(3, run_control{}, {}, wide);
     CHECK(set_named(far, "report-length-identified").identify_from == wide.identify_from);
     CHECK(set_named(far, "report-length-identified").report_admissible);
-    verify_range above;
+    operating_range above;
     above.window = window_range{rational(w), rational(3 * w)};
     above.identify_from = rational(w + 1);
     try {

@@ -27,6 +27,17 @@ struct length_range {
 /// Parses "A:B" for --length-range (input_error on bad text, A > B, or lengths outside 1..64).
 length_range parse_length_range(std::string_view text);
 
+/// A designer's operating range (DESIGN.md section 7), as search and verify take it.
+struct operating_range {
+  /// The windows scored; none: one period of W above each code's longest gap.
+  std::optional<window_option> window;
+  /// Every code identified from this width on; at most the window's start (see
+  /// check_operating_range). verify: none means the report family's own W_id.
+  std::optional<rational> identify_from;
+  bool identify = true;  ///< false (--no-identify): no identification requirement at all
+  std::optional<turret_speed> turret;  ///< for degrees in and out, when known
+};
+
 struct search_settings {
   receiver_limits limits;
   family_query query;

@@ -48,21 +48,9 @@ struct constraint_verdict {
   std::vector<better_family> better;  ///< front families beating the report on worst or mean
 };
 
-/// The operating range verify may rule under (DESIGN.md section 7), as search takes it.
-struct verify_range {
-  /// Scores over these windows; none: one period of W above each code's longest gap.
-  std::optional<window_option> window;
-  /// What the two identified sets require: every code identified from this width on. None:
-  /// the report family's own W_id. With a window it must not exceed the window's start (so
-  /// that sigma^2_id = sigma^2 on the whole range).
-  std::optional<rational> identify_from;
-  bool identified_sets = true;  ///< false: leave the two identified sets out
-  std::optional<turret_speed> turret;  ///< for the output's degrees only
-};
-
 struct verify_result {
   int ncodes = 0;
-  verify_range range;
+  operating_range range;
   int length = 0;  ///< 2 NC + 2
   receiver_limits limits;
   symbol_ticks durations;
@@ -89,6 +77,6 @@ struct verify_result {
 /// Throws input_error when ncodes < 1, the lengths needed are beyond the search's limits,
 /// or range.identify_from exceeds the window's start.
 verify_result verify_report(int ncodes, const run_control& control,
-                            const receiver_limits& limits = {}, const verify_range& range = {});
+                            const receiver_limits& limits = {}, const operating_range& range = {});
 
 }  // namespace beams::search
