@@ -61,6 +61,7 @@ add_library(beams
   src/simulation.cpp
   src/svg.cpp
   src/table.cpp
+  src/timing_model.cpp
   src/turret.cpp
   src/family_file.cpp
   src/units.cpp

@@ -9,6 +9,7 @@
 #include <bit>
 
 #include "beams/error.hpp"
+#include "beams/identification.hpp"
 
 namespace beams::search {
 
@@ -116,6 +117,23 @@ family_check check_family(const check_request& request, const run_control& contr
     out.min_distance = least;
   }
 
+  // Identification under the request's timing model, and the margin from identify_from.
+  std::vector<code> codes;
+  for (const beacon_check& b : out.beacons)
+    codes.push_back(to_code(from_bits(b.bits), b.length, out.durations));
+  out.family_w_id = rational(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.w_id.push_back(identification_window(codes, i, request.timing));
+    if (!out.w_id.back() || !out.family_w_id)
+      out.family_w_id.reset();
+    else
+      out.family_w_id = std::max(*out.family_w_id, *out.w_id.back());
+  }
+  if (request.identify_from) {
+    out.identified = out.family_w_id && *out.family_w_id <= *request.identify_from;
+    out.margin = family_margin(codes, *request.identify_from, request.timing);
+  }
+
   // The rank among the families the search admits under the same constraints.
   if (!one_length) {
     out.not_ranked = "its codes have different lengths (a searched family has one length)";
@@ -138,14 +156,28 @@ family_check check_family(const check_request& request, const run_control& contr
                                  *out.min_distance, request.min_distance);
     return out;
   }
+  if (!out.identified) {
+    out.not_ranked = fmt::format(
+        "not every code is identified from {} (its W_id is {}), which the constraints require",
+        to_readable(*request.identify_from, "ticks"),
+        out.family_w_id ? to_readable(*out.family_w_id, "ticks") : std::string("never"));
+    return out;
+  }
   search_settings settings;
   settings.limits = request.limits;
+  settings.identify_from = request.identify_from;
+  settings.timing = request.timing;
   settings.query.ncodes = static_cast<int>(n);
   settings.query.constant_weight = request.constant_weight;
   settings.query.min_distance = request.min_distance;
   settings.query.top = std::max(1, request.top);
   const int length = out.beacons.front().length;
-  settings.lengths = length_range{length, length};
+  settings.lengths = request.lengths ? *request.lengths : length_range{length, length};
+  if (length < settings.lengths->from || length > settings.lengths->to) {
+    out.not_ranked = fmt::format("its length {} is outside the lengths {}..{} it is ranked among",
+                                 length, settings.lengths->from, settings.lengths->to);
+    return out;
+  }
   settings.window = request.window;
   const search_result result = run_search(settings, control);
   out.partial = result.partial;

@@ -12,23 +12,30 @@ namespace beams::search {
 
 namespace {
 
-ticks limit_of(const rational& from) {
+ticks limit_of(const rational& from, const scaled_timing& timing) {
   if (from < 0)
     throw input_error(fmt::format("invalid {} {}: a window width is >= 0 ticks",
                                   param("identify_from"), to_string(from)));
-  if (from >= rational(max_period_ticks)) return max_period_ticks;
-  return floor(from).convert_to<ticks>();
+  const ticks scale = timing.fits() ? timing.scale() : 1;
+  if (from >= rational(max_period_ticks)) return max_period_ticks * scale;
+  return floor(from * scale).convert_to<ticks>();
 }
 
 }  // namespace
 
 identification_constraint::identification_constraint(const rational& from,
-                                                     symbol_ticks durations)
-    : from_(from), limit_(limit_of(from)), durations_(durations) {}
+                                                     symbol_ticks durations,
+                                                     const timing_model& timing)
+    : from_(from), timing_(timing), limit_(limit_of(from, timing_)), durations_(durations) {}
+
+rational identification_constraint::resolution() const {
+  return timing_.fits() ? rational(1, timing_.scale()) : rational(0);
+}
 
 bool identification_constraint::admits(std::uint64_t bits, int length) const {
+  // A code alone shows a gap in every window or not, whatever the timing.
   const std::optional<ticks> w = self_identification_window(to_code(bits, length, durations_));
-  return w && *w <= limit_;
+  return w && rational(*w) <= from_;
 }
 
 void identification_constraint::prepare(std::span<const scored_pool> pools) {
@@ -54,11 +61,21 @@ std::size_t identification_constraint::code_key_hash::operator()(
 bool identification_constraint::compatible(const scored_code& a, const scored_code& b) const {
   const auto pa = prepared_.find({a.length, a.bits});
   const auto pb = prepared_.find({b.length, b.bits});
-  if (pa != prepared_.end() && pb != prepared_.end())
-    return identified_within(pa->second, pb->second, limit_) &&
-           identified_within(pb->second, pa->second, limit_);
-  const burst_profile fa = profile_of(a), fb = profile_of(b);
-  return identified_within(fa, fb, limit_) && identified_within(fb, fa, limit_);
+  std::optional<burst_profile> own_a, own_b;
+  const burst_profile& fa = pa != prepared_.end() ? pa->second : own_a.emplace(profile_of(a));
+  const burst_profile& fb = pb != prepared_.end() ? pb->second : own_b.emplace(profile_of(b));
+  if (timing_.ideal()) return identified_within(fa, fb, limit_) && identified_within(fb, fa, limit_);
+  // A scale too large for integers: the exact rational W_id (slow, and rare: huge
+  // denominators in the tolerances).
+  auto within = [&](const burst_profile& x, const burst_profile& y, const scored_code& cx,
+                    const scored_code& cy) {
+    if (timing_.fits()) return identified_within(x, y, limit_, timing_);
+    const auto w = pairwise_identification_window(to_code(cx.bits, cx.length, durations_),
+                                                  to_code(cy.bits, cy.length, durations_),
+                                                  timing_.model());
+    return w && *w <= from_;
+  };
+  return within(fa, fb, a, b) && within(fb, fa, b, a);
 }
 
 void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query) {
@@ -70,19 +87,31 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
   };
 }
 
-std::optional<ticks> family_identification_window(const family& f, symbol_ticks durations) {
+namespace {
+
+std::vector<code> codes_of(const family& f, symbol_ticks durations) {
   std::vector<code> codes;
   for (const scored_code& c : f.codes) codes.push_back(to_code(c.bits, c.length, durations));
-  // The core definition; with whole-tick runs W_id is an integer.
-  const std::optional<rational> w = beams::family_identification_window(codes);
-  if (!w) return std::nullopt;
-  return numerator(*w).convert_to<ticks>();
+  return codes;
+}
+
+}  // namespace
+
+std::optional<rational> family_identification_window(const family& f, symbol_ticks durations,
+                                                     const timing_model& timing) {
+  return beams::family_identification_window(codes_of(f, durations), timing);
+}
+
+std::optional<timing_margin> family_timing_margin(const family& f, symbol_ticks durations,
+                                                  const rational& from,
+                                                  const timing_model& timing) {
+  return family_margin(codes_of(f, durations), from, timing);
 }
 
 namespace {
 
 /// W_id as a score: a family never identified is above every width.
-bool w_id_leq(const std::optional<ticks>& a, const std::optional<ticks>& b) {
+bool w_id_leq(const std::optional<rational>& a, const std::optional<rational>& b) {
   return !b || (a && *a <= *b);
 }
 
@@ -116,8 +145,9 @@ std::vector<family> front_of(std::vector<family> points) {
 
 std::vector<family> identification_front(std::span<const scored_pool> pools,
                                          const family_query& query, symbol_ticks durations,
-                                         const family_ranking& first, const run_control& control,
-                                         bool& complete, ticks& explored_to) {
+                                         const timing_model& timing, const family_ranking& first,
+                                         const run_control& control, bool& complete,
+                                         rational& explored_to) {
   complete = true;
   explored_to = 0;
   std::vector<family> points;
@@ -125,10 +155,10 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
   family_ranking next;
   std::uint64_t pairs = 0, nodes = 0;
   while (true) {
-    std::optional<ticks> widest = 0;  // M: the largest W_id on this pass's front
+    std::optional<rational> widest = rational(0);  // M: the largest W_id on this pass's front
     for (const family& f : pass->pareto) {
       family g = f;
-      g.identification_window = family_identification_window(g, durations);
+      g.identification_window = family_identification_window(g, durations, timing);
       if (widest && !w_id_leq(g.identification_window, widest)) widest = g.identification_window;
       points.push_back(std::move(g));
     }
@@ -136,9 +166,16 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
       complete = complete && pass->complete;
       break;
     }
-    const ticks threshold = widest ? *widest - 1 : max_period_ticks;
+    const rational step =
+        identification_constraint(0, durations, timing).resolution();
+    if (widest && step == 0) {  // W_id values without a known spacing: stop at the first pass
+      complete = false;
+      explored_to = *widest;
+      break;
+    }
+    const rational threshold = widest ? rational(*widest - step) : rational(max_period_ticks);
     if (threshold < 0) break;
-    identification_constraint constraint(threshold, durations);
+    identification_constraint constraint(threshold, durations, timing);
     std::vector<scored_pool> kept(pools.begin(), pools.end());
     family_query q = query;
     q.top = 1;
@@ -153,13 +190,13 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     if (pass_pairs == 0) break;  // no family has W_id <= threshold: the front is complete
     if (pairs + pass_pairs > max_front_pairs || nodes >= max_front_nodes || control.stopped()) {
       complete = false;
-      explored_to = threshold + 1;
+      explored_to = threshold + step;
       break;
     }
     pairs += pass_pairs;
     next = rank_families(kept, q, control);
     nodes += next.nodes;
-    if (!next.complete) explored_to = threshold + 1;
+    if (!next.complete) explored_to = threshold + step;
     pass = &next;
   }
   return front_of(std::move(points));

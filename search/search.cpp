@@ -83,6 +83,12 @@ length_range parse_length_range(std::string_view text) {
   return r;
 }
 
+timing_model search_settings::required_timing() const {
+  timing_model t = timing;
+  if (min_margin && *min_margin > t.tolerance) t.tolerance = *min_margin;
+  return t;
+}
+
 length_range default_lengths(const family_query& query, const run_limits& runs,
                              bool identified) {
   check_query(query);
@@ -173,7 +179,15 @@ search_result run_search(const search_settings& settings, const run_control& con
                                                       settings.identify_from.has_value());
   check_operating_range(settings.window, settings.identify_from);
   std::optional<identification_constraint> identified;
-  if (settings.identify_from) identified.emplace(*settings.identify_from, result.durations);
+  if (settings.min_margin && *settings.min_margin < 0)
+    throw input_error(fmt::format("invalid {} {}: a margin is >= 0", param("min_margin_us"),
+                                  to_readable(*settings.min_margin, "ticks")));
+  if (settings.min_margin && !settings.identify_from)
+    throw input_error(fmt::format("{} needs identification (a margin is about identifying from "
+                                  "the narrowest window): drop --no-identify",
+                                  param("min_margin_us")));
+  const timing_model timing = settings.required_timing();
+  if (settings.identify_from) identified.emplace(*settings.identify_from, result.durations, timing);
 
   // Limits first, from exact counts (Burnside), before anything is enumerated or scored.
   std::uint64_t total = 0;
@@ -254,11 +268,17 @@ search_result run_search(const search_settings& settings, const run_control& con
         s.scored = p.codes.size() + p.filtered_out;
         s.identified = p.codes.size();
       }
-  for (family& f : result.families.ranked)
-    f.identification_window = family_identification_window(f, result.durations);
-  result.families.pareto =
-      identification_front(pools, settings.query, result.durations, result.families,
-                           ranking_control, result.front_complete, result.front_explored_to);
+  for (family& f : result.families.ranked) {
+    f.identification_window = family_identification_window(f, result.durations, timing);
+    if (settings.identify_from)
+      f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
+  }
+  result.families.pareto = identification_front(pools, settings.query, result.durations, timing,
+                                                result.families, ranking_control,
+                                                result.front_complete, result.front_explored_to);
+  if (settings.identify_from)
+    for (family& f : result.families.pareto)
+      f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(fmt::format(
         "no family of {} codes meets these constraints at lengths {}..{}{}{} (proven: every "

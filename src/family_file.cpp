@@ -120,13 +120,26 @@ void set_identification_windows(family_file& family) {
   family.w_id.reset();
   bool all_known = true;
   for (std::size_t i = 0; i < codes.size(); ++i) {
-    family.beacons[i].w_id = identification_window(codes, i);
+    family.beacons[i].w_id = identification_window(codes, i, family.design.timing);
     if (!family.beacons[i].w_id)
       all_known = false;
     else if (!family.w_id || *family.beacons[i].w_id > *family.w_id)
       family.w_id = family.beacons[i].w_id;
   }
   if (!all_known) family.w_id.reset();
+  family.margin.reset();
+  if (family.design.identify_from)
+    family.margin = family_margin(codes, *family.design.identify_from, family.design.timing);
+}
+
+json timing_model_json(const timing_model& timing, const rational& tick_us) {
+  return json::make_object()
+      .set("tolerance_ticks", exact(timing.tolerance))
+      .set("tolerance_us", exact(timing.tolerance * tick_us))
+      .set("tolerance_rel", exact(timing.relative))
+      .set("mark_excess_ticks", exact(timing.mark_excess))
+      .set("mark_excess_us", exact(timing.mark_excess * tick_us))
+      .set("ideal", timing.ideal());
 }
 
 std::vector<run> transmitted_runs(std::string_view bits, const symbol_timing& timing) {
@@ -184,6 +197,32 @@ json family_json(const family_file& f) {
   scores.set("mean_approx", f.mean ? json(to_double(*f.mean)) : json());
   out.set("scores", scores);
   out.set("w_id_ticks", f.w_id ? exact(*f.w_id) : json());
+  auto opt_exact = [](const std::optional<rational>& v) { return v ? exact(*v) : json(); };
+  const family_design& d = f.design;
+  json design = json::make_object();
+  design.set("timing", timing_model_json(d.timing, f.timing.tick_us))
+      .set("identify_from_ticks", opt_exact(d.identify_from))
+      .set("turret_rps", d.turret_rps_from && d.turret_rps_to
+                             ? json::make_object()
+                                   .set("from", exact(*d.turret_rps_from))
+                                   .set("to", exact(*d.turret_rps_to))
+                             : json())
+      .set("min_distance", d.min_distance)
+      .set("constant_weight", d.constant_weight)
+      .set("lengths", d.length_from && d.length_to
+                          ? json::make_object().set("from", *d.length_from).set("to", *d.length_to)
+                          : json());
+  out.set("design", design);
+  out.set("margin", f.margin ? json::make_object()
+                                   .set("tolerance_ticks", opt_exact(f.margin->tolerance))
+                                   .set("tolerance_us", f.margin->tolerance
+                                                            ? exact(*f.margin->tolerance *
+                                                                    f.timing.tick_us)
+                                                            : json())
+                                   .set("attained", f.margin->attained)
+                                   .set("code", static_cast<long long>(f.margin->code))
+                                   .set("against", static_cast<long long>(f.margin->against))
+                             : json());
   json beacons = json::make_array();
   for (const family_beacon& b : f.beacons) {
     const code c = code::from_bits(b.bits, f.timing.t1, f.timing.t0);
@@ -269,6 +308,61 @@ family_file parse_family(const json& doc, std::string_view source) {
   }
   if (const json* v = r.optional_member(doc, "w_id_ticks"))
     f.w_id = r.exact_rational(*v, "w_id_ticks");
+  if (const json* d = r.optional_member(doc, "design")) {
+    family_design& design = f.design;
+    if (const json* t = r.optional_member(*d, "timing")) {
+      auto value = [&](const char* key) {
+        const json* v = r.optional_member(*t, key);
+        return v ? r.exact_rational(*v, fmt::format("design.timing.{}", key)) : rational(0);
+      };
+      try {
+        design.timing = make_timing_model(value("tolerance_ticks") * f.timing.tick_us,
+                                          value("tolerance_rel"),
+                                          value("mark_excess_ticks") * f.timing.tick_us,
+                                          f.timing.tick_us);
+      } catch (const input_error& e) {
+        r.fail("design.timing", e.what());
+      }
+    }
+    if (const json* v = r.optional_member(*d, "identify_from_ticks")) {
+      design.identify_from = r.exact_rational(*v, "design.identify_from_ticks");
+      if (*design.identify_from < 0) r.fail("design.identify_from_ticks", "must be >= 0");
+    }
+    if (const json* s = r.optional_member(*d, "turret_rps")) {
+      design.turret_rps_from = r.exact_rational(r.member(*s, "from", "design.turret_rps"),
+                                                "design.turret_rps.from");
+      design.turret_rps_to =
+          r.exact_rational(r.member(*s, "to", "design.turret_rps"), "design.turret_rps.to");
+      if (*design.turret_rps_from <= 0 || *design.turret_rps_from > *design.turret_rps_to)
+        r.fail("design.turret_rps", "expected 0 < from <= to");
+    }
+    if (const json* v = r.optional_member(*d, "min_distance")) {
+      const long long m = r.integer(*v, "design.min_distance");
+      if (m < 0 || m > 64) r.fail("design.min_distance", "expected 0..64");
+      design.min_distance = static_cast<int>(m);
+    }
+    if (const json* v = r.optional_member(*d, "constant_weight")) {
+      if (!v->is_bool()) r.fail("design.constant_weight", "expected true or false");
+      design.constant_weight = v->as_bool();
+    }
+    if (const json* l = r.optional_member(*d, "lengths")) {
+      const long long a = r.integer(r.member(*l, "from", "design.lengths"), "design.lengths.from");
+      const long long b = r.integer(r.member(*l, "to", "design.lengths"), "design.lengths.to");
+      if (a < 1 || b > 64 || a > b) r.fail("design.lengths", "expected 1 <= from <= to <= 64");
+      design.length_from = static_cast<int>(a);
+      design.length_to = static_cast<int>(b);
+    }
+  }
+  if (const json* m = r.optional_member(doc, "margin")) {
+    timing_margin margin;
+    if (const json* v = r.optional_member(*m, "tolerance_ticks"))
+      margin.tolerance = r.exact_rational(*v, "margin.tolerance_ticks");
+    if (const json* v = r.optional_member(*m, "attained")) {
+      if (!v->is_bool()) r.fail("margin.attained", "expected true or false");
+      margin.attained = v->as_bool();
+    }
+    f.margin = margin;
+  }
 
   const json& beacons = r.member(doc, "beacons", "file");
   if (!beacons.is_array() || beacons.size() == 0) r.fail("beacons", "expected a non-empty array");

@@ -5,7 +5,7 @@
 // by gap k). A window shows b_1, g_1, ..., b_n, where b_1 and b_n are lower bounds. The one
 // predicate is `consistent` (and `decode` over a family, built on it); P_id and sigma^2_id
 // apply it at the midpoint of every phase piece of analysis.cpp's shift enumeration, with
-// extra cuts where b_1 or b_n crosses a burst length of the family (+ tolerance), so that
+// extra cuts where b_1 or b_n crosses end_limit of a burst length of the family, so that
 // the verdict is constant on every piece.
 //
 // W_id(i | {i, j}) is computed without any window at all. Start the window at the beginning
@@ -15,12 +15,12 @@
 // between them) follows the chain (s, k) -> (s + 1, k + 1) on the m_i m_j pairs of
 // positions, and is infinite when the chain cycles: then no window ever identifies i. A
 // finite alignment dies when the end runs past burst s + M of i by more than
-// B^j_(k+M) + tolerance, or when the end reaches burst s + M + 1. It is in play only when
-// B^j_k >= x - tolerance. The least identifying width for a start is the latest death
+// end_limit(B^j_(k+M)), or when the end reaches burst s + M + 1. It is in play only when
+// x <= end_limit(B^j_k). The least identifying width for a start is the latest death
 // among the alignments in play (and never before the end reaches burst s + 1: a gap must
 // be seen), minus the start. An alignment asks the most of the earliest start where it is in
 // play (its entry: the start of the gap before burst s, or the offset inside burst s where
-// b_1 falls to B^j_k + tolerance), so W_id is the largest death - entry over all (s, k),
+// b_1 falls to end_limit(B^j_k)), so W_id is the largest death - entry over all (s, k),
 // with the self term: a maximum, no sorting. Asked only whether W_id <= a limit, a match need
 // not be followed past the limit (identified_within): no table at all.
 // W_id(i | F) = max over j of W_id(i | {i, j}) because i is identified within F exactly
@@ -68,43 +68,51 @@ burst_profile::burst_profile(const code& c) {
 
 namespace {
 
-void check_tolerance(const rational& tolerance) {
-  if (tolerance < 0)
-    throw input_error(
-        fmt::format("invalid tolerance '{}': must be >= 0 ticks", to_string(tolerance)));
-}
+/// Decoding's terms (the receiver's side): measured durations against a code's true ones.
+struct measured_terms {
+  const timing_model& model;
+  bool first(const rational& b, ticks burst) const { return model.end_burst_fits(b, burst); }
+  bool gap(const rational& g, ticks gap) const { return model.gap_matches(g, gap); }
+  bool burst(const rational& b, ticks burst) const { return model.burst_matches(b, burst); }
+};
 
-rational abs_difference(const rational& a, const rational& b) {
-  return a < b ? b - a : a - b;
-}
+/// Identification's terms (the designer's side): true durations, and whether some measurement
+/// of them could be decoded as the code's (timing_model::confusable, end_limit).
+struct true_terms {
+  const timing_model& model;
+  bool first(const rational& b, ticks burst) const { return b <= model.end_limit(burst); }
+  bool gap(const rational& g, ticks gap) const { return model.confusable(g, gap); }
+  bool burst(const rational& b, ticks burst) const { return model.confusable(b, burst); }
+};
 
-/// The predicate of the header's `consistent`, on a precomputed sequence.
-bool consistent_with(const burst_profile& j, const observed_durations& o,
-                     const rational& tolerance) {
+/// The predicate of the header's `consistent`, on a precomputed sequence, with the terms of
+/// one side: some cyclic alignment k fits the first burst, every gap, every interior burst and
+/// the last burst.
+template <class Terms>
+bool consistent_with(const burst_profile& j, const observed_durations& o, const Terms& terms) {
   const std::size_t n = o.bursts.size();
   if (n == 0) return false;
   if (!j.has_gap()) return n == 1;  // always ON: one endless burst
   const std::size_t m = j.size();
   for (std::size_t k = 0; k < m; ++k) {
-    if (rational(j.burst[k]) < o.bursts.front() - tolerance) continue;
+    if (!terms.first(o.bursts.front(), j.burst[k])) continue;
     bool ok = true;
     for (std::size_t t = 0; t + 1 < n && ok; ++t) {
-      ok = abs_difference(rational(j.gap[(k + t) % m]), o.gaps[t]) <= tolerance;
-      const rational next(j.burst[(k + t + 1) % m]);
-      if (ok)
-        ok = t + 2 < n ? abs_difference(next, o.bursts[t + 1]) <= tolerance
-                       : next >= o.bursts.back() - tolerance;
+      ok = terms.gap(o.gaps[t], j.gap[(k + t) % m]);
+      const ticks next = j.burst[(k + t + 1) % m];
+      if (ok) ok = t + 2 < n ? terms.burst(o.bursts[t + 1], next) : terms.first(o.bursts.back(), next);
     }
     if (ok) return true;
   }
   return false;
 }
 
+template <class Terms>
 decoding decode_with(const std::vector<burst_profile>& family, const observed_durations& o,
-                     const rational& tolerance) {
+                     const Terms& terms) {
   decoding d;
   for (std::size_t j = 0; j < family.size(); ++j)
-    if (consistent_with(family[j], o, tolerance)) d.consistent.push_back(j);
+    if (consistent_with(family[j], o, terms)) d.consistent.push_back(j);
   if (o.bursts.size() >= 2 && d.consistent.size() == 1) d.identified = d.consistent.front();
   return d;
 }
@@ -122,48 +130,71 @@ void check_observation(const observed_durations& o) {
 
 // ---- W_id(i | {i, j}) -------------------------------------------------------------------
 
-template <class T>
-T difference(const T& a, const T& b) {
-  return a < b ? T(b - a) : T(a - b);
-}
+/// Identification's terms on whole-tick durations in the arithmetic of `value`: exact
+/// rationals (any timing model) or 64-bit integers in units of 1/scale ticks (scaled_timing,
+/// and plain ticks for the ideal receiver). `unit` converts a position or duration in ticks,
+/// `same` says whether two true durations are confusable, `limit` is end_limit(B).
+struct rational_terms {
+  using value = rational;
+  const timing_model& model;
+  rational unit(ticks t) const { return rational(t); }
+  bool same(ticks a, ticks b) const { return model.confusable(a, b); }
+  rational limit(ticks burst) const { return model.end_limit(burst); }
+};
+
+struct scaled_terms {
+  using value = ticks;
+  const scaled_timing& timing;
+  ticks unit(ticks t) const { return t * timing.scale(); }
+  bool same(ticks a, ticks b) const { return timing.confusable(a, b); }
+  ticks limit(ticks burst) const { return timing.end_limit(burst); }
+};
+
+struct exact_terms {
+  using value = ticks;
+  ticks unit(ticks t) const { return t; }
+  bool same(ticks a, ticks b) const { return a == b; }
+  ticks limit(ticks burst) const { return burst; }
+};
 
 /// When alignment (s, k) is dead: the window end position (from the start of burst s of i)
 /// past which it no longer fits, once its match ends at burst s + M of i and k + M of j,
 /// `reach` = R(s, M) and `next_reach` = R(s, M + 1). The end runs past burst s + M by more
-/// than B^j_(k+M) + tolerance, or reaches burst s + M + 1 (burst s + M is then exact).
+/// than end_limit(B^j_(k+M)), or reaches burst s + M + 1 (burst s + M is then exact).
 template <class T>
-T death_of(const T& burst_i, const T& burst_j, const T& reach, const T& next_reach,
-           const T& tolerance) {
-  const T threshold = burst_j + tolerance;
-  return burst_i > threshold ? T(reach + threshold) : next_reach;
+T death_of(const T& burst_i, const T& limit_j, const T& reach, const T& next_reach) {
+  return burst_i > limit_j ? T(reach + limit_j) : next_reach;
 }
 
 /// The least start offset (from the start of burst s of i; the window may start in the gap
-/// `before` it) at which alignment (s, k) is in play: b_1 <= B^j_k + tolerance. A start at
+/// `before` it) at which alignment (s, k) is in play: b_1 <= end_limit(B^j_k). A start at
 /// offset x needs the end past the death, so over the starts in play the alignment asks for
 /// a width of death - entry, attained at its entry.
 template <class T>
-T entry_of(const T& burst_s, const T& burst_k, const T& before, const T& tolerance) {
-  const T u = burst_s - burst_k - tolerance;
+T entry_of(const T& burst_s, const T& limit_k, const T& before) {
+  const T u = burst_s - limit_k;
   return u > 0 ? u : T(-before);
 }
 
-template <class T>
-std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& sj,
-                                 const T& tolerance) {
-  if (!si.has_gap()) return std::nullopt;
+/// Calls visit(w) for every term of W_id(i | {i, j}) in the units of `terms` (see
+/// rational_terms), in an order that depends only on the codes: the self terms, then death -
+/// entry of every alignment (s, k). False, before any alignment term, when some match is
+/// infinite or i has no gap (no width identifies i).
+template <class Terms, class Visit>
+bool visit_pairwise_terms(const burst_profile& si, const burst_profile& sj, const Terms& terms,
+                          const Visit& visit) {
+  using T = typename Terms::value;
+  if (!si.has_gap()) return false;
   const std::size_t mi = si.size();
   // R(s, t): from the start of burst s to the start of burst s + t of i.
   auto reach = [&](std::size_t s, std::size_t t) -> T {
     const std::size_t e = s + t;
     const ticks copies = static_cast<ticks>(e / mi);
-    return T(si.start[e % mi] - si.start[s]) + T(copies) * T(si.period);
+    return terms.unit(si.start[e % mi] - si.start[s]) + T(copies) * terms.unit(si.period);
   };
-  T result = T(0);
   // The self term: every window must show a gap.
-  for (std::size_t s = 0; s < mi; ++s)
-    result = std::max(result, T(si.gap[(s + mi - 1) % mi]) + reach(s, 1));
-  if (!sj.has_gap()) return result;  // j never shows a gap: only the self term
+  for (std::size_t s = 0; s < mi; ++s) visit(T(terms.unit(si.gap[(s + mi - 1) % mi]) + reach(s, 1)));
+  if (!sj.has_gap()) return true;  // j never shows a gap: only the self term
   const std::size_t mj = sj.size();
 
   // Match lengths M(s, k); -1: infinite.
@@ -188,12 +219,12 @@ std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& s
           tail = match[at];
           break;
         }
-        if (difference(T(sj.gap[k % mj]), T(si.gap[s % mi])) > tolerance) {
+        if (!terms.same(sj.gap[k % mj], si.gap[s % mi])) {
           match[at] = 0;
           tail = 0;
           break;
         }
-        if (difference(T(sj.burst[(k + 1) % mj]), T(si.burst[(s + 1) % mi])) > tolerance) {
+        if (!terms.same(sj.burst[(k + 1) % mj], si.burst[(s + 1) % mi])) {
           match[at] = 1;
           tail = 1;
           break;
@@ -210,21 +241,58 @@ std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& s
     }
   }
   for (std::int64_t m : match)
-    if (m == infinite) return std::nullopt;
+    if (m == infinite) return false;
 
   // The least identifying width for a start in the gap before burst s or inside it is the
   // largest death - entry over the alignments of s (and the self term).
   for (std::size_t s = 0; s < mi; ++s) {
-    const T before(si.gap[(s + mi - 1) % mi]);
+    const T before = terms.unit(si.gap[(s + mi - 1) % mi]);
     for (std::size_t k = 0; k < mj; ++k) {
       const std::size_t matched = static_cast<std::size_t>(match[index(s, k)]);
-      const T death = death_of(T(si.burst[(s + matched) % mi]), T(sj.burst[(k + matched) % mj]),
-                               reach(s, matched), reach(s, matched + 1), tolerance);
-      result = std::max(result, T(death - entry_of(T(si.burst[s]), T(sj.burst[k]), before,
-                                                   tolerance)));
+      const T death = death_of(terms.unit(si.burst[(s + matched) % mi]),
+                               terms.limit(sj.burst[(k + matched) % mj]), reach(s, matched),
+                               reach(s, matched + 1));
+      visit(T(death - entry_of(terms.unit(si.burst[s]), terms.limit(sj.burst[k]), before)));
     }
   }
+  return true;
+}
+
+/// W_id(i | {i, j}) in the units of `terms`: the largest of its terms.
+template <class Terms>
+std::optional<typename Terms::value> pairwise_window(const burst_profile& si,
+                                                     const burst_profile& sj,
+                                                     const Terms& terms) {
+  using T = typename Terms::value;
+  T result = T(0);
+  if (!visit_pairwise_terms(si, sj, terms, [&](const T& w) { result = std::max(result, w); }))
+    return std::nullopt;
   return result;
+}
+
+/// Whether the scaled integers of `timing` hold every position pairwise_window forms for
+/// i against j (a few periods of i per alignment, m_j alignments deep at most).
+bool scaled_fits(const scaled_timing& timing, const burst_profile& si, const burst_profile& sj) {
+  if (!timing.fits()) return false;
+  const int128 span = int128(si.period) * (int128(sj.size()) + 2) * timing.scale();
+  return span < (int128(1) << 61);
+}
+
+/// W_id(i | {i, j}) under `timing`, exactly, in ticks: integers where they hold it.
+std::optional<rational> pairwise_window_of(const burst_profile& si, const burst_profile& sj,
+                                           const timing_model& timing) {
+  const scaled_timing scaled(timing);
+  if (scaled.ideal() && scaled_fits(scaled, si, sj)) {
+    auto w = pairwise_window(si, sj, exact_terms{});
+    if (!w) return std::nullopt;
+    return rational(*w);
+  }
+  if (scaled_fits(scaled, si, sj)) {
+    auto w = pairwise_window(si, sj, scaled_terms{scaled});
+    if (!w) return std::nullopt;
+    return rational(*w, scaled.scale());
+  }
+  return pairwise_window(si, sj, rational_terms{timing});
 }
 
 // ---- polynomials with rational coefficients (for the curve pieces) -----------------------
@@ -288,19 +356,17 @@ observed_durations observe_window(const code& c, const rational& tau, const rati
   return o;
 }
 
-bool consistent(const code& j, const observed_durations& o, const rational& tolerance) {
-  check_tolerance(tolerance);
+bool consistent(const code& j, const observed_durations& o, const timing_model& timing) {
   check_observation(o);
-  return consistent_with(burst_profile(j), o, tolerance);
+  return consistent_with(burst_profile(j), o, measured_terms{timing});
 }
 
 decoding decode(const std::vector<code>& family, const observed_durations& o,
-                const rational& tolerance) {
-  check_tolerance(tolerance);
+                const timing_model& timing) {
   check_observation(o);
   std::vector<burst_profile> sequences;
   for (const code& c : family) sequences.push_back(burst_profile(c));
-  return decode_with(sequences, o, tolerance);
+  return decode_with(sequences, o, measured_terms{timing});
 }
 
 // ---- one window ------------------------------------------------------------------------
@@ -314,17 +380,17 @@ void check_index(const std::vector<code>& family, std::size_t i) {
 }
 
 /// The phase cuts where the verdict can change beyond the edges: b_1 or b_n of a burst of
-/// i crossing a threshold B^j_k + tolerance of the family. `fixed` holds the cuts that do not
+/// i crossing a threshold end_limit(B^j_k) of the family (B^j_k itself for the ideal receiver). `fixed` holds the cuts that do not
 /// move with W (window start), `moving` those of the window end as offsets (cut = offset - W).
 struct threshold_cuts {
   std::vector<rational> fixed, moving;
 };
 
 threshold_cuts cuts_of(const std::vector<burst_profile>& family, std::size_t i,
-                       const rational& tolerance, bool with_edges) {
+                       const timing_model& timing, bool with_edges) {
   std::vector<rational> thresholds;
   for (const burst_profile& s : family)
-    for (ticks b : s.burst) thresholds.push_back(rational(b) + tolerance);
+    for (ticks b : s.burst) thresholds.push_back(timing.end_limit(b));
   std::sort(thresholds.begin(), thresholds.end());
   thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
   const burst_profile& si = family[i];
@@ -348,17 +414,18 @@ threshold_cuts cuts_of(const std::vector<burst_profile>& family, std::size_t i,
 
 identification_analysis analyze_with(const std::vector<code>& family,
                                      const std::vector<burst_profile>& sequences, std::size_t i,
-                                     const rational& window, const rational& tolerance) {
+                                     const rational& window, const timing_model& timing) {
   identification_analysis out;
   out.window = window;
-  out.tolerance = tolerance;
+  out.timing = timing;
   out.all = analyze_window(family[i], window);
-  threshold_cuts cuts = cuts_of(sequences, i, tolerance, false);
+  threshold_cuts cuts = cuts_of(sequences, i, timing, false);
   std::vector<rational> extra = std::move(cuts.fixed);
   for (const rational& x : cuts.moving) extra.push_back(x - window);
   const code& c = family[i];
   out.identified = detail::analyze_window_where(c, window, extra, [&](const rational& tau) {
-    auto d = decode_with(sequences, observe_window(c, tau, window), tolerance);
+    // Every measurement the model allows decodes to i: no other code could be consistent.
+    auto d = decode_with(sequences, observe_window(c, tau, window), true_terms{timing});
     return d.identified && *d.identified == i;
   });
   out.p_identify = out.identified.p_detect;
@@ -374,12 +441,11 @@ std::vector<burst_profile> sequences_of(const std::vector<code>& family) {
 }  // namespace
 
 identification_analysis analyze_identification(const std::vector<code>& family, std::size_t i,
-                                               const rational& window, const rational& tolerance) {
+                                               const rational& window, const timing_model& timing) {
   check_index(family, i);
-  check_tolerance(tolerance);
   if (window < 0)
     throw input_error(fmt::format("invalid window '{}': must be >= 0", to_string(window)));
-  return analyze_with(family, sequences_of(family), i, window, tolerance);
+  return analyze_with(family, sequences_of(family), i, window, timing);
 }
 
 // ---- across W ---------------------------------------------------------------------------
@@ -601,9 +667,8 @@ identification_summary summarise(const identification_curve& curve) {
 
 identification_curve compute_identification_curve(const std::vector<code>& family, std::size_t i,
                                                   const rational& from, const rational& to,
-                                                  const rational& tolerance) {
+                                                  const timing_model& timing) {
   check_index(family, i);
-  check_tolerance(tolerance);
   const code& c = family[i];
   if (from < 0)
     throw input_error(fmt::format("invalid --from '{}': must be >= 0", to_string(from)));
@@ -619,7 +684,7 @@ identification_curve compute_identification_curve(const std::vector<code>& famil
   const rational period(c.period());
 
   // W-breakpoints: W = moving - fixed (mod P).
-  threshold_cuts cuts = cuts_of(sequences, i, tolerance, true);
+  threshold_cuts cuts = cuts_of(sequences, i, timing, true);
   auto wrap = [&](const rational& x) { return x - rational(floor(x / period)) * period; };
   std::vector<rational> residues;
   for (const rational& a : cuts.fixed)
@@ -639,10 +704,10 @@ identification_curve compute_identification_curve(const std::vector<code>& famil
   identification_curve curve;
   curve.from = from;
   curve.to = to;
-  curve.tolerance = tolerance;
+  curve.timing = timing;
   curve.period = period;
   auto analyze_sums = [&](const rational& w) {
-    return sums_of(analyze_with(family, sequences, i, w, tolerance), period);
+    return sums_of(analyze_with(family, sequences, i, w, timing), period);
   };
   if (breaks.size() == 1) {  // from == to: a constant piece
     sums s = analyze_sums(from);
@@ -714,74 +779,86 @@ std::optional<ticks> self_identification_window(const code& c) {
   return best;
 }
 
-std::optional<ticks> pairwise_identification_window(const code& i, const code& j, ticks tolerance) {
-  if (tolerance < 0)
-    throw input_error(fmt::format("invalid tolerance '{}': must be >= 0 ticks", tolerance));
-  return pairwise_window<ticks>(burst_profile(i), burst_profile(j), tolerance);
+std::optional<ticks> pairwise_identification_window(const code& i, const code& j) {
+  return pairwise_window(burst_profile(i), burst_profile(j), exact_terms{});
 }
 
-bool identified_within(const burst_profile& si, const burst_profile& sj, ticks limit) {
-  // pairwise_window's terms, each alignment's match followed only while it can still fit in
-  // `limit`: no match table, and the first term over the limit decides.
+namespace {
+
+/// identified_within's loop in the units of `terms`: pairwise_window's terms, each
+/// alignment's match followed only while it can still fit in `limit`: no match table, and the
+/// first term over the limit decides.
+template <class Terms>
+bool within(const burst_profile& si, const burst_profile& sj, ticks limit, const Terms& terms) {
   if (!si.has_gap()) return false;
   const std::size_t mi = si.size();
   auto after = [](std::size_t x, std::size_t m) { return x + 1 == m ? 0 : x + 1; };
   for (std::size_t s = 0; s < mi; ++s)
-    if (si.gap[s == 0 ? mi - 1 : s - 1] + si.burst[s] + si.gap[s] > limit) return false;
+    if (terms.unit(si.gap[s == 0 ? mi - 1 : s - 1] + si.burst[s] + si.gap[s]) > limit)
+      return false;
   if (!sj.has_gap()) return true;
   const std::size_t mj = sj.size();
   // A match of more than m_i m_j gaps repeats a state (s, k): it is infinite.
   const std::size_t endless = mi * mj;
   for (std::size_t s = 0; s < mi; ++s) {
-    const ticks before = si.gap[s == 0 ? mi - 1 : s - 1];
+    const ticks before = terms.unit(si.gap[s == 0 ? mi - 1 : s - 1]);
     for (std::size_t k = 0; k < mj; ++k) {
-      const ticks entry = entry_of<ticks>(si.burst[s], sj.burst[k], before, 0);
+      const ticks entry = entry_of(terms.unit(si.burst[s]), terms.limit(sj.burst[k]), before);
       // The match from (s, k): a, b are bursts s + t and k + t, reach = R(s, t). The death
       // is past R(s, M) >= R(s, t), so reach - entry >= limit already settles it.
       std::size_t a = s, b = k, matched = 0;
       ticks reach = 0;
       while (true) {
         if (reach - entry >= limit || matched > endless) return false;
-        if (sj.gap[b] != si.gap[a]) break;
-        reach += si.burst[a] + si.gap[a];
+        if (!terms.same(sj.gap[b], si.gap[a])) break;
+        reach += terms.unit(si.burst[a] + si.gap[a]);
         a = after(a, mi);
         b = after(b, mj);
         ++matched;
-        if (sj.burst[b] != si.burst[a]) break;
+        if (!terms.same(sj.burst[b], si.burst[a])) break;
       }
-      const ticks death =
-          death_of<ticks>(si.burst[a], sj.burst[b], reach, reach + si.burst[a] + si.gap[a], 0);
+      const ticks death = death_of(terms.unit(si.burst[a]), terms.limit(sj.burst[b]), reach,
+                                   reach + terms.unit(si.burst[a] + si.gap[a]));
       if (death - entry > limit) return false;
     }
   }
   return true;
 }
 
+}  // namespace
+
+bool identified_within(const burst_profile& si, const burst_profile& sj, ticks limit) {
+  return within(si, sj, limit, exact_terms{});
+}
+
+bool identified_within(const burst_profile& si, const burst_profile& sj, ticks scaled_limit,
+                       const scaled_timing& timing) {
+  if (timing.ideal()) return within(si, sj, scaled_limit, exact_terms{});
+  if (!timing.fits()) throw std::logic_error("identified_within: the timing does not fit integers");
+  if (scaled_fits(timing, si, sj)) return within(si, sj, scaled_limit, scaled_terms{timing});
+  // Codes too long for the scaled integers: the exact W_id in rationals.
+  const auto w = pairwise_window(si, sj, rational_terms{timing.model()});
+  return w && *w <= rational(scaled_limit, timing.scale());
+}
+
 std::optional<rational> pairwise_identification_window(const code& i, const code& j,
-                                                       const rational& tolerance) {
-  check_tolerance(tolerance);
-  if (denominator(tolerance) == 1 && tolerance <= rational(max_period_ticks)) {
-    auto w = pairwise_window<ticks>(burst_profile(i), burst_profile(j),
-                                    static_cast<ticks>(numerator(tolerance)));
-    if (!w) return std::nullopt;
-    return rational(*w);
-  }
-  return pairwise_window<rational>(burst_profile(i), burst_profile(j), tolerance);
+                                                       const timing_model& timing) {
+  return pairwise_window_of(burst_profile(i), burst_profile(j), timing);
 }
 
 std::optional<rational> identification_window(const std::vector<code>& family, std::size_t i,
-                                              const rational& tolerance) {
+                                              const timing_model& timing) {
   check_index(family, i);
-  check_tolerance(tolerance);
   if (family.size() == 1) {
     auto w = self_identification_window(family[i]);
     if (!w) return std::nullopt;
     return rational(*w);
   }
+  const burst_profile si(family[i]);
   rational best = 0;
   for (std::size_t j = 0; j < family.size(); ++j) {
     if (j == i) continue;
-    auto w = pairwise_identification_window(family[i], family[j], tolerance);
+    auto w = pairwise_window_of(si, burst_profile(family[j]), timing);
     if (!w) return std::nullopt;
     best = std::max(best, *w);
   }
@@ -789,12 +866,191 @@ std::optional<rational> identification_window(const std::vector<code>& family, s
 }
 
 std::optional<rational> family_identification_window(const std::vector<code>& family,
-                                                     const rational& tolerance) {
+                                                     const timing_model& timing) {
   rational best = 0;
   for (std::size_t i = 0; i < family.size(); ++i) {
-    auto w = identification_window(family, i, tolerance);
+    auto w = identification_window(family, i, timing);
     if (!w) return std::nullopt;
     best = std::max(best, *w);
+  }
+  return best;
+}
+
+// ---- the timing margin ------------------------------------------------------------------
+//
+// Identification only gets harder as the absolute tolerance d grows (more durations are
+// confusable, end limits rise), so the pairs identified from W_lo are those with d below a
+// threshold. W_id(i | {i, j}) as a function of d is built from t(D) = max(d, r D) and
+// end_limit(B), which are linear in d between known kinks, and from discrete switches: a pair
+// of durations becoming confusable, an end limit reaching a burst of i (the death and entry
+// switches). Between two consecutive such events every term death - entry is affine in d.
+// So: find by bisection over the sorted events the last one at which the pair is identified,
+// read every term's affine function on the interval after it from two exact evaluations, and
+// solve term = W_lo for the least root. Exact throughout.
+
+namespace {
+
+/// The least d >= 0 with g(d) >= target, for g continuous, nondecreasing and linear between
+/// consecutive `kinks` and past the last; nullopt when g never reaches it.
+template <class G>
+std::optional<rational> least_reaching(const G& g, std::vector<rational> kinks,
+                                       const rational& target) {
+  kinks.push_back(0);
+  std::erase_if(kinks, [](const rational& k) { return k < 0; });
+  std::sort(kinks.begin(), kinks.end());
+  kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
+  rational previous = g(kinks.front());
+  if (previous >= target) return kinks.front();
+  for (std::size_t k = 1; k < kinks.size(); ++k) {
+    const rational next = g(kinks[k]);
+    if (next >= target)
+      return kinks[k - 1] + (target - previous) * (kinks[k] - kinks[k - 1]) / (next - previous);
+    previous = next;
+  }
+  const rational slope = g(kinks.back() + 1) - previous;
+  if (slope <= 0) return std::nullopt;
+  return kinks.back() + (target - previous) / slope;
+}
+
+timing_model with_tolerance(const timing_model& timing, const rational& tolerance) {
+  timing_model t = timing;
+  t.tolerance = tolerance;
+  return t;
+}
+
+/// The tolerances at which the structure of W_id(i | {i, j}) can change (see above).
+std::vector<rational> margin_events(const burst_profile& si, const burst_profile& sj,
+                                    const timing_model& timing) {
+  const rational& r = timing.relative;
+  std::vector<rational> events;
+  auto slack_kinks = [&](ticks a) { events.push_back(r * a); };
+  auto limit_kinks = [&](ticks b) {
+    std::vector<rational> kinks{r * b};
+    if (r < rational(1, 2)) kinks.push_back(r * b / (1 - 2 * r));
+    return kinks;
+  };
+  for (const auto* p : {&si, &sj}) {
+    for (ticks b : p->burst) slack_kinks(b);
+    for (ticks g : p->gap) slack_kinks(g);
+  }
+  auto confusable_from = [&](ticks a, ticks b) {
+    auto sum = [&](const rational& d) {
+      const timing_model t = with_tolerance(timing, d);
+      return t.slack(a) + t.slack(b);
+    };
+    auto d = least_reaching(sum, {r * a, r * b}, rational(a < b ? b - a : a - b));
+    if (d) events.push_back(*d);
+  };
+  for (ticks a : si.gap)
+    for (ticks b : sj.gap) confusable_from(a, b);
+  for (ticks a : si.burst)
+    for (ticks b : sj.burst) confusable_from(a, b);
+  for (ticks b : sj.burst) {
+    const std::vector<rational> kinks = limit_kinks(b);
+    events.insert(events.end(), kinks.begin(), kinks.end());
+    auto limit = [&](const rational& d) { return with_tolerance(timing, d).end_limit(b); };
+    for (ticks a : si.burst)
+      if (auto d = least_reaching(limit, kinks, rational(a))) events.push_back(*d);
+  }
+  std::erase_if(events, [](const rational& e) { return e <= 0; });
+  std::sort(events.begin(), events.end());
+  events.erase(std::unique(events.begin(), events.end()), events.end());
+  return events;
+}
+
+std::optional<std::vector<rational>> terms_at(const burst_profile& si, const burst_profile& sj,
+                                              const timing_model& timing) {
+  std::vector<rational> terms;
+  if (!visit_pairwise_terms(si, sj, rational_terms{timing},
+                            [&](const rational& w) { terms.push_back(w); }))
+    return std::nullopt;
+  return terms;
+}
+
+std::optional<timing_margin> margin_of(const burst_profile& si, const burst_profile& sj,
+                                       const rational& from, const timing_model& timing) {
+  auto identified = [&](const rational& d) {
+    auto w = pairwise_window(si, sj, rational_terms{with_tolerance(timing, d)});
+    return w && *w <= from;
+  };
+  if (!identified(0)) return std::nullopt;
+  const std::vector<rational> events = margin_events(si, sj, timing);
+  // The last event at which the pair is identified (identification is monotone in d).
+  std::size_t lo = 0, hi = events.size();  // events[0, lo) identified, [hi, end) not
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (identified(events[mid]))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  const rational start = lo == 0 ? rational(0) : events[lo - 1];
+  const std::optional<rational> next =
+      lo < events.size() ? std::optional<rational>(events[lo]) : std::nullopt;
+  // Every term is affine on (start, next): read it from two points inside.
+  const rational step = next ? rational((*next - start) / 3) : rational(1);
+  const rational q1 = start + step, q2 = start + 2 * step;
+  const auto v1 = terms_at(si, sj, with_tolerance(timing, q1));
+  const auto v2 = terms_at(si, sj, with_tolerance(timing, q2));
+  timing_margin out;
+  if (!v1 || !v2) {  // an infinite match on the whole interval
+    out.tolerance = start;
+    return out;
+  }
+  assert(v1->size() == v2->size());
+  std::optional<rational> root;  // the least d in the interval's closure where a term hits W_lo
+  for (std::size_t t = 0; t < v1->size(); ++t) {
+    const rational slope = ((*v2)[t] - (*v1)[t]) / step;
+    assert(slope >= 0);
+    rational d;
+    if (slope == 0) {
+      if ((*v1)[t] <= from) continue;
+      d = start;
+    } else {
+      d = q1 + (from - (*v1)[t]) / slope;
+    }
+    if (!root || d < *root) root = d;
+  }
+  if (root && *root <= start) {
+    out.tolerance = start;
+  } else if (next && (!root || *root >= *next)) {
+    out.tolerance = *next;  // identified on (start, next), not at next
+    out.attained = false;
+  } else {
+    out.tolerance = root;  // nullopt: unbounded
+  }
+  return out;
+}
+
+/// Orders margins from the least: a smaller tolerance, or the same one not attained.
+bool margin_below(const timing_margin& a, const timing_margin& b) {
+  if (!a.tolerance || !b.tolerance) return a.tolerance.has_value() && !b.tolerance.has_value();
+  if (*a.tolerance != *b.tolerance) return *a.tolerance < *b.tolerance;
+  return !a.attained && b.attained;
+}
+
+}  // namespace
+
+std::optional<timing_margin> pairwise_margin(const code& i, const code& j, const rational& from,
+                                             const timing_model& timing) {
+  return margin_of(burst_profile(i), burst_profile(j), from, timing);
+}
+
+std::optional<timing_margin> family_margin(const std::vector<code>& family, const rational& from,
+                                           const timing_model& timing) {
+  std::vector<burst_profile> profiles = sequences_of(family);
+  timing_margin best;  // unbounded until a pair bounds it
+  for (std::size_t i = 0; i < family.size(); ++i) {
+    const auto alone = self_identification_window(family[i]);
+    if (!alone || rational(*alone) > from) return std::nullopt;
+    for (std::size_t j = 0; j < family.size(); ++j) {
+      if (j == i) continue;
+      auto m = margin_of(profiles[i], profiles[j], from, timing);
+      if (!m) return std::nullopt;
+      m->code = i;
+      m->against = j;
+      if (margin_below(*m, best)) best = *m;
+    }
   }
   return best;
 }

@@ -8,8 +8,10 @@
 
 #include "beams/code.hpp"
 #include "beams/exact_real.hpp"
+#include "beams/identification.hpp"
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
+#include "beams/timing_model.hpp"
 #include "beams/units.hpp"
 
 namespace beams {
@@ -35,6 +37,19 @@ struct family_limits {
   std::optional<int> max_zero_run;                     ///< zeros in a row, bits
 };
 
+/// What a family was designed under (docs/design.md, "Design constraints travel with the
+/// family"): `check` re-verifies exactly these and ranks the family under them. All optional
+/// in a file (absent: the ideal receiver, no identification requirement, no speed known).
+struct family_design {
+  timing_model timing;                    ///< the receiver's timing model, ticks
+  std::optional<rational> identify_from;  ///< ticks: every code identified from this width on
+  std::optional<rational> turret_rps_from, turret_rps_to;  ///< the turret speed range, rev/s
+  int min_distance = 0;                   ///< least cyclic Hamming distance required
+  bool constant_weight = false;           ///< every code of one weight required
+  std::optional<int> length_from, length_to;  ///< the lengths it was ranked among
+  friend bool operator==(const family_design&, const family_design&) = default;
+};
+
 /// Where the file came from: the tool and the command line that wrote it.
 struct family_provenance {
   std::string tool = "beams-design";
@@ -55,6 +70,10 @@ struct family_file {
   std::optional<exact_real> worst;                 ///< max over the beacons
   std::optional<rational> mean;                    ///< average over the beacons
   std::optional<rational> w_id;                    ///< max over the beacons, when known
+  family_design design;
+  /// The timing margin from design.identify_from, when identification is required and it
+  /// was computed (timing_margin: tolerance nullopt = unbounded).
+  std::optional<timing_margin> margin;
   family_provenance provenance;
 
   /// The beacons' codes with this timing. Throws input_error for a bad bit string.
@@ -62,7 +81,7 @@ struct family_file {
 };
 
 /// Sets every beacon's w_id to W_id(i | F) and the family's w_id to their maximum, exactly
-/// (identification.hpp, timing tolerance 0). A beacon that some phase never identifies (a code
+/// (identification.hpp, under design.timing), and the margin from design.identify_from. A beacon that some phase never identifies (a code
 /// that is a rotation of another) leaves its w_id and the family's empty.
 void set_identification_windows(family_file& family);
 
@@ -80,6 +99,11 @@ json family_json(const family_file& family);
 family_file parse_family(const json& document, std::string_view source);
 /// The same from JSON text (a syntax error is an input_error naming `source`).
 family_file parse_family_text(std::string_view text, std::string_view source);
+
+/// A timing model as the family file and every JSON output write it: `tolerance_ticks`,
+/// `tolerance_us`, `tolerance_rel`, `mark_excess_ticks`, `mark_excess_us` ("p/q" strings) and
+/// `ideal`.
+json timing_model_json(const timing_model& timing, const rational& tick_us);
 
 /// Parses an exact real as written by exact_real::to_string(): "p/q", "a + b*sqrt(m)",
 /// "a - b*sqrt(m)", "b*sqrt(m)" or "-b*sqrt(m)". Throws input_error naming `what`.

@@ -11,6 +11,7 @@
 #include "beams/curve.hpp"
 #include "beams/exact_real.hpp"
 #include "beams/rational.hpp"
+#include "beams/timing_model.hpp"
 
 namespace beams {
 
@@ -43,12 +44,13 @@ struct observed_durations {
 /// are not seen. Exact. Throws input_error for a negative window.
 observed_durations observe_window(const code& c, const rational& tau, const rational& window);
 
-/// Whether code `j` is consistent with `o`: some cyclic position k of j's burst/gap sequence
-/// (burst k followed by gap k) has B_k >= b_1 - tolerance, |G_k - g_1| <= tolerance,
-/// |B_(k+1) - b_2| <= tolerance, ..., B_(k+n-1) >= b_n - tolerance (indices modulo j's
-/// number of bursts; the observation may span several periods). An observation with no
-/// burst is consistent with nothing. REQUIRES: tolerance >= 0 (input_error otherwise).
-bool consistent(const code& j, const observed_durations& o, const rational& tolerance = 0);
+/// Whether code `j` is consistent with the MEASURED durations `o` under `timing`
+/// (timing_model.hpp): some cyclic position k of j's burst/gap sequence (burst k followed by
+/// gap k) has b_1 <= B_k + m + t(B_k), |g_1 - (G_k - m)| <= t(G_k), |b_2 - (B_(k+1) + m)| <=
+/// t(B_(k+1)), ..., b_n <= B_(k+n-1) + m + t(B_(k+n-1)) (indices modulo j's number of bursts;
+/// the observation may span several periods). With the ideal model: B_k >= b_1, G_k = g_1,
+/// ..., B_(k+n-1) >= b_n. An observation with no burst is consistent with nothing.
+bool consistent(const code& j, const observed_durations& o, const timing_model& timing = {});
 
 /// The result of decoding an observation against a family.
 struct decoding {
@@ -58,18 +60,19 @@ struct decoding {
 
 /// Decoding: the consistent codes of `family`, and the identified one when the observation
 /// shows at least one gap (n >= 2) and exactly one code is consistent. This is the one
-/// predicate every identification result of this header is computed with; robot-side code
-/// calls it on measured durations (ticks, rational). REQUIRES: tolerance >= 0.
+/// predicate robot-side code calls on measured durations (ticks, rational). Identification
+/// (everything below) asks it of every measurement the model allows for a true observation:
+/// a window identifies i when all of them decode to i (docs/model.md).
 decoding decode(const std::vector<code>& family, const observed_durations& o,
-                const rational& tolerance = 0);
+                const timing_model& timing = {});
 
 // ---- one window, exactly -----------------------------------------------------------------
 
 /// Identification of code `family[i]` at one window width, exactly (shift enumeration with
-/// the extra cuts where b_1 or b_n crosses a burst length of the family, +/- tolerance).
+/// the extra cuts where b_1 or b_n crosses end_limit of a burst length of the family).
 struct identification_analysis {
   rational window;
-  rational tolerance;
+  timing_model timing;
   rational p_identify;  ///< P_id(i, W | F): fraction of phases in [0, P_i) that identify i
   window_analysis all;  ///< the plain analysis, conditional on detection (sigma^2(W))
   /// The analysis conditional on identification: its p_detect is P_id, moments.mean_error is
@@ -78,10 +81,10 @@ struct identification_analysis {
   window_analysis identified;
 };
 
-/// REQUIRES: i < family.size(), window >= 0, tolerance >= 0 (input_error otherwise).
+/// REQUIRES: i < family.size(), window >= 0 (input_error otherwise).
 identification_analysis analyze_identification(const std::vector<code>& family, std::size_t i,
                                                const rational& window,
-                                               const rational& tolerance = 0);
+                                               const timing_model& timing = {});
 
 // ---- across W, exactly ------------------------------------------------------------------
 
@@ -114,7 +117,7 @@ struct identification_summary {
 
 struct identification_curve {
   rational from, to;
-  rational tolerance;
+  timing_model timing;
   rational period;
   std::vector<identification_piece> pieces;  ///< adjacent identical pieces merged
   identification_summary summary;
@@ -124,10 +127,10 @@ struct identification_curve {
 /// differences (mod P) between the fixed phase cuts (edges, thresholds of b_1) and the moving
 /// ones (edges - W, thresholds of b_n - W); between two of them each piece is interpolated
 /// exactly from analyze_identification at interior points and checked at one more.
-/// REQUIRES: 0 <= from <= to, to - from at most max_curve_periods periods, tolerance >= 0.
+/// REQUIRES: 0 <= from <= to, to - from at most max_curve_periods periods.
 identification_curve compute_identification_curve(const std::vector<code>& family, std::size_t i,
                                                   const rational& from, const rational& to,
-                                                  const rational& tolerance = 0);
+                                                  const timing_model& timing = {});
 
 /// P_id, bias and sigma^2_id at W from the curve's pieces, exactly. REQUIRES: W in the range.
 struct identification_value {
@@ -143,33 +146,63 @@ identification_value identification_value_at(const identification_curve& curve,
 /// max over bursts k of (G_(k-1) + B_k + G_k). nullopt for a code without a gap.
 std::optional<ticks> self_identification_window(const code& c);
 
-/// W_id(i | {i, j}), exactly, in ticks: the least W from which (almost) every phase of i's
-/// window identifies i against j. nullopt when no width does (j repeats a stretch of i's
-/// burst/gap sequence forever within the tolerance, e.g. j is a rotation of i, or i has no
-/// gap). Fast: integer arithmetic, O(m_i m_j) for m bursts, no allocation beyond a
-/// few small vectors; meant for all pairs of thousands of candidates (a compatibility
-/// graph: edge {i, j} when both W_id(i | {i, j}) and W_id(j | {i, j}) are <= W_lo).
-/// REQUIRES: tolerance >= 0 (input_error otherwise).
-std::optional<ticks> pairwise_identification_window(const code& i, const code& j,
-                                                    ticks tolerance = 0);
+/// W_id(i | {i, j}) for the ideal receiver, exactly, in ticks: the least W from which
+/// (almost) every phase of i's window identifies i against j. nullopt when no width does (j
+/// repeats a stretch of i's burst/gap sequence forever, e.g. j is a rotation of i, or i has
+/// no gap). Fast: integer arithmetic, O(m_i m_j) for m bursts, no allocation beyond a few
+/// small vectors; meant for all pairs of thousands of candidates (a compatibility graph: edge
+/// {i, j} when both W_id(i | {i, j}) and W_id(j | {i, j}) are <= W_lo).
+std::optional<ticks> pairwise_identification_window(const code& i, const code& j);
 
-/// Whether W_id(i | {i, j}) <= limit (tolerance 0): the same terms, each alignment followed
-/// only while it can still fit in `limit`, and the first term over it decides. No table, no
-/// allocation: O(m_i m_j t), t the bursts of i a window of width `limit` spans (at most
-/// m_i m_j: a longer match is infinite).
+/// The same under a timing model, exactly (a rational: the model's thresholds need not be
+/// whole ticks). 64-bit integers in units of 1/scale ticks where they hold it, else rationals.
+std::optional<rational> pairwise_identification_window(const code& i, const code& j,
+                                                       const timing_model& timing);
+
+/// Whether W_id(i | {i, j}) <= limit for the ideal receiver: the same terms, each alignment
+/// followed only while it can still fit in `limit`, and the first term over it decides. No
+/// table, no allocation: O(m_i m_j t), t the bursts of i a window of width `limit` spans (at
+/// most m_i m_j: a longer match is infinite).
 bool identified_within(const burst_profile& i, const burst_profile& j, ticks limit);
 
-/// The same with a rational tolerance (exact; slower).
-std::optional<rational> pairwise_identification_window(const code& i, const code& j,
-                                                       const rational& tolerance);
+/// The same under a timing model prepared as integers: `scaled_limit` is the limit in units
+/// of 1/timing.scale() ticks (floor(W_lo * scale) asks W_id <= W_lo). Integers where they
+/// hold the codes' positions, else rationals. REQUIRES: timing.fits() (std::logic_error).
+bool identified_within(const burst_profile& i, const burst_profile& j, ticks scaled_limit,
+                       const scaled_timing& timing);
 
 /// W_id(i | F) = max over j != i of W_id(i | {i, j}) (and W_id(i | {i}) when F = {i}).
 /// Exact; nullopt when some pair never identifies. REQUIRES: i < family.size().
 std::optional<rational> identification_window(const std::vector<code>& family, std::size_t i,
-                                              const rational& tolerance = 0);
+                                              const timing_model& timing = {});
 
 /// The family's W_id: the max over its codes. nullopt when some code is never identified.
 std::optional<rational> family_identification_window(const std::vector<code>& family,
-                                                     const rational& tolerance = 0);
+                                                     const timing_model& timing = {});
+
+// ---- the timing margin ------------------------------------------------------------------
+
+/// How much timing error a family survives (docs/model.md, "The margin"): the supremum of the
+/// absolute tolerance, with the model's relative tolerance and mark excess, at which every
+/// code is identified from W_lo. Identification holds for every tolerance below it and fails
+/// for every tolerance above; `attained` says whether it holds at the margin itself.
+struct timing_margin {
+  std::optional<rational> tolerance;  ///< ticks; nullopt: no tolerance breaks it (unbounded)
+  bool attained = true;
+  /// The ordered pair (i identified against j) that sets it; j == i for a code alone.
+  std::size_t code = 0, against = 0;
+};
+
+/// The margin of identifying `family[i]` against `family[j]` from `from` (j == i: the code
+/// alone, whose windows show a gap or not whatever the timing), exactly. The model's own
+/// tolerance is ignored (it is what the margin measures). nullopt when the pair is not
+/// identified from `from` even at tolerance 0.
+std::optional<timing_margin> pairwise_margin(const code& i, const code& j, const rational& from,
+                                             const timing_model& timing = {});
+
+/// The family's margin: the least over its ordered pairs (and its codes alone). nullopt when
+/// some code is not identified from `from` even at tolerance 0.
+std::optional<timing_margin> family_margin(const std::vector<code>& family, const rational& from,
+                                           const timing_model& timing = {});
 
 }  // namespace beams

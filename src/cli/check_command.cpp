@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
+#include "cli/unit_options.hpp"
 #include "output/check_output.hpp"
 
 namespace beams::cli {
@@ -19,10 +20,19 @@ int run_check(arguments args) {
   add_quantity_range_option(options, "window-range",
                             "window widths scored (default: the file's, else one period above "
                             "each code's longest gap)");
-  options.add_options()("constant-weight", po::bool_switch(),
-                        "rank against constant-weight families only")(
-      "min-distance", po::value<int>()->default_value(0),
-      "rank against families with at least this cyclic Hamming distance")(
+  add_quantity_option(options, "identify-from",
+                      "every code identified from this window width on (default: the file's "
+                      "design, else none)");
+  add_timing_model_options(options);
+  options.add_options()("no-identify", po::bool_switch(),
+                        "no identification requirement, even if the file's design has one")(
+      "length-range", po::value<std::string>(),
+      "lengths A:B to rank among (default: the file's design, else the family's own length)")(
+      "constant-weight", po::bool_switch(),
+      "rank against constant-weight families only (default: the file's design)")(
+      "min-distance", po::value<int>(),
+      "rank against families with at least this cyclic Hamming distance (default: the file's "
+      "design, else 0)")(
       "top", po::value<int>()->default_value(20), "ranks of the exhaustive search to compare with")(
       "format", po::value<std::string>()->default_value("text"), "text|json");
   add_long_run_options(options);
@@ -39,8 +49,33 @@ int run_check(arguments args) {
   output::check_report c;
   c.path = values["family"].as<std::string>();
   c.file = load_family(c.path);
-  c.units = unit_system(c.file.timing, read_units(values).units.turret());
+  const unit_choice speeds = read_units(values);
+  c.units = unit_system(c.file.timing, speeds.units.turret());
   c.request.limits = limits_from(values, c.file.timing);
+  // The constraints the family was designed under (the file's design), each overridden by
+  // its option; the report lists those that were.
+  const family_design& design = c.file.design;
+  c.request.timing = design.timing;
+  if (auto timing = read_timing_model(values, c.file.timing.tick_us)) {
+    c.request.timing = *timing;
+    c.overridden.push_back("timing model");
+  }
+  c.request.identify_from = design.identify_from;
+  if (values["no-identify"].as<bool>()) {
+    if (has_quantity(values, "identify-from"))
+      throw input_error("give --identify-from or --no-identify, not both");
+    c.request.identify_from.reset();
+    if (design.identify_from) c.overridden.push_back("identification (--no-identify)");
+  } else if (has_quantity(values, "identify-from")) {
+    c.request.identify_from = read_quantity(values, "identify-from", speeds.fast_units());
+    c.overridden.push_back("identify_from");
+  }
+  if (design.length_from && design.length_to)
+    c.request.lengths = search::length_range{*design.length_from, *design.length_to};
+  if (values.count("length-range")) {
+    c.request.lengths = search::parse_length_range(values["length-range"].as<std::string>());
+    c.overridden.push_back("lengths");
+  }
   for (const family_beacon& b : c.file.beacons) c.request.bits.push_back(b.bits);
   if (auto range = read_quantity_range(values, "window-range", c.units)) {
     if (!range->from || !range->to)
@@ -49,8 +84,14 @@ int run_check(arguments args) {
   } else if (c.file.window_from && c.file.window_to) {
     c.request.window = search::window_option{*c.file.window_from, *c.file.window_to};
   }
-  c.request.constant_weight = values["constant-weight"].as<bool>();
-  c.request.min_distance = values["min-distance"].as<int>();
+  c.request.constant_weight = design.constant_weight || values["constant-weight"].as<bool>();
+  if (values["constant-weight"].as<bool>() && !design.constant_weight)
+    c.overridden.push_back("constant weight");
+  c.request.min_distance = design.min_distance;
+  if (values.count("min-distance")) {
+    c.request.min_distance = values["min-distance"].as<int>();
+    c.overridden.push_back("min_distance");
+  }
   c.request.top = values["top"].as<int>();
   if (c.request.top < 1)
     throw input_error(fmt::format("invalid --top {}: must be >= 1", c.request.top));
@@ -60,6 +101,11 @@ int run_check(arguments args) {
   const bool same_range = !values.count("window-range") && !values.count("window-range-us") &&
                           !values.count("window-range-deg");
   if (same_range) c.disagreements = output::file_score_disagreements(c.file, c.result);
+  // The identification numbers the file states must be the ones computed under its design.
+  if (c.request.timing == design.timing && c.request.identify_from == design.identify_from) {
+    const auto more = output::file_identification_disagreements(c.file, c.result);
+    c.disagreements.insert(c.disagreements.end(), more.begin(), more.end());
+  }
   print(format == output_format::json ? output::check_json(c).dump() + "\n"
                                       : output::check_text(c));
   return output::check_passes(c) && c.disagreements.empty() && !c.result.partial ? 0 : 1;

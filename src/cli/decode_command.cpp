@@ -72,7 +72,7 @@ int run_decode(arguments args) {
     throw input_error(
         "missing --observed: give the durations, e.g. --observed \"b 20, g 30.8, b 5\"");
   const observed_durations o = parse_observed(values["observed"].as<std::string>(), s.tick_us);
-  const decoding d = decode(s.family, o, s.tolerance);
+  const decoding d = decode(s.family, o, s.timing);
   const output::identification_family f = output_family(s);
   print(format == output_format::json ? output::decoding_json(f, o, d).dump() + "\n"
                                       : output::decoding_text(f, o, d));

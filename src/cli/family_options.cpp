@@ -41,6 +41,9 @@ family_file load_family(const std::string& path) {
 code_list read_code_list(const po::variables_map& values, bool single,
                          const std::vector<std::string>& fallback) {
   const unit_choice choice = read_units(values);
+  if (choice.turret_fast)
+    throw input_error("this command takes one turret speed, not a range A:B (a range is for "
+                      "search, verify and check)");
   code_list list;
   list.units = choice.units;
   const bool has_code = values.count("code") > 0;
@@ -140,6 +143,19 @@ family_file family_from_search(const search::search_result& r, std::size_t rank,
     f.beacons.push_back({++id, search::to_bits(c.bits, c.length), c.worst, c.mean, std::nullopt});
   f.worst = fam.worst;
   f.mean = fam.mean;
+  // What it was designed under, for check to re-verify (docs/design.md).
+  family_design& d = f.design;
+  d.timing = r.settings.required_timing();
+  d.identify_from = r.settings.identify_from;
+  if (r.settings.turret) {
+    d.turret_rps_from = r.settings.turret->revolutions_per_second();
+    d.turret_rps_to = r.settings.turret_fast ? r.settings.turret_fast->revolutions_per_second()
+                                             : *d.turret_rps_from;
+  }
+  d.min_distance = r.settings.query.min_distance;
+  d.constant_weight = r.settings.query.constant_weight;
+  d.length_from = r.lengths.from;
+  d.length_to = r.lengths.to;
   f.provenance = std::move(provenance);
   set_identification_windows(f);
   return f;

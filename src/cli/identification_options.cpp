@@ -6,6 +6,7 @@
 #include "beams/error.hpp"
 #include "beams/search/candidates.hpp"
 #include "cli/family_options.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 
@@ -23,9 +24,8 @@ void add_identification_options(po::options_description& options) {
       "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
       "t1", po::value<long long>(), "duration of a 1 symbol in ticks (instead of --t1-us)")(
       "t0", po::value<long long>(), "duration of a 0 symbol in ticks (default: --t1)")(
-      "tolerance-us", po::value<std::string>()->default_value("0"),
-      "timing tolerance delta of the receiver, us")("turret-period-us", po::value<std::string>(),
-                                                    "turret period, us (for degrees)");
+      "turret-period-us", po::value<std::string>(), "turret period, us (for degrees)");
+  add_timing_model_options(options);
 }
 
 namespace {
@@ -62,11 +62,7 @@ identification_setup identification_from(const po::variables_map& values) {
     symbols = search::to_ticks(limits);
   }
   setup.bit_ticks = symbols.t1;
-  const std::string tolerance = values["tolerance-us"].as<std::string>();
-  const rational tolerance_us = parse_rational(tolerance, "--tolerance-us");
-  if (tolerance_us < 0)
-    throw input_error(fmt::format("invalid --tolerance-us '{}': must be >= 0", tolerance));
-  setup.tolerance = tolerance_us / setup.tick_us;
+  if (auto timing = read_timing_model(values, setup.tick_us)) setup.timing = *timing;
   if (values.count("turret-period-us")) {
     const std::string text = values["turret-period-us"].as<std::string>();
     setup.turret_period_us = parse_rational(text, "--turret-period-us");
@@ -85,7 +81,8 @@ identification_setup identification_from(const po::variables_map& values) {
           setup.specs.front()));
     const family_file file = load_family(setup.specs.front());
     setup.tick_us = file.timing.tick_us;
-    setup.tolerance = tolerance_us / setup.tick_us;
+    const auto timing = read_timing_model(values, setup.tick_us);
+    setup.timing = timing ? *timing : file.design.timing;
     setup.bit_ticks = file.timing.t1;
     setup.family = file.codes();
     setup.specs.clear();
@@ -101,7 +98,7 @@ output::identification_family output_family(const identification_setup& s) {
   return output::identification_family{.codes = s.family,
                                        .specs = s.specs,
                                        .tick_us = s.tick_us,
-                                       .tolerance = s.tolerance,
+                                       .timing = s.timing,
                                        .bit_ticks = s.bit_ticks,
                                        .degrees_per_tick = s.degrees_per_tick()};
 }

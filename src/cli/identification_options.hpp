@@ -5,6 +5,7 @@
 
 #include "beams/code.hpp"
 #include "beams/rational.hpp"
+#include "beams/timing_model.hpp"
 #include "cli/options.hpp"
 #include "output/identification_output.hpp"
 
@@ -15,7 +16,7 @@ struct identification_setup {
   std::vector<code> family;
   std::vector<std::string> specs;  ///< the --family words as given
   rational tick_us;                ///< microseconds per tick
-  rational tolerance;              ///< ticks
+  timing_model timing;             ///< the options', else the family file's, else ideal
   ticks bit_ticks = 1;             ///< duration of a 1 symbol: the unit of "bits"
   std::optional<rational> turret_period_us;
   /// Degrees per tick, when a turret period is given.
@@ -23,10 +24,11 @@ struct identification_setup {
 };
 
 /// --family CODES..., --t1-us/--t0-us/--tick-us (BeAMS defaults) or --t1/--t0 in ticks,
-/// --tolerance-us, --turret-period-us.
+/// the timing model (--tolerance-us, --tolerance-rel, --mark-excess-us), --turret-period-us.
 void add_identification_options(po::options_description& options);
-/// REQUIRES: --family given. Durations must be whole ticks; the tolerance may be any
-/// non-negative number of microseconds (input_error otherwise, naming the option).
+/// REQUIRES: --family given. Durations must be whole ticks; the tolerances may be any
+/// non-negative number of microseconds (input_error otherwise, naming the option). A family
+/// file's own timing model applies unless a timing model option is given.
 identification_setup identification_from(const po::variables_map& values);
 /// The family and units as the output layer (output/identification_output) takes them.
 output::identification_family output_family(const identification_setup& setup);

@@ -36,27 +36,27 @@ int run_identify(arguments args) {
   for (std::size_t i = 0; i < n; ++i) {
     const code& c = s.family[i];
     output::code_identification& ci = report.codes[i];
-    ci.w_id = identification_window(s.family, i, s.tolerance);
+    ci.w_id = identification_window(s.family, i, s.timing);
     ci.pairwise.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) {
         auto self = self_identification_window(c);
         if (self) ci.pairwise[j] = rational(*self);
       } else {
-        ci.pairwise[j] = pairwise_identification_window(c, s.family[j], s.tolerance);
+        ci.pairwise[j] = pairwise_identification_window(c, s.family[j], s.timing);
       }
     }
   }
-  report.family_w_id = family_identification_window(s.family, s.tolerance);
+  report.family_w_id = family_identification_window(s.family, s.timing);
   for (std::size_t i = 0; i < n; ++i) {
     const code& c = s.family[i];
     output::code_identification& ci = report.codes[i];
     if (window) {
-      ci.at_window = analyze_identification(s.family, i, *window, s.tolerance);
+      ci.at_window = analyze_identification(s.family, i, *window, s.timing);
     } else {
       ci.from = from.value_or(rational(0));
       ci.to = to ? *to : (ci.w_id ? *ci.w_id : rational(c.longest_gap())) + c.period();
-      ci.curve = compute_identification_curve(s.family, i, ci.from, ci.to, s.tolerance);
+      ci.curve = compute_identification_curve(s.family, i, ci.from, ci.to, s.timing);
       ci.plain = compute_curve(c, ci.from, ci.to);
     }
   }

@@ -105,11 +105,11 @@ int run_plot_identify(arguments args) {
     const code& c = s.family[i];
     identification_panel panel;
     panel.code_name = s.specs[i];
-    panel.w_id = identification_window(s.family, i, s.tolerance);
+    panel.w_id = identification_window(s.family, i, s.timing);
     const rational lo = from.value_or(rational(0));
     const rational hi =
         to ? *to : (panel.w_id ? *panel.w_id : rational(c.longest_gap())) + c.period();
-    panel.identified = compute_identification_curve(s.family, i, lo, hi, s.tolerance);
+    panel.identified = compute_identification_curve(s.family, i, lo, hi, s.timing);
     panel.plain = compute_curve(c, lo, hi);
     panels.push_back(std::move(panel));
   }

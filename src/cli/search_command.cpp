@@ -92,6 +92,9 @@ int run_search(arguments raw_args) {
   settings.window = range.window;
   settings.identify_from = range.identify_from;
   settings.turret = range.turret;
+  settings.turret_fast = range.turret_fast;
+  if (range.timing) settings.timing = *range.timing;
+  settings.min_margin = range.min_margin;
   const search::search_result result =
       long_run(values, [&](const run_control& control) { return search::run_search(settings, control); });
   if (values.count("save")) {

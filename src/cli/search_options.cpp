@@ -97,16 +97,33 @@ void add_operating_range_options(po::options_description& options, const std::st
   options.add_options()("no-identify", po::bool_switch(),
                         "no identification constraint, even with --window-range");
   add_turret_speed_options(options, "for --window-range-deg");
+  add_timing_model_options(options);
+  options.add_options()("min-margin-us", po::value<std::string>(),
+                        "require a timing margin of at least this, us: every code identified "
+                        "from the range's start with --tolerance-us raised to it");
 }
 
 search::operating_range read_operating_range(const po::variables_map& values) {
   search::operating_range r;
-  const unit_system units = read_units(values).units;
+  const unit_choice choice = read_units(values);
+  const unit_system& units = choice.units;
+  // Over a speed range the narrow end of a range in degrees is shortest at the fast end, the
+  // wide end longest at the slow end (docs/design.md).
+  const unit_system fast = choice.fast_units();
   r.turret = units.turret();
+  r.turret_fast = choice.turret_fast;
+  r.timing = read_timing_model(values, units.tick_us());
+  if (values.count("min-margin-us")) {
+    const std::string& text = values["min-margin-us"].as<std::string>();
+    const rational us = parse_rational(text, "--min-margin-us");
+    if (us < 0) throw input_error(fmt::format("invalid --min-margin-us '{}': must be >= 0", text));
+    r.min_margin = units.ticks_from_us(us);
+  }
   if (auto range = read_quantity_range(values, "window-range", units)) {
     if (!range->from || !range->to)
       throw input_error("invalid --window-range: expected A:B with both ends");
     r.window = search::window_option{*range->from, *range->to};
+    if (choice.turret_fast) r.window->from = *read_quantity_range(values, "window-range", fast)->from;
     // The curve engine's own limit, checked here so that the message names this option.
     constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
     if (r.window->to > rational(widest))
@@ -118,7 +135,7 @@ search::operating_range read_operating_range(const po::variables_map& values) {
   if (!r.identify && has_quantity(values, "identify-from"))
     throw input_error("give --identify-from or --no-identify, not both");
   if (r.identify) {
-    r.identify_from = read_quantity(values, "identify-from", units);
+    r.identify_from = read_quantity(values, "identify-from", fast);
     if (!r.identify_from && r.window) r.identify_from = r.window->from;
   }
   return r;

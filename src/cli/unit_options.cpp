@@ -51,12 +51,36 @@ void add_timing_options(po::options_description& options) {
 }
 
 void add_turret_speed_options(po::options_description& options, const std::string& use) {
-  options.add_options()("turret-rps", po::value<std::string>(),
-                        ("turret speed, revolutions per second (" + use + ")").c_str())(
+  options.add_options()(
+      "turret-rps", po::value<std::string>(),
+      ("turret speed, revolutions per second, or a range A:B (" + use + ")").c_str())(
       "turret-period-us", po::value<std::string>(),
-      "turret revolution time, us (BeAMS: 99840); instead of --turret-rps")(
+      "turret revolution time, us (BeAMS: 99840), or a range A:B; instead of --turret-rps")(
       "turret-period", po::value<std::string>(),
-      "turret revolution time in ticks (BeAMS: 998400); instead of --turret-rps");
+      "turret revolution time in ticks (BeAMS: 998400), or a range A:B; instead of --turret-rps");
+}
+
+void add_timing_model_options(po::options_description& options) {
+  options.add_options()("tolerance-us", po::value<std::string>(),
+                        "receiver timing tolerance: every burst and gap is measured within "
+                        "max(this, --tolerance-rel x duration) of its true length, us (default 0)")(
+      "tolerance-rel", po::value<std::string>(),
+      "relative timing tolerance, a fraction of the duration in [0, 1) (default 0)")(
+      "mark-excess-us", po::value<std::string>(),
+      "bursts are measured longer, gaps shorter, by this much, us (default 0)");
+}
+
+std::optional<timing_model> read_timing_model(const po::variables_map& values,
+                                              const rational& tick_us) {
+  auto given = [&](const char* name) { return values.count(name) > 0; };
+  if (!given("tolerance-us") && !given("tolerance-rel") && !given("mark-excess-us"))
+    return std::nullopt;
+  auto value = [&](const char* name) {
+    return given(name) ? parse_rational(values[name].as<std::string>(), std::string("--") + name)
+                       : rational(0);
+  };
+  return make_timing_model(value("tolerance-us"), value("tolerance-rel"), value("mark-excess-us"),
+                           tick_us);
 }
 
 unit_choice read_units(const po::variables_map& values) {
@@ -102,17 +126,33 @@ unit_choice read_units(const po::variables_map& values) {
         fmt::format("give one turret speed: --{} and --{} both set it", speeds[0], speeds[1]));
   if (!speeds.empty()) {
     const std::string& name = speeds.front();
-    const rational value = *rational_flag(values, name);
-    if (name == "turret-rps")
-      turret = turret_from_rps(value);
-    else if (name == "turret-period-us")
-      turret = turret_from_period_us(value);
-    else
-      turret = turret_from_period_ticks(value, tick_us);
+    const std::string& text = values[name].as<std::string>();
+    auto speed = [&](std::string_view part) {
+      const rational value = parse_rational(part, "--" + name);
+      if (name == "turret-rps") return turret_from_rps(value);
+      if (name == "turret-period-us") return turret_from_period_us(value);
+      return turret_from_period_ticks(value, tick_us);
+    };
+    const std::size_t colon = text.find(':');
+    if (colon == std::string::npos) {
+      turret = speed(text);
+    } else {
+      turret_speed a = speed(std::string_view(text).substr(0, colon));
+      turret_speed b = speed(std::string_view(text).substr(colon + 1));
+      if (name == "turret-rps" ? a.period_us < b.period_us : a.period_us > b.period_us)
+        throw input_error(fmt::format("invalid --{} '{}': expected A:B with A <= B", name, text));
+      if (a.period_us < b.period_us) std::swap(a, b);  // a: the slow end
+      turret = a;
+      if (b != a) choice.turret_fast = b;
+    }
     choice.turret_given = true;
   }
   choice.units = unit_system(timing, turret);
   return choice;
+}
+
+unit_system unit_choice::fast_units() const {
+  return turret_fast ? unit_system(units.timing(), turret_fast) : units;
 }
 
 void add_quantity_option(po::options_description& options, const std::string& name,

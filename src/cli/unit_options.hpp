@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "beams/timing_model.hpp"
 #include "beams/units.hpp"
 #include "cli/options.hpp"
 
@@ -15,14 +16,30 @@ namespace beams::cli {
 /// of the pair defaults to the other, t1 to 30.8 us).
 void add_timing_options(po::options_description& options);
 /// Adds the turret speed: --turret-rps, --turret-period-us or --turret-period (ticks),
-/// at most one. `use` says what the subcommand does with it, for --help.
+/// at most one, each a value or a range A:B (docs/design.md: a window range in degrees
+/// over a speed range is the time range from its narrowest to its widest end). `use` says
+/// what the subcommand does with it, for --help.
 void add_turret_speed_options(po::options_description& options, const std::string& use);
+
+/// Adds the receiver's timing model (docs/model.md, "The receiver as it is"):
+/// --tolerance-us (absolute), --tolerance-rel (a fraction of the duration) and
+/// --mark-excess-us (bursts measured longer and gaps shorter by that much).
+void add_timing_model_options(po::options_description& options);
+/// The model those options give, in exact ticks of `tick_us` (an option not given is 0), or
+/// nullopt when none of them was given. Throws input_error naming the flag for bad values.
+std::optional<timing_model> read_timing_model(const po::variables_map& values,
+                                              const rational& tick_us);
 
 /// What the unit options say.
 struct unit_choice {
   unit_system units;          ///< timing (BeAMS by default) and turret speed (if given)
   bool timing_given = false;  ///< at least one timing option was given explicitly
   bool turret_given = false;  ///< a turret speed was given
+  /// A speed range (--turret-rps A:B, --turret-period-us A:B): units' turret is its slow end,
+  /// this its fast end. nullopt for one speed.
+  std::optional<turret_speed> turret_fast;
+  /// The units at the fast end (the units themselves for one speed).
+  unit_system fast_units() const;
 };
 /// Reads the options added above; options a subcommand did not add are skipped.
 /// Throws input_error naming the flags on conflicts and bad values.

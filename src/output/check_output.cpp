@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include "beams/family_file.hpp"
+
 #include "output/text.hpp"
 #include "output/units_output.hpp"
 
@@ -39,8 +41,38 @@ std::vector<std::string> file_score_disagreements(const family_file& file,
   return out;
 }
 
+std::vector<std::string> file_identification_disagreements(const family_file& file,
+                                                           const search::family_check& r) {
+  std::vector<std::string> out;
+  auto text = [](const std::optional<rational>& w) {
+    return w ? to_string(*w) : std::string("never");
+  };
+  for (std::size_t k = 0; k < file.beacons.size(); ++k) {
+    const family_beacon& b = file.beacons[k];
+    if (b.w_id && b.w_id != r.w_id[k])
+      out.push_back(fmt::format("id {}: the file's W_id {} ticks is not {}", b.id, text(b.w_id),
+                                text(r.w_id[k])));
+  }
+  if (file.w_id && file.w_id != r.family_w_id)
+    out.push_back(fmt::format("the file's family W_id {} ticks is not {}", text(file.w_id),
+                              text(r.family_w_id)));
+  if (file.margin) {
+    const bool same = r.margin && file.margin->tolerance == r.margin->tolerance &&
+                      file.margin->attained == r.margin->attained;
+    if (!same)
+      out.push_back(fmt::format(
+          "the file's margin {} ticks{} is not {}", text(file.margin->tolerance),
+          file.margin->attained ? "" : " (not attained)",
+          r.margin ? fmt::format("{} ticks{}",
+                                 r.margin->tolerance ? to_string(*r.margin->tolerance) : "unbounded",
+                                 r.margin->attained ? "" : " (not attained)")
+                   : std::string("none (not identified)")));
+  }
+  return out;
+}
+
 bool check_passes(const check_report& c) {
-  return c.result.within_limits && c.result.distinct;
+  return c.result.within_limits && c.result.distinct && c.result.identified;
 }
 
 json check_json(const check_report& c) {
@@ -96,6 +128,28 @@ json check_json(const check_report& c) {
   } else {
     rank.set("reason", r.not_ranked);
   }
+  auto opt = [](const std::optional<rational>& v) { return v ? exact_json(*v) : json(); };
+  json w_ids = json::make_array();
+  for (const auto& w : r.w_id) w_ids.push(opt(w));
+  const rational& tick_us = c.units.tick_us();
+  json overridden = json::make_array();
+  for (const std::string& o : c.overridden) overridden.push(o);
+  out.set("identification",
+          json::make_object()
+              .set("timing", timing_model_json(c.request.timing, tick_us))
+              .set("identify_from_ticks", opt(c.request.identify_from))
+              .set("w_id_ticks", w_ids)
+              .set("family_w_id_ticks", opt(r.family_w_id))
+              .set("identified", r.identified)
+              .set("margin", r.margin ? json::make_object()
+                                            .set("tolerance_ticks", opt(r.margin->tolerance))
+                                            .set("tolerance_us",
+                                                 r.margin->tolerance
+                                                     ? exact_json(*r.margin->tolerance * tick_us)
+                                                     : json())
+                                            .set("attained", r.margin->attained)
+                                      : json()));
+  out.set("overridden", overridden);
   out.set("rank", rank).set("passes", check_passes(c));
   return out;
 }
@@ -129,6 +183,26 @@ std::string check_text(const check_report& c) {
              : "distance  n/a (one code, or codes of different lengths)\n";
   out += fmt::format("scores    worst {}  mean {} (ticks^2){}\n", exact_text(r.worst),
                      exact_text(r.mean), r.constant_weight ? ", constant weight" : "");
+  const rational& tick_us = c.units.tick_us();
+  out += fmt::format("timing    {}\n", timing_model_text(c.request.timing, tick_us));
+  out += fmt::format("W_id      {}\n", r.family_w_id ? quantity_text(*r.family_w_id, c.units)
+                                                    : std::string("never (some code is never identified)"));
+  if (c.request.identify_from) {
+    out += fmt::format("identify  from {}: {}\n", quantity_text(*c.request.identify_from, c.units),
+                       r.identified ? "every code identified" : "NOT every code identified");
+    if (r.margin)
+      out += fmt::format(
+          "margin    {}\n",
+          r.margin->tolerance
+              ? fmt::format("{} us{} (every code identified from {} ticks for any --tolerance-us "
+                            "below it, none above)",
+                            to_decimal(*r.margin->tolerance * tick_us),
+                            r.margin->attained ? ", attained" : ", not attained",
+                            to_string(*c.request.identify_from))
+              : std::string("unbounded (no tolerance breaks identification)"));
+  }
+  for (const std::string& o : c.overridden)
+    out += fmt::format("override  {} (the option replaces the file's design)\n", o);
   for (const std::string& d : c.disagreements) out += fmt::format("file      DISAGREES: {}\n", d);
   if (!r.ranked) {
     out += fmt::format("rank      not ranked: {}\n", r.not_ranked);

@@ -22,6 +22,8 @@ struct check_report {
   /// The scores recorded in the file that differ from the computed ones
   /// (file_score_disagreements); empty when they agree or were not compared.
   std::vector<std::string> disagreements;
+  /// The design constraints of the file that options replaced, in words.
+  std::vector<std::string> overridden;
 };
 
 /// One line per score of the file (each beacon's worst and mean, the family's) that is not the
@@ -29,6 +31,11 @@ struct check_report {
 /// does not give are not compared.
 std::vector<std::string> file_score_disagreements(const family_file& file,
                                                   const search::family_check& result);
+
+/// The same for the identification numbers the file states (each beacon's W_id, the family's,
+/// and the margin), against `result` computed under the file's design.
+std::vector<std::string> file_identification_disagreements(const family_file& file,
+                                                           const search::family_check& result);
 
 /// Whether the family is within the receiver limits and distinct under rotation.
 bool check_passes(const check_report& report);

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include "output/text.hpp"
+#include "beams/family_file.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::output {
 
@@ -145,7 +147,7 @@ json identification_json(const identification_report& r) {
   }
   return json::make_object()
       .set("tick_us", exact_json(f.tick_us))
-      .set("tolerance_ticks", exact_json(f.tolerance))
+      .set("timing", timing_model_json(f.timing, f.tick_us))
       .set("family_w_id_ticks", optional_json(r.family_w_id))
       .set("codes", codes);
 }
@@ -206,7 +208,7 @@ json decoding_json(const identification_family& f, const observed_durations& o, 
   return json::make_object()
       .set("bursts_ticks", bursts)
       .set("gaps_ticks", gaps)
-      .set("tolerance_ticks", exact_json(f.tolerance))
+      .set("timing", timing_model_json(f.timing, f.tick_us))
       .set("consistent", consistent)
       .set("identified", d.identified ? json(f.specs[*d.identified]) : json(nullptr));
 }

@@ -11,6 +11,7 @@
 #include "beams/identification.hpp"
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
+#include "beams/timing_model.hpp"
 
 namespace beams::output {
 
@@ -19,7 +20,7 @@ struct identification_family {
   std::vector<code> codes;
   std::vector<std::string> specs;  ///< the --family words as given, one per code
   rational tick_us;                ///< microseconds per tick
-  rational tolerance;              ///< ticks
+  timing_model timing;             ///< the receiver's timing model, ticks
   ticks bit_ticks = 1;             ///< duration of a 1 symbol: the unit of "bits"
   std::optional<rational> degrees_per_tick;
 };
@@ -44,7 +45,7 @@ struct identification_report {
   std::vector<code_identification> codes;  ///< one per code of the family, in order
 };
 
-/// JSON: `tick_us`, `tolerance_ticks`, `family_w_id_ticks` and `codes`, each with `code`,
+/// JSON: `tick_us`, `timing` (units_output's timing_model_json), `family_w_id_ticks` and `codes`, each with `code`,
 /// `label`, `period`, `w_id` (ticks, us, bits, degrees) and `pairwise_w_id_ticks`, then the
 /// window's P_detect, P_id, bias and variances, or the range's pieces and summary. Exact
 /// values are "p/q" strings; null for what does not exist.
@@ -55,7 +56,7 @@ std::string identification_text(const identification_report& report);
 /// one row per curve piece, `code,from,to,l0,l1,s1_0,s1_1,s1_2,s2_0,s2_1,s2_2,s2_3`.
 std::string identification_csv(const identification_report& report);
 
-/// decode's result as JSON: the observation in ticks, the tolerance, the consistent codes (as
+/// decode's result as JSON: the observation in ticks, the timing model, the consistent codes (as
 /// given) and the identified one (null when none).
 json decoding_json(const identification_family& family, const observed_durations& observed,
                    const decoding& result);

@@ -9,6 +9,7 @@
 #include "beams/search/identified.hpp"
 #include "output/c_header.hpp"
 #include "output/text.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::output {
 
@@ -26,20 +27,26 @@ double sigma_us(const exact_real& variance, const rational& tick_us) {
 struct score_units {
   rational us2;
   std::optional<rational> deg2;
+  std::optional<rational> deg2_fast;  ///< at the fast end of a speed range
+  rational tick_us;
 };
 
-score_units units_of(const receiver_limits& limits, const std::optional<turret_speed>& turret) {
-  score_units u{limits.tick_us * limits.tick_us, std::nullopt};
-  if (turret) {
-    const rational deg = unit_system(symbol_timing{limits.tick_us}, turret).degrees_per_tick();
-    u.deg2 = deg * deg;
-  }
+score_units units_of(const receiver_limits& limits, const std::optional<turret_speed>& turret,
+                     const std::optional<turret_speed>& fast = std::nullopt) {
+  score_units u{limits.tick_us * limits.tick_us, std::nullopt, std::nullopt, limits.tick_us};
+  auto deg2 = [&](const turret_speed& t) {
+    const rational deg = unit_system(symbol_timing{limits.tick_us}, t).degrees_per_tick();
+    return rational(deg * deg);
+  };
+  if (turret) u.deg2 = deg2(*turret);
+  if (fast) u.deg2_fast = deg2(*fast);
   return u;
 }
 
-/// A variance in ticks^2 in the result's display unit: deg^2 with a turret, else us^2.
+/// A variance in ticks^2 in the result's display unit: deg^2 with a turret (at the fast end
+/// of a speed range, where it is largest), else us^2.
 double display_variance(const exact_real& v, const score_units& u) {
-  return approx(v) * approx(u.deg2 ? *u.deg2 : u.us2);
+  return approx(v) * approx(u.deg2_fast ? *u.deg2_fast : u.deg2 ? *u.deg2 : u.us2);
 }
 const char* display_unit(const score_units& u) {
   return u.deg2 ? "deg^2" : "us^2";
@@ -60,7 +67,27 @@ json physical_json(const exact_real& v, const score_units& u) {
 
 /// A family's W_id in ticks, or "never" (some code is never identified against another).
 std::string w_id_text(const family& f) {
-  return f.identification_window ? std::to_string(*f.identification_window) : "never";
+  return f.identification_window ? to_string(*f.identification_window) : "never";
+}
+
+/// A family's timing margin in us ("-" when identification is not required, "inf" when no
+/// tolerance breaks it; a trailing "-" when the margin itself is not attained).
+std::string margin_text(const family& f, const rational& tick_us) {
+  if (!f.margin) return "-";
+  if (!f.margin->tolerance) return "inf";
+  return fmt::format("{:.4g}{}", to_double(*f.margin->tolerance * tick_us),
+                     f.margin->attained ? "" : "-");
+}
+
+json margin_json(const family& f, const rational& tick_us) {
+  if (!f.margin) return json(nullptr);
+  return json::make_object()
+      .set("tolerance_ticks", f.margin->tolerance ? exact(*f.margin->tolerance) : json(nullptr))
+      .set("tolerance_us",
+           f.margin->tolerance ? exact(*f.margin->tolerance * tick_us) : json(nullptr))
+      .set("tolerance_us_approx",
+           f.margin->tolerance ? json(approx(*f.margin->tolerance * tick_us)) : json(nullptr))
+      .set("attained", f.margin->attained);
 }
 
 std::string readable(const rational& v) {
@@ -126,7 +153,14 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
   out.set("worst_sigma_us_approx", sigma_us(f.worst, tick_us));
   out.set("worst_units", physical_json(f.worst, units))
       .set("mean_units", physical_json(exact_real(f.mean), units));
-  out.set("w_id_ticks", f.identification_window ? json(*f.identification_window) : json(nullptr));
+  if (units.deg2_fast) {  // a speed range: deg^2 at its fast end too (the larger)
+    score_units fast = units;
+    fast.deg2 = units.deg2_fast;
+    out.set("worst_units_fast", physical_json(f.worst, fast))
+        .set("mean_units_fast", physical_json(exact_real(f.mean), fast));
+  }
+  out.set("w_id_ticks", f.identification_window ? exact(*f.identification_window) : json(nullptr));
+  out.set("margin", margin_json(f, tick_us));
   json codes = json::make_array(), masks = json::make_array(), per_code = json::make_array();
   for (const scored_code& c : f.codes) {
     codes.push(to_bits(c.bits, c.length));
@@ -149,30 +183,32 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
 }
 
 std::string family_row_text(const family& f, const std::string& first, const score_units& u) {
-  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11.5g}  {:>11.5g}  {:>6}  {:>6}  {}\n", first,
-                     f.length, readable(f.worst), readable(f.mean), display_variance(f.worst, u),
-                     display_variance(exact_real(f.mean), u), w_id_text(f), ties_text(f),
+  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11.5g}  {:>11.5g}  {:>6}  {:>9}  {:>6}  {}\n",
+                     first, f.length, readable(f.worst), readable(f.mean),
+                     display_variance(f.worst, u), display_variance(exact_real(f.mean), u),
+                     w_id_text(f), margin_text(f, u.tick_us), ties_text(f),
                      join(code_bits(f), " "));
 }
 
 std::string family_header_text(const std::string& first, const score_units& u) {
-  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11}  {:>11}  {:>6}  {:>6}  {}\n", first,
+  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11}  {:>11}  {:>6}  {:>9}  {:>6}  {}\n", first,
                      "length", "worst sigma^2", "mean sigma^2",
                      fmt::format("worst {}", display_unit(u)),
-                     fmt::format("mean {}", display_unit(u)), "W_id", "ties", "codes");
+                     fmt::format("mean {}", display_unit(u)), "W_id", "margin us", "ties",
+                     "codes");
 }
 
 std::string md_row(const family& f, const std::string& first, const score_units& u) {
-  return fmt::format("| {}{} | {} | {} | {:.5g} | {:.5g} | {} | {} | {} |\n", first, f.length,
+  return fmt::format("| {}{} | {} | {} | {:.5g} | {:.5g} | {} | {} | {} | {} |\n", first, f.length,
                      readable(f.worst), readable(f.mean), display_variance(f.worst, u),
-                     display_variance(exact_real(f.mean), u), w_id_text(f), ties_text(f),
-                     join(code_bits(f), " "));
+                     display_variance(exact_real(f.mean), u), w_id_text(f),
+                     margin_text(f, u.tick_us), ties_text(f), join(code_bits(f), " "));
 }
 
 std::string md_header(const std::string& first, const score_units& u) {
   return fmt::format(
       "| {}length | worst sigma^2 (ticks^2) | mean sigma^2 (ticks^2) | worst ({}) | mean ({}) | "
-      "W_id (ticks) | ties | codes |\n|{}---|---|---|---|---|---|---|---|\n",
+      "W_id (ticks) | margin (us) | ties | codes |\n|{}---|---|---|---|---|---|---|---|---|\n",
       first, display_unit(u), display_unit(u), first.empty() ? "" : "---|");
 }
 
@@ -221,6 +257,18 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
                                      : std::string("none (no identification constraint)"));
   p.emplace_back("turret_period_us",
                  s.turret ? decimal_or_exact(s.turret->period_us) : std::string("none"));
+  if (s.turret_fast)
+    p.emplace_back("turret_fast_period_us",
+                   fmt::format("{} (a speed range: degrees at the range's narrow end and deg^2 at "
+                               "this end, the larger)",
+                               decimal_or_exact(s.turret_fast->period_us)));
+  p.emplace_back("timing", timing_model_text(s.timing, l.tick_us));
+  if (s.min_margin)
+    p.emplace_back("min_margin_us", decimal_or_exact(*s.min_margin * l.tick_us));
+  p.emplace_back("margin", s.identify_from
+                               ? "the largest --tolerance-us at which every code is still "
+                                 "identified from identify_from, us ('-' after it: not at it)"
+                               : "none (no identification constraint)");
   p.emplace_back("units", s.turret ? "sigma^2 in ticks^2, us^2 and deg^2 beside"
                                    : "sigma^2 in ticks^2, us^2 beside");
   p.emplace_back("ranking", "by (worst, mean, length)");
@@ -255,7 +303,17 @@ std::string search_command_line(const search_result& r) {
                      limits_range(l.gap_us), max_zero_run_text(l.max_zero_run));
   if (s.query.constant_weight) cmd += " --constant-weight";
   if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
-  cmd += range_flags(s.window, s.identify_from, s.turret);
+  cmd += range_flags(s.window, s.identify_from, s.turret_fast ? std::nullopt : s.turret);
+  if (s.turret_fast)  // a speed range, as periods from the fast end to the slow one
+    cmd += fmt::format(" --turret-period-us {}:{}", decimal_or_exact(s.turret_fast->period_us),
+                       decimal_or_exact(s.turret->period_us));
+  if (!s.timing.ideal())
+    cmd += fmt::format(" --tolerance-us {} --tolerance-rel {} --mark-excess-us {}",
+                       decimal_or_exact(s.timing.tolerance * l.tick_us),
+                       decimal_or_exact(s.timing.relative),
+                       decimal_or_exact(s.timing.mark_excess * l.tick_us));
+  if (s.min_margin)
+    cmd += fmt::format(" --min-margin-us {}", decimal_or_exact(*s.min_margin * l.tick_us));
   cmd += fmt::format(" --top {}", s.query.top);
   return cmd;
 }
@@ -272,7 +330,7 @@ std::string width_text(const rational& w, const rational& tick_us,
 
 std::string search_text(const search_result& r) {
   const search_settings& s = r.settings;
-  const score_units units = units_of(s.limits, s.turret);
+  const score_units units = units_of(s.limits, s.turret, s.turret_fast);
   std::string out = fmt::format(
       "search: families of {} code{}, lengths {}..{}{}{}\n", s.query.ncodes,
       s.query.ncodes == 1 ? "" : "s", r.lengths.from, r.lengths.to,
@@ -357,7 +415,7 @@ std::string search_text(const search_result& r) {
     out += r.front_explored_to > 0
                ? fmt::format("(incomplete: W_id explored down to {} ticks; the budget of the "
                              "threshold passes ({} pairs, {} nodes) ran out below)\n",
-                             r.front_explored_to, max_front_pairs, max_front_nodes)
+                             exact(r.front_explored_to), max_front_pairs, max_front_nodes)
                : "(incomplete: the search stopped early)\n";
   out += family_header_text("", units);
   for (const family& f : r.families.pareto) out += family_row_text(f, "", units);
@@ -377,7 +435,7 @@ json search_json(const search_result& r) {
                     .set("searched", l.searched));
   json ranked = json::make_array(), pareto = json::make_array();
   int rank = 0;
-  const score_units units = units_of(r.settings.limits, r.settings.turret);
+  const score_units units = units_of(r.settings.limits, r.settings.turret, r.settings.turret_fast);
   for (const family& f : r.families.ranked)
     ranked.push(family_json(f, ++rank, r.durations, r.settings.limits.tick_us, units));
   for (const family& f : r.families.pareto)
@@ -388,7 +446,7 @@ json search_json(const search_result& r) {
   out.set("ranked", std::move(ranked)).set("pareto", std::move(pareto));
   out.set("pareto_axes", json::make_array().push("worst").push("mean").push("w_id"));
   out.set("pareto_complete", r.front_complete);
-  if (!r.front_complete) out.set("pareto_w_id_explored_to", r.front_explored_to);
+  if (!r.front_complete) out.set("pareto_w_id_explored_to", exact(r.front_explored_to));
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", r.ranks_proven());
@@ -407,7 +465,7 @@ std::string search_csv(const search_result& r) {
   out +=
       "table,rank,length,ties,worst,worst_approx,mean,mean_approx,worst_sigma_us_approx,codes,"
       "masks,w_id_ticks,worst_us2_approx,mean_us2_approx,worst_deg2_approx,mean_deg2_approx\n";
-  const score_units units = units_of(r.settings.limits, r.settings.turret);
+  const score_units units = units_of(r.settings.limits, r.settings.turret, r.settings.turret_fast);
   auto scaled = [](const exact_real& v, const std::optional<rational>& unit2) {
     return unit2 ? fmt::format("{:.9g}", approx(v) * approx(*unit2)) : std::string();
   };
@@ -417,7 +475,7 @@ std::string search_csv(const search_result& r) {
                        rank, f.length, ties_text(f), exact(f.worst), approx(f.worst),
                        exact(f.mean), approx(f.mean), sigma_us(f.worst, r.settings.limits.tick_us),
                        join(code_bits(f), " "), join(code_masks(f), " "),
-                       f.identification_window ? std::to_string(*f.identification_window) : "",
+                       f.identification_window ? exact(*f.identification_window) : "",
                        scaled(f.worst, units.us2), scaled(mean, units.us2),
                        scaled(f.worst, units.deg2), scaled(mean, units.deg2));
   };
@@ -437,7 +495,7 @@ std::string search_markdown(const search_result& r) {
   for (const length_summary& l : r.per_length)
     counts.push_back(fmt::format("{}: {}", l.length, l.candidates));
   out += fmt::format("\nCandidates per length: {}.\n\n## Ranked families\n\n", join(counts, ", "));
-  const score_units units = units_of(r.settings.limits, r.settings.turret);
+  const score_units units = units_of(r.settings.limits, r.settings.turret, r.settings.turret_fast);
   out += md_header("rank | ", units);
   int rank = 0;
   for (const family& f : r.families.ranked)
@@ -448,7 +506,7 @@ std::string search_markdown(const search_result& r) {
                   tie_break_rule,
                   r.front_complete ? ""
                                    : fmt::format(" Incomplete: W_id explored down to {} ticks.",
-                                                 r.front_explored_to));
+                                                 exact(r.front_explored_to)));
   out += md_header("", units);
   for (const family& f : r.families.pareto) out += md_row(f, "", units);
   return out;

@@ -29,6 +29,16 @@ json units_json(const unit_system& units) {
   return out;
 }
 
+std::string timing_model_text(const timing_model& timing, const rational& tick_us) {
+  if (timing.ideal()) return "exact (no timing distortion)";
+  std::string out = fmt::format("+-{} us", to_decimal(timing.tolerance * tick_us));
+  if (timing.relative != 0)
+    out += fmt::format(" (or {} % of the duration, the larger)", to_decimal(100 * timing.relative));
+  if (timing.mark_excess != 0)
+    out += fmt::format(", mark excess {} us", to_decimal(timing.mark_excess * tick_us));
+  return out;
+}
+
 std::string units_text(const unit_system& units) {
   const symbol_timing& t = units.timing();
   std::string out = fmt::format("1 tick = {} us; t1 = {} ticks = {} us, t0 = {} ticks = {} us",

@@ -5,6 +5,7 @@
 
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
+#include "beams/timing_model.hpp"
 #include "beams/units.hpp"
 
 namespace beams::output {
@@ -15,6 +16,10 @@ namespace beams::output {
 json units_json(const unit_system& units);
 /// The same as one text line ("1 tick = 0.1 us; t1 = 308 ticks = 30.8 us, ...").
 std::string units_text(const unit_system& units);
+
+/// (A timing model as JSON: beams::timing_model_json of family_file.hpp, the one writer.)
+/// One phrase: "exact" or "+-3 us (or 25 % of the duration, the larger), mark excess 20 us".
+std::string timing_model_text(const timing_model& timing, const rational& tick_us);
 
 /// A duration or window given in ticks, with its value in us (and degrees when known):
 /// {"ticks": "336", "us": "168/5", "deg": "...", "deg_approx": ...}.

@@ -23,6 +23,11 @@ struct check_request {
   bool constant_weight = false;
   int min_distance = 0;
   int top = 20;  ///< ranks searched; a family below them is reported as "beyond"
+  /// Every code identified from this width on (ticks), under `timing`; none: not required.
+  std::optional<rational> identify_from;
+  timing_model timing;  ///< the receiver's timing model (timing_model.hpp)
+  /// The lengths ranked among (those the family was designed over); default: its own length.
+  std::optional<length_range> lengths;
 };
 
 struct beacon_check {
@@ -48,6 +53,14 @@ struct family_check {
   bool constant_weight = false;
   exact_real worst;  ///< max over beacons
   rational mean;     ///< average over beacons
+  /// W_id(i | F) of each beacon and the family's, under the request's timing; nullopt: some
+  /// phase never identifies it.
+  std::vector<std::optional<rational>> w_id;
+  std::optional<rational> family_w_id;
+  /// With identify_from: whether every code is identified from it, and the timing margin
+  /// there (nullopt when not identified even at tolerance 0).
+  bool identified = true;
+  std::optional<timing_margin> margin;
   /// The exhaustive search with the same constraints: ncodes = the family's size, its one
   /// length, the limits, the window, and the request's constant weight and distance.
   bool ranked = false;

@@ -10,6 +10,7 @@
 
 #include "beams/code.hpp"
 #include "beams/exact_real.hpp"
+#include "beams/identification.hpp"
 #include "beams/rational.hpp"
 #include "beams/run_control.hpp"
 #include "beams/search/scoring.hpp"
@@ -68,7 +69,10 @@ struct family {
   bool ties_exact = true;
   /// W_id of the family in ticks (identified.hpp), set by the search for every family it
   /// shows; nullopt when some code is never identified against another.
-  std::optional<ticks> identification_window;
+  std::optional<rational> identification_window;
+  /// Its timing margin from the search's identify_from (identification.hpp), when the search
+  /// requires identification; nullopt otherwise or when not computed.
+  std::optional<timing_margin> margin;
 };
 
 struct family_ranking {

@@ -21,14 +21,17 @@ namespace beams::search {
 /// W_id(i | F) = max over j of W_id(i | {i, j}) (and W_id(i | {i}) alone), that is a
 /// condition on single codes (admits) and on pairs (compatible), so a family meets it
 /// exactly when it is a clique of the compatibility graph of admitted codes.
-/// Identification windows are whole ticks (sums of whole-tick runs), so only floor(from)
-/// matters. Timing tolerance 0: the receiver rounds durations to symbols.
+/// Under the receiver's timing model (timing_model.hpp; ideal by default) every W_id is a
+/// multiple of 1/scale ticks (scaled_timing), so only floor(from * scale) matters.
 class identification_constraint {
  public:
   /// REQUIRES: from >= 0 (input_error naming identify_from otherwise).
-  identification_constraint(const rational& from, symbol_ticks durations);
+  identification_constraint(const rational& from, symbol_ticks durations,
+                            const timing_model& timing = {});
 
   const rational& from() const { return from_; }
+  /// The spacing of the W_id values under the timing model: 1/scale ticks (1 when ideal).
+  rational resolution() const;
 
   /// W_id(i | {i}) <= from: every window of width `from` of the code alone shows a gap.
   bool admits(std::uint64_t bits, int length) const;
@@ -47,7 +50,8 @@ class identification_constraint {
   burst_profile profile_of(const scored_code& c) const;
 
   rational from_;
-  ticks limit_;  ///< floor(from), capped at max_period_ticks (no W_id is wider)
+  scaled_timing timing_;
+  ticks limit_;  ///< floor(from * scale), capped at max_period_ticks * scale (no W_id is wider)
   symbol_ticks durations_;
   /// Prepared profiles by (length, bits).
   struct code_key_hash {
@@ -56,9 +60,17 @@ class identification_constraint {
   std::unordered_map<std::pair<int, std::uint64_t>, burst_profile, code_key_hash> prepared_;
 };
 
-/// The family's W_id in ticks (max over its codes of W_id(i | F)), exactly; nullopt when
-/// some code is never identified against another (equal burst/gap sequences forever).
-std::optional<ticks> family_identification_window(const family& f, symbol_ticks durations);
+/// The family's W_id in ticks (max over its codes of W_id(i | F)) under `timing`, exactly;
+/// nullopt when some code is never identified against another (confusable burst/gap
+/// sequences forever).
+std::optional<rational> family_identification_window(const family& f, symbol_ticks durations,
+                                                     const timing_model& timing = {});
+
+/// The family's timing margin from `from` (identification.hpp's family_margin) with the
+/// relative tolerance and mark excess of `timing`; nullopt when not identified from `from`.
+std::optional<timing_margin> family_timing_margin(const family& f, symbol_ticks durations,
+                                                  const rational& from,
+                                                  const timing_model& timing = {});
 
 /// Pairwise identification windows the (worst, mean, W_id) front may evaluate beyond the
 /// search itself, summed over its threshold passes (n^2 / 2 per pool and pass).
@@ -73,11 +85,13 @@ inline constexpr std::uint64_t max_front_nodes = 5'000'000;
 /// T = M - 1, until no family is left. The front of each pass is constant for every T
 /// between two passes, so the union of the passes, filtered, is the exact front.
 /// `first` is the ranking of the first pass (T = from), already computed by the caller.
-/// Sets `complete` false (and `explored_to`, the least W_id threshold fully explored) when
-/// the pair or node budget, or control, stops it.
+/// W_id values are multiples of the timing model's resolution, so the next pass takes T = M
+/// minus one resolution. Sets `complete` false (and `explored_to`, the least W_id threshold
+/// fully explored) when the pair or node budget, or control, stops it.
 std::vector<family> identification_front(std::span<const scored_pool> pools,
                                          const family_query& query, symbol_ticks durations,
-                                         const family_ranking& first, const run_control& control,
-                                         bool& complete, ticks& explored_to);
+                                         const timing_model& timing, const family_ranking& first,
+                                         const run_control& control, bool& complete,
+                                         rational& explored_to);
 
 }  // namespace beams::search

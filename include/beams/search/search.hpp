@@ -35,7 +35,13 @@ struct operating_range {
   /// check_operating_range). verify: none means the report family's own W_id.
   std::optional<rational> identify_from;
   bool identify = true;  ///< false (--no-identify): no identification requirement at all
-  std::optional<turret_speed> turret;  ///< for degrees in and out, when known
+  std::optional<turret_speed> turret;  ///< for degrees in and out, when known (the slow end)
+  /// The fast end of a speed range (docs/design.md): degrees at the narrow end of the range
+  /// are converted at it, and deg^2 scores are given at both speeds. nullopt: one speed.
+  std::optional<turret_speed> turret_fast;
+  /// The receiver's timing model; nullopt: not given (ideal, or a family file's own).
+  std::optional<timing_model> timing;
+  std::optional<rational> min_margin;  ///< ticks (search_settings::min_margin)
 };
 
 struct search_settings {
@@ -53,8 +59,19 @@ struct search_settings {
   /// the range's start, so that sigma^2_id = sigma^2 on the whole range and the scores
   /// are those of the measurements the robot keeps. None: no identification constraint.
   std::optional<rational> identify_from;
-  /// The turret speed, when known: outputs then give the scores in degrees^2 too.
+  /// The turret speed, when known: outputs then give the scores in degrees^2 too (the slow
+  /// end of a speed range).
   std::optional<turret_speed> turret;
+  /// The fast end of a speed range, when one was given: deg^2 scores at it too.
+  std::optional<turret_speed> turret_fast;
+  /// The receiver's timing model (timing_model.hpp): identification is required under it.
+  timing_model timing;
+  /// A timing margin required of every family (ticks): identification is required under
+  /// the model with its tolerance raised to at least this, so every family found has a
+  /// margin of at least it (attained).
+  std::optional<rational> min_margin;
+  /// The model identification is required under: `timing` with min_margin applied.
+  timing_model required_timing() const;
 };
 
 struct length_summary {
@@ -76,7 +93,7 @@ struct search_result {
   /// to `front_explored_to` ticks only (the pairwise budget ran out below it).
   family_ranking families;
   bool front_complete = true;
-  ticks front_explored_to = 0;
+  rational front_explored_to = 0;
   bool partial = false;  ///< stopped early: the families are the best among what was scored
   bool scored_all = true;  ///< every candidate was scored (the stop came later, if at all)
   /// Whether the ranks shown are proven optimal: the search finished, or it was stopped
