@@ -5,6 +5,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <set>
 #include <stdexcept>
 
 namespace beams {
@@ -92,9 +94,57 @@ const json::object& json::members() const {
 
 namespace {
 
+/// The length of the well-formed UTF-8 sequence at the start of `s` (RFC 3629: no overlong
+/// forms, no surrogates U+D800..U+DFFF, nothing above U+10FFFF), or 0 when it is not one.
+std::size_t utf8_sequence(std::string_view s) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char lead = byte(0);
+  if (lead < 0x80) return 1;
+  std::size_t length;
+  unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // overlong below U+0800
+    if (lead == 0xED) high = 0x9F;  // U+D800..U+DFFF: surrogates (CESU-8)
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;   // overlong below U+10000
+    if (lead == 0xF4) high = 0x8F;  // above U+10FFFF
+  } else {
+    return 0;
+  }
+  if (s.size() < length || byte(1) < low || byte(1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k)
+    if (byte(k) < 0x80 || byte(k) > 0xBF) return 0;
+  return length;
+}
+
+void append_utf8(std::string& out, std::uint32_t code) {
+  if (code < 0x80) {
+    out += static_cast<char>(code);
+  } else if (code < 0x800) {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else if (code < 0x10000) {
+    out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (code >> 18));
+    out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+}
+
+/// A JSON string; bytes that are not well-formed UTF-8 (a command line can hold any bytes)
+/// become U+FFFD, so the output is always valid UTF-8 and valid JSON.
 void write_string(std::string& out, const std::string& s) {
   out += '"';
-  for (unsigned char c : s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
     switch (c) {
       case '"':
         out += "\\\"";
@@ -112,11 +162,23 @@ void write_string(std::string& out, const std::string& s) {
         out += "\\r";
         break;
       default:
-        if (c < 0x20)
+        if (c < 0x20) {
           out += fmt::format("\\u{:04x}", c);
-        else
+        } else if (c >= 0x80) {
+          const std::size_t length = utf8_sequence(std::string_view(s).substr(i));
+          if (length == 0) {
+            out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER
+            ++i;
+          } else {
+            out.append(s, i, length);
+            i += length;
+          }
+          continue;
+        } else {
           out += static_cast<char>(c);
+        }
     }
+    ++i;
   }
   out += '"';
 }
@@ -193,7 +255,7 @@ class parser {
   }
 
  private:
-  [[noreturn]] void fail(const char* why) {
+  [[noreturn]] void fail(std::string_view why) {
     throw std::runtime_error(fmt::format("json: {} at offset {}", why, pos_));
   }
   void skip_space() {
@@ -232,12 +294,20 @@ class parser {
     const nesting level(*this);
     ++pos_;
     json result = json::make_object();
+    std::set<std::string> keys;
     skip_space();
     if (consume("}")) return result;
     while (true) {
       skip_space();
       if (pos_ >= text_.size() || text_[pos_] != '"') fail("expected a key");
+      const std::size_t key_start = pos_;
       std::string key = parse_string();
+      if (!keys.insert(key).second) {
+        pos_ = key_start;
+        std::string printable;
+        write_string(printable, key);
+        fail(fmt::format("duplicate key {}", printable));
+      }
       skip_space();
       if (!consume(":")) fail("expected ':'");
       result.set(std::move(key), parse_value());
@@ -263,8 +333,16 @@ class parser {
     ++pos_;
     std::string out;
     while (pos_ < text_.size() && text_[pos_] != '"') {
-      char c = text_[pos_++];
+      const char c = text_[pos_];
       if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        const std::size_t length = utf8_sequence(text_.substr(pos_));
+        if (length == 0) fail("invalid UTF-8 in string");
+        out.append(text_.substr(pos_, length));
+        pos_ += length;
+        continue;
+      }
+      ++pos_;
       if (c != '\\') {
         out += c;
         continue;
@@ -297,21 +375,16 @@ class parser {
           out += '\t';
           break;
         case 'u': {
-          if (pos_ + 4 > text_.size()) fail("short \\u escape");
-          for (std::size_t k = pos_; k < pos_ + 4; ++k)
-            if (!std::isxdigit(static_cast<unsigned char>(text_[k]))) fail("bad \\u escape");
-          unsigned code = std::stoul(std::string(text_.substr(pos_, 4)), nullptr, 16);
-          pos_ += 4;
-          if (code < 0x80) {
-            out += static_cast<char>(code);
-          } else if (code < 0x800) {
-            out += static_cast<char>(0xC0 | (code >> 6));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-          } else {
-            out += static_cast<char>(0xE0 | (code >> 12));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
+          std::uint32_t code = hex4();
+          if (code >= 0xDC00 && code <= 0xDFFF) fail("lone low surrogate in \\u escape");
+          if (code >= 0xD800 && code <= 0xDBFF) {
+            // A high surrogate must be followed by a low one: together one code point.
+            if (!consume("\\u")) fail("lone high surrogate in \\u escape");
+            const std::uint32_t low = hex4();
+            if (low < 0xDC00 || low > 0xDFFF) fail("lone high surrogate in \\u escape");
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
           }
+          append_utf8(out, code);
           break;
         }
         default:
@@ -321,6 +394,18 @@ class parser {
     if (pos_ >= text_.size()) fail("unterminated string");
     ++pos_;
     return out;
+  }
+  /// The four hex digits of a \\u escape at pos_.
+  std::uint32_t hex4() {
+    if (pos_ + 4 > text_.size()) fail("short \\u escape");
+    std::uint32_t code = 0;
+    for (std::size_t k = pos_; k < pos_ + 4; ++k) {
+      const char h = text_[k];
+      if (!std::isxdigit(static_cast<unsigned char>(h))) fail("bad \\u escape");
+      code = code * 16 + static_cast<std::uint32_t>(h <= '9' ? h - '0' : (h | 0x20) - 'a' + 10);
+    }
+    pos_ += 4;
+    return code;
   }
   json parse_number() {
     std::size_t start = pos_;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace {
 using beams::json;
@@ -155,5 +156,102 @@ TEST_SUITE("json") {
     objects += "{}" + std::string(n - 1, '}');
     CHECK(json::parse(objects).dump(-1) == objects);
     CHECK_THROWS_AS(json::parse("[" + objects + "]"), std::runtime_error);
+  }
+
+  TEST_CASE("a key that appears twice in one object is refused, naming the key") {
+    const auto error = [](std::string_view text) {
+      try {
+        json::parse(text);
+      } catch (const std::runtime_error& e) {
+        return std::string(e.what());
+      }
+      return std::string("(accepted)");
+    };
+    CHECK(error(R"({"limits": null, "limits": {}})") == "json: duplicate key \"limits\" at offset 17");
+    CHECK(error(R"({"a": {"b": 1, "c": 2, "b": 3}})").find("duplicate key \"b\"") !=
+          std::string::npos);
+    // The same key in different objects is fine, and escapes are compared decoded.
+    CHECK(json::parse(R"({"a": {"x": 1}, "b": {"x": 2}})").at("b").at("x").number_text() == "2");
+    CHECK(error(R"({"\u0061": 1, "a": 2})").find("duplicate key \"a\"") != std::string::npos);
+    // Many distinct keys stay fast (no quadratic scan).
+    std::string many = "{";
+    for (int k = 0; k < 20000; ++k) many += (k ? ",\"k" : "\"k") + std::to_string(k) + "\":0";
+    CHECK(json::parse(many + "}").size() == 20000);
+    CHECK(error(many + ",\"k7\":1}").find("duplicate key \"k7\"") != std::string::npos);
+  }
+
+  TEST_CASE("strings must be well-formed UTF-8; \\u surrogates must pair") {
+    const auto refused = [](std::string_view text) {
+      try {
+        json::parse(text);
+      } catch (const std::runtime_error&) {
+        return true;
+      }
+      return false;
+    };
+    // Well-formed: 2-, 3- and 4-byte sequences at the edges of their ranges.
+    for (const char* ok : {"\"\xc2\x80\"", "\"\xdf\xbf\"", "\"\xe0\xa0\x80\"", "\"\xed\x9f\xbf\"",
+                           "\"\xee\x80\x80\"", "\"\xef\xbf\xbf\"", "\"\xf0\x90\x80\x80\"",
+                           "\"\xf4\x8f\xbf\xbf\""}) {
+      CAPTURE(ok);
+      CHECK_FALSE(refused(ok));
+    }
+    // Ill-formed (RFC 3629, table 3-7 of Unicode): stray continuation, overlong forms,
+    // encoded surrogates (CESU-8), beyond U+10FFFF, truncated sequences, invalid bytes.
+    for (const char* bad : {"\"\x80\"", "\"\xc0\xaf\"", "\"\xc1\xbf\"", "\"\xe0\x9f\xbf\"",
+                            "\"\xed\xa0\x80\"", "\"\xed\xbf\xbf\"", "\"\xf0\x8f\xbf\xbf\"",
+                            "\"\xf4\x90\x80\x80\"", "\"\xf5\x80\x80\x80\"", "\"\xc3\"", "\"\xe2\x82\"",
+                            "\"\xff\"", "\"\xfe\"", "\"a\xc3(\""}) {
+      CAPTURE(bad);
+      CHECK(refused(bad));
+    }
+    // \u escapes: a pair is one code point (4 UTF-8 bytes, not CESU-8); a lone half is refused.
+    CHECK(json::parse(R"("\ud83d\ude00")").as_string() == "\xf0\x9f\x98\x80");
+    CHECK(json::parse(R"("\uD800\uDC00")").as_string() == "\xf0\x90\x80\x80");
+    CHECK(json::parse(R"("\udbff\udfff")").as_string() == "\xf4\x8f\xbf\xbf");
+    for (const char* bad : {R"("\ud800")", R"("\udc00")", R"("\ud800x")", R"("\ud800\u0041")",
+                            R"("\ud800\ud800")", R"("\udfff\ud800")", R"("\ud800\u")"}) {
+      CAPTURE(bad);
+      CHECK(refused(bad));
+    }
+  }
+
+  TEST_CASE("written JSON is always well-formed UTF-8: invalid bytes become U+FFFD") {
+    // Independent check: a decoder of its own, code point by code point.
+    const auto well_formed = [](const std::string& s) {
+      for (std::size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+        if (n == 0 || i + n > s.size()) return false;
+        unsigned long cp = n == 1 ? c : c & (0x7F >> n);
+        for (std::size_t k = 1; k < n; ++k) {
+          const unsigned char d = static_cast<unsigned char>(s[i + k]);
+          if ((d & 0xC0) != 0x80) return false;
+          cp = (cp << 6) | (d & 0x3F);
+        }
+        const unsigned long least[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (cp < least[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+        i += n;
+      }
+      return true;
+    };
+    const std::string bytes = "ok \xc3\xa9 bad \xff \xed\xa0\x80 \xc3 end \xf0\x9f\x98\x80";
+    const std::string written = json::make_object().set("s", bytes).dump(-1);
+    CHECK(well_formed(written));
+    CHECK(written == "{\"s\":\"ok \xc3\xa9 bad \xef\xbf\xbd \xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd "
+                     "\xef\xbf\xbd end \xf0\x9f\x98\x80\"}");
+    CHECK(json::parse(written).at("s").as_string().find("\xef\xbf\xbd") != std::string::npos);
+    // Every single byte, and every pair of bytes, written alone: always well-formed output.
+    for (int a = 0; a < 256; ++a)
+      for (int b = 0; b < 256; b += 15) {
+        const std::string s{static_cast<char>(a), static_cast<char>(b)};
+        const std::string out = json(s).dump();
+        if (!well_formed(out)) {
+          CAPTURE(a);
+          CAPTURE(b);
+          CHECK(well_formed(out));
+        }
+        CHECK_NOTHROW(json::parse(out));
+      }
   }
 }  // TEST_SUITE

@@ -66,13 +66,19 @@ class json {
   const array& items() const;
   const object& members() const;
 
-  /// Pretty-printed with two-space indentation (indent < 0: one line).
+  /// Pretty-printed with two-space indentation (indent < 0: one line). Always well-formed
+  /// UTF-8: bytes of a string that are not (a command line can hold any bytes) are written as
+  /// U+FFFD; code points above U+FFFF are written as their 4-byte UTF-8 form, never as
+  /// surrogates (CESU-8).
   std::string dump(int indent = 2) const;
   /// Deepest nesting of arrays and objects json::parse accepts (the parser recurses, so a
   /// deeper document would exhaust the stack; no document this tool writes comes close).
   static constexpr int max_parse_depth = 256;
-  /// Strict RFC 8259 parser. Throws std::runtime_error naming the offset on bad text, and
-  /// on nesting deeper than max_parse_depth.
+  /// Strict RFC 8259 parser. Throws std::runtime_error naming the offset on bad text, on
+  /// nesting deeper than max_parse_depth, on a key that appears twice in one object (naming
+  /// the key), on strings that are not well-formed UTF-8 (RFC 3629: overlong forms and encoded
+  /// surrogates refused) and on \u escapes that leave a surrogate unpaired; a \u pair
+  /// becomes the one code point it encodes.
   static json parse(std::string_view text);
 
  private:
