@@ -63,6 +63,7 @@ add_library(beams
   src/table.cpp
   src/turret.cpp
   src/family_file.cpp
+  src/text_file.cpp
   src/units.cpp
 )
 add_library(beams::beams ALIAS beams)

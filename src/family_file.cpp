@@ -7,9 +7,11 @@
 #include <cctype>
 #include <cstdint>
 #include <set>
+#include <tuple>
 
 #include "beams/error.hpp"
 #include "beams/identification.hpp"
+#include "beams/text_file.hpp"
 
 namespace beams {
 
@@ -39,16 +41,36 @@ class reader {
     if (!object.contains(key)) fail(fmt::format("{}.{}", where, key), "missing");
     return object.at(key);
   }
-  const json* optional_member(const json& object, std::string_view key) const {
-    if (!object.is_object() || !object.contains(key) || object.at(key).is_null()) return nullptr;
+  /// The member `key` of `object` (which `where` names), or nullptr when absent or null.
+  const json* optional_member(const json& object, std::string_view key,
+                              std::string_view where) const {
+    if (!object.is_object()) fail(where, fmt::format("expected an object, got {}", kind(object)));
+    if (!object.contains(key) || object.at(key).is_null()) return nullptr;
     return &object.at(key);
   }
+  /// An optional member that must be an object when present: nullptr when absent or null.
+  const json* optional_object(const json& object, std::string_view key,
+                              std::string_view where) const {
+    const json* value = optional_member(object, key, where);
+    if (value && !value->is_object())
+      fail(key, fmt::format("expected an object or null, got {}", kind(*value)));
+    return value;
+  }
+  /// What a JSON value is, for messages ("a string", "an array", ...).
+  static std::string kind(const json& value) {
+    if (value.is_object()) return "an object";
+    if (value.is_array()) return "an array";
+    if (value.is_string()) return "a string";
+    if (value.is_number()) return fmt::format("the number {}", value.number_text());
+    if (value.is_bool()) return value.as_bool() ? "true" : "false";
+    return "null";
+  }
   std::string string(const json& value, std::string_view where) const {
-    if (!value.is_string()) fail(where, "expected a string");
+    if (!value.is_string()) fail(where, fmt::format("expected a string, got {}", kind(value)));
     return value.as_string();
   }
   long long integer(const json& value, std::string_view where) const {
-    if (!value.is_number()) fail(where, "expected an integer");
+    if (!value.is_number()) fail(where, fmt::format("expected an integer, got {}", kind(value)));
     const std::string& text = value.number_text();
     if (text.find_first_not_of("-0123456789") != std::string::npos || text.size() > 18)
       fail(where, fmt::format("expected an integer, got {}", text));
@@ -214,14 +236,14 @@ family_file parse_family(const json& doc, std::string_view source) {
   if (f.version < 1 || f.version > family_file_version)
     r.fail("version", fmt::format("{} is not supported (this tool reads 1..{})", f.version,
                                   family_file_version));
-  if (const json* p = r.optional_member(doc, "provenance")) {
-    if (const json* v = r.optional_member(*p, "tool"))
+  if (const json* p = r.optional_object(doc, "provenance", "file")) {
+    if (const json* v = r.optional_member(*p, "tool", "provenance"))
       f.provenance.tool = r.string(*v, "provenance.tool");
-    if (const json* v = r.optional_member(*p, "tool_version"))
+    if (const json* v = r.optional_member(*p, "tool_version", "provenance"))
       f.provenance.tool_version = r.string(*v, "provenance.tool_version");
-    if (const json* v = r.optional_member(*p, "command_line"))
+    if (const json* v = r.optional_member(*p, "command_line", "provenance"))
       f.provenance.command_line = r.string(*v, "provenance.command_line");
-    if (const json* v = r.optional_member(*p, "source"))
+    if (const json* v = r.optional_member(*p, "source", "provenance"))
       f.provenance.source = r.string(*v, "provenance.source");
   }
   const json& timing = r.member(doc, "timing", "file");
@@ -235,40 +257,75 @@ family_file parse_family(const json& doc, std::string_view source) {
     r.fail("timing", e.what());
   }
   for (const char* key : {"t1_us", "t0_us"})
-    if (const json* v = r.optional_member(timing, key)) {
+    if (const json* v = r.optional_member(timing, key, "timing")) {
       const rational us = r.exact_rational(*v, fmt::format("timing.{}", key));
       if (us != (key[1] == '1' ? f.timing.t1_us() : f.timing.t0_us()))
         r.fail(fmt::format("timing.{}", key), "contradicts the ticks times tick_us");
     }
-  if (const json* l = r.optional_member(doc, "limits")) {
+  if (const json* l = r.optional_object(doc, "limits", "file")) {
     family_limits limits;
     auto opt = [&](const char* key) -> std::optional<rational> {
-      if (const json* v = r.optional_member(*l, key))
-        return r.exact_rational(*v, fmt::format("limits.{}", key));
+      if (const json* v = r.optional_member(*l, key, "limits")) {
+        const std::string where = fmt::format("limits.{}", key);
+        const rational us = r.exact_rational(*v, where);
+        if (us < 0)
+          r.fail(where, fmt::format("{} us is negative: durations are >= 0", to_string(us)));
+        return us;
+      }
       return std::nullopt;
     };
     limits.burst_min_us = opt("burst_min_us");
     limits.burst_max_us = opt("burst_max_us");
     limits.gap_min_us = opt("gap_min_us");
     limits.gap_max_us = opt("gap_max_us");
-    if (const json* v = r.optional_member(*l, "max_zero_run")) {
+    // The ranges must not be inverted, and must leave room for one symbol: a burst lasts at
+    // least a 1 symbol and a gap at least a 0 symbol.
+    for (const auto& [name, min, max, symbol, symbol_name] :
+         {std::tuple{"burst", limits.burst_min_us, limits.burst_max_us, f.timing.t1_us(), "1"},
+          std::tuple{"gap", limits.gap_min_us, limits.gap_max_us, f.timing.t0_us(), "0"}}) {
+      if (min && max && *min > *max)
+        r.fail(fmt::format("limits.{}_min_us", name),
+               fmt::format("{} us is above limits.{}_max_us {} us", to_string(*min), name,
+                           to_string(*max)));
+      if (max && *max < symbol)
+        r.fail(fmt::format("limits.{}_max_us", name),
+               fmt::format("{} us is below one {} symbol ({} us): no code can meet it",
+                           to_string(*max), symbol_name, to_string(symbol)));
+    }
+    if (const json* v = r.optional_member(*l, "max_zero_run", "limits")) {
       const long long z = r.integer(*v, "limits.max_zero_run");
       if (z < 1 || z > 1000) r.fail("limits.max_zero_run", "expected 1..1000 or null");
       limits.max_zero_run = static_cast<int>(z);
     }
     f.limits = limits;
   }
-  if (const json* w = r.optional_member(doc, "window")) {
+  if (const json* w = r.optional_object(doc, "window", "file")) {
     f.window_from = r.exact_rational(r.member(*w, "from_ticks", "window"), "window.from_ticks");
     f.window_to = r.exact_rational(r.member(*w, "to_ticks", "window"), "window.to_ticks");
+    if (*f.window_from <= 0)
+      r.fail("window.from_ticks", fmt::format("{} is not > 0: a window has a positive width",
+                                              to_string(*f.window_from)));
     if (*f.window_from > *f.window_to) r.fail("window", "from_ticks is above to_ticks");
   }
-  if (const json* s = r.optional_member(doc, "scores")) {
-    if (const json* v = r.optional_member(*s, "worst")) f.worst = r.exact_value(*v, "scores.worst");
-    if (const json* v = r.optional_member(*s, "mean")) f.mean = r.exact_rational(*v, "scores.mean");
+  // Scores are variances and windows widths: never negative.
+  const auto non_negative = [&](const json& value, const std::string& where) {
+    const rational v = r.exact_rational(value, where);
+    if (v < 0) r.fail(where, fmt::format("{} is negative", to_string(v)));
+    return v;
+  };
+  const auto non_negative_real = [&](const json& value, const std::string& where) {
+    const exact_real v = r.exact_value(value, where);
+    if (v.sign() < 0) r.fail(where, fmt::format("{} is negative", v.to_string()));
+    return v;
+  };
+  if (const json* s = r.optional_object(doc, "scores", "file")) {
+    if (const json* v = r.optional_member(*s, "worst", "scores"))
+      f.worst = non_negative_real(*v, "scores.worst");
+    if (const json* v = r.optional_member(*s, "mean", "scores"))
+      f.mean = non_negative(*v, "scores.mean");
   }
-  if (const json* v = r.optional_member(doc, "w_id_ticks"))
-    f.w_id = r.exact_rational(*v, "w_id_ticks");
+  if (const json* v = r.optional_member(doc, "w_id_ticks", "file"))
+    f.w_id = non_negative(*v, "w_id_ticks");
 
   const json& beacons = r.member(doc, "beacons", "file");
   if (!beacons.is_array() || beacons.size() == 0) r.fail("beacons", "expected a non-empty array");
@@ -287,23 +344,23 @@ family_file parse_family(const json& doc, std::string_view source) {
     } catch (const input_error& e) {
       r.fail(where + ".bits", e.what());
     }
-    if (const json* v = r.optional_member(item, "length"))
+    if (const json* v = r.optional_member(item, "length", where))
       if (r.integer(*v, where + ".length") != static_cast<long long>(b.bits.size()))
         r.fail(where + ".length", "contradicts the bits");
-    if (const json* v = r.optional_member(item, "mask"))
+    if (const json* v = r.optional_member(item, "mask", where))
       if (b.bits.size() <= 64 &&
           r.string(*v, where + ".mask") != fmt::format("0x{:X}", mask_of(b.bits)))
         r.fail(where + ".mask", "contradicts the bits");
-    if (const json* v = r.optional_member(item, "period_ticks"))
+    if (const json* v = r.optional_member(item, "period_ticks", where))
       if (r.integer(*v, where + ".period_ticks") !=
           code::from_bits(b.bits, f.timing.t1, f.timing.t0).period())
         r.fail(where + ".period_ticks", "contradicts the bits and the timing");
-    if (const json* v = r.optional_member(item, "worst"))
-      b.worst = r.exact_value(*v, where + ".worst");
-    if (const json* v = r.optional_member(item, "mean"))
-      b.mean = r.exact_rational(*v, where + ".mean");
-    if (const json* v = r.optional_member(item, "w_id_ticks"))
-      b.w_id = r.exact_rational(*v, where + ".w_id_ticks");
+    if (const json* v = r.optional_member(item, "worst", where))
+      b.worst = non_negative_real(*v, where + ".worst");
+    if (const json* v = r.optional_member(item, "mean", where))
+      b.mean = non_negative(*v, where + ".mean");
+    if (const json* v = r.optional_member(item, "w_id_ticks", where))
+      b.w_id = non_negative(*v, where + ".w_id_ticks");
     f.beacons.push_back(std::move(b));
   }
   return f;
@@ -319,6 +376,10 @@ family_file parse_family_text(std::string_view text, std::string_view source) {
     throw input_error(fmt::format("invalid family file '{}': not JSON: {}", source, e.what()));
   }
   return parse_family(doc, source);
+}
+
+family_file read_family_file(const std::string& path, std::string_view what) {
+  return parse_family_text(read_text_file(path, family_file_max_bytes, what), path);
 }
 
 // ---- the C header ---------------------------------------------------------------------------

@@ -16,6 +16,7 @@
 
 #include "beams/curve.hpp"
 #include "beams/error.hpp"
+#include "beams/text_file.hpp"
 #include "cli_runner.hpp"
 #include "input_errors.hpp"
 #include "output/family_output.hpp"
@@ -156,6 +157,124 @@ TEST_SUITE("family_file") {
     CHECK(minimal.beacons.at(0).id == 7);
     CHECK(!minimal.beacons.at(0).worst);
     CHECK(minimal.codes().at(0).period() == 4 * 308);
+  }
+
+  TEST_CASE("a member of the wrong type is refused, naming the member and the file") {
+    const std::string head = R"({"format": "beams-family", "version": 1, "timing": {"tick_us": "1/10",
+        "t1_ticks": 308, "t0_ticks": 308}, "beacons": [{"id": 1, "bits": "1110"}])";
+    const auto with = [&](const std::string& member) {
+      return error_of([&] { parse_family_text(head + ", " + member + "}", "typed.json"); });
+    };
+    CHECK(with(R"("limits": "x")") ==
+          "invalid family file 'typed.json': limits: expected an object or null, got a string");
+    CHECK(with(R"("limits": [])") ==
+          "invalid family file 'typed.json': limits: expected an object or null, got an array");
+    CHECK(with(R"("limits": 5)") ==
+          "invalid family file 'typed.json': limits: expected an object or null, got the number 5");
+    CHECK(with(R"("provenance": true)") ==
+          "invalid family file 'typed.json': provenance: expected an object or null, got true");
+    CHECK(with(R"("scores": "best")").find("scores: expected an object") != std::string::npos);
+    CHECK(with(R"("window": 3)").find("window: expected an object") != std::string::npos);
+    CHECK(with(R"("provenance": {"tool": 7})") ==
+          "invalid family file 'typed.json': provenance.tool: expected a string, got the number 7");
+    CHECK(with(R"("limits": {"max_zero_run": "two"})") ==
+          "invalid family file 'typed.json': limits.max_zero_run: expected an integer, got a "
+          "string");
+    CHECK(with(R"("limits": {"burst_min_us": true})").find("limits.burst_min_us") !=
+          std::string::npos);
+    CHECK(with(R"("w_id_ticks": [1])").find("w_id_ticks") != std::string::npos);
+    // null stays "absent", as the writer writes it.
+    CHECK(with(R"("limits": null, "window": null, "scores": null)") == "(nothing thrown)");
+    const std::string bad_beacon = error_of([] {
+      parse_family_text(R"({"format": "beams-family", "version": 1, "timing": {"tick_us": "1",
+          "t1_ticks": 1, "t0_ticks": 1}, "beacons": ["1110"]})",
+                        "b.json");
+    });
+    CHECK(bad_beacon.find("beacons[0]: expected an object") != std::string::npos);
+    CHECK(bad_beacon.find("b.json") != std::string::npos);
+  }
+
+  TEST_CASE("duplicate keys and invalid UTF-8 are refused, naming the file") {
+    const std::string dup = error_of([] {
+      parse_family_text(R"({"format": "beams-family", "format": "beams-family"})", "dup.json");
+    });
+    CHECK(dup == "invalid family file 'dup.json': not JSON: json: duplicate key \"format\" at "
+                 "offset 27");
+    CHECK(error_of([] {
+            parse_family_text("{\"format\": \"beams-family\xff\"}", "utf.json");
+          }).find("invalid UTF-8") != std::string::npos);
+    CHECK(error_of([] {
+            parse_family_text(R"({"format": "\ud800"})", "surrogate.json");
+          }).find("lone high surrogate") != std::string::npos);
+  }
+
+  TEST_CASE("inverted, negative or impossible limits, windows and scores are refused") {
+    // t1 = 3 ticks of 1/10 us = 3/10 us, t0 = 5 ticks = 1/2 us.
+    const std::string head = R"({"format": "beams-family", "version": 1, "timing": {"tick_us": "1/10",
+        "t1_ticks": 3, "t0_ticks": 5}, "beacons": [{"id": 1, "bits": "1110"}])";
+    const auto with = [&](const std::string& member) {
+      return error_of([&] { parse_family_text(head + ", " + member + "}", "lim.json"); });
+    };
+    CHECK(with(R"("limits": {"burst_min_us": "500", "burst_max_us": "22"})") ==
+          "invalid family file 'lim.json': limits.burst_min_us: 500 us is above "
+          "limits.burst_max_us 22 us");
+    CHECK(with(R"("limits": {"gap_min_us": "9/2", "gap_max_us": "4"})") ==
+          "invalid family file 'lim.json': limits.gap_min_us: 9/2 us is above limits.gap_max_us "
+          "4 us");
+    CHECK(with(R"("limits": {"burst_min_us": "-1"})") ==
+          "invalid family file 'lim.json': limits.burst_min_us: -1 us is negative: durations are "
+          ">= 0");
+    CHECK(with(R"("limits": {"burst_max_us": "1/5"})") ==
+          "invalid family file 'lim.json': limits.burst_max_us: 1/5 us is below one 1 symbol "
+          "(3/10 us): no code can meet it");
+    CHECK(with(R"("limits": {"gap_max_us": "2/5"})").find("below one 0 symbol (1/2 us)") !=
+          std::string::npos);
+    CHECK(with(R"("limits": {"max_zero_run": 0})").find("limits.max_zero_run") !=
+          std::string::npos);
+    // The boundaries themselves are fine: a burst as long as one symbol, min == max.
+    CHECK(with(R"("limits": {"burst_min_us": "3/10", "burst_max_us": "3/10", "gap_max_us": "1/2"})") ==
+          "(nothing thrown)");
+    CHECK(with(R"("window": {"from_ticks": "-2", "to_ticks": "5"})") ==
+          "invalid family file 'lim.json': window.from_ticks: -2 is not > 0: a window has a "
+          "positive width");
+    CHECK(with(R"("window": {"from_ticks": "0", "to_ticks": "5"})").find("window.from_ticks") !=
+          std::string::npos);
+    CHECK(with(R"("window": {"from_ticks": "6", "to_ticks": "5"})").find("above") !=
+          std::string::npos);
+    CHECK(with(R"("scores": {"mean": "-1/2"})") ==
+          "invalid family file 'lim.json': scores.mean: -1/2 is negative");
+    CHECK(with(R"("scores": {"worst": "1 - 1*sqrt(2)"})").find("scores.worst") !=
+          std::string::npos);
+    CHECK(with(R"("w_id_ticks": "-3")").find("w_id_ticks: -3 is negative") != std::string::npos);
+  }
+
+  TEST_CASE("read_family_file reads in bounded memory and names the option and the path") {
+    scratch dir;
+    const family_file f = sample_family();
+    write_text(dir.path("ok.json"), family_json(f).dump());
+    CHECK(read_family_file(dir.path("ok.json"), "--family").beacons.size() == 3);
+    CHECK(error_of([&] { read_family_file(dir.path("missing.json"), "--family"); }) ==
+          "cannot read --family '" + dir.path("missing.json") + "': No such file or directory");
+    CHECK(error_of([&] { read_family_file(dir.dir, "--family"); }) ==
+          "cannot read --family '" + dir.dir + "': it is a directory, not a file");
+    // Just above the cap: refused by its size, before parsing.
+    std::string big = family_json(f).dump();
+    big.append(family_file_max_bytes + 1 - big.size(), ' ');
+    write_text(dir.path("big.json"), big);
+    CHECK(error_of([&] { read_family_file(dir.path("big.json"), "--family"); }) ==
+          "invalid --family '" + dir.path("big.json") +
+              "': larger than 8 MiB, the most this file may hold");
+    big.pop_back();  // exactly at the cap: read (white space after the document is fine)
+    write_text(dir.path("cap.json"), big);
+    CHECK(read_family_file(dir.path("cap.json"), "--family").beacons.size() == 3);
+    // An endless device is read only up to the cap.
+    if (access("/dev/zero", R_OK) == 0)
+      CHECK(error_of([] { read_family_file("/dev/zero", "--family"); }) ==
+            "invalid --family '/dev/zero': larger than 8 MiB, the most this file may hold");
+    CHECK(error_of([&] { beams::read_text_file(dir.path("ok.json"), 10, "--field"); }) ==
+          "invalid --field '" + dir.path("ok.json") + "': larger than 10 bytes, the most this "
+          "file may hold");
+    CHECK(beams::read_text_file(dir.path("ok.json"), 1u << 20, "--field") == read_text(dir.path("ok.json")));
   }
 
   TEST_CASE("transmitted runs follow the bits from the first symbol, without wrapping") {

@@ -80,6 +80,13 @@ json family_json(const family_file& family);
 family_file parse_family(const json& document, std::string_view source);
 /// The same from JSON text (a syntax error is an input_error naming `source`).
 family_file parse_family_text(std::string_view text, std::string_view source);
+/// The largest family file read (bytes): a 1,000-beacon family of 64-bit codes with all its
+/// scores takes well under 1 MiB. Larger files are refused before parsing (read_text_file).
+inline constexpr std::size_t family_file_max_bytes = 8u << 20;
+/// Reads and parses the family file at `path` in bounded memory (read_text_file with
+/// family_file_max_bytes). Throws input_error naming `what` (the option, e.g. "--family") and
+/// the path: unreadable, a directory, too large, or not a valid family file.
+family_file read_family_file(const std::string& path, std::string_view what);
 
 /// Parses an exact real as written by exact_real::to_string(): "p/q", "a + b*sqrt(m)",
 /// "a - b*sqrt(m)", "b*sqrt(m)" or "-b*sqrt(m)". Throws input_error naming `what`.

@@ -3,9 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "beams/error.hpp"
 
 namespace beams::cli {
@@ -30,12 +27,7 @@ void add_code_list_options(po::options_description& options, bool many) {
 }
 
 family_file load_family(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw input_error(fmt::format("cannot read --family '{}'", path));
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw input_error(fmt::format("cannot read --family '{}'", path));
-  return parse_family_text(text.str(), path);
+  return read_family_file(path, "--family");
 }
 
 code_list read_code_list(const po::variables_map& values, bool single,
