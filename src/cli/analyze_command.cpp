@@ -1,4 +1,6 @@
 // beams-design analyze: the exact joint distribution and variance at one window width.
+#include <fmt/format.h>
+
 #include "beams/analysis.hpp"
 #include "beams/error.hpp"
 #include "cli/commands.hpp"
@@ -29,6 +31,9 @@ int run_analyze(arguments args) {
   const std::optional<rational> window = read_quantity(values, "window", u);
   if (!window)
     throw input_error("analyze: missing the window (--window, --window-us or --window-deg)");
+  if (*window < 0)
+    throw input_error(fmt::format("invalid {}: a window width must be >= 0",
+                                  *quantity_as_typed(values, "window")));
   window_analysis a = analyze_window(c, *window);
   print(format == output_format::json ? output::analysis_json(c, a, u).dump() + "\n"
                                       : output::analysis_text(c, a, u));

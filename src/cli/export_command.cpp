@@ -16,8 +16,8 @@ int run_export(arguments args) {
       "format", po::value<std::string>()->default_value("header"),
       "header (C99, one static const table per beacon) | json (the family file, normalised)")(
       "prefix", po::value<std::string>()->default_value("beams"),
-      "identifier prefix of the header (a C identifier)")("output,o", po::value<std::string>(),
-                                                          "write to this file (default: stdout)");
+      "identifier prefix of the header (a C identifier; --format header only)")(
+      "output,o", po::value<std::string>(), "write to this file (default: stdout)");
   po::variables_map values;
   if (!parse("export",
              "--family FILE [--format header|json] [--prefix NAME] [--output FILE]\n\nUnits: run "
@@ -26,6 +26,10 @@ int run_export(arguments args) {
     return 0;
   const output_format format = parse_format(values["format"].as<std::string>(),
                                             {output_format::header, output_format::json});
+  if (format != output_format::header && !values["prefix"].defaulted())
+    throw input_error(fmt::format(
+        "--prefix '{}' names the C header's identifiers: it does not apply to --format json",
+        values["prefix"].as<std::string>()));
   const family_file family = load_family(values["family"].as<std::string>());
   std::string text;
   if (format == output_format::header) {

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "beams/error.hpp"
-#include "beams/search/candidates.hpp"
 #include "cli/family_options.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 
@@ -17,15 +17,12 @@ std::optional<rational> identification_setup::degrees_per_tick() const {
 void add_identification_options(po::options_description& options) {
   options.add_options()(
       "family", po::value<std::vector<std::string>>()->multitoken(),
-      "the codes: bit strings or paper:I (one word each), or one family file (search --save)")(
-      "t1-us", po::value<std::string>()->default_value("30.8"), "duration of a 1 symbol, us")(
-      "t0-us", po::value<std::string>(), "duration of a 0 symbol, us (default: --t1-us)")(
-      "tick-us", po::value<std::string>()->default_value("0.1"), "duration of one tick, us")(
-      "t1", po::value<long long>(), "duration of a 1 symbol in ticks (instead of --t1-us)")(
-      "t0", po::value<long long>(), "duration of a 0 symbol in ticks (default: --t1)")(
-      "tolerance-us", po::value<std::string>()->default_value("0"),
-      "timing tolerance delta of the receiver, us")("turret-period-us", po::value<std::string>(),
-                                                    "turret period, us (for degrees)");
+      "the codes: bit strings or paper:I (one word each), or one family file (search --save)");
+  // The same timing options, with the same conflicts and messages, as every other subcommand.
+  add_timing_options(options);
+  options.add_options()("tolerance-us", po::value<std::string>()->default_value("0"),
+                        "timing tolerance delta of the receiver, us")(
+      "turret-period-us", po::value<std::string>(), "turret period, us (for degrees)");
 }
 
 namespace {
@@ -42,25 +39,9 @@ identification_setup identification_from(const po::variables_map& values) {
   identification_setup setup;
   if (!values.count("family"))
     throw input_error("missing --family: give the codes, e.g. --family paper:1 paper:2");
-  setup.tick_us = parse_rational(values["tick-us"].as<std::string>(), "--tick-us");
-  if (setup.tick_us <= 0)
-    throw input_error(
-        fmt::format("invalid --tick-us '{}': must be > 0", values["tick-us"].as<std::string>()));
-  search::symbol_ticks symbols;
-  if (values.count("t1")) {
-    symbols.t1 = checked_symbol_ticks(values["t1"].as<long long>(), "--t1");
-    symbols.t0 = values.count("t0") ? checked_symbol_ticks(values["t0"].as<long long>(), "--t0")
-                                    : symbols.t1;
-  } else {
-    if (values.count("t0")) throw input_error("--t0 (ticks) needs --t1 (ticks)");
-    search::receiver_limits limits;
-    limits.tick_us = setup.tick_us;
-    limits.t1_us = parse_rational(values["t1-us"].as<std::string>(), "--t1-us");
-    limits.t0_us = values.count("t0-us")
-                       ? parse_rational(values["t0-us"].as<std::string>(), "--t0-us")
-                       : limits.t1_us;
-    symbols = search::to_ticks(limits);
-  }
+  const unit_choice choice = read_units(values);
+  const symbol_timing& symbols = choice.units.timing();
+  setup.tick_us = symbols.tick_us;
   setup.bit_ticks = symbols.t1;
   const std::string tolerance = values["tolerance-us"].as<std::string>();
   const rational tolerance_us = parse_rational(tolerance, "--tolerance-us");
@@ -77,8 +58,7 @@ identification_setup identification_from(const po::variables_map& values) {
   // One word that is not a code is a family file (search --save, verify --save): its codes
   // come with its own timing, which the timing options must not contradict.
   if (setup.specs.size() == 1 && !is_code_spec(setup.specs.front())) {
-    if (!values["t1-us"].defaulted() || values.count("t0-us") || values.count("t1") ||
-        values.count("t0") || !values["tick-us"].defaulted())
+    if (choice.timing_given)
       throw input_error(fmt::format(
           "--family '{}' is a family file with its own timing: drop --t1/--t0/--t1-us/--t0-us/"
           "--tick-us",

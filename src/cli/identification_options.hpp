@@ -22,8 +22,9 @@ struct identification_setup {
   std::optional<rational> degrees_per_tick() const;
 };
 
-/// --family CODES..., --t1-us/--t0-us/--tick-us (BeAMS defaults) or --t1/--t0 in ticks,
-/// --tolerance-us, --turret-period-us.
+/// --family CODES..., the timing options of add_timing_options() (--t1-us/--t0-us/--tick-us,
+/// BeAMS defaults, or --t1/--t0 in ticks; read by read_units(), so the conflicts between them
+/// are refused as in every subcommand), --tolerance-us, --turret-period-us.
 void add_identification_options(po::options_description& options);
 /// REQUIRES: --family given. Durations must be whole ticks; the tolerance may be any
 /// non-negative number of microseconds (input_error otherwise, naming the option).

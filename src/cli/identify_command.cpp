@@ -1,6 +1,9 @@
 // beams-design identify: from which window each code of a family is always recognised (W_id),
 // the pairwise W_id matrix, and P_id(W), sigma^2_id(W) beside sigma^2(W).
+#include <fmt/format.h>
+
 #include "beams/curve.hpp"
+#include "beams/error.hpp"
 #include "beams/identification.hpp"
 #include "cli/commands.hpp"
 #include "cli/identification_options.hpp"
@@ -26,6 +29,18 @@ int run_identify(arguments args) {
   const std::optional<rational> from = optional_rational(values, "from"),
                                 to = optional_rational(values, "to");
   if (window && (from || to)) throw input_error("give either --window or --from/--to, not both");
+  // A window is a width: positive; a range of widths starts at 0 at the least.
+  const auto refuse = [&](const char* name, const char* bound) {
+    throw input_error(fmt::format("invalid --{} '{}': must be {} ticks", name,
+                                  values[name].as<std::string>(), bound));
+  };
+  if (window && *window <= 0) refuse("window", "> 0");
+  if (from && *from < 0) refuse("from", ">= 0");
+  if (to && *to <= 0) refuse("to", "> 0");
+  if (from && to && *from > *to)
+    throw input_error(fmt::format("contradictory --from '{}' --to '{}': A is above B",
+                                  values["from"].as<std::string>(),
+                                  values["to"].as<std::string>()));
   const std::size_t n = s.family.size();
 
   // W_id per code, the pairwise matrix, and the analysis at the window or over the range.

@@ -130,6 +130,13 @@ bool has_quantity(const po::variables_map& values, const std::string& name) {
   return !quantity_forms(values, name).empty();
 }
 
+std::optional<std::string> quantity_as_typed(const po::variables_map& values,
+                                             const std::string& name) {
+  const auto forms = quantity_forms(values, name);
+  if (forms.empty()) return std::nullopt;
+  return quoted_flag(forms.front().first, values[forms.front().first].as<std::string>());
+}
+
 std::optional<rational> read_quantity(const po::variables_map& values, const std::string& name,
                                       const unit_system& units) {
   const auto forms = quantity_forms(values, name);

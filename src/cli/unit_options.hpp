@@ -38,6 +38,10 @@ std::optional<rational> read_quantity(const po::variables_map& values, const std
                                       const unit_system& units);
 /// Whether any form of the quantity was given.
 bool has_quantity(const po::variables_map& values, const std::string& name);
+/// The form of the quantity the user typed, for messages: "--window-us 'TEXT'"; nullopt when
+/// none was given.
+std::optional<std::string> quantity_as_typed(const po::variables_map& values,
+                                             const std::string& name);
 
 /// The same for a range A:B (either end may be empty when `open_ends`): --NAME A:B in
 /// ticks, --NAME-us, --NAME-deg. Returns ticks; an empty end is nullopt.
