@@ -220,8 +220,8 @@ std::optional<T> pairwise_window(const burst_profile& si, const burst_profile& s
       const std::size_t matched = static_cast<std::size_t>(match[index(s, k)]);
       const T death = death_of(T(si.burst[(s + matched) % mi]), T(sj.burst[(k + matched) % mj]),
                                reach(s, matched), reach(s, matched + 1), tolerance);
-      result = std::max(result, T(death - entry_of(T(si.burst[s]), T(sj.burst[k]), before,
-                                                   tolerance)));
+      result =
+          std::max(result, T(death - entry_of(T(si.burst[s]), T(sj.burst[k]), before, tolerance)));
     }
   }
   return result;
@@ -797,6 +797,52 @@ std::optional<rational> family_identification_window(const std::vector<code>& fa
     best = std::max(best, *w);
   }
   return best;
+}
+
+// ---- reading an observation -----------------------------------------------------------
+
+namespace {
+
+std::string_view trimmed_blanks(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  return text;
+}
+
+}  // namespace
+
+observed_durations parse_observed(std::string_view text, const rational& tick_us) {
+  observed_durations o;
+  std::string_view rest = text;
+  std::size_t index = 0;
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = trimmed_blanks(rest.substr(0, comma));
+    const bool want_burst = index % 2 == 0;
+    if (item.size() < 2 || (item[0] != 'b' && item[0] != 'g') ||
+        (item[1] != ' ' && item[1] != '\t'))
+      throw input_error(
+          fmt::format("invalid {} '{}': item {} '{}' is not 'b DURATION' or 'g DURATION' (us)",
+                      param("observed"), text, index + 1, item));
+    if ((item[0] == 'b') != want_burst)
+      throw input_error(fmt::format(
+          "invalid {} '{}': item {} should be a {} (bursts and gaps alternate, starting "
+          "and ending with a burst)",
+          param("observed"), text, index + 1, want_burst ? "burst 'b'" : "gap 'g'"));
+    const std::string number(trimmed_blanks(item.substr(2)));
+    const rational us = parse_rational(number, param("observed"));
+    if (us <= 0)
+      throw input_error(fmt::format("invalid {} '{}': duration '{}' must be > 0 us",
+                                    param("observed"), text, number));
+    (want_burst ? o.bursts : o.gaps).push_back(us / tick_us);
+    ++index;
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  if (index % 2 == 0)
+    throw input_error(fmt::format("invalid {} '{}': it must end with a burst 'b DURATION'",
+                                  param("observed"), text));
+  return o;
 }
 
 }  // namespace beams

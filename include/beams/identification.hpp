@@ -38,6 +38,13 @@ struct observed_durations {
   friend bool operator==(const observed_durations&, const observed_durations&) = default;
 };
 
+/// Reads an observation as a user types it, in microseconds: "b 12.1, g 30.8, b 61.6" (items
+/// separated by commas, each 'b' or 'g', a blank and a positive duration: integer, p/q or
+/// decimal; bursts and gaps alternate, starting and ending with a burst). Durations become
+/// ticks of `tick_us`, exactly. Throws input_error naming param("observed") and the item.
+/// REQUIRES: tick_us > 0.
+observed_durations parse_observed(std::string_view text, const rational& tick_us);
+
 /// The observation of code `c` through the window [tau, tau + window] (any rational tau,
 /// window >= 0). ON intervals of zero length inside the window (an edge on a window end)
 /// are not seen. Exact. Throws input_error for a negative window.

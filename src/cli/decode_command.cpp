@@ -9,51 +9,6 @@
 
 namespace beams::cli {
 
-namespace {
-
-std::string_view trimmed(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  return text;
-}
-
-/// "b 12.1, g 30.8, b 61.6" (microseconds) into an observation in ticks.
-observed_durations parse_observed(std::string_view text, const rational& tick_us) {
-  observed_durations o;
-  std::string_view rest = text;
-  std::size_t index = 0;
-  while (true) {
-    const std::size_t comma = rest.find(',');
-    const std::string_view item = trimmed(rest.substr(0, comma));
-    const bool want_burst = index % 2 == 0;
-    if (item.size() < 2 || (item[0] != 'b' && item[0] != 'g') ||
-        (item[1] != ' ' && item[1] != '\t'))
-      throw input_error(fmt::format(
-          "invalid --observed '{}': item {} '{}' is not 'b DURATION' or 'g DURATION' (us)", text,
-          index + 1, item));
-    if ((item[0] == 'b') != want_burst)
-      throw input_error(fmt::format(
-          "invalid --observed '{}': item {} should be a {} (bursts and gaps alternate, starting "
-          "and ending with a burst)",
-          text, index + 1, want_burst ? "burst 'b'" : "gap 'g'"));
-    const std::string number(trimmed(item.substr(2)));
-    const rational us = parse_rational(number, "--observed");
-    if (us <= 0)
-      throw input_error(
-          fmt::format("invalid --observed '{}': duration '{}' must be > 0 us", text, number));
-    (want_burst ? o.bursts : o.gaps).push_back(us / tick_us);
-    ++index;
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  if (index % 2 == 0)
-    throw input_error(
-        fmt::format("invalid --observed '{}': it must end with a burst 'b DURATION'", text));
-  return o;
-}
-
-}  // namespace
-
 int run_decode(arguments args) {
   po::options_description options("decode options");
   add_identification_options(options);
