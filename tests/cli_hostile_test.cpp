@@ -1,7 +1,12 @@
 // Hostile input at the command line: hundreds of malformed invocations, each refused with one line.
 #include <doctest/doctest.h>
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -391,6 +396,222 @@ std::vector<hostile_case> hostile_cases() {
   return cases;
 }
 
+
+// ---- issue 16, files and options: hostile family files and option conflicts ----------------
+// Kept apart from the table above (its own cases, its own test case) so that each block can
+// grow without touching the other.
+
+/// A hostile input whose whole error line is known: `exact` (without the prefix and newline)
+/// when not empty, else any of `names`.
+struct family_hostile_case {
+  std::vector<std::string> args;
+  std::vector<std::string> names;
+  std::string exact;
+  std::string category;
+};
+
+/// A folder of hostile family files, removed at the end.
+struct family_folder {
+  std::string dir;
+  family_folder() {
+    char name[] = "/tmp/beams_hostile_family_XXXXXX";
+    REQUIRE(mkdtemp(name) != nullptr);
+    dir = name;
+  }
+  ~family_folder() { std::filesystem::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+};
+
+/// A valid family file around `members` (added after the beacons) and `beacon` (the one
+/// beacon's members).
+std::string family_text(const std::string& members,
+                        const std::string& beacon = R"("id": 1, "bits": "1110")") {
+  return R"({"format": "beams-family", "version": 1, "timing": {"tick_us": "1/10", "t1_ticks": 308,
+      "t0_ticks": 308}, "beacons": [{)" +
+         beacon + "}]" + (members.empty() ? "" : ", " + members) + "}";
+}
+
+std::vector<family_hostile_case> family_and_option_cases(const family_folder& folder) {
+  std::vector<family_hostile_case> cases;
+  // 1. Bad family files, each given to every subcommand that reads --family. `problem` is what
+  // follows "invalid family file 'PATH': " in the message.
+  struct bad_file {
+    std::string name, text, problem;
+  };
+  const std::vector<bad_file> files = {
+      {"limits_string.json", family_text(R"("limits": "x")"),
+       "limits: expected an object or null, got a string"},
+      {"limits_array.json", family_text(R"("limits": [1])"),
+       "limits: expected an object or null, got an array"},
+      {"provenance_number.json", family_text(R"("provenance": 3)"),
+       "provenance: expected an object or null, got the number 3"},
+      {"scores_string.json", family_text(R"("scores": "best")"),
+       "scores: expected an object or null, got a string"},
+      {"zero_run_string.json", family_text(R"("limits": {"max_zero_run": "two"})"),
+       "limits.max_zero_run: expected an integer, got a string"},
+      {"inverted_burst.json", family_text(R"("limits": {"burst_min_us": "500", "burst_max_us": "22"})"),
+       "limits.burst_min_us: 500 us is above limits.burst_max_us 22 us"},
+      {"inverted_gap.json", family_text(R"("limits": {"gap_min_us": "90", "gap_max_us": "40"})"),
+       "limits.gap_min_us: 90 us is above limits.gap_max_us 40 us"},
+      {"negative_limit.json", family_text(R"("limits": {"gap_min_us": "-5"})"),
+       "limits.gap_min_us: -5 us is negative: durations are >= 0"},
+      {"burst_below_symbol.json", family_text(R"("limits": {"burst_max_us": "10"})"),
+       "limits.burst_max_us: 10 us is below one 1 symbol (154/5 us): no code can meet it"},
+      {"negative_window.json", family_text(R"("window": {"from_ticks": "-3", "to_ticks": "9"})"),
+       "window.from_ticks: -3 is not > 0: a window has a positive width"},
+      {"negative_mean.json", family_text(R"("scores": {"mean": "-1"})"),
+       "scores.mean: -1 is negative"},
+      {"duplicate_key.json", family_text(R"("limits": null, "limits": {"gap_min_us": "1"})"), ""},
+      {"duplicate_beacon_key.json", family_text("", R"("id": 1, "bits": "1110", "bits": "1")"), ""},
+      {"lone_surrogate.json", family_text(R"("provenance": {"source": "\ud800"})"), ""},
+      {"invalid_utf8.json", family_text("\"provenance\": {\"source\": \"\xc3\x28\"}"), ""},
+      {"cesu8.json", family_text("\"provenance\": {\"source\": \"\xed\xa0\x80\"}"), ""},
+  };
+  struct consumer {
+    std::vector<std::string> before, after;
+  };
+  const std::vector<consumer> consumers = {
+      {{"check", "--family"}, {}},
+      {{"export", "--family"}, {}},
+      {{"export", "--format", "json", "--family"}, {}},
+      {{"analyze", "--window", "2", "--family"}, {}},
+      {{"identify", "--family"}, {}},
+  };
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const bad_file& file = files[f];
+    const std::string path = folder.write(file.name, file.text);
+    for (std::size_t c = 0; c < consumers.size(); ++c) {
+      std::vector<std::string> args = consumers[c].before;
+      args.push_back(path);
+      args.insert(args.end(), consumers[c].after.begin(), consumers[c].after.end());
+      // The exact message for the first two consumers of each file whose problem is known.
+      const std::string exact = !file.problem.empty() && c < 2
+                                    ? "invalid family file '" + path + "': " + file.problem
+                                    : "";
+      cases.push_back({args, {"'" + path + "'"}, exact, "hostile family file"});
+    }
+  }
+  // Duplicate keys and UTF-8: the JSON parser's message, naming the key.
+  cases.push_back({{"check", "--family", folder.dir + "/duplicate_key.json"},
+                   {},
+                   "invalid family file '" + folder.dir +
+                       "/duplicate_key.json': not JSON: json: duplicate key \"limits\" at offset 168",
+                   "duplicate key"});
+  cases.push_back({{"check", "--family", folder.dir + "/duplicate_beacon_key.json"},
+                   {"duplicate key \"bits\""},
+                   "",
+                   "duplicate key"});
+  cases.push_back({{"check", "--family", folder.dir + "/lone_surrogate.json"},
+                   {"lone high surrogate"},
+                   "",
+                   "lone surrogate"});
+  // 2. Files that are not family files at all: a directory, an endless device, too large,
+  // empty, missing. Every reader of --family.
+  const std::string big = folder.write("big.json", std::string((8u << 20) + 1, ' '));
+  const std::string empty = folder.write("empty.json", "");
+  const std::string missing = folder.dir + "/missing.json";
+  const std::vector<std::vector<std::string>> readers = {
+      {"check", "--family"},       {"export", "--family"},
+      {"analyze", "--window", "2", "--family"}, {"curve", "--family"},
+      {"identify", "--family"},    {"decode", "--observed", "b 30.8", "--family"},
+      {"plot", "identify", "-o", folder.dir + "/p.svg", "--family"}};
+  for (std::size_t k = 0; k < readers.size(); ++k) {
+    auto with_file = [&](const std::string& path) {
+      std::vector<std::string> args = readers[k];
+      args.push_back(path);
+      return args;
+    };
+    cases.push_back({with_file(folder.dir), {},
+                     "cannot read --family '" + folder.dir + "': it is a directory, not a file",
+                     "directory as --family"});
+    cases.push_back({with_file(big), {},
+                     "invalid --family '" + big + "': larger than 8 MiB, the most this file may hold",
+                     "oversized --family"});
+    cases.push_back({with_file(missing), {},
+                     "cannot read --family '" + missing + "': No such file or directory",
+                     "missing --family"});
+    cases.push_back({with_file(empty), {"'" + empty + "'"}, "", "empty --family"});
+    if (access("/dev/zero", R_OK) == 0 && k < 3)
+      cases.push_back({with_file("/dev/zero"), {},
+                       "invalid --family '/dev/zero': larger than 8 MiB, the most this file may hold",
+                       "endless --family"});
+  }
+  // 3. Timing given twice: refused identically by every subcommand that takes symbols.
+  const std::string both = "give the symbol durations in ticks (--t1/--t0) or in us "
+                           "(--t1-us/--t0-us), not both (got --";
+  const std::vector<std::vector<std::string>> timed = {
+      {"identify", "--family", "1101", "0111"},
+      {"decode", "--family", "1101", "0111", "--observed", "b 30.8"},
+      {"plot", "identify", "--family", "1101", "0111", "-o", folder.dir + "/t.svg"},
+      {"analyze", "--code", "1101", "--window", "2"},
+      {"curve", "--code", "1101"},
+      {"table", "--code", "1101", "--from", "1", "--to", "2", "--step", "1"},
+      {"candidates", "--length", "6"},
+  };
+  const std::vector<std::pair<std::vector<std::string>, std::string>> pairs = {
+      {{"--t1", "1", "--t1-us", "30.8"}, "t1 and --t1-us)"},
+      {{"--t0", "2", "--t0-us", "30.8"}, "t0 and --t0-us)"},
+      {{"--t1", "308", "--t0-us", "61.6"}, "t1 and --t0-us)"},
+  };
+  for (const auto& command : timed)
+    for (const auto& [extra, tail] : pairs) {
+      std::vector<std::string> args = command;
+      args.insert(args.end(), extra.begin(), extra.end());
+      cases.push_back({args, {}, both + tail, "timing given twice"});
+    }
+  // A family file brings its own timing: any timing option beside it is refused.
+  const std::string good = folder.write("good.json", family_text(""));
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--t1", "2"}, {"--t1-us", "61.6"}, {"--tick-us", "0.2"}})
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"identify", "--family", good},
+          std::vector<std::string>{"decode", "--observed", "b 30.8", "--family", good}}) {
+      std::vector<std::string> args = command;
+      args.insert(args.end(), extra.begin(), extra.end());
+      cases.push_back({args, {"'" + good + "'"}, "", "timing beside a family file"});
+    }
+  // 4. Options that do not apply.
+  cases.push_back({{"export", "--family", good, "--format", "json", "--prefix", "x"},
+                   {},
+                   "--prefix 'x' names the C header's identifiers: it does not apply to --format "
+                   "json",
+                   "option that does not apply"});
+  cases.push_back({{"export", "--format", "json", "--prefix", "beams", "--family", good},
+                   {"--prefix"},
+                   "",
+                   "option that does not apply"});
+  // 5. Negative (and empty) windows, named by the option as typed, in its unit.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> windows = {
+      {{"identify", "--family", "1101", "0111", "--window=-1"},
+       "invalid --window '-1': must be > 0 ticks"},
+      {{"identify", "--family", "1101", "0111", "--window", "0"},
+       "invalid --window '0': must be > 0 ticks"},
+      {{"identify", "--family", "1101", "0111", "--window=-1/2"},
+       "invalid --window '-1/2': must be > 0 ticks"},
+      {{"identify", "--family", "1101", "0111", "--from=-3", "--to", "5"},
+       "invalid --from '-3': must be >= 0 ticks"},
+      {{"identify", "--family", "1101", "0111", "--from", "1", "--to", "0"},
+       "invalid --to '0': must be > 0 ticks"},
+      {{"identify", "--family", "1101", "0111", "--from", "9", "--to", "5"},
+       "contradictory --from '9' --to '5': A is above B"},
+      {{"identify", "--family", good, "--window=-2"}, "invalid --window '-2': must be > 0 ticks"},
+      {{"analyze", "--code", "1101", "--window=-1"},
+       "invalid --window '-1': a window width must be >= 0"},
+      {{"analyze", "--code", "1101", "--window-us=-30.8"},
+       "invalid --window-us '-30.8': a window width must be >= 0"},
+      {{"analyze", "--code", "1101", "--turret-rps", "10", "--window-deg=-1"},
+       "invalid --window-deg '-1': a window width must be >= 0"},
+      {{"analyze", "--family", good, "--window=-5"},
+       "invalid --window '-5': a window width must be >= 0"},
+  };
+  for (const auto& [args, exact] : windows) cases.push_back({args, {}, exact, "negative window"});
+  return cases;
+}
+
 std::string shown(const std::vector<std::string>& args) {
   std::string text;
   for (const std::string& a : args) text += " [" + beams::output::escaped(a) + "]";
@@ -438,5 +659,38 @@ TEST_SUITE("cli_hostile") {
       CHECK(r.err.find("\nbeams-design: hint: ") != std::string::npos);
       CHECK(r.err.find("usage") == std::string::npos);
     }
+  }
+
+  TEST_CASE("hostile family files and conflicting options: one line naming the input, status 2") {
+    const family_folder folder;
+    const std::vector<family_hostile_case> cases = family_and_option_cases(folder);
+    MESSAGE(cases.size(), " hostile family files and option conflicts");
+    CHECK(cases.size() >= 60);
+    const auto exact_count = std::count_if(cases.begin(), cases.end(),
+                                           [](const family_hostile_case& c) { return !c.exact.empty(); });
+    CHECK(exact_count * 4 >= static_cast<std::ptrdiff_t>(cases.size()));  // a quarter, at least
+    std::size_t failures = 0;
+    for (const family_hostile_case& c : cases) {
+      const beams::testing::cli_outcome r = beams::testing::run_cli(c.args);
+      const std::string& err = r.err;
+      const bool one_line =
+          !err.empty() && err.back() == '\n' && std::count(err.begin(), err.end(), '\n') == 1;
+      const bool prefixed = err.starts_with("beams-design: error: ");
+      const bool named =
+          c.exact.empty()
+              ? std::any_of(c.names.begin(), c.names.end(),
+                            [&](const std::string& n) { return err.find(n) != std::string::npos; })
+              : err == "beams-design: error: " + c.exact + "\n";
+      const bool ok = r.status == 2 && one_line && prefixed && named && r.out.empty();
+      if (!ok) {
+        ++failures;
+        INFO(c.category, ":", shown(c.args));
+        INFO("status ", r.status, ", stdout ", r.out.size(), " bytes");
+        INFO("stderr: ", beams::output::escaped(err));
+        INFO("expected: ", c.exact.empty() ? shown(c.names) : c.exact);
+        CHECK(ok);
+      }
+    }
+    CHECK(failures == 0);
   }
 }
