@@ -565,11 +565,12 @@ std::vector<family_hostile_case> family_and_option_cases(const family_folder& fo
     }
   // A family file brings its own timing: any timing option beside it is refused.
   const std::string good = folder.write("good.json", family_text(""));
-  for (const std::vector<std::string>& extra :
-       {std::vector<std::string>{"--t1", "2"}, {"--t1-us", "61.6"}, {"--tick-us", "0.2"}})
-    for (const std::vector<std::string>& command :
-         {std::vector<std::string>{"identify", "--family", good},
-          std::vector<std::string>{"decode", "--observed", "b 30.8", "--family", good}}) {
+  const std::vector<std::vector<std::string>> timing_options = {
+      {"--t1", "2"}, {"--t1-us", "61.6"}, {"--tick-us", "0.2"}};
+  const std::vector<std::vector<std::string>> file_readers = {
+      {"identify", "--family", good}, {"decode", "--observed", "b 30.8", "--family", good}};
+  for (const std::vector<std::string>& extra : timing_options)
+    for (const std::vector<std::string>& command : file_readers) {
       std::vector<std::string> args = command;
       args.insert(args.end(), extra.begin(), extra.end());
       cases.push_back({args, {"'" + good + "'"}, "", "timing beside a family file"});

@@ -243,7 +243,7 @@ TEST_SUITE("family_file") {
           std::string::npos);
     CHECK(with(R"("scores": {"mean": "-1/2"})") ==
           "invalid family file 'lim.json': scores.mean: -1/2 is negative");
-    CHECK(with(R"("scores": {"worst": "1 - 1*sqrt(2)"})").find("scores.worst") !=
+    CHECK(with(R"j("scores": {"worst": "1 - 1*sqrt(2)"})j").find("scores.worst") !=
           std::string::npos);
     CHECK(with(R"("w_id_ticks": "-3")").find("w_id_ticks: -3 is negative") != std::string::npos);
   }

@@ -357,7 +357,7 @@ TEST_SUITE("atomic_file") {
 
   TEST_CASE("a temporary left by a killed writer is removed by the next write to the path") {
     scratch_folder folder;
-    for (const std::string name : {std::string("out.json"), std::string(250, 'L')}) {
+    for (const std::string& name : {std::string("out.json"), std::string(250, 'L')}) {
       CAPTURE(name.size());
       const fs::path target = folder.path / name;
       write_plain(target, "previous");
