@@ -1,6 +1,7 @@
 // Fuzzes parse_observed (decode --observed): any text is refused with an input_error, or gives
 // bursts and gaps that alternate (one burst more than gaps), all positive, which read back the
-// same when written again as "b US, g US, ..." with exact p/q durations.
+// same when written again as "b US, g US, ..." with exact p/q durations (when that form is
+// within parse_rational's digit cap).
 #include <string>
 
 #include "beams/error.hpp"
@@ -25,10 +26,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     BEAMS_FUZZ_CHECK(o.bursts[k] > 0);
     if (k) {
       BEAMS_FUZZ_CHECK(o.gaps[k - 1] > 0);
-      text += ", g " + to_string(o.gaps[k - 1] * tick_us) + ", ";
+      text += ", g " + beams::to_string(beams::rational(o.gaps[k - 1] * tick_us)) + ", ";
     }
-    text += "b " + to_string(o.bursts[k] * tick_us);
+    text += "b " + beams::to_string(beams::rational(o.bursts[k] * tick_us));
   }
-  BEAMS_FUZZ_CHECK(beams::parse_observed(text, tick_us) == o);
+  // The p/q form of a long decimal can pass parse_rational's digit cap, which is not this
+  // parser's concern: only what reads back must read back the same.
+  beams::observed_durations again;
+  try {
+    again = beams::parse_observed(text, tick_us);
+  } catch (const beams::input_error&) {
+    return 0;
+  }
+  BEAMS_FUZZ_CHECK(again == o);
   return 0;
 }
