@@ -64,6 +64,7 @@ add_library(beams
   src/timing_model.cpp
   src/turret.cpp
   src/family_file.cpp
+  src/text_file.cpp
   src/units.cpp
 )
 add_library(beams::beams ALIAS beams)
