@@ -160,6 +160,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   };
   auto fill = [&] {
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      if (control.stopped()) return;  // the ranker sees the stop and keeps nothing of it
       for (std::size_t j = i + 1; j < n; ++j)
         if (compatible(i, j)) rows[i].set(j);
     });
@@ -432,6 +433,10 @@ class clique_ranker {
     for (std::size_t p = 0; p < pools.size(); ++p)
       graphs_.push_back(build_graph(pools[p], static_cast<int>(p), query, control));
     state_.note = [this] { return note(); };
+    if (control.stopped()) {  // a graph may lack edges: search none of them
+      state_.stopped = true;
+      state_.reason = "interrupted while building the compatibility graph: no family searched";
+    }
   }
 
   void rank() {

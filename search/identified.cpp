@@ -61,9 +61,13 @@ bool identification_constraint::compatible(const scored_code& a, const scored_co
   return identified_within(fa, fb, limit_) && identified_within(fb, fa, limit_);
 }
 
-void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query) {
+void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query,
+                                         const run_control& control) {
+  // Stopped part way, a code not yet checked is dropped: what is kept stays admitted.
   for (scored_pool& p : pools)
-    std::erase_if(p.codes, [&](const scored_code& c) { return !admits(c.bits, c.length); });
+    std::erase_if(p.codes, [&](const scored_code& c) {
+      return control.stopped() || !admits(c.bits, c.length);
+    });
   prepare(pools);
   query.compatible = [this, outer = query.compatible](const scored_code& a, const scored_code& b) {
     return compatible(a, b) && (!outer || outer(a, b));
@@ -144,7 +148,12 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     q.top = 1;
     q.count_ties = false;
     q.clique_budget = max_front_nodes - nodes;
-    constraint.restrict(kept, q);
+    constraint.restrict(kept, q, control);
+    if (control.stopped()) {  // the pools may lack codes it did not check
+      complete = false;
+      explored_to = threshold + 1;
+      break;
+    }
     std::uint64_t pass_pairs = 0;
     for (const scored_pool& p : kept) {
       const std::uint64_t n = p.codes.size();

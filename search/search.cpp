@@ -9,6 +9,7 @@
 #include "beams/error.hpp"
 #include "beams/range.hpp"
 #include "beams/search/identified.hpp"
+#include "finishing_control.hpp"
 
 namespace beams::search {
 
@@ -236,13 +237,20 @@ search_result run_search(const search_settings& settings, const run_control& con
     result.partial_reason =
         "interrupted while scoring: the families are the best among the candidates scored";
   }
-  // The pools hold only admitted codes already (filtered before scoring): this prepares them
-  // and adds the edges.
-  if (identified) identified->restrict(pools, query);
-  // After an interrupted scoring, still rank what was scored: without the stop flag (the
-  // tie-free ranking is fast; the clique search keeps its node budget).
-  run_control ranking_control = control;
-  if (!complete) ranking_control.stop = nullptr;
+  // After a stop, what was scored is still ranked, within a short grace. The pools hold only
+  // admitted codes already (filtered before scoring): restrict prepares them, adds the edges.
+  std::optional<detail::finishing_control> grace;
+  if (control.stopped()) grace.emplace(control);
+  if (identified) identified->restrict(pools, query, grace ? grace->control() : control);
+  if (!grace && control.stopped()) {
+    grace.emplace(control);
+    if (identified && !result.partial) {
+      result.partial = true;
+      result.partial_reason = "interrupted while applying the identification requirement: the "
+                              "families are the best among the codes it had checked";
+    }
+  }
+  const run_control& ranking_control = grace ? grace->control() : control;
   result.families = rank_families(pools, query, ranking_control);
   if (!result.families.complete && !result.partial) {
     result.partial = true;

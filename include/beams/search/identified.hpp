@@ -11,6 +11,7 @@
 #include "beams/code.hpp"
 #include "beams/identification.hpp"
 #include "beams/rational.hpp"
+#include "beams/run_control.hpp"
 #include "beams/search/candidates.hpp"
 #include "beams/search/family.hpp"
 #include "beams/search/scoring.hpp"
@@ -37,8 +38,10 @@ class identification_constraint {
   void prepare(std::span<const scored_pool> pools);
   /// Applies the constraint to a ranking's input: drops the codes it does not admit,
   /// prepares the rest, and ANDs compatible() into query.compatible. The query then refers
-  /// to this object, which must outlive its use.
-  void restrict(std::vector<scored_pool>& pools, family_query& query);
+  /// to this object, which must outlive its use. Once `control` is stopped the codes not
+  /// checked yet are dropped (the pools keep only admitted codes: a partial, sound input).
+  void restrict(std::vector<scored_pool>& pools, family_query& query,
+                const run_control& control = {});
   /// W_id(a | {a, b}) <= from and W_id(b | {a, b}) <= from. Symmetric; thread-safe after
   /// prepare() (codes not prepared are profiled on the fly).
   bool compatible(const scored_code& a, const scored_code& b) const;
