@@ -8,6 +8,7 @@
 #include "beams/identification.hpp"
 #include "beams/search/identified.hpp"
 #include "family_internal.hpp"
+#include "finishing_control.hpp"
 
 namespace beams::search {
 
@@ -124,7 +125,8 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   std::optional<identification_constraint> identified;
   if (constraints.identify_from) {
     identified.emplace(*constraints.identify_from, report.durations);
-    identified->restrict(pools, query);
+    identified->restrict(pools, query, control);
+    if (control.stopped()) complete = false;  // codes may have been left unchecked
   }
   family_ranking ranking = rank_families(pools, query, control);
   if (!ranking.complete) complete = false;
@@ -220,38 +222,80 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
     throw input_error(fmt::format(
         "verify {} {}: lengths {}..{} have {} candidates, more than the {} a search scores",
         param("ncodes"), ncodes, widest.from, widest.to, total, max_search_candidates));
+  // The clique search's ceiling, known before anything is scored: the distance set takes
+  // every candidate of length L, the identified sets the codes identified alone.
+  std::optional<rational> identify_from = range.identify_from;
+  if (!identify_from && r.identification_window) identify_from = rational(*r.identification_window);
+  std::optional<identification_constraint> alone;
+  if (identify_from && range.identify) alone.emplace(*identify_from, r.durations);
+  for (int length = widest.from; length <= widest.to; ++length) {
+    const std::uint64_t count = count_candidates(length, r.runs);
+    std::uint64_t vertices = length == r.length ? count : 0;
+    if (alone && count > max_clique_vertices) {
+      std::uint64_t admitted = 0;
+      for_each_candidate(length, r.runs, [&](std::uint64_t bits) {
+        admitted += alone->admits(bits, length);
+        return admitted <= max_clique_vertices;
+      });
+      vertices = std::max(vertices, admitted);
+    }
+    if (vertices > max_clique_vertices)
+      throw input_error(fmt::format(
+          "invalid {} {}: {} length {} has more than {} codes, the most the clique search "
+          "takes; give a smaller {}",
+          param("ncodes"), ncodes,
+          length == r.length && count > max_clique_vertices ? "the distance set at"
+                                                            : "an identified set at",
+          length, max_clique_vertices, param("ncodes")));
+  }
   bool complete = true;
   const std::vector<scored_pool> pools =
       score_pools(widest, r.runs, r.durations, range.window, control, complete);
   const int L = r.length;
-  r.sets.push_back(
-      judge(r, pools, "report-length",
+  // Lengths scored in full: all, or (stopped) those before the last pool, which may be cut.
+  const int scored_through =
+      complete ? widest.to : (pools.empty() ? widest.from - 1 : pools.back().length - 1);
+  // After a stop, the sets whose lengths were scored are still settled, all within one short
+  // grace (finishing_control); a set not settled in it is named in r.unfinished.
+  std::optional<detail::finishing_control> grace;
+  auto settle = [&](std::string name, std::string description, length_range lengths,
+                    const set_constraints& constraints) {
+    if (lengths.to > scored_through) {
+      r.unfinished.push_back(std::move(name));
+      return;
+    }
+    if (control.stopped() && !grace) grace.emplace(control);
+    bool finished = true;
+    constraint_verdict v = judge(r, pools, name, std::move(description), lengths, constraints,
+                                 grace ? grace->control() : control, finished);
+    if (finished)
+      r.sets.push_back(std::move(v));
+    else
+      r.unfinished.push_back(std::move(name));
+  };
+  settle("report-length",
             fmt::format("the report's requirements at its length {}: distinct necklaces, no 00, "
                         "bursts 22..500 us, gaps >= 26 us, 30.8 us bits",
                         L),
-            {L, L}, {}, control, complete));
-  r.sets.push_back(
-      judge(r, pools, "report-length-constant-weight",
+            {L, L}, {});
+  settle("report-length-constant-weight",
             fmt::format("the same at length {}, every code with the same number of ones "
                         "(the report's checksum)",
                         L),
-            {L, L}, {.constant_weight = true, .min_distance = 0, .identify_from = std::nullopt}, control, complete));
-  r.sets.push_back(
-      judge(r, pools, "report-length-min-distance-2",
+            {L, L}, {.constant_weight = true, .min_distance = 0, .identify_from = std::nullopt});
+  settle("report-length-min-distance-2",
             fmt::format("the same at length {}, any two codes at cyclic Hamming distance >= 2 "
                         "(noise immunity; implied by constant weight)",
                         L),
-            {L, L}, {.constant_weight = false, .min_distance = 2, .identify_from = std::nullopt}, control, complete));
-  r.sets.push_back(
-      judge(r, pools, "lengths-up-to-report",
+            {L, L}, {.constant_weight = false, .min_distance = 2, .identify_from = std::nullopt});
+  settle("lengths-up-to-report",
             fmt::format("the report's requirements, one length per family, any length {}..{}",
                         widest.from, L),
-            {widest.from, L}, {}, control, complete));
-  r.sets.push_back(
-      judge(r, pools, "pareto-up-to-2nc+6",
+            {widest.from, L}, {});
+  settle("pareto-up-to-2nc+6",
             fmt::format("the Pareto front in (worst, mean, length) over lengths {}..{}",
                         widest.from, widest.to),
-            widest, {}, control, complete));
+            widest, {});
   // The identified sets: from range.identify_from, else from the report family's own W_id.
   std::optional<rational> from;
   std::string from_text;
@@ -270,20 +314,24 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
   if (from && range.identify) {
     const set_constraints identified{
         .constant_weight = false, .min_distance = 0, .identify_from = from};
-    r.sets.push_back(judge(r, pools, "report-length-identified",
+    settle("report-length-identified",
                            fmt::format("the report's requirements at its length {}, every code "
                                        "identified from {} on",
                                        L, from_text),
-                           {L, L}, identified, control, complete));
-    r.sets.push_back(judge(r, pools, "identified-up-to-2nc+6",
+                           {L, L}, identified);
+    settle("identified-up-to-2nc+6",
                            fmt::format("one length per family, any length {}..{}, every code "
                                        "identified from {} on",
                                        widest.from, widest.to, from_text),
-                           widest, identified, control, complete));
+                           widest, identified);
   }
-  if (!complete) {
+  if (!r.unfinished.empty()) {
+    std::string names;
+    for (const std::string& n : r.unfinished) names += (names.empty() ? "" : ", ") + n;
     r.partial = true;
-    r.partial_reason = "interrupted: the verdicts cover only the candidates scored";
+    r.partial_reason = fmt::format(
+        "stopped: {} of {} constraint sets settled; not settled: {}", r.sets.size(),
+        r.sets.size() + r.unfinished.size(), names);
   }
   return r;
 }

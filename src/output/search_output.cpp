@@ -322,6 +322,7 @@ std::string search_text(const search_result& r) {
   int rank = 0;
   for (const family& f : r.families.ranked)
     out += family_row_text(f, fmt::format("{:>4}  ", ++rank), units);
+  if (r.families.ranked.empty()) out += "      (no family found before the stop)\n";
   out += fmt::format("ties: {}\n", tie_break_rule);
   bool seen_only = false;
   for (const family& f : r.families.ranked) seen_only = seen_only || !f.ties_exact;
@@ -698,7 +699,11 @@ json verify_json(const verify_result& r) {
                                                       : json(nullptr)));
   out.set("verdict", verify_summary(r));
   out.set("sets", std::move(sets)).set("partial", r.partial);
-  if (r.partial) out.set("partial_reason", r.partial_reason);
+  if (r.partial) {
+    json unfinished = json::make_array();
+    for (const std::string& name : r.unfinished) unfinished.push(name);
+    out.set("partial_reason", r.partial_reason).set("unfinished_sets", std::move(unfinished));
+  }
   return out;
 }
 
@@ -722,6 +727,7 @@ std::string verify_summary(const verify_result& r) {
       status = v.on_front ? "not optimal, on the front" : "not optimal";
     parts.push_back(fmt::format("{}: {}", v.name, status));
   }
+  for (const std::string& name : r.unfinished) parts.push_back(name + ": not settled (stopped)");
   return fmt::format("NC = {}: {}", r.ncodes, join(parts, "; "));
 }
 

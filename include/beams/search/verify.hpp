@@ -62,7 +62,9 @@ struct verify_result {
   rational mean;     ///< the report family's mean
   bool within_limits = true;
   std::vector<std::string> violations;  ///< one line per broken limit, naming the code
-  std::vector<constraint_verdict> sets;
+  std::vector<constraint_verdict> sets;  ///< the sets settled (all of them unless stopped)
+  /// The names of the sets a stop left unsettled (not in `sets`), in the usual order.
+  std::vector<std::string> unfinished;
   bool partial = false;
   std::string partial_reason;
 };
