@@ -4,7 +4,12 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cctype>
 #include <charconv>
 #include <cstdio>
@@ -13,7 +18,9 @@
 #include <limits>
 
 #include "beams/error.hpp"
+#include "cli/output_files.hpp"
 #include "output/atomic_file.hpp"
+#include "output/printable.hpp"
 
 namespace beams::cli {
 
@@ -152,6 +159,24 @@ void print(std::string_view text) {
   std::fwrite(text.data(), 1, text.size(), stdout);
   if (std::fflush(stdout) != 0 || std::ferror(stdout))
     throw std::runtime_error("cannot write to standard output");
+}
+
+void check_output_file(const std::string& what, const std::string& path) {
+  if (path == "-") return;
+  if (path.empty())
+    throw input_error(fmt::format("invalid {} '': expected a file name or -", what));
+  const std::size_t slash = path.find_last_of('/');
+  const std::string folder =
+      slash == std::string::npos ? std::string(".") : path.substr(0, slash == 0 ? 1 : slash);
+  auto refuse = [&](int error_number) {
+    throw std::runtime_error(fmt::format("cannot write to {} '{}': {}", what,
+                                         output::escaped(path), std::strerror(error_number)));
+  };
+  struct stat at {};
+  if (path.back() == '/' || (stat(path.c_str(), &at) == 0 && S_ISDIR(at.st_mode))) refuse(EISDIR);
+  if (stat(folder.c_str(), &at) != 0) refuse(errno);
+  if (!S_ISDIR(at.st_mode)) refuse(ENOTDIR);
+  if (access(folder.c_str(), W_OK | X_OK) != 0) refuse(errno);
 }
 
 void write_output_file(const std::string& what, const std::string& path, std::string_view text) {

@@ -5,6 +5,7 @@
 #include "beams/identification_plot.hpp"
 #include "beams/plot.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/identification_options.hpp"
 #include "cli/family_options.hpp"
 
@@ -32,6 +33,11 @@ void add_output_option(po::options_description& options) {
                         "write the SVG to this file, replaced atomically (default or -: stdout)");
 }
 
+/// The --output path, checked before the picture is computed.
+void check_output(const po::variables_map& values) {
+  if (values.count("output")) check_output_file("--output", values["output"].as<std::string>());
+}
+
 void write_output(const po::variables_map& values, const std::string& svg) {
   if (!values.count("output")) return print(svg);
   write_output_file("--output", values["output"].as<std::string>(), svg);
@@ -50,6 +56,7 @@ int run_plot_curve(arguments args) {
              "symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); W in ticks, us or degrees.",
              options, args, values))
     return 0;
+  check_output(values);
   const code_list codes = read_code_list(values, true);
   const code& c = codes.codes.front();
   std::optional<rational> from = read_quantity(values, "from", codes.units),
@@ -74,6 +81,7 @@ int run_plot_support(arguments args) {
              "default to BeAMS (30.8 us = 308 ticks of 0.1 us); W in ticks, us or degrees.",
              options, args, values))
     return 0;
+  check_output(values);
   const code_list codes = read_code_list(values, true);
   const code& c = codes.codes.front();
   const std::optional<rational> window = read_quantity(values, "window", codes.units);
@@ -100,7 +108,11 @@ int run_plot_identify(arguments args) {
   const identification_setup s = identification_from(values);
   const std::optional<rational> from = optional_rational(values, "from"),
                                 to = optional_rational(values, "to");
+  check_identification_family(s, "plot identify");
   std::vector<identification_panel> panels;
+  std::vector<std::pair<rational, rational>> ranges;  // checked for size before any curve
+  double total = 0;
+  std::string given;
   for (std::size_t i = 0; i < s.family.size(); ++i) {
     const code& c = s.family[i];
     identification_panel panel;
@@ -109,9 +121,23 @@ int run_plot_identify(arguments args) {
     const rational lo = from.value_or(rational(0));
     const rational hi =
         to ? *to : (panel.w_id ? *panel.w_id : rational(c.longest_gap())) + c.period();
+    if (lo >= 0 && hi >= lo) {  // else refused by the curve, naming them
+      given = to ? fmt::format("--from {} --to {}", to_string(lo), to_string(hi))
+                 : fmt::format("the default range {}..{} (W_id + period)", to_string(lo),
+                               to_string(hi));
+      total += check_identification_work(s, i, lo, hi, "plot identify", given,
+                                         to ? "narrow --from/--to" : "give a narrower --to");
+    }
+    ranges.emplace_back(lo, hi);
+    panels.push_back(std::move(panel));
+  }
+  check_identification_total(total, s, "plot identify", given);
+  for (std::size_t i = 0; i < s.family.size(); ++i) {
+    const code& c = s.family[i];
+    identification_panel& panel = panels[i];
+    const auto& [lo, hi] = ranges[i];
     panel.identified = compute_identification_curve(s.family, i, lo, hi, s.tolerance);
     panel.plain = compute_curve(c, lo, hi);
-    panels.push_back(std::move(panel));
   }
   write_output(values, plot_identification_svg(panels));
   return 0;

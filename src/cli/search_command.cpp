@@ -6,6 +6,7 @@
 #include "beams/error.hpp"
 #include "beams/search/search.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
 #include "cli/unit_options.hpp"
@@ -92,11 +93,18 @@ int run_search(arguments raw_args) {
   settings.window = range.window;
   settings.identify_from = range.identify_from;
   settings.turret = range.turret;
+  // Everything the output needs is checked before the work starts.
+  const int rank = values["save-rank"].as<int>();
+  if (!values["save-rank"].defaulted() && !values.count("save"))
+    throw input_error("--save-rank needs --save FILE");
+  if (rank < 1) throw input_error(fmt::format("invalid --save-rank {}: must be >= 1", rank));
+  if (rank > settings.query.top)
+    throw input_error(fmt::format("invalid --save-rank {}: above --top {}, the ranks computed",
+                                  rank, settings.query.top));
+  if (values.count("save")) check_output_file("--save", values["save"].as<std::string>());
   const search::search_result result =
       long_run(values, [&](const run_control& control) { return search::run_search(settings, control); });
   if (values.count("save")) {
-    const int rank = values["save-rank"].as<int>();
-    if (rank < 1) throw input_error(fmt::format("invalid --save-rank {}: must be >= 1", rank));
     const family_file saved = family_from_search(
         result, static_cast<std::size_t>(rank),
         provenance_of(

@@ -63,6 +63,32 @@ extern "C" void on_interrupt(int) {
   interrupted.store(true);
 }
 
+/// Seconds as a rational, also in the form 1e9 or 2.5E-3 (a decimal times a power of ten).
+rational parse_seconds(const std::string& text, const std::string& what) {
+  const std::size_t e = text.find_first_of("eE");
+  if (e == std::string::npos) return parse_rational(text, what);
+  const std::string exponent = text.substr(e + 1);
+  const bool digits = exponent.size() >= 1 && exponent.size() <= 3 &&
+                      exponent.find_first_not_of("+-0123456789") == std::string::npos &&
+                      exponent.find_first_of("+-", 1) == std::string::npos &&
+                      exponent.find_first_of("0123456789") != std::string::npos;
+  const int power = digits ? std::stoi(exponent) : 100;
+  const auto bad = [&] {
+    return input_error(
+        fmt::format("invalid {} '{}': expected seconds such as 30, 2.5 or 1e9", what, text));
+  };
+  if (power < -12 || power > 12 || e == 0 || text[0] == '/') throw bad();
+  rational mantissa;
+  try {
+    mantissa = parse_rational(text.substr(0, e), what);
+  } catch (const input_error&) {
+    throw bad();
+  }
+  rational scale = 1;
+  for (int k = 0; k < (power < 0 ? -power : power); ++k) scale *= 10;
+  return power < 0 ? rational(mantissa / scale) : rational(mantissa * scale);
+}
+
 void show_progress(const progress& p) {
   std::string eta;
   if (p.total > 0 && p.done > 0 && p.done < p.total && p.elapsed_seconds >= 2)
@@ -99,26 +125,54 @@ void add_operating_range_options(po::options_description& options, const std::st
   add_turret_speed_options(options, "for --window-range-deg");
 }
 
+namespace {
+
+/// The form of a quantity the user gave ("window-range-deg", ...) and its text; empty if none.
+std::pair<std::string, std::string> typed(const po::variables_map& values,
+                                          const std::string& name) {
+  for (const char* suffix : {"", "-us", "-deg"})
+    if (values.count(name + suffix))
+      return {"--" + name + suffix, values[name + suffix].as<std::string>()};
+  return {};
+}
+
+}  // namespace
+
 search::operating_range read_operating_range(const po::variables_map& values) {
   search::operating_range r;
   const unit_system units = read_units(values).units;
   r.turret = units.turret();
+  // The checks of search::check_operating_range, here so that the messages name the option
+  // as typed, in its unit.
+  const auto [range_flag, range_text] = typed(values, "window-range");
   if (auto range = read_quantity_range(values, "window-range", units)) {
     if (!range->from || !range->to)
-      throw input_error("invalid --window-range: expected A:B with both ends");
+      throw input_error(
+          fmt::format("invalid {} '{}': expected A:B with both ends", range_flag, range_text));
+    if (*range->from < 0)
+      throw input_error(fmt::format("invalid {} '{}': A must be >= 0", range_flag, range_text));
     r.window = search::window_option{*range->from, *range->to};
     // The curve engine's own limit, checked here so that the message names this option.
     constexpr ticks widest = std::numeric_limits<ticks>::max() / 4;
     if (r.window->to > rational(widest))
       throw input_error(fmt::format(
-          "invalid --window-range: B = {} ticks is above {} ticks, the widest window supported",
-          to_string(r.window->to), widest));
+          "invalid {} '{}': B is above the widest window supported, {} ticks", range_flag,
+          range_text, widest));
   }
   r.identify = !values["no-identify"].as<bool>();
   if (!r.identify && has_quantity(values, "identify-from"))
     throw input_error("give --identify-from or --no-identify, not both");
   if (r.identify) {
     r.identify_from = read_quantity(values, "identify-from", units);
+    const auto [from_flag, from_text] = typed(values, "identify-from");
+    if (r.identify_from && *r.identify_from < 0)
+      throw input_error(fmt::format("invalid {} '{}': a window width is >= 0", from_flag,
+                                    from_text));
+    if (r.identify_from && r.window && *r.identify_from > r.window->from)
+      throw input_error(fmt::format(
+          "invalid {} '{}': above the start of {} '{}'; below W_id sigma^2_id depends on the "
+          "whole family, so start the range there or identify from its start",
+          from_flag, from_text, range_flag, range_text));
     if (!r.identify_from && r.window) r.identify_from = r.window->from;
   }
   return r;
@@ -146,7 +200,7 @@ void add_long_run_options(po::options_description& options) {
 run_control begin_long_run(const po::variables_map& values) {
   const int threads = threads_option(values["threads"].as<long long>());
   const std::string limit_text = values["time-limit"].as<std::string>();
-  const rational limit = parse_rational(limit_text, "--time-limit");
+  const rational limit = parse_seconds(limit_text, "--time-limit");
   if (limit < 0 || limit > 1'000'000'000)
     throw input_error(fmt::format(
         "invalid --time-limit '{}': expected seconds in 0..1e9 (0: no limit)", limit_text));
@@ -176,7 +230,7 @@ run_control begin_long_run(const po::variables_map& values) {
   return control;
 }
 
-void end_long_run() {
+void end_long_run(bool partial) {
   std::signal(SIGINT, SIG_DFL);
   if (timer.thread.joinable()) {
     {
@@ -188,13 +242,14 @@ void end_long_run() {
   }
   if (progress_shown) std::fputs("\r\033[K", stderr);
   progress_shown = false;
-  if (timer.expired)
+  // A stop that came after the work was done changes nothing.
+  if (partial && timer.expired)
     std::fputs(fmt::format("beams-design: time limit of {:g} s reached: the output is a partial "
                            "result\n",
                            timer.seconds)
                    .c_str(),
                stderr);
-  else if (interrupted.load())
+  else if (partial && interrupted.load())
     std::fputs("beams-design: interrupted: the output is a partial result\n", stderr);
 }
 

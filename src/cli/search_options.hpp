@@ -45,18 +45,23 @@ void add_long_run_options(po::options_description& options);
 /// Starts a long run with the options above: Ctrl-C (or the time limit) requests a clean
 /// stop, progress shows on a terminal. The thread count goes through threads_option.
 run_control begin_long_run(const po::variables_map& values);
-/// Ends it: restores Ctrl-C, stops the timer, clears the progress line, says when the
-/// result is partial and why.
-void end_long_run();
+/// Ends it: restores Ctrl-C, stops the timer, clears the progress line, and, when the
+/// result is `partial`, says why (the time limit or an interrupt). A stop that came after
+/// the work was done (`partial` false) prints nothing.
+void end_long_run(bool partial = true);
 
 /// Runs work(control) as a long run: between begin_long_run and end_long_run, also when
-/// it throws. Returns what work returns.
+/// it throws. Returns what work returns; a result with a `partial` member says through it
+/// whether the stop notice is due.
 template <class Work>
 auto long_run(const po::variables_map& values, Work&& work) {
   const run_control control = begin_long_run(values);
   try {
     auto result = work(control);
-    end_long_run();
+    if constexpr (requires { bool(result.partial); })
+      end_long_run(result.partial);
+    else
+      end_long_run();
     return result;
   } catch (...) {
     end_long_run();

@@ -8,6 +8,7 @@
 #include "beams/error.hpp"
 #include "beams/simulation.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/family_options.hpp"
 #include "output/simulate_output.hpp"
 
@@ -67,6 +68,7 @@ int run_simulate(arguments args) {
     throw input_error("--title needs --plot FILE (it titles the picture)");
   if (values.count("plot") && values["plot"].as<std::string>() == "-")
     throw input_error("invalid --plot '-': the table goes to standard output; name a file");
+  if (values.count("plot")) check_output_file("--plot", values["plot"].as<std::string>());
   if (!lattice && !random)
     throw input_error("simulate needs --turret-period T (lattice) or --random N (Monte Carlo)");
 

@@ -4,6 +4,7 @@
 #include "beams/error.hpp"
 #include "beams/search/verify.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/family_options.hpp"
 #include "cli/search_options.hpp"
 #include "output/search_output.hpp"
@@ -33,6 +34,7 @@ int run_verify(arguments args) {
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
   const search::operating_range range = read_operating_range(values);
+  if (values.count("save")) check_output_file("--save", values["save"].as<std::string>());
   const search::verify_result result =
       long_run(values, [&](const run_control& control) {
         return search::verify_report(values["ncodes"].as<int>(), control, limits_from(values),
