@@ -66,6 +66,9 @@ bool class_better(const family& f, const exact_real& worst, const rational& mean
 
 family_check check_family(const check_request& request, const run_control& control) {
   if (request.bits.empty()) throw input_error("check: the family has no codes");
+  if (request.bits.size() > max_check_beacons)
+    throw input_error(fmt::format("invalid {}: {} beacons, more than the {} check takes",
+                                  param("family"), request.bits.size(), max_check_beacons));
   family_check out;
   out.runs = to_run_limits(request.limits);
   out.durations = to_ticks(request.limits);
@@ -103,9 +106,10 @@ family_check check_family(const check_request& request, const run_control& contr
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
       if (out.beacons[i].length == out.beacons[j].length &&
-          out.beacons[i].necklace == out.beacons[j].necklace)
+          out.beacons[i].necklace == out.beacons[j].necklace &&
+          ++out.rotation_pairs <= max_listed_rotation_pairs)
         out.rotations.emplace_back(i, j);
-  out.distinct = out.rotations.empty();
+  out.distinct = out.rotation_pairs == 0;
   if (one_length && n >= 2) {
     int least = max_length;
     for (std::size_t i = 0; i < n; ++i)

@@ -26,6 +26,7 @@
 // W_id(i | F) = max over j of W_id(i | {i, j}) because i is identified within F exactly
 // when it is identified against every j on its own.
 #include "beams/identification.hpp"
+#include "beams/identification_size.hpp"
 
 #include <fmt/format.h>
 
@@ -276,7 +277,11 @@ observed_durations observe_window(const code& c, const rational& tau, const rati
     const rational next = t + r.duration;
     if (r.on) {
       const rational lo = std::max(t, tau), hi = std::min(next, end);
-      if (hi > lo) on.emplace_back(lo, hi);
+      // A code that is ON throughout has one run: its copies touch, and are one burst.
+      if (hi > lo && !on.empty() && on.back().second == lo)
+        on.back().second = hi;
+      else if (hi > lo)
+        on.emplace_back(lo, hi);
     }
     t = next;
   }
@@ -681,6 +686,31 @@ identification_curve compute_identification_curve(const std::vector<code>& famil
   }
   curve.summary = summarise(curve);
   return curve;
+}
+
+double identification_work(const std::vector<code>& family, std::size_t i,
+                           const std::optional<rational>& from, const rational& to) {
+  check_index(family, i);
+  // Burst counts and distinct burst lengths only: no cut list is built.
+  std::vector<ticks> lengths;
+  double family_bursts = 0, own_bursts = 0;
+  for (std::size_t j = 0; j < family.size(); ++j) {
+    const burst_profile p(family[j]);
+    family_bursts += static_cast<double>(p.size());
+    if (j == i) own_bursts = static_cast<double>(p.size());
+    lengths.insert(lengths.end(), p.burst.begin(), p.burst.end());
+  }
+  std::sort(lengths.begin(), lengths.end());
+  const double thresholds = static_cast<double>(std::unique(lengths.begin(), lengths.end()) -
+                                                lengths.begin());
+  const double period = static_cast<double>(family[i].period());
+  const double cuts = own_bursts * (2 + thresholds);  // fixed (or moving) phase cuts
+  const double phases = 2 * cuts;
+  const double seen = (to_double(to) / period + 1) * own_bursts;  // bursts a window shows
+  const double per_analysis = phases * (seen + family_bursts);
+  if (!from) return per_analysis;
+  const double copies = to_double(to - *from) / period + 1;
+  return (cuts * cuts * copies + 1) * 5 * per_analysis;
 }
 
 identification_value identification_value_at(const identification_curve& curve,

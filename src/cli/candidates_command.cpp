@@ -1,4 +1,7 @@
 // beams-design candidates: list or count the necklaces allowed by the receiver limits.
+#include <fmt/format.h>
+
+#include "beams/error.hpp"
 #include "beams/search/candidates.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
@@ -9,7 +12,7 @@ namespace beams::cli {
 int run_candidates(arguments args) {
   po::options_description options("candidates options");
   options.add_options()("length", po::value<long long>()->required(),
-                        "code length in bits (1..64)")(
+                        "code length in bits (1..64); a listing takes at most 1000000 codes")(
       "count", po::bool_switch(), "print only how many there are (exact, by Burnside's lemma)")(
       "format", po::value<std::string>()->default_value("text"), "text|json|csv");
   add_limit_options(options);
@@ -37,6 +40,13 @@ int run_candidates(arguments args) {
       print(output::candidates_count_text(count));
     return 0;
   }
+  // A listing is one line per candidate: refused, before the first, when it would not end.
+  constexpr std::uint64_t max_listed = 1'000'000;
+  if (count > max_listed)
+    throw input_error(fmt::format(
+        "invalid --length {}: {} candidates under these limits, more than the {} candidates "
+        "lists; give --count, or narrow the limits",
+        length, count, max_listed));
   using listing = output::candidate_listing;
   listing writer(format == output_format::json  ? listing::format::json
                  : format == output_format::csv ? listing::format::csv

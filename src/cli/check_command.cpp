@@ -62,7 +62,7 @@ int run_check(arguments args) {
   if (same_range) c.disagreements = output::file_score_disagreements(c.file, c.result);
   print(format == output_format::json ? output::check_json(c).dump() + "\n"
                                       : output::check_text(c));
-  return output::check_passes(c) && c.disagreements.empty() && !c.result.partial ? 0 : 1;
+  return output::check_passes(c) && !c.result.partial ? 0 : 1;
 }
 
 }  // namespace beams::cli

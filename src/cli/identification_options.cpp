@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include "beams/error.hpp"
+#include "beams/identification.hpp"
+#include "beams/identification_size.hpp"
 #include "beams/search/candidates.hpp"
 #include "cli/family_options.hpp"
 
@@ -95,6 +97,43 @@ identification_setup identification_from(const po::variables_map& values) {
   for (const std::string& spec : setup.specs)
     setup.family.push_back(code::parse(spec, symbols.t1, symbols.t0));
   return setup;
+}
+
+void check_identification_family(const identification_setup& setup, std::string_view command) {
+  const std::size_t n = setup.family.size();
+  if (n > max_identification_codes)
+    throw input_error(fmt::format("invalid --family: {} codes, more than the {} {} takes", n,
+                                  max_identification_codes, command));
+  std::size_t bursts = 0;
+  for (const code& c : setup.family) bursts += burst_profile(c).size();
+  if (bursts > max_identification_bursts)
+    throw input_error(fmt::format(
+        "invalid --family: its codes have {} bursts in all, more than the {} {} takes (W_id "
+        "compares every burst of every pair); use fewer or shorter codes",
+        bursts, max_identification_bursts, command));
+}
+
+double check_identification_work(const identification_setup& setup, std::size_t i,
+                                 const std::optional<rational>& from, const rational& to,
+                                 std::string_view command, const std::string& given,
+                                 std::string_view advice) {
+  const double work = identification_work(setup.family, i, from, to);
+  if (work <= max_identification_work) return work;
+  const code& c = setup.family[i];
+  throw input_error(fmt::format(
+      "{}: {} for code {} ({} bits, period {} ticks) needs about {:.2g} piece evaluations, more "
+      "than the {:.0e} {} takes; {}",
+      command, given, i + 1, c.bits().size(), c.period(), work, max_identification_work, command,
+      advice));
+}
+
+void check_identification_total(double total, const identification_setup& setup,
+                                std::string_view command, const std::string& given) {
+  if (total <= max_identification_work) return;
+  throw input_error(fmt::format(
+      "{}: {} for the {} codes of --family needs about {:.2g} piece evaluations in all, more "
+      "than the {:.0e} {} takes; use fewer codes or a narrower range",
+      command, given, setup.family.size(), total, max_identification_work, command));
 }
 
 output::identification_family output_family(const identification_setup& s) {

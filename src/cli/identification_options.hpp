@@ -28,6 +28,22 @@ void add_identification_options(po::options_description& options);
 /// REQUIRES: --family given. Durations must be whole ticks; the tolerance may be any
 /// non-negative number of microseconds (input_error otherwise, naming the option).
 identification_setup identification_from(const po::variables_map& values);
+/// Refuses, naming --family and the limit, a family too large for `command` (identify, plot
+/// identify): more than max_identification_codes codes or max_identification_bursts bursts.
+void check_identification_family(const identification_setup& setup, std::string_view command);
+/// Refuses, before any analysis, a window (`from` nullopt: one window `to`) or range [from, to]
+/// of family code `i` whose identification work (identification_work) is above
+/// max_identification_work. `given` names what the user typed ("--window 5", "--from 0 --to
+/// 9", or the default range in words), `advice` what to change. Returns the work.
+double check_identification_work(const identification_setup& setup, std::size_t i,
+                               const std::optional<rational>& from, const rational& to,
+                               std::string_view command, const std::string& given,
+                               std::string_view advice);
+
+/// The same for the sum of every code's work (`total`), naming --family.
+void check_identification_total(double total, const identification_setup& setup,
+                                std::string_view command, const std::string& given);
+
 /// The family and units as the output layer (output/identification_output) takes them.
 output::identification_family output_family(const identification_setup& setup);
 

@@ -1,5 +1,7 @@
 // beams-design identify: from which window each code of a family is always recognised (W_id),
 // the pairwise W_id matrix, and P_id(W), sigma^2_id(W) beside sigma^2(W).
+#include <fmt/format.h>
+
 #include "beams/curve.hpp"
 #include "beams/identification.hpp"
 #include "cli/commands.hpp"
@@ -26,6 +28,7 @@ int run_identify(arguments args) {
   const std::optional<rational> from = optional_rational(values, "from"),
                                 to = optional_rational(values, "to");
   if (window && (from || to)) throw input_error("give either --window or --from/--to, not both");
+  check_identification_family(s, "identify");
   const std::size_t n = s.family.size();
 
   // W_id per code, the pairwise matrix, and the analysis at the window or over the range.
@@ -48,14 +51,35 @@ int run_identify(arguments args) {
     }
   }
   report.family_w_id = family_identification_window(s.family, s.tolerance);
+  // The ranges first, and their size, so that nothing runs for hours.
+  double total = 0;
+  std::string given;
+  for (std::size_t i = 0; i < n; ++i) {
+    const code& c = s.family[i];
+    output::code_identification& ci = report.codes[i];
+    if (window) {
+      if (*window < 0) continue;  // refused by the analysis, naming the window
+      given = "--window " + values["window"].as<std::string>();
+      total += check_identification_work(s, i, std::nullopt, *window, "identify", given,
+                                         "narrow --window");
+      continue;
+    }
+    ci.from = from.value_or(rational(0));
+    ci.to = to ? *to : (ci.w_id ? *ci.w_id : rational(c.longest_gap())) + c.period();
+    if (ci.from < 0 || ci.to < ci.from) continue;  // refused by the curve, naming them
+    given = to ? fmt::format("--from {} --to {}", to_string(ci.from), to_string(ci.to))
+               : fmt::format("the default range {}..{} (W_id + period)", to_string(ci.from),
+                             to_string(ci.to));
+    total += check_identification_work(s, i, ci.from, ci.to, "identify", given,
+                                       to ? "narrow --from/--to" : "give a narrower --to");
+  }
+  check_identification_total(total, s, "identify", given);
   for (std::size_t i = 0; i < n; ++i) {
     const code& c = s.family[i];
     output::code_identification& ci = report.codes[i];
     if (window) {
       ci.at_window = analyze_identification(s.family, i, *window, s.tolerance);
     } else {
-      ci.from = from.value_or(rational(0));
-      ci.to = to ? *to : (ci.w_id ? *ci.w_id : rational(c.longest_gap())) + c.period();
       ci.curve = compute_identification_curve(s.family, i, ci.from, ci.to, s.tolerance);
       ci.plain = compute_curve(c, ci.from, ci.to);
     }

@@ -40,7 +40,7 @@ std::vector<std::string> file_score_disagreements(const family_file& file,
 }
 
 bool check_passes(const check_report& c) {
-  return c.result.within_limits && c.result.distinct;
+  return c.result.within_limits && c.result.distinct && c.disagreements.empty();
 }
 
 json check_json(const check_report& c) {
@@ -73,7 +73,7 @@ json check_json(const check_report& c) {
   json rotations = json::make_array();
   for (auto [i, j] : r.rotations)
     rotations.push(json::make_array().push(c.file.beacons[i].id).push(c.file.beacons[j].id));
-  out.set("rotation_pairs", rotations);
+  out.set("rotation_pairs", rotations).set("rotation_pair_count", r.rotation_pairs);
   out.set("min_cyclic_distance", r.min_distance ? json(*r.min_distance) : json());
   out.set("constant_weight", r.constant_weight);
   out.set("worst", exact_json(r.worst)).set("worst_approx", r.worst.to_double());
@@ -124,6 +124,9 @@ std::string check_text(const check_report& c) {
   for (auto [i, j] : r.rotations)
     out += fmt::format("rotation  NOT DISTINCT: ids {} and {} are rotations of each other\n",
                        c.file.beacons[i].id, c.file.beacons[j].id);
+  if (r.rotation_pairs > r.rotations.size())
+    out += fmt::format("rotation  ... {} pairs of rotations in all ({} listed)\n", r.rotation_pairs,
+                       r.rotations.size());
   out += r.min_distance
              ? fmt::format("distance  least cyclic Hamming distance {}\n", *r.min_distance)
              : "distance  n/a (one code, or codes of different lengths)\n";
@@ -153,8 +156,13 @@ std::string check_text(const check_report& c) {
                          r.optimum->ties.str(), r.optimum->ties == 1 ? "y" : "ies", codes);
     }
   }
-  out += check_passes(c) ? "verdict   OK: within the receiver limits and distinct under rotation\n"
-                         : "verdict   FAILS: see above\n";
+  if (!check_passes(c))
+    out += "verdict   FAILS: see above\n";
+  else if (r.partial)
+    out += "verdict   INCOMPLETE: within the receiver limits and distinct under rotation, but "
+           "the rank search was stopped\n";
+  else
+    out += "verdict   OK: within the receiver limits and distinct under rotation\n";
   return out;
 }
 

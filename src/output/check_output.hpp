@@ -30,7 +30,8 @@ struct check_report {
 std::vector<std::string> file_score_disagreements(const family_file& file,
                                                   const search::family_check& result);
 
-/// Whether the family is within the receiver limits and distinct under rotation.
+/// Whether the family is within the receiver limits, distinct under rotation, and its file
+/// records the scores computed (no disagreement).
 bool check_passes(const check_report& report);
 
 /// JSON: `family`, `units`, `window`, `beacons` (limits, violations, scores), the family's

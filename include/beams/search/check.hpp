@@ -40,8 +40,9 @@ struct family_check {
   symbol_ticks durations;
   bool within_limits = true;
   /// Pairs (i, j), i < j, of beacons that are rotations of each other (the receiver cannot
-  /// tell them apart).
+  /// tell them apart): the first max_listed_rotation_pairs in (i, j) order.
   std::vector<std::pair<std::size_t, std::size_t>> rotations;
+  std::uint64_t rotation_pairs = 0;  ///< how many such pairs there are in all
   bool distinct = true;
   /// Least cyclic Hamming distance between two beacons (all of one length, two or more).
   std::optional<int> min_distance;
@@ -59,8 +60,14 @@ struct family_check {
   bool partial = false;           ///< the search was stopped early
 };
 
+/// The most beacons check takes (its distance is over every pair).
+inline constexpr std::size_t max_check_beacons = 4096;
+/// The rotation pairs a check lists; beyond them it counts.
+inline constexpr std::size_t max_listed_rotation_pairs = 20;
+
 /// Checks a family, exactly. Throws input_error when a bit string is not a code (bad
-/// characters, no '1', more than max_length bits) or the request has no codes.
+/// characters, no '1', more than max_length bits), the request has no codes or more than
+/// max_check_beacons (naming the family).
 family_check check_family(const check_request& request, const run_control& control);
 
 }  // namespace beams::search
