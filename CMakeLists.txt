@@ -153,6 +153,7 @@ if(BEAMS_TESTS)
     tests/output/atomic_file_test.cpp
     tests/output/printable_test.cpp
     tests/cli_hostile_test.cpp
+    tests/cli_stop_test.cpp
     tests/cli_usage_test.cpp
   )
   target_include_directories(beams_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)

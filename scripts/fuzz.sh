@@ -11,7 +11,7 @@ command -v clang++ >/dev/null || { echo "scripts/fuzz.sh: clang++ is needed" >&2
 
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DBEAMS_FUZZ=ON -DBEAMS_TESTS=OFF ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER} >/dev/null
-harnesses=(rational code limits json engine candidates)
+harnesses=(rational code limits json engine candidates identification)
 cmake --build build-fuzz --target "${harnesses[@]/#/fuzz_}"
 
 mkdir -p build-fuzz/findings

@@ -1,7 +1,11 @@
 // Hostile input at the command line: hundreds of malformed invocations, each refused with one line.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -438,5 +442,312 @@ TEST_SUITE("cli_hostile") {
       CHECK(r.err.find("\nbeams-design: hint: ") != std::string::npos);
       CHECK(r.err.find("usage") == std::string::npos);
     }
+  }
+}
+
+// ---- Round two (docs/cli.md): identify, decode, plot identify, check, export, the operating
+// range, refusals before a blow-up and stopping options. A case with `exact` must print that
+// one message and nothing else.
+
+namespace {
+
+struct exact_case {
+  hostile_case c;
+  std::string exact;  ///< the whole message after "beams-design: error: ", or empty
+};
+
+/// The message parse_rational gives each malformed rational (src/rational.cpp).
+std::string rational_message(const std::string& option, const std::string& value) {
+  if (value == "abc" || value.empty())
+    return "invalid --" + option + " '" + value + "': expected a number such as 5, 5/2 or 2.5";
+  if (value == "1/0") return "invalid --" + option + " '1/0': zero denominator";
+  if (value == "2/3/4") return "invalid --" + option + " '2/3/4': expected p/q with integers p and q";
+  return "";
+}
+
+std::vector<subcommand_spec> round_two_subcommands(const std::string& family_path) {
+  return {
+      {{"identify"},
+       {"--family", "11010", "11110", "--window", "3000"},
+       {{"t1-us", "rational"},
+        {"t0-us", "rational"},
+        {"tick-us", "rational"},
+        {"tolerance-us", "rational"},
+        {"turret-period-us", "rational"},
+        {"window", "rational"},
+        {"from", "rational"},
+        {"to", "rational"},
+        {"t1", "integer"},
+        {"t0", "integer"},
+        {"format", "format"}}},
+      {{"decode"},
+       {"--family", "11010", "11110", "--observed", "b 30.8, g 30.8, b 30.8"},
+       {{"t1-us", "rational"},
+        {"t0-us", "rational"},
+        {"tick-us", "rational"},
+        {"tolerance-us", "rational"},
+        {"turret-period-us", "rational"},
+        {"t1", "integer"},
+        {"t0", "integer"},
+        {"format", "format"}}},
+      {{"plot", "identify"},
+       {"--family", "11010", "11110", "--to", "3000"},
+       {{"from", "rational"},
+        {"to", "rational"},
+        {"t1-us", "rational"},
+        {"tick-us", "rational"},
+        {"tolerance-us", "rational"},
+        {"t1", "integer"}}},
+      {{"check"},
+       {"--family", family_path},
+       {{"burst-us", "us_range"},
+        {"gap-us", "us_range"},
+        {"window-range", "range"},
+        {"window-range-us", "range"},
+        {"top", "integer"},
+        {"min-distance", "integer"},
+        {"threads", "integer"},
+        {"time-limit", "rational"},
+        {"format", "format"}}},
+      {{"export"}, {"--family", family_path}, {{"format", "format"}}},
+      {{"search"},
+       {"--ncodes", "2", "--length", "8", "--turret-rps", "10"},
+       {{"window-range-us", "range"},
+        {"window-range-deg", "range"},
+        {"identify-from", "rational"},
+        {"identify-from-us", "rational"},
+        {"identify-from-deg", "rational"},
+        {"turret-rps", "rational"},
+        {"time-limit", "rational"}}},
+      {{"search"},
+       {"--ncodes", "2", "--length", "8"},
+       {{"turret-period-us", "rational"}, {"turret-period", "rational"}}},
+      {{"verify"},
+       {"--ncodes", "1"},
+       {{"window-range-us", "range"},
+        {"identify-from", "rational"},
+        {"time-limit", "rational"},
+        {"save-no-such", "format"}}},
+  };
+}
+
+std::vector<exact_case> round_two_cases(const std::string& family_path) {
+  std::vector<exact_case> cases;
+  // 1. Malformed values of every option of the new subcommands and of the operating range.
+  for (const subcommand_spec& s : round_two_subcommands(family_path))
+    for (const option_spec& o : s.options) {
+      if (o.name == "save-no-such") continue;
+      for (const std::string& value : bad_values(o.kind)) {
+        std::vector<std::string> names{"--" + o.name};
+        if (!value.empty()) names = {as_printed(value)};
+        if (value.empty()) names.push_back("''");
+        if (o.kind.ends_with("range"))
+          for (std::size_t at = 0, colon; at <= value.size(); at = colon + 1) {
+            colon = std::min(value.find(':', at), value.size());
+            if (colon > at) names.push_back("'" + as_printed(value.substr(at, colon - at)) + "'");
+          }
+        std::string exact;
+        if (o.kind == "rational") exact = rational_message(o.name, value);
+        if (o.kind == "range" && value == "9:1")
+          exact = "contradictory --" + o.name + " '9:1': A is above B";
+        cases.push_back(
+            {{join(s.command, with(s.base, "--" + o.name, value)), names, 2, "malformed value"},
+             exact});
+      }
+    }
+  // 2. Hand-written: observations, sizes that would blow up, conflicts, ranges in the user's
+  // unit, stopping options. {args, a name the message shows, the exact message or ""}.
+  const std::vector<std::string> fam{"--family", "01111111", "01011111"};
+  // A 1000-bit code with runs of every length (a fixed pseudo-random draw), and a 20k-bit one
+  // of 10000 bursts.
+  std::string code_1000;
+  for (std::uint32_t x = 12345; code_1000.size() < 1000;) {
+    x = x * 1103515245u + 12345u;
+    code_1000 += (x >> 16) % 3 == 0 ? '0' : '1';
+  }
+  std::string code_20k;
+  for (int k = 0; k < 10000; ++k) code_20k += "01";
+  struct row {
+    std::vector<std::string> args;
+    std::string name, exact;
+  };
+  const std::vector<row> rows = {
+      // decode --observed
+      {join({"decode"}, join(fam, {"--observed", ""})), "--observed", ""},
+      {join({"decode"}, join(fam, {"--observed", "x 5"})), "x 5",
+       "invalid --observed 'x 5': item 1 'x 5' is not 'b DURATION' or 'g DURATION' (us)"},
+      {join({"decode"}, join(fam, {"--observed", "g 5"})), "g 5",
+       "invalid --observed 'g 5': item 1 should be a burst 'b' (bursts and gaps alternate, "
+       "starting and ending with a burst)"},
+      {join({"decode"}, join(fam, {"--observed", "b 5, b 5"})), "b 5, b 5",
+       "invalid --observed 'b 5, b 5': item 2 should be a gap 'g' (bursts and gaps alternate, "
+       "starting and ending with a burst)"},
+      {join({"decode"}, join(fam, {"--observed", "b 5, g 5"})), "b 5, g 5",
+       "invalid --observed 'b 5, g 5': it must end with a burst 'b DURATION'"},
+      {join({"decode"}, join(fam, {"--observed", "b 0"})), "b 0",
+       "invalid --observed 'b 0': duration '0' must be > 0 us"},
+      {join({"decode"}, join(fam, {"--observed", "b -5"})), "b -5",
+       "invalid --observed 'b -5': duration '-5' must be > 0 us"},
+      {join({"decode"}, join(fam, {"--observed", "b abc"})), "abc",
+       "invalid --observed 'abc': expected a number such as 5, 5/2 or 2.5"},
+      {join({"decode"}, join(fam, {"--observed", "b 5,"})), "b 5,", ""},
+      {join({"decode"}, join(fam, {"--observed", "b5"})), "b5", ""},
+      {join({"decode"}, join(fam, {"--observed", "b 1/0"})), "1/0",
+       "invalid --observed '1/0': zero denominator"},
+      {join({"decode"}, join(fam, {"--observed", "\x1b[2J"})), "\\x1B[2J", ""},
+      {{"decode", "--observed", "b 5"}, "--family", ""},
+      {join({"decode"}, fam), "--observed",
+       "missing --observed: give the durations, e.g. --observed \"b 20, g 30.8, b 5\""},
+      // identify and plot identify: sizes refused before the work, naming what was typed
+      {join({"identify"}, join(fam, {"--window", "1000000000000"})), "--window 1000000000000",
+       ""},
+      {join({"identify"}, join(fam, {"--from", "0", "--to", "1000000"})), "--from 0 --to 1000000",
+       ""},
+      {join({"plot", "identify"}, join(fam, {"--from", "0", "--to", "1000000"})),
+       "--from 0 --to 1000000", ""},
+      {{"identify", "--family", code_1000, "01011111"}, "piece evaluations", ""},
+      {{"plot", "identify", "--family", code_1000, "01011111"}, "piece evaluations", ""},
+      {{"identify", "--family", code_20k, "01011111"}, "--family", ""},
+      {{"identify", "--family", code_20k, "01011111", "--window", "5000"}, "--family", ""},
+      {join({"identify"}, join(fam, {"--window", "-1"})), "-1", ""},
+      {join({"identify"}, join(fam, {"--from", "-1"})), "-1", ""},
+      {join({"identify"}, join(fam, {"--from", "9", "--to", "3"})), "--to", ""},
+      {join({"identify"}, join(fam, {"--window", "5", "--from", "1"})), "--window",
+       "give either --window or --from/--to, not both"},
+      {join({"identify"}, join(fam, {"--tolerance-us", "-1"})), "--tolerance-us",
+       "invalid --tolerance-us '-1': must be >= 0"},
+      {join({"identify"}, join(fam, {"--tick-us", "0"})), "--tick-us",
+       "invalid --tick-us '0': must be > 0"},
+      {join({"identify"}, join(fam, {"--turret-period-us", "0"})), "--turret-period-us",
+       "invalid --turret-period-us '0': must be > 0"},
+      {join({"identify"}, join(fam, {"--t0", "5"})), "--t0", "--t0 (ticks) needs --t1 (ticks)"},
+      {join({"identify"}, join(fam, {"--t1", "0"})), "--t1", ""},
+      {join({"identify"}, join(fam, {"--t1-us", "30.85"})), "--t1-us", ""},
+      {{"identify"}, "--family",
+       "missing --family: give the codes, e.g. --family paper:1 paper:2"},
+      {{"identify", "--family", "0000"}, "0000", ""},
+      {{"identify", "--family", "1021", "11"}, "1021", ""},
+      {{"identify", "--family", "paper:9"}, "paper:9", ""},
+      {join({"plot", "identify"}, join(fam, {"--from", "-1"})), "-1", ""},
+      {join({"plot", "identify"}, join(fam, {"--tolerance-us", "-1"})), "--tolerance-us",
+       "invalid --tolerance-us '-1': must be >= 0"},
+      {join({"plot", "identify"}, join(fam, {"--output", ""})), "--output",
+       "invalid --output '': expected a file name or -"},
+      // candidates: a listing that would not end
+      {{"candidates", "--length", "64"}, "--length 64", ""},
+      {{"candidates", "--length", "40", "--format", "csv"}, "--length 40", ""},
+      // verify: the ceiling up front, naming --ncodes
+      {{"verify", "--ncodes", "10"}, "--ncodes 10", ""},
+      {{"verify", "--ncodes", "12", "--format", "json"}, "--ncodes 12", ""},
+      // search: --save and --save-rank before the work
+      {{"search", "--ncodes", "2", "--length", "8", "--save-rank", "99", "--save", "x.json"},
+       "--save-rank 99", "invalid --save-rank 99: above --top 10, the ranks computed"},
+      {{"search", "--ncodes", "2", "--length", "8", "--save-rank", "0", "--save", "x.json"},
+       "--save-rank 0", "invalid --save-rank 0: must be >= 1"},
+      {{"search", "--ncodes", "2", "--length", "8", "--save-rank", "2"}, "--save-rank",
+       "--save-rank needs --save FILE"},
+      {{"search", "--ncodes", "2", "--length", "8", "--save", ""}, "--save",
+       "invalid --save '': expected a file name or -"},
+      // the stopping options
+      {{"search", "--ncodes", "2", "--length", "8", "--time-limit", "2e9"}, "2e9",
+       "invalid --time-limit '2e9': expected seconds in 0..1e9 (0: no limit)"},
+      {{"search", "--ncodes", "2", "--length", "8", "--time-limit", "-1"}, "-1",
+       "invalid --time-limit '-1': expected seconds in 0..1e9 (0: no limit)"},
+      {{"search", "--ncodes", "2", "--length", "8", "--time-limit", "1e999"}, "1e999",
+       "invalid --time-limit '1e999': expected seconds such as 30, 2.5 or 1e9"},
+      {{"search", "--ncodes", "2", "--length", "8", "--time-limit", "1e"}, "1e",
+       "invalid --time-limit '1e': expected seconds such as 30, 2.5 or 1e9"},
+      {{"search", "--ncodes", "2", "--length", "8", "--time-limit", "e5"}, "e5",
+       "invalid --time-limit 'e5': expected seconds such as 30, 2.5 or 1e9"},
+      {{"search", "--ncodes", "2", "--length", "8", "--time-limit", "1e+-3"}, "1e+-3",
+       "invalid --time-limit '1e+-3': expected seconds such as 30, 2.5 or 1e9"},
+      // the operating range, named as typed, in the user's unit
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range-us", "-1:5"},
+       "--window-range-us", "invalid --window-range-us '-1:5': A must be >= 0"},
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range-deg", "-1:5", "--turret-rps",
+        "10"},
+       "--window-range-deg", "invalid --window-range-deg '-1:5': A must be >= 0"},
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range-us", "5:"},
+       "--window-range-us", "invalid --window-range-us '5:': expected A:B with both ends"},
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range-us", "100:200",
+        "--identify-from-us", "150"},
+       "--identify-from-us",
+       "invalid --identify-from-us '150': above the start of --window-range-us '100:200'; below "
+       "W_id sigma^2_id depends on the whole family, so start the range there or identify from "
+       "its start"},
+      {{"verify", "--ncodes", "3", "--window-range-deg", "1:10", "--turret-rps", "10",
+        "--identify-from-deg", "2"},
+       "--identify-from-deg", ""},
+      {{"search", "--ncodes", "2", "--length", "8", "--identify-from-us", "-3"},
+       "--identify-from-us", "invalid --identify-from-us '-3': a window width is >= 0"},
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range-us", "1:1e30"}, "1e30", ""},
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range", "1:9", "--window-range-us",
+        "1:9"},
+       "--window-range-us", ""},
+      {{"search", "--ncodes", "2", "--length", "8", "--identify-from", "1", "--identify-from-us",
+        "1"},
+       "--identify-from-us", ""},
+      {{"search", "--ncodes", "2", "--length", "8", "--window-range-deg", "1:9"},
+       "--window-range-deg", ""},
+      {{"search", "--ncodes", "2", "--length", "8", "--turret-rps", "0", "--window-range-deg",
+        "1:9"},
+       "--turret-rps", ""},
+      {{"search", "--ncodes", "2", "--length", "8", "--turret-rps", "10", "--turret-period-us",
+        "5"},
+       "--turret", ""},
+      // check and export
+      {{"check", "--family", family_path, "--top", "0"}, "--top", "invalid --top 0: must be >= 1"},
+      {{"check", "--family", family_path, "--window-range", "5:"}, "--window-range",
+       "invalid --window-range: expected A:B with both ends"},
+      {{"check", "--family", family_path, "--format", "csv"}, "csv", ""},
+      {{"check"}, "--family", ""},
+      {{"export", "--family", family_path, "--format", "csv"}, "csv", ""},
+      {{"export"}, "--family", ""},
+  };
+  for (const row& r : rows) cases.push_back({{r.args, {r.name}, 2, "round two"}, r.exact});
+  return cases;
+}
+
+}  // namespace
+
+TEST_SUITE("cli_hostile") {
+  TEST_CASE("round two: identify, decode, plot identify, check, export, sizes and stopping") {
+    const std::string family_path =
+        "/tmp/beams_hostile_family_" + std::to_string(::getpid()) + ".json";
+    const beams::testing::cli_outcome saved = beams::testing::run_cli(
+        {"search", "--ncodes", "2", "--length", "8", "--save", family_path, "--top", "1"});
+    REQUIRE(saved.status == 0);
+    const std::vector<exact_case> cases = round_two_cases(family_path);
+    const auto exact = std::count_if(cases.begin(), cases.end(),
+                                     [](const exact_case& c) { return !c.exact.empty(); });
+    MESSAGE(cases.size(), " malformed invocations, ", exact, " with their exact message");
+    CHECK(cases.size() >= 150);
+    CHECK(4 * exact >= static_cast<long>(cases.size()));
+    std::size_t failures = 0;
+    for (const exact_case& e : cases) {
+      const hostile_case& c = e.c;
+      const beams::testing::cli_outcome r = beams::testing::run_cli(c.args);
+      const std::string& err = r.err;
+      const bool one_line =
+          !err.empty() && err.back() == '\n' && std::count(err.begin(), err.end(), '\n') == 1;
+      const bool prefixed = err.starts_with("beams-design: error: ");
+      const bool named = std::any_of(c.names.begin(), c.names.end(), [&](const std::string& n) {
+        return err.find(n) != std::string::npos;
+      });
+      const bool as_expected =
+          e.exact.empty() || err == "beams-design: error: " + e.exact + "\n";
+      const bool ok =
+          r.status == c.status && one_line && prefixed && named && as_expected && r.out.empty();
+      if (!ok) {
+        ++failures;
+        INFO(c.category, ":", shown(c.args));
+        INFO("status ", r.status, " (expected ", c.status, "), stdout ", r.out.size(), " bytes");
+        INFO("stderr: ", beams::output::escaped(err));
+        INFO("expected one of:", shown(c.names), e.exact.empty() ? "" : " exactly: " + e.exact);
+        CHECK(ok);
+      }
+    }
+    CHECK(failures == 0);
+    std::remove(family_path.c_str());
   }
 }

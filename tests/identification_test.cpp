@@ -270,4 +270,18 @@ TEST_SUITE("identification") {
     CHECK_FALSE(beams::identification_window(family, 0));
     CHECK(beams::analyze_identification(family, 0, 50).p_identify == 0);
   }
+
+  TEST_CASE("a code ON throughout is one burst in every window, never a gap of 0") {
+    // Found by tests/fuzz/identification_fuzz.cpp: the copies of its one run touch.
+    const auto family = family_of({"111", "110"}, 2, 1);
+    for (const rational& tau : {rational(0), rational(1, 2), rational(5)})
+      for (const rational& w : {rational(1), rational(6), rational(25, 2)}) {
+        const beams::observed_durations o = beams::observe_window(family[0], tau, w);
+        REQUIRE(o.bursts.size() == 1);
+        CHECK(o.gaps.empty());
+        CHECK(o.bursts.front() == w);
+        const beams::decoding d = beams::decode(family, o);
+        CHECK_FALSE(d.identified);  // no gap seen: not enough to identify
+      }
+  }
 }

@@ -1,6 +1,6 @@
 # libFuzzer harnesses (configure with clang++ and -DBEAMS_FUZZ=ON; scripts/fuzz.sh runs them).
 # The libraries are built with -fsanitize=fuzzer-no-link,address,undefined by the top level.
-set(BEAMS_FUZZ_HARNESSES rational code limits json engine candidates)
+set(BEAMS_FUZZ_HARNESSES rational code limits json engine candidates identification)
 foreach(harness IN LISTS BEAMS_FUZZ_HARNESSES)
   add_executable(fuzz_${harness} ${harness}_fuzz.cpp)
   target_include_directories(fuzz_${harness} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
