@@ -707,7 +707,8 @@ double identification_work(const std::vector<code>& family, std::size_t i,
   const double cuts = own_bursts * (2 + thresholds);  // fixed (or moving) phase cuts
   const double phases = 2 * cuts;
   const double seen = (to_double(to) / period + 1) * own_bursts;  // bursts a window shows
-  const double per_analysis = phases * (seen + family_bursts);
+  // Each piece observes `seen` bursts and matches them at every burst of the family.
+  const double per_analysis = phases * (seen + 1) * (family_bursts + 1);
   if (!from) return per_analysis;
   const double copies = to_double(to - *from) / period + 1;
   return (cuts * cuts * copies + 1) * 5 * per_analysis;

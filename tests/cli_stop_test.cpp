@@ -96,7 +96,7 @@ TEST_SUITE("cli_stop") {
     CHECK(t.result.err.find("interrupted: the output is a partial result") != std::string::npos);
   }
 
-  TEST_CASE("a stopped identified search still shows the family it found") {
+  TEST_CASE("a stopped identified search returns promptly, marked partial") {
     const timed_outcome t = run_timed({"search", "--ncodes", "6", "--window-range", "4000:8000",
                                        "--time-limit", "1", "--threads", "2", "--format",
                                        "json"});
