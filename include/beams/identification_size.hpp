@@ -14,8 +14,8 @@ namespace beams {
 /// one window W = `to` (`from` nullopt), or of compute_identification_curve on [from, to]:
 /// phase pieces (edges and burst thresholds) times the bursts a window shows times the
 /// family's bursts (the decoding of each piece), times the W-pieces (five analyses each) of
-/// a curve. Not exact, within a small factor of the real work: for refusing a request that
-/// would run for hours before it starts. Cheap: O(bursts of the family).
+/// a curve. Not exact (within about 5x of the time measured on small families): for refusing
+/// a request that would run for hours before it starts. Cheap: O(bursts of the family).
 /// REQUIRES: i < family.size(), 0 <= from <= to.
 double identification_work(const std::vector<code>& family, std::size_t i,
                            const std::optional<rational>& from, const rational& to);
