@@ -108,7 +108,7 @@ int run_check(arguments args) {
   }
   print(format == output_format::json ? output::check_json(c).dump() + "\n"
                                       : output::check_text(c));
-  return output::check_passes(c) && c.disagreements.empty() && !c.result.partial ? 0 : 1;
+  return output::check_passes(c) && !c.result.partial ? 0 : 1;
 }
 
 }  // namespace beams::cli

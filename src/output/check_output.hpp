@@ -37,7 +37,9 @@ std::vector<std::string> file_score_disagreements(const family_file& file,
 std::vector<std::string> file_identification_disagreements(const family_file& file,
                                                            const search::family_check& result);
 
-/// Whether the family is within the receiver limits and distinct under rotation.
+/// Whether the family is within the receiver limits, distinct under rotation, identified
+/// from its identify_from (when required), and its file records the numbers computed (no
+/// disagreement).
 bool check_passes(const check_report& report);
 
 /// JSON: `family`, `units`, `window`, `beacons` (limits, violations, scores), the family's
