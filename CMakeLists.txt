@@ -135,6 +135,7 @@ if(BEAMS_TESTS)
     tests/exact_real_test.cpp
     tests/identification_test.cpp
     tests/identification_cli_test.cpp
+    tests/timing_test.cpp
     tests/json_test.cpp
     tests/output_test.cpp
     tests/plot_test.cpp
