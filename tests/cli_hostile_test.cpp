@@ -374,6 +374,56 @@ std::vector<hostile_case> hostile_cases() {
   };
   for (const auto& [args, name] : ranges) cases.push_back({args, {name}, 2, "out of range"});
 
+  // 8. identify, decode and plot identify in the user's units (issue 15): windows in ticks, us
+  // and degrees, the turret speed.
+  {
+    const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> commands = {
+        {{"identify"}, {"window", "window-us", "window-deg", "from-us", "from-deg", "to-us",
+                        "to-deg", "turret-rps", "turret-period-us", "turret-period"}},
+        {{"plot", "identify"}, {"from-us", "from-deg", "to", "to-us", "to-deg", "turret-rps"}},
+        {{"decode"}, {"turret-rps", "turret-period-us"}},
+    };
+    for (const auto& [command, names] : commands) {
+      std::vector<std::string> base{"--family", "110", "--t1", "1"};
+      if (command.front() == "decode") base = join(base, {"--observed", "b 1, g 1, b 1"});
+      for (const std::string& name : names)
+        for (const std::string& value : bad_values("rational")) {
+          // Degrees need a speed; a second speed would be refused for itself.
+          const std::vector<std::string> given =
+              name.ends_with("-deg") ? join(base, {"--turret-rps", "10"}) : base;
+          std::vector<std::string> shown_as{"--" + name};
+          if (!value.empty()) shown_as = {as_printed(value)};
+          if (value.empty()) shown_as.push_back("''");
+          cases.push_back({join(command, with(given, "--" + name, value)), shown_as, 2,
+                           "malformed value in a unit"});
+        }
+    }
+    const std::vector<std::pair<std::vector<std::string>, std::string>> units = {
+        {{"identify", "--family", "110", "--window-deg", "2"}, "--window-deg"},
+        {{"identify", "--family", "110", "--from-deg", "2"}, "--from-deg"},
+        {{"plot", "identify", "--family", "110", "--to-deg", "2"}, "--to-deg"},
+        {{"identify", "--family", "110", "--window-us", "-1"}, "--window-us"},
+        {{"identify", "--family", "110", "--window-deg", "-1", "--turret-rps", "10"},
+         "--window-deg"},
+        {{"identify", "--family", "110", "--from-us", "-1"}, "--from-us"},
+        {{"identify", "--family", "110", "--from-us", "9", "--to-us", "1"}, "--to-us"},
+        {{"plot", "identify", "--family", "110", "--from", "9", "--to-deg", "1", "--turret-rps",
+          "10"},
+         "--to-deg"},
+        {{"identify", "--family", "110", "--window-us", "3", "--to-us", "9"}, "--window-us"},
+        {{"identify", "--family", "110", "--window", "3", "--window-deg", "1"}, "--window"},
+        {{"identify", "--family", "110", "--from", "3", "--from-us", "1"}, "--from"},
+        {{"identify", "--family", "110", "--turret-rps", "0", "--window-deg", "1"}, "--turret-rps"},
+        {{"identify", "--family", "110", "--turret-rps", "-10"}, "--turret-rps"},
+        {{"identify", "--family", "110", "--turret-period-us", "0"}, "--turret-period-us"},
+        {{"identify", "--family", "110", "--turret-rps", "10", "--turret-period", "5"},
+         "--turret-"},
+        {{"decode", "--family", "110", "--observed", "b 1", "--turret-rps", "0"}, "--turret-rps"},
+        {{"plot", "identify", "--family", "110", "--window-us", "3"}, "--window-us"},
+    };
+    for (const auto& [args, name] : units) cases.push_back({args, {name}, 2, "window units"});
+  }
+
   // 7. Output files that cannot be written (exit 1: the input was fine, the system refused).
   cases.push_back({{"plot", "curve", "--code", "1101", "-o", "/nonexistent/dir/x.svg"},
                    {"/nonexistent/dir/x.svg"},

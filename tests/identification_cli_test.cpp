@@ -2,9 +2,12 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include "beams/family_file.hpp"
 #include "beams/identification.hpp"
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
@@ -80,7 +83,7 @@ TEST_SUITE("identification_cli") {
     REQUIRE(j.at("consistent").size() == 1);
     auto ambiguous = beams::testing::run_cli(
         {"decode", "--family", "paper:1", "paper:2", "--observed", "b 12.1, g 30.8, b 5"});
-    REQUIRE(ambiguous.status == 0);
+    REQUIRE(ambiguous.status == 3);
     CHECK(ambiguous.out.find("not identified") != std::string::npos);
     // A tolerance of 1 us accepts 31.5 us for a 30.8 us gap; without it nothing fits.
     auto strict = beams::testing::run_cli(
@@ -89,7 +92,7 @@ TEST_SUITE("identification_cli") {
     auto loose =
         beams::testing::run_cli({"decode", "--family", "paper:2", "--observed",
                                  "b 12.1, g 31.5, b 246.4, g 30.8, b 5", "--tolerance-us", "1"});
-    CHECK(loose.out.find("identified: paper:2") != std::string::npos);
+    CHECK(loose.out.find("identified: beacon 1 (paper:2)") != std::string::npos);
   }
 
   TEST_CASE("identify and decode refuse bad input with one line and status 2") {
@@ -113,5 +116,121 @@ TEST_SUITE("identification_cli") {
       CHECK(r.err.rfind("beams-design: error: ", 0) == 0);
       CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     }
+  }
+
+  TEST_CASE("identify and plot identify take windows in us and degrees, and any turret speed") {
+    using beams::testing::run_cli;
+    const std::vector<std::string> family{"--family", "paper:1", "paper:2", "paper:3", "paper:4",
+                                          "paper:5", "--format", "json"};
+    auto identify = [&](std::vector<std::string> extra) {
+      std::vector<std::string> args{"identify"};
+      args.insert(args.end(), family.begin(), family.end());
+      args.insert(args.end(), extra.begin(), extra.end());
+      return run_cli(args);
+    };
+    // 3000 ticks = 300 us; at 99840 us per turn, 360 * 300 / 99840 degrees; 99840 us per turn
+    // is 10^6 / 99840 = 3125/312 rev/s.
+    const std::string deg = beams::to_string(rational(360 * 300, 99840));
+    const auto ticks = identify({"--window", "3000", "--turret-period-us", "99840"});
+    REQUIRE(ticks.status == 0);
+    for (const std::vector<std::string>& same :
+         {std::vector<std::string>{"--window-us", "300", "--turret-period-us", "99840"},
+          {"--window-deg", deg, "--turret-period-us", "99840"},
+          {"--window-deg", deg, "--turret-rps", "3125/312"},
+          {"--window-deg", deg, "--turret-period", "998400"}}) {
+      CAPTURE(same[0]);
+      CAPTURE(same[2]);
+      const auto r = identify(same);
+      REQUIRE(r.status == 0);
+      CHECK(r.out == ticks.out);
+    }
+    // ... and it is the library's P_id at 3000 ticks, below W_id = 3388.
+    const json j = json::parse(ticks.out);
+    for (int i = 1; i <= 5; ++i) {
+      std::vector<beams::code> codes;
+      for (int k = 1; k <= 5; ++k) codes.push_back(beams::code::parse("paper:" + std::to_string(k), 308, 308));
+      CHECK(exact(j.at("codes").at(i - 1).at("p_identify")) ==
+            beams::analyze_identification(codes, static_cast<std::size_t>(i - 1), 3000).p_identify);
+    }
+    // A range: ticks, us and degrees give the same curves.
+    const auto range = identify({"--from", "1000", "--to", "4000"});
+    REQUIRE(range.status == 0);
+    CHECK(identify({"--from-us", "100", "--to-us", "400"}).out == range.out);
+    CHECK(identify({"--from-deg", beams::to_string(rational(360 * 100, 99840)), "--to-deg",
+                    beams::to_string(rational(360 * 400, 99840)), "--turret-period-us", "99840"})
+              .out.find(json::parse(range.out).at("codes").at(0).at("summary").dump()) !=
+          std::string::npos);
+    const auto svg = run_cli({"plot", "identify", "--family", "paper:1", "paper:2", "--from",
+                              "1000", "--to", "4000"});
+    REQUIRE(svg.status == 0);
+    CHECK(run_cli({"plot", "identify", "--family", "paper:1", "paper:2", "--from-us", "100",
+                   "--to-deg", beams::to_string(rational(360 * 400, 99840)), "--turret-rps",
+                   "3125/312"})
+              .out == svg.out);
+    // Wrong units are refused naming the flag as typed.
+    const std::vector<std::pair<std::vector<std::string>, std::string>> refused{
+        {{"identify", "--family", "110", "--window-deg", "1"}, "--window-deg"},
+        {{"identify", "--family", "110", "--window-us", "-1"}, "--window-us"},
+        {{"identify", "--family", "110", "--from-us", "5", "--to-us", "1"}, "--to-us"},
+        {{"identify", "--family", "110", "--window-us", "3", "--from", "1"}, "--window-us"},
+        {{"identify", "--family", "110", "--window", "3", "--window-us", "1"}, "--window"},
+        {{"plot", "identify", "--family", "110", "--to-deg", "2"}, "--to-deg"},
+        {{"plot", "identify", "--family", "110", "--from-deg", "-2", "--turret-rps", "10"},
+         "--from-deg"},
+        {{"identify", "--family", "110", "--turret-rps", "10", "--turret-period-us", "5"},
+         "--turret-rps"},
+    };
+    for (const auto& [args, flag] : refused) {
+      CAPTURE(args.back());
+      const auto r = run_cli(args);
+      CHECK(r.status == 2);
+      CHECK(r.err.find(flag) != std::string::npos);
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+  }
+
+  TEST_CASE("decode names the beacon's ID, and its exit status tells identified, ambiguous, none") {
+    using beams::testing::run_cli;
+    const std::string seen = "b 12.1, g 30.8, b 246.4, g 30.8, b 5";  // C_2 (paper:2)
+    auto r = run_cli({"decode", "--family", "paper:1", "paper:2", "paper:3", "--observed", seen});
+    CHECK(r.status == 0);
+    CHECK(r.out.find("identified: beacon 2 (paper:2)") != std::string::npos);
+    auto j = run_cli(
+        {"decode", "--family", "paper:1", "paper:2", "--observed", seen, "--format", "json"});
+    CHECK(j.status == 0);
+    CHECK(json::parse(j.out).at("verdict").as_string() == "identified");
+    CHECK(json::parse(j.out).at("identified_id").number_text() == "2");
+    auto ambiguous = run_cli({"decode", "--family", "paper:1", "paper:2", "--observed",
+                              "b 12.1, g 30.8, b 5", "--format", "json"});
+    CHECK(ambiguous.status == 3);
+    CHECK(json::parse(ambiguous.out).at("verdict").as_string() == "ambiguous");
+    CHECK(json::parse(ambiguous.out).at("identified_id").is_null());
+    CHECK(json::parse(ambiguous.out).at("consistent_ids").size() == 2);
+    // No gap seen: any code with a burst that long fits, none is identified.
+    CHECK(run_cli({"decode", "--family", "paper:1", "paper:2", "--observed", "b 20"}).status == 3);
+    auto none = run_cli({"decode", "--family", "paper:2", "--observed",
+                         "b 12.1, g 31.5, b 246.4, g 30.8, b 5", "--format", "json"});
+    CHECK(none.status == 4);
+    CHECK(json::parse(none.out).at("verdict").as_string() == "none");
+    // A family file's IDs are the ones printed.
+    beams::family_file f;
+    f.beacons = {{.id = 7, .bits = "101111111110"}, {.id = 9, .bits = "110111111110"}};
+    char dir[] = "/tmp/beams_decode_XXXXXX";
+    REQUIRE(mkdtemp(dir) != nullptr);
+    const std::string path = std::string(dir) + "/ids.json";
+    std::ofstream(path) << beams::family_json(f).dump();
+    // paper:2 of Nc = 5 is 11 0 1^8 0: the file's second beacon.
+    REQUIRE(beams::code::parse("paper:2", 308, 308).bits() == std::string("110111111110"));
+    auto from_file = run_cli({"decode", "--family", path, "--observed", seen, "--format", "json"});
+    CHECK(from_file.status == 0);
+    CHECK(json::parse(from_file.out).at("identified_id").number_text() == "9");
+    CHECK(run_cli({"decode", "--family", path, "--observed", seen}).out.find("beacon 9") !=
+          std::string::npos);
+    std::remove(path.c_str());
+    rmdir(dir);
+    const auto help = run_cli(std::vector<std::string>{"decode", "--help"});
+    CHECK(help.status == 0);
+    CHECK(help.out.find("0 identified, 3 ambiguous") != std::string::npos);
+    CHECK(help.out.find("4 none") != std::string::npos);
   }
 }

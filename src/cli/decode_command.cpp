@@ -11,6 +11,9 @@ namespace beams::cli {
 
 namespace {
 
+/// decode's exit statuses beside 0 (identified), 1 (failure) and 2 (bad input).
+constexpr int decode_ambiguous_status = 3, decode_none_status = 4;
+
 std::string_view trimmed(std::string_view text) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
   while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
@@ -62,8 +65,12 @@ int run_decode(arguments args) {
                         "(first and last bursts may be cut)")(
       "format", po::value<std::string>()->default_value("text"), "text|json");
   po::variables_map values;
-  if (!parse("decode", "--family CODES... --observed \"b US, g US, ..., b US\" [options]", options,
-             args, values))
+  if (!parse("decode",
+             "--family CODES... --observed \"b US, g US, ..., b US\" [options]\n\nPrints the "
+             "beacon's ID (a family file's, else the code's position in --family, from 1).\nExit "
+             "status: 0 identified, 3 ambiguous (several codes fit, or no gap is seen), 4 none of "
+             "the family fits;\n1 failure, 2 bad input.",
+             options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
@@ -76,7 +83,14 @@ int run_decode(arguments args) {
   const output::identification_family f = output_family(s);
   print(format == output_format::json ? output::decoding_json(f, o, d).dump() + "\n"
                                       : output::decoding_text(f, o, d));
-  return 0;
+  switch (output::verdict_of(d)) {
+    case output::decoding_verdict::identified:
+      return 0;
+    case output::decoding_verdict::ambiguous:
+      return decode_ambiguous_status;
+    default:
+      return decode_none_status;
+  }
 }
 
 }  // namespace beams::cli

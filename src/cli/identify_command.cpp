@@ -10,22 +10,22 @@ namespace beams::cli {
 int run_identify(arguments args) {
   po::options_description options("identify options");
   add_identification_options(options);
-  options.add_options()("window", po::value<std::string>(), "one window width W, ticks")(
-      "from", po::value<std::string>(), "start of a W range, ticks")(
-      "to", po::value<std::string>(), "end of a W range, ticks (default: W_id + period)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+  add_window_options(options, true);
+  options.add_options()("format", po::value<std::string>()->default_value("text"),
+                        "text|json|csv");
   po::variables_map values;
-  if (!parse("identify", "--family CODES... [--window W | --from A --to B] [options]", options,
-             args, values))
+  if (!parse("identify",
+             "--family CODES... [--window W | --from A --to B] [options]\n\nWindows in ticks "
+             "(--window), us (--window-us) or degrees (--window-deg, with a turret speed); the "
+             "same for --from and --to.",
+             options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
   const identification_setup s = identification_from(values);
-  const std::optional<rational> window = optional_rational(values, "window");
-  const std::optional<rational> from = optional_rational(values, "from"),
-                                to = optional_rational(values, "to");
-  if (window && (from || to)) throw input_error("give either --window or --from/--to, not both");
+  const window_choice windows = read_windows(values, s.units);
+  const std::optional<rational>&window = windows.window, &from = windows.from, &to = windows.to;
   const std::size_t n = s.family.size();
 
   // W_id per code, the pairwise matrix, and the analysis at the window or over the range.

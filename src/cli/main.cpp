@@ -109,7 +109,8 @@ int main(int argc, char** argv) {
                stderr);
     std::_Exit(1);
   });
-  // Exit statuses: 0 done, 1 the computation or the output failed (or was partial), 2 bad input.
+  // Exit statuses: 0 done, 1 the computation or the output failed (or was partial), 2 bad input;
+  // decode also 3 (ambiguous) and 4 (no code fits).
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const beams::cli::hinted_error& e) {

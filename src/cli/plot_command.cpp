@@ -89,17 +89,17 @@ int run_plot_support(arguments args) {
 int run_plot_identify(arguments args) {
   po::options_description options("plot identify options");
   add_identification_options(options);
-  options.add_options()("from", po::value<std::string>(),
-                        "start of the W range in ticks (default 0)")(
-      "to", po::value<std::string>(), "end of the W range in ticks (default: W_id + period)");
+  add_window_options(options, false);
   add_output_option(options);
   po::variables_map values;
-  if (!parse("plot identify", "--family CODES... [--from A] [--to B] [--output FILE]", options,
-             args, values))
+  if (!parse("plot identify",
+             "--family CODES... [--from A] [--to B] [--output FILE]\n\nUnits: W in ticks "
+             "(--from), us (--from-us) or degrees (--from-deg, with a turret speed).",
+             options, args, values))
     return 0;
   const identification_setup s = identification_from(values);
-  const std::optional<rational> from = optional_rational(values, "from"),
-                                to = optional_rational(values, "to");
+  const window_choice windows = read_windows(values, s.units);
+  const std::optional<rational>&from = windows.from, &to = windows.to;
   std::vector<identification_panel> panels;
   for (std::size_t i = 0; i < s.family.size(); ++i) {
     const code& c = s.family[i];

@@ -130,6 +130,12 @@ bool has_quantity(const po::variables_map& values, const std::string& name) {
   return !quantity_forms(values, name).empty();
 }
 
+std::string quantity_flag(const po::variables_map& values, const std::string& name) {
+  const auto forms = quantity_forms(values, name);
+  const std::string& flag = forms.at(0).first;
+  return quoted_flag(flag, values[flag].as<std::string>());
+}
+
 std::optional<rational> read_quantity(const po::variables_map& values, const std::string& name,
                                       const unit_system& units) {
   const auto forms = quantity_forms(values, name);

@@ -38,6 +38,8 @@ std::optional<rational> read_quantity(const po::variables_map& values, const std
                                       const unit_system& units);
 /// Whether any form of the quantity was given.
 bool has_quantity(const po::variables_map& values, const std::string& name);
+/// The form given, as messages quote it: "--window-us '-1'". REQUIRES: has_quantity.
+std::string quantity_flag(const po::variables_map& values, const std::string& name);
 
 /// The same for a range A:B (either end may be empty when `open_ends`): --NAME A:B in
 /// ticks, --NAME-us, --NAME-deg. Returns ticks; an empty end is nullopt.

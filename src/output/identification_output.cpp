@@ -197,9 +197,28 @@ std::string identification_csv(const identification_report& r) {
   return csv;
 }
 
+decoding_verdict verdict_of(const decoding& d) {
+  if (d.identified) return decoding_verdict::identified;
+  return d.consistent.empty() ? decoding_verdict::none : decoding_verdict::ambiguous;
+}
+
+const char* verdict_name(decoding_verdict verdict) {
+  switch (verdict) {
+    case decoding_verdict::identified:
+      return "identified";
+    case decoding_verdict::ambiguous:
+      return "ambiguous";
+    default:
+      return "none";
+  }
+}
+
 json decoding_json(const identification_family& f, const observed_durations& o, const decoding& d) {
-  json consistent = json::make_array();
-  for (std::size_t j : d.consistent) consistent.push(f.specs[j]);
+  json consistent = json::make_array(), ids = json::make_array();
+  for (std::size_t j : d.consistent) {
+    consistent.push(f.specs[j]);
+    ids.push(json(f.ids[j]));
+  }
   json bursts = json::make_array(), gaps = json::make_array();
   for (const rational& b : o.bursts) bursts.push(exact_json(b));
   for (const rational& g : o.gaps) gaps.push(exact_json(g));
@@ -207,18 +226,23 @@ json decoding_json(const identification_family& f, const observed_durations& o, 
       .set("bursts_ticks", bursts)
       .set("gaps_ticks", gaps)
       .set("tolerance_ticks", exact_json(f.tolerance))
+      .set("verdict", verdict_name(verdict_of(d)))
       .set("consistent", consistent)
-      .set("identified", d.identified ? json(f.specs[*d.identified]) : json(nullptr));
+      .set("consistent_ids", ids)
+      .set("identified", d.identified ? json(f.specs[*d.identified]) : json(nullptr))
+      .set("identified_id", d.identified ? json(f.ids[*d.identified])
+                                         : json(nullptr));
 }
 
 std::string decoding_text(const identification_family& f, const observed_durations& o,
                           const decoding& d) {
   std::string names;
   for (std::size_t j : d.consistent)
-    names += fmt::format("{}{}", names.empty() ? "" : ", ", f.specs[j]);
+    names += fmt::format("{}beacon {} ({})", names.empty() ? "" : ", ", f.ids[j], f.specs[j]);
   std::string text = fmt::format("consistent codes: {}\n", names.empty() ? "none" : names);
   if (d.identified)
-    text += fmt::format("identified: {}\n", f.specs[*d.identified]);
+    text += fmt::format("identified: beacon {} ({})\n", f.ids[*d.identified],
+                        f.specs[*d.identified]);
   else if (o.bursts.size() < 2)
     text += "not identified: the window shows no gap (the report's case 0)\n";
   else

@@ -18,6 +18,7 @@ namespace beams::output {
 struct identification_family {
   std::vector<code> codes;
   std::vector<std::string> specs;  ///< the --family words as given, one per code
+  std::vector<int> ids;            ///< the beacons' IDs, one per code (a family file's)
   rational tick_us;                ///< microseconds per tick
   rational tolerance;              ///< ticks
   ticks bit_ticks = 1;             ///< duration of a 1 symbol: the unit of "bits"
@@ -55,11 +56,20 @@ std::string identification_text(const identification_report& report);
 /// one row per curve piece, `code,from,to,l0,l1,s1_0,s1_1,s1_2,s2_0,s2_1,s2_2,s2_3`.
 std::string identification_csv(const identification_report& report);
 
-/// decode's result as JSON: the observation in ticks, the tolerance, the consistent codes (as
-/// given) and the identified one (null when none).
+/// decode's verdict: the one code identified, several (or, without a gap seen, any) codes fit,
+/// or none of the family fits.
+enum class decoding_verdict { identified, ambiguous, none };
+decoding_verdict verdict_of(const decoding& result);
+/// "identified", "ambiguous", "none".
+const char* verdict_name(decoding_verdict verdict);
+
+/// decode's result as JSON: the observation in ticks, the tolerance, `verdict`, the consistent
+/// codes (as given) and their IDs (`consistent_ids`), the identified code and its ID
+/// (`identified`, `identified_id`; null when none).
 json decoding_json(const identification_family& family, const observed_durations& observed,
                    const decoding& result);
-/// The same as text: the consistent codes, then the identified one or why there is none.
+/// The same as text: the consistent beacons (ID and code), then the identified one or why
+/// there is none.
 std::string decoding_text(const identification_family& family, const observed_durations& observed,
                           const decoding& result);
 
