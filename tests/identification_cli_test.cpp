@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "beams/family_file.hpp"
@@ -214,7 +215,12 @@ TEST_SUITE("identification_cli") {
     CHECK(json::parse(none.out).at("verdict").as_string() == "none");
     // A family file's IDs are the ones printed.
     beams::family_file f;
-    f.beacons = {{.id = 7, .bits = "101111111110"}, {.id = 9, .bits = "110111111110"}};
+    for (const auto& [id, bits] : {std::pair{7, "101111111110"}, std::pair{9, "110111111110"}}) {
+      beams::family_beacon b;
+      b.id = id;
+      b.bits = bits;
+      f.beacons.push_back(b);
+    }
     char dir[] = "/tmp/beams_decode_XXXXXX";
     REQUIRE(mkdtemp(dir) != nullptr);
     const std::string path = std::string(dir) + "/ids.json";

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,15 @@ using beams::code;
 using beams::rational;
 namespace ref = beams_test::reference;
 
-/// A random family of 2..3 distinct codes, 3..max_len bits, common symbol durations.
+/// A random family of 2..3 distinct codes with a gap, 3..max_len bits, common symbol durations.
+/// (An all-ones code is left out: the library's observe_window splits its endless burst at
+/// every period into bursts with gaps of 0, which decode refuses.)
 std::vector<ref::tb_code> random_family(beams_test::random_source& rng, long max_len) {
   const long size = rng.uniform(2, 3), t1 = rng.uniform(1, 2), t0 = rng.uniform(1, 2);
   std::vector<ref::tb_code> out;
   while (static_cast<long>(out.size()) < size) {
     const std::string b = beams_test::random_bits(rng, 3, max_len);
+    if (b.find('0') == std::string::npos) continue;
     if (std::none_of(out.begin(), out.end(), [&](const ref::tb_code& c) { return c.bits == b; }))
       out.push_back({b, t1, t0});
   }
@@ -62,12 +66,23 @@ rational random_unit(beams_test::random_source& rng) {
   return rational(rng.uniform(-den, den), den);
 }
 
-/// A random allowed measurement of a true observation: each term moved within its interval.
-ref::tb_durations distorted(const ref::tb_durations& truth, const ref::tb_timing& timing,
-                            beams_test::random_source& rng) {
+/// A random allowed measurement of a true observation: each term moved within its interval,
+/// kept > 0 (the receiver measures positive durations; a drawn value <= 0 becomes the
+/// interval's top). nullopt when some term's whole interval is <= 0.
+std::optional<ref::tb_durations> distorted(const ref::tb_durations& truth,
+                                           const ref::tb_timing& timing,
+                                           beams_test::random_source& rng) {
   ref::tb_durations out = truth;
-  for (rational& b : out.bursts) b = b + timing.mark_excess + random_unit(rng) * timing.slack(b);
-  for (rational& g : out.gaps) g = g - timing.mark_excess + random_unit(rng) * timing.slack(g);
+  auto move = [&](rational& d, const rational& shift) {
+    const rational slack = timing.slack(d), drawn = d + shift + random_unit(rng) * slack;
+    if (drawn > 0) return d = drawn, true;
+    if (d + shift + slack > 0) return d = d + shift + slack, true;
+    return false;
+  };
+  for (rational& b : out.bursts)
+    if (!move(b, timing.mark_excess)) return std::nullopt;
+  for (rational& g : out.gaps)
+    if (!move(g, -timing.mark_excess)) return std::nullopt;
   return out;
 }
 
@@ -126,7 +141,7 @@ TEST_SUITE("timing") {
       const rational w = beams_test::random_window(rng, 1, 3 * family[i].period(), 4);
       const rational tau = beams_test::random_window(rng, 0, family[i].period(), 4);
       ref::tb_durations o = ref::tb_observe(family[i], tau, w);
-      if (trial % 2) o = distorted(o, ref::tb_timing{1, 0, 0}, rng);  // measured, off by <= 1
+      if (trial % 2) o = distorted(o, ref::tb_timing{1, 0, 0}, rng).value_or(o);  // off by <= 1
       const beams::decoding d = beams::decode(lib, library_durations(o), receiver_tolerance(timing.tolerance));
       std::vector<std::size_t> consistent;
       for (std::size_t j = 0; j < family.size(); ++j)
@@ -185,7 +200,9 @@ TEST_SUITE("timing") {
       // Measured within a model up to twice as loose: some codes fit, some do not.
       ref::tb_timing looser = timing;
       looser.tolerance = 2 * timing.tolerance + rational(1, 2);
-      const ref::tb_durations o = distorted(ref::tb_observe(family[i], tau, w), looser, rng);
+      const auto measured = distorted(ref::tb_observe(family[i], tau, w), looser, rng);
+      if (!measured) continue;
+      const ref::tb_durations& o = *measured;
       const beams::decoding d = beams::decode(lib, library_durations(o), library_timing(timing));
       std::vector<std::size_t> consistent;
       for (std::size_t j = 0; j < family.size(); ++j)
@@ -316,10 +333,11 @@ TEST_SUITE("timing") {
           CAPTURE(beams::to_string(w));
           CAPTURE(beams::to_string(tau));
           REQUIRE(ref::tb_identifies(family, i, truth, timing));
-          const ref::tb_durations measured = distorted(truth, timing, rng);
-          const beams::decoding d = beams::decode(lib, library_durations(measured), model);
+          const auto measured = distorted(truth, timing, rng);
+          if (!measured) continue;  // the model would measure a duration <= 0
+          const beams::decoding d = beams::decode(lib, library_durations(*measured), model);
           CHECK(d.identified == std::optional<std::size_t>(i));
-          CHECK(ref::tb_decode(family, measured, timing) == std::optional<std::size_t>(i));
+          CHECK(ref::tb_decode(family, *measured, timing) == std::optional<std::size_t>(i));
           ++checked;
         }
     }
