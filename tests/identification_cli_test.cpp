@@ -157,10 +157,12 @@ TEST_SUITE("identification_cli") {
     const auto range = identify({"--from", "1000", "--to", "4000"});
     REQUIRE(range.status == 0);
     CHECK(identify({"--from-us", "100", "--to-us", "400"}).out == range.out);
-    CHECK(identify({"--from-deg", beams::to_string(rational(360 * 100, 99840)), "--to-deg",
-                    beams::to_string(rational(360 * 400, 99840)), "--turret-period-us", "99840"})
-              .out.find(json::parse(range.out).at("codes").at(0).at("summary").dump()) !=
-          std::string::npos);
+    const auto in_deg =
+        identify({"--from-deg", beams::to_string(rational(360 * 100, 99840)), "--to-deg",
+                  beams::to_string(rational(360 * 400, 99840)), "--turret-period-us", "99840"});
+    REQUIRE(in_deg.status == 0);
+    CHECK(json::parse(in_deg.out).at("codes").at(0).at("summary").dump() ==
+          json::parse(range.out).at("codes").at(0).at("summary").dump());
     const auto svg = run_cli({"plot", "identify", "--family", "paper:1", "paper:2", "--from",
                               "1000", "--to", "4000"});
     REQUIRE(svg.status == 0);
