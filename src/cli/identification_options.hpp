@@ -6,6 +6,7 @@
 #include "beams/code.hpp"
 #include "beams/rational.hpp"
 #include "beams/timing_model.hpp"
+#include "beams/units.hpp"
 #include "cli/options.hpp"
 #include "output/identification_output.hpp"
 
@@ -18,15 +19,20 @@ struct identification_setup {
   rational tick_us;                ///< microseconds per tick
   timing_model timing;             ///< the options', else the family file's, else ideal
   ticks bit_ticks = 1;             ///< duration of a 1 symbol: the unit of "bits"
-  std::optional<rational> turret_period_us;
-  /// Degrees per tick, when a turret period is given.
+  /// The beacons' IDs: a family file's, else the codes' positions 1, 2, ... on the command line.
+  std::vector<int> ids;
+  /// The symbol timing (the family file's, when one is given) and the turret speed, if any:
+  /// what windows in us and degrees are converted with.
+  unit_system units;
+  /// Degrees per tick, when a turret speed is given.
   std::optional<rational> degrees_per_tick() const;
 };
 
 /// --family CODES..., the timing options of add_timing_options() (--t1-us/--t0-us/--tick-us,
 /// BeAMS defaults, or --t1/--t0 in ticks; read by read_units(), so the conflicts between them
 /// are refused as in every subcommand), the timing model (--tolerance-us, --tolerance-rel,
-/// --mark-excess-us), --turret-period-us.
+/// --mark-excess-us), and the turret speed (add_turret_speed_options: --turret-rps,
+/// --turret-period-us, --turret-period).
 void add_identification_options(po::options_description& options);
 /// REQUIRES: --family given. Durations must be whole ticks; the tolerances may be any
 /// non-negative number of microseconds (input_error otherwise, naming the option). A family
@@ -48,6 +54,18 @@ double check_identification_work(const identification_setup& setup, std::size_t 
 void check_identification_total(double total, const identification_setup& setup,
                                 std::string_view command, const std::string& given);
 
+
+/// The windows of identify and plot identify, in the user's units (add_quantity_option):
+/// with `single`, one width --window/--window-us/--window-deg; always a range
+/// --from/--to (each also -us and -deg). Degrees need the turret speed.
+void add_window_options(po::options_description& options, bool single);
+/// What they say, in ticks (exact): at most one of the width and the range.
+struct window_choice {
+  std::optional<rational> window, from, to;
+};
+/// input_error naming the flag as typed: a negative width or start, an end below the start,
+/// a width together with a range, degrees without a turret speed.
+window_choice read_windows(const po::variables_map& values, const unit_system& units);
 /// The family and units as the output layer (output/identification_output) takes them.
 output::identification_family output_family(const identification_setup& setup);
 

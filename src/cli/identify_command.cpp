@@ -13,34 +13,27 @@ namespace beams::cli {
 int run_identify(arguments args) {
   po::options_description options("identify options");
   add_identification_options(options);
-  options.add_options()("window", po::value<std::string>(), "one window width W, ticks")(
-      "from", po::value<std::string>(), "start of a W range, ticks")(
-      "to", po::value<std::string>(), "end of a W range, ticks (default: W_id + period)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+  add_window_options(options, true);
+  options.add_options()("format", po::value<std::string>()->default_value("text"),
+                        "text|json|csv");
   po::variables_map values;
-  if (!parse("identify", "--family CODES... [--window W | --from A --to B] [options]", options,
-             args, values))
+  if (!parse("identify",
+             "--family CODES... [--window W | --from A --to B] [options]\n\nWindows in ticks "
+             "(--window), us (--window-us) or degrees (--window-deg, with a turret speed); the "
+             "same for --from and --to.",
+             options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
   const identification_setup s = identification_from(values);
-  const std::optional<rational> window = optional_rational(values, "window");
-  const std::optional<rational> from = optional_rational(values, "from"),
-                                to = optional_rational(values, "to");
-  if (window && (from || to)) throw input_error("give either --window or --from/--to, not both");
-  // A window is a width: positive; a range of widths starts at 0 at the least.
-  const auto refuse = [&](const char* name, const char* bound) {
-    throw input_error(fmt::format("invalid --{} '{}': must be {} ticks", name,
-                                  values[name].as<std::string>(), bound));
-  };
-  if (window && *window <= 0) refuse("window", "> 0");
-  if (from && *from < 0) refuse("from", ">= 0");
-  if (to && *to <= 0) refuse("to", "> 0");
-  if (from && to && *from > *to)
-    throw input_error(fmt::format("contradictory --from '{}' --to '{}': A is above B",
-                                  values["from"].as<std::string>(),
-                                  values["to"].as<std::string>()));
+  const window_choice windows = read_windows(values, s.units);
+  const std::optional<rational>&window = windows.window, &from = windows.from, &to = windows.to;
+  // A window is a width: positive; a range of widths ends above 0.
+  if (window && *window <= 0)
+    throw input_error(fmt::format("invalid {}: must be > 0", quantity_flag(values, "window")));
+  if (to && *to <= 0)
+    throw input_error(fmt::format("invalid {}: must be > 0", quantity_flag(values, "to")));
   check_identification_family(s, "identify");
   const std::size_t n = s.family.size();
 

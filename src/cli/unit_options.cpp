@@ -177,6 +177,10 @@ std::optional<std::string> quantity_as_typed(const po::variables_map& values,
   return quoted_flag(forms.front().first, values[forms.front().first].as<std::string>());
 }
 
+std::string quantity_flag(const po::variables_map& values, const std::string& name) {
+  return quantity_as_typed(values, name).value();
+}
+
 std::optional<rational> read_quantity(const po::variables_map& values, const std::string& name,
                                       const unit_system& units) {
   const auto forms = quantity_forms(values, name);

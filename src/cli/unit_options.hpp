@@ -59,6 +59,8 @@ bool has_quantity(const po::variables_map& values, const std::string& name);
 /// none was given.
 std::optional<std::string> quantity_as_typed(const po::variables_map& values,
                                              const std::string& name);
+/// The form given, as messages quote it: "--window-us '-1'". REQUIRES: has_quantity.
+std::string quantity_flag(const po::variables_map& values, const std::string& name);
 
 /// The same for a range A:B (either end may be empty when `open_ends`): --NAME A:B in
 /// ticks, --NAME-us, --NAME-deg. Returns ticks; an empty end is nullopt.
