@@ -147,6 +147,7 @@ family_check check_family(const check_request& request, const run_control& contr
   const int length = out.beacons.front().length;
   settings.lengths = length_range{length, length};
   settings.window = request.window;
+  settings.include_repeats = true;  // the family is ranked among all, repeats included
   const search_result result = run_search(settings, control);
   out.partial = result.partial;
   out.ranked = true;

@@ -269,7 +269,11 @@ class level_search {
   using leaf_fn = std::function<std::optional<big_int>(const big_int&, const std::vector<int>&)>;
 
   level_search(const pool_graph& g, int level, search_state& state)
-      : g_(g), level_(level), state_(state), need_(state.query.ncodes) {}
+      : g_(g),
+        level_(level),
+        state_(state),
+        need_(state.query.ncodes),
+        repeats_(!repeat_primes(g.pool->length, state.query).empty()) {}
 
   /// Visits the cliques with sum <= limit; with `floor`, only subtrees that may hold a sum
   /// above it (the leaves at or below it are still shown to on_leaf when visited).
@@ -342,7 +346,7 @@ class level_search {
       const bool with_level = has_level || g_.level[v] == level_;
       chosen_.push_back(static_cast<int>(v));
       if (left == 1) {
-        if (with_level) {
+        if (with_level && !(repeats_ && repeated())) {
           limit_ = (*on_leaf_)(sum, chosen_);
         }
       } else {
@@ -360,10 +364,26 @@ class level_search {
     }
   }
 
+  /// Whether the chosen clique is a repeated family, skipped (family_query::repeat_roots_from).
+  bool repeated() const {
+    auto code_of = [&](int v) {
+      return g_.pool->codes[static_cast<std::size_t>(g_.position[static_cast<std::size_t>(v)])];
+    };
+    // Most leaves hold a code that is no repeat: decided without building the list.
+    if (code_period(code_of(chosen_.front())->bits, g_.pool->length) == g_.pool->length)
+      return false;
+    std::vector<const scored_code*> codes;
+    for (int v : chosen_)
+      codes.push_back(g_.pool->codes[static_cast<std::size_t>(
+          g_.position[static_cast<std::size_t>(v)])]);
+    return is_repeat_family(codes, g_.pool->length, state_.query);
+  }
+
   const pool_graph& g_;
   int level_;
   search_state& state_;
   int need_;
+  bool repeats_;  // some family of this length may be a repeat
   std::optional<big_int> floor_, limit_;
   const leaf_fn* on_leaf_ = nullptr;
   big_int partial_ = 0;

@@ -55,6 +55,53 @@ bool candidate_less(const scored_code& a, const scored_code& b) {
   return a.bits < b.bits;
 }
 
+int code_period(std::uint64_t bits, int length) {
+  const std::uint64_t mask = length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1;
+  for (int p = 1; p < length; ++p) {
+    if (length % p != 0) continue;
+    const std::uint64_t rotated = ((bits << p) | (bits >> (length - p))) & mask;
+    if (rotated == (bits & mask)) return p;
+  }
+  return length;
+}
+
+std::vector<int> repeat_primes(int length, const family_query& query) {
+  std::vector<int> primes;
+  if (query.repeat_roots_from <= 0) return primes;
+  int rest = length;
+  for (int p = 2; p <= rest; ++p) {
+    if (rest % p != 0) continue;
+    while (rest % p == 0) rest /= p;
+    if (length / p >= query.repeat_roots_from) primes.push_back(p);
+  }
+  return primes;
+}
+
+bool is_repeat_family(const std::vector<const scored_code*>& codes, int length,
+                      const family_query& query) {
+  const std::vector<int> primes = repeat_primes(length, query);
+  if (primes.empty() || codes.empty()) return false;
+  // Every code is r^(length / period); a common factor k exists iff the gcd of those is > 1,
+  // and the smallest prime of the gcd gives the longest root (the one most likely in range
+  // and keeping the distance: cyclic distance scales with k).
+  int common = 0;
+  for (const scored_code* c : codes) common = std::gcd(common, length / code_period(c->bits, length));
+  for (int p : primes) {
+    if (common % p != 0) continue;
+    if (query.min_distance > 1) {
+      const int root = length / p;
+      const std::uint64_t mask = (std::uint64_t{1} << root) - 1;  // root <= 32
+      for (std::size_t i = 0; i < codes.size(); ++i)
+        for (std::size_t j = i + 1; j < codes.size(); ++j)
+          if (cyclic_distance(codes[i]->bits & mask, codes[j]->bits & mask, root) <
+              query.min_distance)
+            return false;
+    }
+    return true;
+  }
+  return false;
+}
+
 namespace {
 
 /// A float enclosure of an exact value: exact comparisons (slow on big rationals) are made
@@ -178,6 +225,7 @@ struct score_class {
   rational sum;
   std::vector<int> choice;
   big_int ties;
+  std::vector<std::vector<int>> choices;  ///< every choice of the class (the first is `choice`)
 };
 
 /// The families whose worst is exactly level `level`, class by class in increasing mean.
@@ -213,11 +261,12 @@ class level_stream {
   /// The next class, or false when every family of this level has been streamed.
   bool next(score_class& out) {
     if (heap_.empty()) return false;
-    out = score_class{heap_.top().sum, heap_.top().choice, 0};
+    out = score_class{heap_.top().sum, heap_.top().choice, 0, {}};
     while (!heap_.empty() && detail::same_value(heap_.top().sum, out.sum)) {
       entry e = heap_.top();
       heap_.pop();
       out.ties += ties_of(e.choice);
+      out.choices.push_back(e.choice);
       expand(e);
     }
     return true;
@@ -291,18 +340,108 @@ class level_stream {
   std::priority_queue<entry, std::vector<entry>, later> heap_;
 };
 
+/// (group, how many codes the choice takes from it), groups ascending.
+std::vector<std::pair<int, int>> takes_of(const std::vector<int>& choice) {
+  std::vector<std::pair<int, int>> takes;
+  for (int g : choice)
+    if (!takes.empty() && takes.back().first == g)
+      ++takes.back().second;
+    else
+      takes.emplace_back(g, 1);
+  return takes;
+}
+
 family family_of(const ordered_pool& pool, const std::vector<group>& groups, const score_class& c,
                  int level, int ncodes) {
   std::vector<int> members;
-  for (std::size_t i = 0; i < c.choice.size();) {
-    std::size_t j = i;
-    while (j < c.choice.size() && c.choice[j] == c.choice[i]) ++j;
-    const group& g = groups[static_cast<std::size_t>(c.choice[i])];
-    for (std::size_t k = 0; k < j - i; ++k) members.push_back(g.first + static_cast<int>(k));
-    i = j;
-  }
+  for (auto [g, take] : takes_of(c.choice))
+    for (int k = 0; k < take; ++k) members.push_back(groups[static_cast<std::size_t>(g)].first + k);
   std::sort(members.begin(), members.end());
   return detail::make_family(pool, members, level, c.sum / ncodes, c.ties);
+}
+
+/// Repeated families out of a class (family_query::repeat_roots_from): its ties lose the
+/// families that are repeats, counted by inclusion-exclusion over the repeat primes of the
+/// length (all codes p-repeats for some prime p in range: a common factor k exists), and
+/// the family shown becomes the first that is not a repeat. False when none is left.
+bool drop_repeats(const ordered_pool& pool, const std::vector<group>& groups, score_class& c,
+                  int level, const family_query& query, family& shown) {
+  const std::vector<int> primes = detail::repeat_primes(pool.length, query);
+  shown = family_of(pool, groups, c, level, query.ncodes);
+  if (primes.empty()) return true;
+  // An m-repeat: (r)^m, m dividing length / period.
+  auto repeats = [&](const scored_code& code, int m) {
+    return (pool.length / detail::code_period(code.bits, pool.length)) % m == 0;
+  };
+  big_int kept = 0;
+  std::optional<std::vector<int>> first;  // members of the first family kept, candidate order
+  for (const std::vector<int>& choice : c.choices) {
+    const auto takes = takes_of(choice);
+    big_int total = 1, repeated = 0;
+    for (auto [g, take] : takes) total *= binomial(groups[static_cast<std::size_t>(g)].size, take);
+    for (unsigned mask = 1; mask < (1u << primes.size()); ++mask) {
+      int m = 1, bits = 0;
+      for (std::size_t i = 0; i < primes.size(); ++i)
+        if (mask & (1u << i)) m *= primes[i], ++bits;
+      big_int all = 1;
+      for (auto [g, take] : takes) {
+        const group& gr = groups[static_cast<std::size_t>(g)];
+        int n = 0;
+        for (int k = gr.first; k < gr.first + gr.size; ++k)
+          n += repeats(*pool.codes[static_cast<std::size_t>(k)], m);
+        all *= binomial(n, take);
+      }
+      if (bits % 2 == 1)
+        repeated += all;
+      else
+        repeated -= all;
+    }
+    if (repeated == total) continue;
+    kept += total - repeated;
+    // The first family of this choice that is not a repeat: combinations of each group in
+    // lexicographic order, the last group fastest (the members' lexicographic order); at
+    // most `repeated` families are passed over.
+    std::vector<std::vector<int>> combo;
+    for (auto [g, take] : takes) {
+      std::vector<int> pick(static_cast<std::size_t>(take));
+      std::iota(pick.begin(), pick.end(), groups[static_cast<std::size_t>(g)].first);
+      combo.push_back(std::move(pick));
+    }
+    auto advance = [&](std::size_t t) {  // next combination of group t; false when wrapped
+      const group& gr = groups[static_cast<std::size_t>(takes[t].first)];
+      std::vector<int>& pick = combo[t];
+      const int k = static_cast<int>(pick.size()), end = gr.first + gr.size;
+      for (int i = k - 1; i >= 0; --i) {
+        if (pick[static_cast<std::size_t>(i)] < end - (k - i)) {
+          ++pick[static_cast<std::size_t>(i)];
+          for (int j = i + 1; j < k; ++j)
+            pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+          return true;
+        }
+      }
+      std::iota(pick.begin(), pick.end(), gr.first);
+      return false;
+    };
+    while (true) {
+      std::vector<int> members;
+      std::vector<const scored_code*> codes;
+      for (const std::vector<int>& pick : combo)
+        for (int k : pick) {
+          members.push_back(k);
+          codes.push_back(pool.codes[static_cast<std::size_t>(k)]);
+        }
+      if (!detail::is_repeat_family(codes, pool.length, query)) {
+        if (!first || members < *first) first = std::move(members);
+        break;
+      }
+      std::size_t t = combo.size();
+      while (t > 0 && !advance(t - 1)) --t;
+      if (t == 0) break;  // not reached: some family of this choice is kept
+    }
+  }
+  if (!first) return false;
+  shown = detail::make_family(pool, *first, level, c.sum / query.ncodes, kept);
+  return true;
 }
 
 /// The first level whose codes (worst <= it) number at least ncodes, or -1.
@@ -327,8 +466,9 @@ void rank_groups(const ordered_pool& pool, const family_query& query, std::vecto
   for (int level = start; level < levels && static_cast<int>(ranked.size()) < query.top; ++level) {
     level_stream stream(groups, level, query.ncodes);
     score_class c;
+    family shown;
     while (static_cast<int>(ranked.size()) < query.top && stream.next(c))
-      ranked.push_back(family_of(pool, groups, c, level, query.ncodes));
+      if (drop_repeats(pool, groups, c, level, query, shown)) ranked.push_back(std::move(shown));
   }
   // Pareto: the least mean with worst exactly w, for w ascending, while the mean improves.
   rational least;  // the least sum over all families: the first N codes in candidate order
@@ -337,10 +477,13 @@ void rank_groups(const ordered_pool& pool, const family_query& query, std::vecto
   for (int level = start; level < levels; ++level) {
     level_stream stream(groups, level, query.ncodes);
     score_class c;
-    if (!stream.next(c)) continue;
+    family shown;
+    bool found = false;
+    while (!found && stream.next(c)) found = drop_repeats(pool, groups, c, level, query, shown);
+    if (!found) continue;
     if (best && detail::compare_exact(c.sum, *best) >= 0) continue;
     best = c.sum;
-    pareto.push_back(family_of(pool, groups, c, level, query.ncodes));
+    pareto.push_back(std::move(shown));
     if (detail::same_value(*best, least)) break;
   }
 }

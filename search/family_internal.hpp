@@ -50,6 +50,20 @@ struct clique_ranking {
 clique_ranking rank_cliques(const std::vector<ordered_pool>& pools, const family_query& query,
                             const run_control& control);
 
+/// The least p dividing `length` such that the code is invariant under rotation by p bits:
+/// the code is (its first p bits)^(length / p).
+int code_period(std::uint64_t bits, int length);
+
+/// Whether the codes (each of `length` bits) are a repeated family under
+/// query.repeat_roots_from (family.hpp): all r_i^k for one k > 1, length / k >=
+/// repeat_roots_from, and the roots keep query.min_distance. False when repeat_roots_from is 0.
+bool is_repeat_family(const std::vector<const scored_code*>& codes, int length,
+                      const family_query& query);
+
+/// The primes p dividing `length` with length / p >= query.repeat_roots_from (ascending):
+/// the repeat factors that can make a family of this length a repeat. Empty when repeats rank.
+std::vector<int> repeat_primes(int length, const family_query& query);
+
 /// min over rotations r of popcount(a ^ rot(b, r)), both of `length` bits.
 int cyclic_distance(std::uint64_t a, std::uint64_t b, int length);
 

@@ -172,6 +172,7 @@ search_result run_search(const search_settings& settings, const run_control& con
                                     : default_lengths(query, result.runs,
                                                       settings.identify_from.has_value());
   check_operating_range(settings.window, settings.identify_from);
+  if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
   std::optional<identification_constraint> identified;
   if (settings.identify_from) identified.emplace(*settings.identify_from, result.durations);
 
@@ -256,8 +257,10 @@ search_result run_search(const search_settings& settings, const run_control& con
       }
   for (family& f : result.families.ranked)
     f.identification_window = family_identification_window(f, result.durations);
+  family_query front_query = settings.query;
+  front_query.repeat_roots_from = query.repeat_roots_from;
   result.families.pareto =
-      identification_front(pools, settings.query, result.durations, result.families,
+      identification_front(pools, front_query, result.durations, result.families,
                            ranking_control, result.front_complete, result.front_explored_to);
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(fmt::format(

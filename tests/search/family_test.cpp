@@ -11,6 +11,7 @@
 #include "beams/error.hpp"
 #include "beams/search/search.hpp"
 #include "output/search_output.hpp"
+#include "../../search/family_internal.hpp"  // the repeat predicate (internal)
 #include "search/search_test_util.hpp"
 
 namespace {
@@ -72,6 +73,34 @@ integer_scores integers_of(std::span<const scored_pool> pools) {
   return out;
 }
 
+/// Whether the codes (0/1 strings of one length) are a repeated family as docs/design.md
+/// defines it: for some k > 1 with length / k >= roots_from, every code is its first
+/// length / k symbols written k times, and those roots keep min_distance. On strings,
+/// independently of the library's periods.
+bool brute_repeat(const std::vector<std::string>& codes, int roots_from, int min_distance) {
+  if (roots_from <= 0 || codes.empty()) return false;
+  const std::size_t n = codes.front().size();
+  for (std::size_t k = 2; k <= n; ++k) {
+    if (n % k != 0 || static_cast<int>(n / k) < roots_from) continue;
+    bool all = true;
+    std::vector<std::string> roots;
+    for (const std::string& c : codes) {
+      const std::string root = c.substr(0, n / k);
+      std::string repeated;
+      for (std::size_t r = 0; r < k; ++r) repeated += root;
+      all = all && repeated == c;
+      roots.push_back(root);
+    }
+    if (!all) continue;
+    bool apart = true;
+    for (std::size_t a = 0; a < roots.size(); ++a)
+      for (std::size_t b = a + 1; b < roots.size(); ++b)
+        apart = apart && (min_distance <= 1 || string_distance(roots[a], roots[b]) >= min_distance);
+    if (apart) return true;
+  }
+  return false;
+}
+
 /// Every family of every pool, by listing all N-subsets.
 std::vector<brute_class> brute_families(std::span<const scored_pool> pools, const family_query& q) {
   const integer_scores ints = integers_of(pools);
@@ -119,6 +148,11 @@ std::vector<brute_class> brute_families(std::span<const scored_pool> pools, cons
                                               *order[static_cast<std::size_t>(j)]))
               return;
           }
+        }
+        if (q.repeat_roots_from > 0) {
+          std::vector<std::string> chosen;
+          for (std::size_t a = 0; a < k; ++a) chosen.push_back(text[static_cast<std::size_t>(pick[a])]);
+          if (brute_repeat(chosen, q.repeat_roots_from, q.min_distance)) return;
         }
         const auto key = std::make_tuple(worst, sum, pool.length);
         entry& e = classes[key];
@@ -217,7 +251,7 @@ void check_against_brute_force(std::span<const scored_pool> pools, const family_
   } else {
     for (const family& f : ranking.ranked) CHECK(f.ties_exact);
   }
-  if (!q.pairwise() && !all.empty()) {
+  if (!q.pairwise() && !all.empty() && q.repeat_roots_from == 0) {
     // families_with_worst and best_mean, by counting the listed subsets.
     const exact_real& w = all.front().worst;
     big_int with_worst = 0;
@@ -318,6 +352,94 @@ TEST_SUITE("family") {
       }
       check_against_brute_force(pools, q);
     }
+  }
+
+  TEST_CASE("repeated families (codes r^k of a family at a searched length) do not rank") {
+    // Real necklaces of 3..8 bits hold the repeats (01)^2, (001)^2, (011)^2, (0111)^2, ...
+    // Scores: a repeat gets its root's scores (as the engine gives the same signal), or random
+    // ones (the rule is structural). Brute force over all subsets decides the expected ranks.
+    std::mt19937 random(20261216);
+    const std::vector<exact_real> worsts = {exact_real(rational(1)), exact_real(rational(2)),
+                                            exact_real(rational(3))};
+    const std::vector<rational> means = {rational(1), rational(2), rational(3)};
+    int repeats_seen = 0;
+    for (int iteration = 0; iteration < 120; ++iteration) {
+      CAPTURE(iteration);
+      const bool same_as_root = iteration % 2 == 0;
+      const int first = 2 + static_cast<int>(random() % 3), last = first + 3 + static_cast<int>(random() % 2);
+      std::vector<scored_pool> pools;
+      std::map<std::string, std::pair<exact_real, rational>> scores;  // by root string
+      for (int length = first; length <= last; ++length) {
+        scored_pool pool{length, {}};
+        for (std::uint64_t bits : list_candidates(length, {1, 16, 1, 2})) {
+          if (pool.codes.size() >= 12) break;
+          const std::string text = to_bits(bits, length);
+          std::string root = text;  // the shortest period, on strings
+          for (std::size_t p = 1; p < text.size(); ++p) {
+            if (text.size() % p != 0) continue;
+            std::string rep;
+            while (rep.size() < text.size()) rep += text.substr(0, p);
+            if (rep == text) {
+              root = text.substr(0, p);
+              break;
+            }
+          }
+          std::pair<exact_real, rational> score{worsts[random() % 3], means[random() % 3]};
+          if (same_as_root) {
+            // Rotations of a root share its key: take the canonical one's score.
+            std::string key = root;
+            for (std::size_t r = 0; r < root.size(); ++r)
+              key = std::min(key, root.substr(r) + root.substr(0, r));
+            score = scores.emplace(key, score).first->second;
+          }
+          pool.codes.push_back({bits, length, score.first, score.second});
+        }
+        pools.push_back(std::move(pool));
+      }
+      family_query q;
+      q.ncodes = 1 + static_cast<int>(random() % 3);
+      q.top = 1 + static_cast<int>(random() % 10);
+      q.constant_weight = random() % 4 == 0;
+      q.min_distance = std::vector<int>{0, 0, 2, 3}[random() % 4];
+      if (random() % 4 == 0)
+        q.compatible = [](const scored_code& a, const scored_code& b) {
+          return (std::min(a.bits, b.bits) * 31 + std::max(a.bits, b.bits)) % 5 != 0;
+        };
+      q.repeat_roots_from = first + static_cast<int>(random() % 2);
+      check_against_brute_force(pools, q);
+      // The rule removes something in some cases (the test would be empty otherwise).
+      family_query all = q;
+      all.repeat_roots_from = 0;
+      all.top = 1000;
+      family_query skipped = q;
+      skipped.top = 1000;
+      big_int with = 0, without = 0;
+      for (const brute_class& c : brute_families(pools, all)) with += c.ties;
+      for (const brute_class& c : brute_families(pools, skipped)) without += c.ties;
+      if (without < with) ++repeats_seen;
+    }
+    CHECK(repeats_seen > 20);
+  }
+
+  TEST_CASE("the repeat predicate: periods, the root length and the roots' distance") {
+    CHECK(detail::code_period(from_bits("011101110111"), 12) == 4);
+    CHECK(detail::code_period(from_bits("0111"), 4) == 4);
+    CHECK(detail::code_period(from_bits("010101"), 6) == 2);
+    const scored_code a{from_bits("00110011"), 8, exact_real(rational(1)), rational(1)},
+        b{from_bits("01110111"), 8, exact_real(rational(1)), rational(1)},
+        c{from_bits("01010101"), 8, exact_real(rational(1)), rational(1)},
+        d{from_bits("00010111"), 8, exact_real(rational(1)), rational(1)};
+    family_query q;
+    CHECK_FALSE(detail::is_repeat_family({&a, &b}, 8, q));  // repeats rank by default
+    q.repeat_roots_from = 4;
+    CHECK(detail::is_repeat_family({&a, &b}, 8, q));      // (0011)^2 (0111)^2
+    CHECK(detail::is_repeat_family({&a, &c}, 8, q));      // (0011)^2 (01)^4: common k = 2
+    CHECK_FALSE(detail::is_repeat_family({&a, &d}, 8, q));  // 00010111 is not a repeat
+    q.repeat_roots_from = 5;
+    CHECK_FALSE(detail::is_repeat_family({&a, &b}, 8, q));  // the root length 4 is not searched
+    q.repeat_roots_from = 4;
+    q.min_distance = 2;  // d(0011, 0111) = 1 < 2: the roots are no family, the repeat ranks
+    CHECK_FALSE(detail::is_repeat_family({&a, &b}, 8, q));
   }
 
   TEST_CASE(

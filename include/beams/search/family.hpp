@@ -38,6 +38,12 @@ struct family_query {
   /// constraint ties are always exact (binomials); with one, the branch and bound reports
   /// only the families it saw (family::ties_exact false) unless this is set.
   bool count_ties = false;
+  /// Repeats are not new ranks: when > 0, a family whose every code is r^k for one common
+  /// k > 1 with length / k >= repeat_roots_from (the root family's length inside the searched
+  /// lengths, roots keeping min_distance) is skipped in the ranking, the front and the ties:
+  /// it is the same signals as its root family, which ranks itself (docs/design.md,
+  /// "Repeated families"). 0: every family ranks (--include-repeats).
+  int repeat_roots_from = 0;
   /// With count_ties: stop counting a class at this many families (0: no limit); a class
   /// that reaches it reports ties = tie_limit, ties_exact false.
   std::uint64_t tie_limit = 0;

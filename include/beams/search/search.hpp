@@ -55,6 +55,10 @@ struct search_settings {
   std::optional<rational> identify_from;
   /// The turret speed, when known: outputs then give the scores in degrees^2 too.
   std::optional<turret_speed> turret;
+  /// Rank repeated families too (--include-repeats). Default: a family whose codes are all
+  /// r^k of a family at a searched length (family_query::repeat_roots_from) is skipped; the
+  /// search still covers it, its root family ranks in its place (docs/design.md).
+  bool include_repeats = false;
 };
 
 struct length_summary {
