@@ -236,6 +236,13 @@ std::vector<hostile_case> hostile_cases() {
   cases.push_back({{"--version", "extra"}, {"extra"}, 2, "--version with an argument"});
   cases.push_back({{"plot", "curvy", "--code", "1"}, {"curvy"}, 2, "unknown picture"});
   cases.push_back({{"plot", "\x1b[1m"}, {"\\x1B[1m"}, 2, "unknown picture"});
+  // Switches take no value: --exact (the shared output options) and --include-repeats.
+  cases.push_back({{"search", "--ncodes", "3", "--exact=yes"}, {"--exact"}, 2, "switch with a value"});
+  cases.push_back({{"identify", "--family", "1101", "--exact=1"}, {"--exact"}, 2, "switch with a value"});
+  cases.push_back({{"search", "--ncodes", "3", "--include-repeats=no"},
+                   {"--include-repeats"},
+                   2,
+                   "switch with a value"});
 
   // 4. Required options missing.
   const std::vector<std::pair<std::vector<std::string>, std::string>> required = {

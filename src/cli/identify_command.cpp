@@ -12,15 +12,15 @@ int run_identify(arguments args) {
   add_identification_options(options);
   options.add_options()("window", po::value<std::string>(), "one window width W, ticks")(
       "from", po::value<std::string>(), "start of a W range, ticks")(
-      "to", po::value<std::string>(), "end of a W range, ticks (default: W_id + period)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+      "to", po::value<std::string>(), "end of a W range, ticks (default: W_id + period)");
+  add_output_options(options, "text", "text|json|csv");
   po::variables_map values;
   if (!parse("identify", "--family CODES... [--window W | --from A --to B] [options]", options,
              args, values))
     return 0;
-  const output_format format =
-      parse_format(values["format"].as<std::string>(),
-                   {output_format::text, output_format::json, output_format::csv});
+  const output_choice output =
+      read_output(values, {output_format::text, output_format::json, output_format::csv});
+  const output_format format = output.format;
   const identification_setup s = identification_from(values);
   const std::optional<rational> window = optional_rational(values, "window");
   const std::optional<rational> from = optional_rational(values, "from"),
@@ -68,7 +68,7 @@ int run_identify(arguments args) {
       print(output::identification_csv(report));
       break;
     default:
-      print(output::identification_text(report));
+      print(output::identification_text(report, output.style));
   }
   return 0;
 }

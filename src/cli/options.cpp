@@ -116,6 +116,22 @@ output_format parse_format(std::string_view text, std::initializer_list<output_f
   throw input_error(fmt::format("invalid --format '{}': expected {}", text, choices));
 }
 
+void add_output_options(po::options_description& options, const std::string& fallback,
+                        const std::string& help) {
+  options.add_options()("format", po::value<std::string>()->default_value(fallback), help.c_str())(
+      "exact", po::bool_switch(),
+      "text tables: show the exact rationals (ticks^2) beside the decimals (JSON and CSV always "
+      "have both)");
+}
+
+output_choice read_output(const po::variables_map& values,
+                          std::initializer_list<output_format> allowed) {
+  output_choice out;
+  out.format = parse_format(values["format"].as<std::string>(), allowed);
+  out.style.exact = values.count("exact") && values["exact"].as<bool>();
+  return out;
+}
+
 std::vector<std::string> split_list(const std::vector<std::string>& tokens) {
   std::vector<std::string> items;
   for (const std::string& token : tokens) {

@@ -52,6 +52,20 @@ enum class output_format { text, json, csv, md, header };
 output_format parse_format(std::string_view text, std::initializer_list<output_format> allowed);
 const char* format_name(output_format format);
 
+/// The output options every subcommand that prints tables shares, one mechanism: --format
+/// (`fallback` the default, `help` the formats it writes, e.g. "table|json|csv") and --exact
+/// (text tables show the exact rationals beside the decimals; JSON and CSV always have them).
+void add_output_options(po::options_description& options, const std::string& fallback,
+                        const std::string& help);
+
+/// What add_output_options parsed: the format (one of `allowed`) and the text style.
+struct output_choice {
+  output_format format = output_format::text;
+  output::text_style style;
+};
+output_choice read_output(const po::variables_map& values,
+                          std::initializer_list<output_format> allowed);
+
 /// The items of a list option given as several tokens and/or comma-separated ("a,b" "c");
 /// empty items are dropped.
 std::vector<std::string> split_list(const std::vector<std::string>& tokens);

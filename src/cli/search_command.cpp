@@ -46,10 +46,13 @@ int run_search(arguments raw_args) {
       "[LIMIT] count the families tied with each one shown exactly (stop at LIMIT; 0: no limit); "
       "under pairwise constraints the default shows only the ties the search saw (\">= k\")")(
       "top", po::value<int>()->default_value(10), "ranks to print")(
-      "format", po::value<std::string>()->default_value("table"), "table|json|csv|md|header")(
+      "include-repeats", po::bool_switch(),
+      "rank a family whose codes all repeat a family of a searched length (r^k) as a family of "
+      "its own (default: its root family ranks in its place; the search covers both)")(
       "save", po::value<std::string>(),
       "also write the family of rank --save-rank as a family file (JSON) for --family FILE")(
       "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
+  add_output_options(options, "table", "table|json|csv|md|header");
   add_limit_options(options);
   add_operating_range_options(options, "one period above each code's longest gap");
   add_long_run_options(options);
@@ -61,16 +64,17 @@ int run_search(arguments raw_args) {
              "speed) beside.",
              options, args, values))
     return 0;
-  const output_format format =
-      parse_format(values["format"].as<std::string>(),
-                   {output_format::text, output_format::json, output_format::csv, output_format::md,
-                    output_format::header});
+  const output_choice output =
+      read_output(values, {output_format::text, output_format::json, output_format::csv,
+                           output_format::md, output_format::header});
+  const output_format format = output.format;
   search::search_settings settings;
   settings.limits = limits_from(values);
   settings.query.ncodes = values["ncodes"].as<int>();
   settings.query.constant_weight = values["constant-weight"].as<bool>();
   settings.query.min_distance = values["min-distance"].as<int>();
   settings.query.top = values["top"].as<int>();
+  settings.include_repeats = values["include-repeats"].as<bool>();
   if (values.count("count-ties")) {
     const std::string text = values["count-ties"].as<std::string>();
     settings.query.count_ties = true;
@@ -118,7 +122,7 @@ int run_search(arguments raw_args) {
       print(output::search_c_header(result));
       break;
     default:
-      print(output::search_text(result));
+      print(output::search_text(result, output.style));
       break;
   }
   return result.partial ? 1 : 0;

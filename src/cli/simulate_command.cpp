@@ -28,10 +28,10 @@ int run_simulate(arguments args) {
   options.add_options()("random", po::value<long long>(),
                         "Monte Carlo: N continuous uniform phases")(
       "seed", po::value<std::string>(), "Monte Carlo: generator seed 0..2^64-1 (default 1)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|csv")(
       "plot", po::value<std::string>(),
       "sweep: also write an SVG of the exact curve with the simulated points")(
       "title", po::value<std::string>(), "title of the --plot picture");
+  add_output_options(options, "text", "text|json|csv");
   po::variables_map values;
   if (!parse("simulate",
              "(--code BITS | --family FILE [--id K]) (--turret-period T | --turret-period-us T | "
@@ -41,9 +41,9 @@ int run_simulate(arguments args) {
              "(--window-deg); results in ticks and ticks^2 with us and degrees beside.",
              options, args, values))
     return 0;
-  output_format format =
-      parse_format(values["format"].as<std::string>(),
-                   {output_format::text, output_format::json, output_format::csv});
+  const output_choice output =
+      read_output(values, {output_format::text, output_format::json, output_format::csv});
+  output_format format = output.format;
   const code_list codes = read_code_list(values, true);
   const code& c = codes.codes.front();
   const unit_system& u = codes.units;
@@ -111,7 +111,7 @@ int run_simulate(arguments args) {
       print(output::simulate_csv(report));
       break;
     default:
-      print(output::simulate_text(report, u));
+      print(output::simulate_text(report, u, output.style));
   }
   return 0;
 }

@@ -150,7 +150,7 @@ json identification_json(const identification_report& r) {
       .set("codes", codes);
 }
 
-std::string identification_text(const identification_report& r) {
+std::string identification_text(const identification_report& r, const text_style& style) {
   const identification_family& f = r.family;
   std::string text = fmt::format("family W_id: {}  (bits of t1 = {} ticks)\n",
                                  window_text(r.family_w_id, f), f.bit_ticks);
@@ -162,13 +162,16 @@ std::string identification_text(const identification_report& r) {
     text += r.window ? window_analysis_text(*r.window, *ci.at_window) : range_text(ci);
   }
   text += "\npairwise W_id(row | {row, column}), ticks (diagonal: W_id(i | {i}))\n";
+  std::vector<text_column> columns{{"", false}};
+  for (std::size_t j = 0; j < r.codes.size(); ++j) columns.push_back({std::to_string(j + 1)});
+  std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < r.codes.size(); ++i) {
-    text += fmt::format("  {:<16}", f.specs[i]);
+    std::vector<std::string> row{fmt::format("{} {}", i + 1, repeat_text(f.specs[i]))};
     for (const std::optional<rational>& w : r.codes[i].pairwise)
-      text += fmt::format(" {:>8}", w ? to_string(*w) : "never");
-    text += "\n";
+      row.push_back(w ? table_number(*w, style) : "never");
+    rows.push_back(std::move(row));
   }
-  return text;
+  return text + text_table(std::move(columns), std::move(rows), "  ");
 }
 
 std::string identification_csv(const identification_report& r) {

@@ -11,6 +11,7 @@
 #include "beams/identification.hpp"
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
+#include "output/text.hpp"
 
 namespace beams::output {
 
@@ -50,7 +51,8 @@ struct identification_report {
 /// values are "p/q" strings; null for what does not exist.
 json identification_json(const identification_report& report);
 /// Text: the family's W_id, one block per code, then the pairwise matrix.
-std::string identification_text(const identification_report& report);
+/// Text; the pairwise W_id matrix is a text_table (exact under style.exact).
+std::string identification_text(const identification_report& report, const text_style& style = {});
 /// CSV: at one window `code,window,p_identify,bias,variance_identified,variance`; over a range
 /// one row per curve piece, `code,from,to,l0,l1,s1_0,s1_1,s1_2,s2_0,s2_1,s2_2,s2_3`.
 std::string identification_csv(const identification_report& report);

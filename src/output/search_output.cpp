@@ -148,18 +148,58 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
   return out;
 }
 
-std::string family_row_text(const family& f, const std::string& first, const score_units& u) {
-  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11.5g}  {:>11.5g}  {:>6}  {:>6}  {}\n", first,
-                     f.length, readable(f.worst), readable(f.mean), display_variance(f.worst, u),
-                     display_variance(exact_real(f.mean), u), w_id_text(f), ties_text(f),
-                     join(code_bits(f), " "));
+/// The tie count where it says something: "" for a family alone in its class (or one seen
+/// alone: ">=1" says nothing), "k" for k exactly, ">=k" for at least k seen.
+std::string ties_cell(const family& f) {
+  if (f.ties <= 1) return "";
+  return ties_text(f);
 }
 
-std::string family_header_text(const std::string& first, const score_units& u) {
-  return fmt::format("{}{:>6}  {:<26}  {:<26}  {:>11}  {:>11}  {:>6}  {:>6}  {}\n", first,
-                     "length", "worst sigma^2", "mean sigma^2",
-                     fmt::format("worst {}", display_unit(u)),
-                     fmt::format("mean {}", display_unit(u)), "W_id", "ties", "codes");
+/// Codes for reading: a periodic code as its repeat ("(0111)^6").
+std::string codes_text(const family& f) {
+  std::vector<std::string> out;
+  for (const std::string& bits : code_bits(f)) out.push_back(repeat_text(bits));
+  return join(out, " ");
+}
+
+/// The family table of search_text: decimals first; exact values in columns of their own
+/// with --exact; ties only where they say something; columns as wide as their cells.
+std::string family_table(const std::vector<family>& families, bool ranked, const score_units& u,
+                         const text_style& style) {
+  std::vector<text_column> columns;
+  if (ranked) columns.push_back({"rank"});
+  columns.push_back({"length"});
+  columns.push_back({"worst ticks^2"});
+  columns.push_back({"mean ticks^2"});
+  columns.push_back({fmt::format("worst {}", display_unit(u))});
+  columns.push_back({fmt::format("mean {}", display_unit(u))});
+  columns.push_back({"W_id"});
+  columns.push_back({"ties", true, true});
+  if (style.exact) {
+    columns.push_back({"worst (exact ticks^2)", false});
+    columns.push_back({"mean (exact ticks^2)", false});
+  }
+  columns.push_back({"codes", false});
+  std::vector<std::vector<std::string>> rows;
+  int rank = 0;
+  for (const family& f : families) {
+    std::vector<std::string> row;
+    if (ranked) row.push_back(std::to_string(++rank));
+    row.push_back(std::to_string(f.length));
+    row.push_back(rounded(approx(f.worst), 6));
+    row.push_back(rounded(approx(f.mean), 6));
+    row.push_back(rounded(display_variance(f.worst, u), 5));
+    row.push_back(rounded(display_variance(exact_real(f.mean), u), 5));
+    row.push_back(w_id_text(f));
+    row.push_back(ties_cell(f));
+    if (style.exact) {
+      row.push_back(exact(f.worst));
+      row.push_back(exact(f.mean));
+    }
+    row.push_back(codes_text(f));
+    rows.push_back(std::move(row));
+  }
+  return text_table(std::move(columns), std::move(rows));
 }
 
 std::string md_row(const family& f, const std::string& first, const score_units& u) {
@@ -226,6 +266,10 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   p.emplace_back("ranking", "by (worst, mean, length)");
   p.emplace_back("tie_break", tie_break_rule);
   p.emplace_back("periodic_necklaces", "included (each is a distinct necklace)");
+  p.emplace_back("repeated_families",
+                 s.include_repeats ? "ranked (--include-repeats)"
+                                   : "not ranked: a family of codes r^k whose root family is at a "
+                                     "searched length is the same signals; the root ranks");
   return p;
 }
 
@@ -256,6 +300,7 @@ std::string search_command_line(const search_result& r) {
   if (s.query.constant_weight) cmd += " --constant-weight";
   if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
   cmd += range_flags(s.window, s.identify_from, s.turret);
+  if (s.include_repeats) cmd += " --include-repeats";
   cmd += fmt::format(" --top {}", s.query.top);
   return cmd;
 }
@@ -270,7 +315,7 @@ std::string width_text(const rational& w, const rational& tick_us,
   return out + ")";
 }
 
-std::string search_text(const search_result& r) {
+std::string search_text(const search_result& r, const text_style& style) {
   const search_settings& s = r.settings;
   const score_units units = units_of(s.limits, s.turret);
   std::string out = fmt::format(
@@ -318,14 +363,15 @@ std::string search_text(const search_result& r) {
       "candidates per length: {}{}\n", join(counts, " "),
       skipped ? fmt::format("   (* fewer than {} usable: not searched)", s.query.ncodes) : "");
   if (r.partial) out += fmt::format("PARTIAL RESULT: {}\n", r.partial_reason);
-  out += "\n" + family_header_text(fmt::format("{:>4}  ", "rank"), units);
-  int rank = 0;
-  for (const family& f : r.families.ranked)
-    out += family_row_text(f, fmt::format("{:>4}  ", ++rank), units);
+  if (!s.include_repeats)
+    out += "repeats: a family whose codes all repeat those of a family at a searched length "
+           "(r^k) is the same signals: its root ranks, it does not (--include-repeats ranks "
+           "it)\n";
+  out += "\n" + family_table(r.families.ranked, true, units, style);
   out += fmt::format("ties: {}\n", tie_break_rule);
   bool seen_only = false;
-  for (const family& f : r.families.ranked) seen_only = seen_only || !f.ties_exact;
-  for (const family& f : r.families.pareto) seen_only = seen_only || !f.ties_exact;
+  for (const family& f : r.families.ranked) seen_only = seen_only || (!f.ties_exact && f.ties > 1);
+  for (const family& f : r.families.pareto) seen_only = seen_only || (!f.ties_exact && f.ties > 1);
   if (seen_only)
     out +=
         "ties >=k: 1 shown, at least k tied (the families the search saw; --count-ties counts "
@@ -359,8 +405,7 @@ std::string search_text(const search_result& r) {
                              "threshold passes ({} pairs, {} nodes) ran out below)\n",
                              r.front_explored_to, max_front_pairs, max_front_nodes)
                : "(incomplete: the search stopped early)\n";
-  out += family_header_text("", units);
-  for (const family& f : r.families.pareto) out += family_row_text(f, "", units);
+  out += family_table(r.families.pareto, false, units, style);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "beams/json.hpp"
 #include "beams/search/search.hpp"
 #include "beams/search/verify.hpp"
+#include "output/text.hpp"
 
 namespace beams::output {
 
@@ -27,7 +28,8 @@ json limits_json(const search::receiver_limits& limits, const search::run_limits
 /// per-code scores and bounds), `partial`. CSV: `# name: value` parameter lines, then one
 /// row per family (table = ranked | pareto). The C header defines one struct per family
 /// (codes as bit strings and MSB-first masks, durations, exact and float scores, bounds).
-std::string search_text(const search::search_result& result);
+/// Text: decimals lead; `style.exact` adds the exact values (text_style).
+std::string search_text(const search::search_result& result, const text_style& style = {});
 json search_json(const search::search_result& result);
 std::string search_csv(const search::search_result& result);
 std::string search_markdown(const search::search_result& result);

@@ -220,34 +220,43 @@ std::string single_text(const simulation_report& q, const simulation_row& r,
 }
 
 std::string sweep_text(const simulation_report& q, const std::vector<simulation_row>& rows,
-                       const rational& bound, const unit_system& u) {
+                       const rational& bound, const unit_system& u, const text_style& style) {
   std::string out = header_text(q, bound, u);
   out += fmt::format(
-      "windows     W = {} .. {}, {} values, W and sigma^2 in ticks (floats for reading; --format "
-      "json|csv for exact values)\n",
+      "windows     W = {} .. {}, {} values, W and sigma^2 in ticks (decimals for reading; "
+      "--exact, --format json|csv for exact values)\n",
       quantity_text(rows.front().window, u), quantity_text(rows.back().window, u), rows.size());
-  out += fmt::format("\n{:>12} {:>14}", "W", "stationary");
+  std::vector<text_column> columns{{"W"}, {"stationary"}};
+  if (style.exact) columns.push_back({"stationary (exact)", false});
   if (q.lattice)
-    out +=
-        fmt::format(" {:>9} {:>14} {:>10} {:>10}", "detected", "lattice", "vs bound", "vs exact");
-  if (q.random) out += fmt::format(" {:>14} {:>31}", "random", "95% interval");
-  out += "\n";
+    for (const char* h : {"detected", "lattice", "vs bound", "vs exact"}) columns.push_back({h});
+  if (style.exact && q.lattice) columns.push_back({"lattice (exact)", false});
+  if (q.random) {
+    columns.push_back({"random"});
+    columns.push_back({"95% interval"});
+  }
+  std::vector<std::vector<std::string>> table;
   for (const simulation_row& r : rows) {
-    out += fmt::format("{:>12} {:>14}", to_string(r.window), opt_approx(r.stationary));
+    std::vector<std::string> row{table_number(r.window, style), opt_approx(r.stationary)};
+    if (style.exact) row.push_back(opt_text(r.stationary));
     if (r.lattice) {
       const lattice_statistics& s = *r.lattice;
-      out += fmt::format(" {:>9} {:>14} {:>10} {:>10}", s.detections,
-                         s.detections > 0 ? fmt::format("{:.9g}", to_double(s.variance)) : "-",
-                         percent_of(s.ratio_to_bound), percent_of(s.ratio_to_stationary));
+      row.push_back(std::to_string(s.detections));
+      row.push_back(s.detections > 0 ? fmt::format("{:.9g}", to_double(s.variance)) : "-");
+      row.push_back(percent_of(s.ratio_to_bound));
+      row.push_back(percent_of(s.ratio_to_stationary));
+      if (style.exact) row.push_back(s.detections > 0 ? to_string(s.variance) : "-");
     }
     if (r.random) {
       const random_statistics& s = *r.random;
-      out += fmt::format(
-          " {:>14} {:>31}", s.detections > 0 ? fmt::format("{:.9g}", s.variance) : "-",
-          s.has_interval ? fmt::format("[{:.6g}, {:.6g}]", s.variance_low, s.variance_high) : "");
+      row.push_back(s.detections > 0 ? fmt::format("{:.9g}", s.variance) : "-");
+      row.push_back(s.has_interval
+                        ? fmt::format("[{:.6g}, {:.6g}]", s.variance_low, s.variance_high)
+                        : "");
     }
-    out += "\n";
+    table.push_back(std::move(row));
   }
+  out += "\n" + text_table(std::move(columns), std::move(table));
   if (auto w = q.worst) {
     const simulation_row& r = rows[*w];
     if (r.lattice)
@@ -290,8 +299,9 @@ std::string sweep_svg(const simulation_report& q, const std::vector<simulation_r
 
 }  // namespace
 
-std::string simulate_text(const simulation_report& report, const unit_system& units) {
-  return report.sweep ? sweep_text(report, report.rows, report.bound, units)
+std::string simulate_text(const simulation_report& report, const unit_system& units,
+                          const text_style& style) {
+  return report.sweep ? sweep_text(report, report.rows, report.bound, units, style)
                       : single_text(report, report.rows.front(), report.bound, units);
 }
 

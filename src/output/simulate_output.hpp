@@ -8,13 +8,17 @@
 #include "beams/simulation.hpp"
 #include "beams/units.hpp"
 
+#include "output/text.hpp"
+
 namespace beams::output {
 
 /// Text: the code, the units, bound, lattice and sampling settings, then one W (exact values
 /// with floats beside them) or a sweep table (floats for reading) and its worst row. Periods
 /// and windows in ticks with us (and degrees when `units` know a turret speed) beside; the
-/// variances in ticks^2 with sigma in us (and degrees) beside.
-std::string simulate_text(const simulation_report& report, const unit_system& units);
+/// variances in ticks^2 with sigma in us (and degrees) beside. The sweep table is a
+/// text_table; `style.exact` adds the exact stationary and lattice variances.
+std::string simulate_text(const simulation_report& report, const unit_system& units,
+                          const text_style& style = {});
 /// JSON: `code`, `bits`, `period`, `units` and `period_units` (output/units_output.hpp),
 /// `mode`, lattice settings (with `turret_period_units`); for one W the row's members
 /// (`window`, `window_units`, `stationary`, `bound`, lattice statistics, `random`), for a

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace beams::output {
 
 std::string exact(const rational& value) {
@@ -91,6 +93,61 @@ std::string markdown_header(const std::vector<std::string>& cells) {
   std::string rule = "|";
   for (std::size_t k = 0; k < cells.size(); ++k) rule += "---|";
   return markdown_row(cells) + rule + "\n";
+}
+
+std::string table_number(const rational& value, const text_style& style) {
+  if (style.exact || boost::multiprecision::denominator(value) == 1) return exact(value);
+  return rounded(value, 6);
+}
+
+std::string text_table(std::vector<text_column> columns, std::vector<std::vector<std::string>> rows,
+                       std::string_view indent) {
+  for (std::vector<std::string>& row : rows) row.resize(columns.size());
+  std::vector<std::size_t> width(columns.size(), 0);
+  std::vector<bool> shown(columns.size(), false);
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    shown[k] = !columns[k].drop_if_empty;
+    width[k] = columns[k].header.size();
+    for (const std::vector<std::string>& row : rows) {
+      width[k] = std::max(width[k], row[k].size());
+      shown[k] = shown[k] || !row[k].empty();
+    }
+  }
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (shown[k]) last = k;
+  auto line = [&](auto cell) {
+    std::string out(indent);
+    bool first = true;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (!shown[k]) continue;
+      if (!first) out += "  ";
+      first = false;
+      const std::string& text = cell(k);
+      const std::string pad(width[k] - std::min(width[k], text.size()), ' ');
+      if (columns[k].right)
+        out += pad + text;
+      else
+        out += k == last ? text : text + pad;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out + "\n";
+  };
+  std::string out = line([&](std::size_t k) -> const std::string& { return columns[k].header; });
+  for (const std::vector<std::string>& row : rows)
+    out += line([&](std::size_t k) -> const std::string& { return row[k]; });
+  return out;
+}
+
+std::string repeat_text(std::string_view bits) {
+  const std::size_t n = bits.size();
+  for (std::size_t p = 1; p < n; ++p) {
+    if (n % p != 0) continue;
+    bool periodic = true;
+    for (std::size_t k = p; k < n && periodic; ++k) periodic = bits[k] == bits[k - p];
+    if (periodic) return fmt::format("({})^{}", bits.substr(0, p), n / p);
+  }
+  return std::string(bits);
 }
 
 std::string join(const std::vector<std::string>& parts, std::string_view separator) {

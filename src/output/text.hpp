@@ -61,6 +61,34 @@ std::string csv_field(std::string_view text);
 std::string markdown_row(const std::vector<std::string>& cells);
 std::string markdown_header(const std::vector<std::string>& cells);
 
+/// How text tables show exact values: decimals lead (6 significant digits); with `exact`
+/// (--exact) the exact "p/q" stands in a column of its own beside. JSON and CSV always carry
+/// both.
+struct text_style {
+  bool exact = false;
+};
+
+/// A number for a table cell: an integer as it is; otherwise 6 significant digits, or the
+/// exact "p/q" under style.exact.
+std::string table_number(const rational& value, const text_style& style);
+
+/// A column of text_table: its header, right-aligned (numbers) or left, and whether it is
+/// dropped when every cell is empty (a column that says nothing, e.g. ties all 1).
+struct text_column {
+  std::string header;
+  bool right = true;
+  bool drop_if_empty = false;
+};
+
+/// Rows under headers, each column as wide as its widest cell, two spaces apart, each line
+/// after `indent`, the last column not padded: no cell pushes another out of line.
+std::string text_table(std::vector<text_column> columns, std::vector<std::vector<std::string>> rows,
+                       std::string_view indent = "");
+
+/// A bit string shown as its repeat when it is one: "011101110111" is "(0111)^3"; a code that
+/// is not periodic is shown as it is.
+std::string repeat_text(std::string_view bits);
+
 /// The parts joined with `separator`.
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 
