@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 
+#include "beams/error.hpp"
 #include "beams/svg.hpp"
 
 // Styles are written with designated initializers that leave the other members at their
@@ -54,10 +55,13 @@ std::string approx(double value) {
   return fmt::format("{:.4g}", value);
 }
 
-/// "5/2 = 2.5" for a fraction, "3" for an integer.
+/// "5/2 ≈ 2.5" for a short fraction, "3" for an integer, "≈ 2662.1" for a long fraction
+/// (a picture is read, not copied: the exact value is in the JSON of curve and analyze).
 std::string exact_and_approx(const rational& value) {
   if (denominator(value) == 1) return to_string(value);
-  return fmt::format("{} ≈ {}", to_string(value), approx(to_double(value)));
+  const std::string exact = to_string(value);
+  if (exact.size() > 11) return fmt::format("≈ {:.6g}", to_double(value));
+  return fmt::format("{} ≈ {}", exact, approx(to_double(value)));
 }
 
 std::string exact_and_approx(const exact_real& value) {
@@ -94,39 +98,44 @@ std::vector<rational> sample_windows(const variance_curve& curve, const svg::lin
 
 std::string plot_curve_svg(const code& c, const variance_curve& curve,
                            const curve_plot_options& options) {
+  const double kx = options.units.window_per_tick, ky = options.units.variance_per_tick2();
   double x_from = to_double(curve.from), x_to = to_double(curve.to);
   if (x_to <= x_from) x_from = std::max(0.0, x_from - 0.5), x_to = x_from + 1;
+  const int x_ticks = std::clamp(static_cast<int>((x_to - x_from)), 6, 14);
+  x_from *= kx, x_to *= kx;
   const rational bound = variance_bound(c);
 
   svg::chart::layout frame;
   frame.width = options.width;
   frame.height = options.height;
   // Sample on a provisional scale to find the height of the curve, then build the chart.
-  svg::linear_scale provisional{x_from, x_to, frame.margin_left, frame.width - frame.margin_right};
+  svg::linear_scale provisional{x_from / kx, x_to / kx, frame.margin_left,
+                                frame.width - frame.margin_right};
   std::vector<rational> windows = sample_windows(curve, provisional);
   std::vector<svg::point> samples;
   samples.reserve(windows.size());
-  double y_max = to_double(bound);
+  double y_max = to_double(bound) * ky;
   for (const rational& w : windows) {
-    double v = to_double(curve_value(curve, w));
-    samples.push_back({to_double(w), v});
+    double v = to_double(curve_value(curve, w)) * ky;
+    samples.push_back({to_double(w) * kx, v});
     y_max = std::max(y_max, v);
   }
   for (const point_series& s : options.series)
     for (const point_series::point& p : s.points)
-      if (std::isfinite(p.variance)) y_max = std::max(y_max, p.variance);
+      if (std::isfinite(p.variance)) y_max = std::max(y_max, p.variance * ky);
   double y_to = y_max > 0 ? y_max * 1.12 : 1.0;
 
   svg::chart chart(frame, x_from, x_to, 0, y_to);
-  chart.set_tick_targets(std::clamp(static_cast<int>((x_to - x_from)), 6, 14), 6);
+  chart.set_tick_targets(x_ticks, 6);
   std::string title = options.title.empty() ? fmt::format("σ²(W) of the angle error, code {}",
                                                           name_of(c, options.code_name))
                                             : options.title;
   chart.set_title(title,
-                  fmt::format("exact piecewise curve ({} pieces), W from {} to {} ticks; "
+                  fmt::format("exact piecewise curve ({} pieces), W from {:.6g} to {:.6g} {}; "
                               "shaded: the case of the joint (er, ef) support (report Table 2)",
-                              curve.pieces.size(), to_string(curve.from), to_string(curve.to)));
-  chart.set_axis_labels("window width W (ticks)", "σ² of e = (er + ef)/2  (ticks²)");
+                              curve.pieces.size(), x_from, x_to, options.units.window));
+  chart.set_axis_labels(fmt::format("window width W ({})", options.units.window),
+                        fmt::format("σ² of e = (er + ef)/2  ({})", options.units.variance));
 
   // Case bands: adjacent pieces with one label form one band.
   std::vector<std::string> labels_seen;
@@ -137,14 +146,15 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
       ++end;
     const std::string& label = curve.pieces[k].case_label;
     const case_look& look = look_of(label);
-    chart.add_band(to_double(curve.pieces[k].from), to_double(curve.pieces[end].to), label,
+    chart.add_band(to_double(curve.pieces[k].from) * kx, to_double(curve.pieces[end].to) * kx,
+                   label,
                    {.fill = look.fill, .css_class = fmt::format("band case-{}", label)});
     if (std::find(labels_seen.begin(), labels_seen.end(), label) == labels_seen.end())
       labels_seen.push_back(label);
     k = end + 1;
   }
 
-  chart.add_line({x_from, to_double(bound)}, {x_to, to_double(bound)},
+  chart.add_line({x_from, to_double(bound) * ky}, {x_to, to_double(bound) * ky},
                  {.stroke = "#c0392b", .stroke_width = 1.6, .dash = "7 5", .css_class = "bound"});
   chart.add_polyline(samples, {.stroke = "#1a1a1a", .stroke_width = 2, .css_class = "curve"});
 
@@ -154,7 +164,7 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
     std::vector<svg::point> points;
     for (const point_series::point& p : series.points)
       if (std::isfinite(p.window) && std::isfinite(p.variance))
-        points.push_back({p.window, p.variance});
+        points.push_back({p.window * kx, p.variance * ky});
     chart.add_markers(points, 3,
                       {.stroke = colour,
                        .fill = "#ffffff",
@@ -170,15 +180,21 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
   double worst_v = worst.exact ? worst.value.to_double() : worst.approx;
   bool has_worst = !curve.pieces.empty() && std::isfinite(worst_v);
   if (has_worst) {
-    svg::point at{worst_w, worst_v};
+    svg::point at{worst_w * kx, worst_v * ky};
     chart.add_markers(std::span(&at, 1), 5.5,
                       {.stroke = "#c0392b",
                        .fill = "#c0392b",
                        .stroke_width = 1,
                        .opacity = 0.9,
                        .css_class = "worst"});
-    chart.add_label(at, 8, -8, fmt::format("worst {}", approx(worst_v)),
-                    {.size = 11.5, .fill = "#c0392b", .css_class = "worst-label"});
+    const std::string text = fmt::format("worst {}", approx(worst_v * ky));
+    // Right of the point, or left of it when it would cross the frame.
+    const bool left = chart.x()(at.x) + 8 + svg::text_width(text, 11.5) > chart.right();
+    chart.add_label(at, left ? -8 : 8, -8, text,
+                    {.size = 11.5,
+                     .anchor = left ? "end" : "start",
+                     .fill = "#c0392b",
+                     .css_class = "worst-label"});
   }
 
   chart.add_legend(
@@ -208,9 +224,9 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
   }
   chart.add_note(
       fmt::format("period P = {} ticks, longest gap G = {}", c.period(), c.longest_gap()));
-  chart.add_note(fmt::format("bound = {}", exact_and_approx(bound)));
+  chart.add_note(fmt::format("bound = {} ticks²", exact_and_approx(bound)));
   if (has_worst) {
-    chart.add_note(worst.exact ? fmt::format("worst = {}", exact_and_approx(worst.value))
+    chart.add_note(worst.exact ? fmt::format("worst = {} ticks²", exact_and_approx(worst.value))
                                : fmt::format("worst ≈ {:.6g} (root of a cubic)", worst.approx));
     chart.add_note(worst.exact ? fmt::format("   at W = {}", exact_and_approx(worst.where))
                                : fmt::format("   at W ≈ {:.6g}", worst.where_approx));
@@ -220,6 +236,64 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
                        ? fmt::format("mean on range = {}", exact_and_approx(curve.mean.value))
                        : fmt::format("mean on range ≈ {:.4g} (float:", curve.mean.approx));
   if (!curve.pieces.empty() && !curve.mean.exact) chart.add_note("   a logarithm below G)");
+  return chart.render();
+}
+
+std::string plot_family_curves_svg(const std::vector<family_curve>& codes,
+                                   const curve_plot_options& options) {
+  if (codes.empty()) throw input_error("plot curve: no code to draw");
+  const double kx = options.units.window_per_tick, ky = options.units.variance_per_tick2();
+  double from = to_double(codes.front().curve.from), to = to_double(codes.front().curve.to);
+  for (const family_curve& f : codes)
+    from = std::min(from, to_double(f.curve.from)), to = std::max(to, to_double(f.curve.to));
+  if (to <= from) from = std::max(0.0, from - 0.5), to = from + 1;
+  svg::chart::layout frame;
+  frame.width = options.width;
+  frame.height = options.height;
+  svg::linear_scale provisional{from, to, frame.margin_left, frame.width - frame.margin_right};
+  std::vector<std::vector<svg::point>> lines;
+  double y_max = 0;
+  for (const family_curve& f : codes) {
+    std::vector<svg::point> samples;
+    for (const rational& w : sample_windows(f.curve, provisional)) {
+      const double v = to_double(curve_value(f.curve, w)) * ky;
+      samples.push_back({to_double(w) * kx, v});
+      y_max = std::max(y_max, v);
+    }
+    lines.push_back(std::move(samples));
+  }
+  svg::chart chart(frame, from * kx, to * kx, 0, y_max > 0 ? y_max * 1.12 : 1.0);
+  chart.set_tick_targets(std::clamp(static_cast<int>(to - from), 6, 14), 6);
+  chart.set_title(options.title.empty()
+                      ? fmt::format("σ²(W) of the angle error, family {} ({} codes)",
+                                    options.code_name.empty() ? "" : options.code_name,
+                                    codes.size())
+                      : options.title,
+                  fmt::format("exact piecewise curves, W from {:.6g} to {:.6g} {}; the family's "
+                              "worst is the highest of the marked points",
+                              from * kx, to * kx, options.units.window));
+  chart.set_axis_labels(fmt::format("window width W ({})", options.units.window),
+                        fmt::format("σ² of e = (er + ef)/2  ({})", options.units.variance));
+  for (std::size_t k = 0; k < codes.size(); ++k) {
+    const std::string colour = palette[k % std::size(palette)];
+    const std::string dash = k < std::size(palette) ? "" : "6 3";
+    chart.add_polyline(lines[k], {.stroke = colour,
+                                  .stroke_width = 2,
+                                  .dash = dash,
+                                  .css_class = fmt::format("curve code-{}", k + 1)});
+    const curve_extreme& worst = codes[k].curve.worst;
+    const double w = worst.exact ? worst.where.to_double() : worst.where_approx;
+    const double v = worst.exact ? worst.value.to_double() : worst.approx;
+    if (!codes[k].curve.pieces.empty() && std::isfinite(v)) {
+      svg::point at{w * kx, v * ky};
+      chart.add_markers(std::span(&at, 1), 4.5,
+                        {.stroke = colour, .fill = colour, .css_class = "worst"});
+    }
+    chart.add_legend({svg::legend_entry::sample::line,
+                      {.stroke = colour, .stroke_width = 2, .dash = dash},
+                      fmt::format("{} {}", k + 1, codes[k].name)});
+  }
+  chart.add_note("Dots: each code's worst on the range.");
   return chart.render();
 }
 

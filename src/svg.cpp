@@ -63,6 +63,26 @@ std::size_t characters(std::string_view text) {
   }));
 }
 
+/// The tick target, at most `target`, whose labels fit between their ticks on an axis of
+/// `pixels` (horizontal: the widest label plus a gap; vertical: a line height plus a gap).
+int fitting_target(double from, double to, int target, double pixels, bool horizontal,
+                   double size) {
+  for (; target > 2; --target) {
+    const std::vector<double> ticks = nice_ticks(from, to, target);
+    if (ticks.size() < 2) return target;
+    const double step = nice_step(from, to, target);
+    const double spacing = pixels * step / (to - from);
+    double need = 1.25 * size;
+    if (horizontal) {
+      need = 0;
+      for (double v : ticks) need = std::max(need, text_width(tick_label(v, step), size));
+      need += 8;
+    }
+    if (spacing >= need) return target;
+  }
+  return 2;
+}
+
 std::string paint(const std::string& colour) {
   return colour.empty() ? "none" : escape(colour);
 }
@@ -78,6 +98,10 @@ std::string style_attributes(const style& s) {
 }
 
 }  // namespace
+
+double text_width(std::string_view text, double size) {
+  return 0.62 * size * static_cast<double>(characters(text));
+}
 
 void fragment::rect(double x, double y, double width, double height, const style& s) {
   body_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"{}/>\n", coordinate(x),
@@ -155,8 +179,8 @@ std::string document(double width, double height, const fragment& body, std::str
   out += fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} "
       "{1}\" "
-      "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n",
-      coordinate(width), coordinate(height));
+      "font-family=\"{2}\">\n",
+      coordinate(width), coordinate(height), font_family);
   if (!defs.empty()) out += fmt::format("<defs>\n{}</defs>\n", defs);
   out += fmt::format(
       "<rect class=\"background\" x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
@@ -244,11 +268,38 @@ void chart::add_band(double from, double to, std::string_view label, const style
                        .css_class = "band-label"});
 }
 
+void chart::set_right_axis(double from, double to, std::string label) {
+  assert(from < to);
+  y_right_ = linear_scale{from, to, y_.pixel_from, y_.pixel_to};
+  y_right_label_ = std::move(label);
+}
+
+namespace {
+
+/// The runs of finite points of `data` through `x` and `y`, one polyline each.
+void broken_polyline(fragment& out, std::span<const point> data, const linear_scale& x,
+                     const linear_scale& y, const style& look) {
+  std::vector<point> run;
+  for (const point& p : data) {
+    if (std::isfinite(p.x) && std::isfinite(p.y)) {
+      run.push_back({x(p.x), y(p.y)});
+      continue;
+    }
+    out.polyline(run, look);
+    run.clear();
+  }
+  out.polyline(run, look);
+}
+
+}  // namespace
+
 void chart::add_polyline(std::span<const point> data, const style& look) {
-  std::vector<point> pixels;
-  pixels.reserve(data.size());
-  for (const point& p : data) pixels.push_back({x_(p.x), y_(p.y)});
-  data_.polyline(pixels, look);
+  broken_polyline(data_, data, x_, y_, look);
+}
+
+void chart::add_polyline_right(std::span<const point> data, const style& look) {
+  assert(y_right_);
+  broken_polyline(data_, data, x_, *y_right_, look);
 }
 
 void chart::add_line(point from, point to, const style& look) {
@@ -295,9 +346,11 @@ std::string chart::render() const {
   const style grid{.stroke = "#d0d0d0", .stroke_width = 0.6, .css_class = "grid"};
   const style tick_mark{.stroke = "#333333", .stroke_width = 1};
   const text_style tick_text{.size = 11.5, .anchor = "middle", .fill = "#333333"};
-  double x_step = nice_step(x_.data_from, x_.data_to, x_target_);
+  const int x_target = fitting_target(x_.data_from, x_.data_to, x_target_, right() - left(), true,
+                                      tick_text.size);
+  double x_step = nice_step(x_.data_from, x_.data_to, x_target);
   out.open_group("x-axis");
-  for (double v : nice_ticks(x_.data_from, x_.data_to, x_target_)) {
+  for (double v : nice_ticks(x_.data_from, x_.data_to, x_target)) {
     double px = x_(v);
     out.line({px, top()}, {px, bottom()}, grid);
     out.open_group("x-tick", fmt::format("translate({},0)", coordinate(px)));
@@ -310,22 +363,57 @@ std::string chart::render() const {
              {.size = 13.5, .anchor = "middle", .css_class = "x-label"});
   out.close_group();
 
-  double y_step = nice_step(y_.data_from, y_.data_to, y_target_);
+  const int y_target = fitting_target(y_.data_from, y_.data_to, y_target_, bottom() - top(), false,
+                                      tick_text.size);
+  double y_step = nice_step(y_.data_from, y_.data_to, y_target);
   out.open_group("y-axis");
   text_style y_tick_text = tick_text;
   y_tick_text.anchor = "end";
-  for (double v : nice_ticks(y_.data_from, y_.data_to, y_target_)) {
+  double y_widest = 0;
+  for (double v : nice_ticks(y_.data_from, y_.data_to, y_target)) {
     double py = y_(v);
     out.line({left(), py}, {right(), py}, grid);
     out.open_group("y-tick", fmt::format("translate(0,{})", coordinate(py)));
     out.line({left() - 5, 0}, {left(), 0}, tick_mark);
-    out.text({left() - 8, 4}, tick_label(v, y_step), y_tick_text);
+    const std::string label = tick_label(v, y_step);
+    y_widest = std::max(y_widest, text_width(label, y_tick_text.size));
+    out.text({left() - 8, 4}, label, y_tick_text);
     out.close_group();
   }
+  // The rotated label's baseline sits left of the widest tick label (its glyphs rise to the
+  // left of the baseline, about 0.75 em).
+  const double y_label_x = std::max(14.0, std::min(18.0, left() - 8 - y_widest - 6));
   if (!y_label_.empty())
-    out.text({18, (top() + bottom()) / 2}, y_label_,
+    out.text({y_label_x, (top() + bottom()) / 2}, y_label_,
              {.size = 13.5, .anchor = "middle", .rotate = -90, .css_class = "y-label"});
   out.close_group();
+
+  // The right axis: ticks and labels right of the plot area, no grid of its own.
+  double right_room = 0;
+  if (y_right_) {
+    const linear_scale& r = *y_right_;
+    const int target =
+        fitting_target(r.data_from, r.data_to, y_target_, bottom() - top(), false, tick_text.size);
+    const double step = nice_step(r.data_from, r.data_to, target);
+    text_style right_text = tick_text;
+    right_text.anchor = "start";
+    double widest = 0;
+    out.open_group("y2-axis");
+    for (double v : nice_ticks(r.data_from, r.data_to, target)) {
+      const std::string label = tick_label(v, step);
+      widest = std::max(widest, text_width(label, tick_text.size));
+      out.open_group("y2-tick", fmt::format("translate(0,{})", coordinate(r(v))));
+      out.line({right(), 0}, {right() + 5, 0}, tick_mark);
+      out.text({right() + 8, 4}, label, right_text);
+      out.close_group();
+    }
+    const double label_x = right() + 8 + widest + 16;
+    if (!y_right_label_.empty())
+      out.text({label_x, (top() + bottom()) / 2}, y_right_label_,
+               {.size = 13.5, .anchor = "middle", .rotate = 90, .css_class = "y2-label"});
+    out.close_group();
+    right_room = widest + 36;
+  }
 
   out.open_group("band-labels");
   out.append(band_labels_);
@@ -344,7 +432,13 @@ std::string chart::render() const {
 
   // Legend and notes, right of the plot area.
   out.open_group("legend");
-  double lx = right() + 18, ly = top() + 8;
+  double lx = right() + 18 + right_room, ly = top() + 8;
+  // Text shrinks (down to 7 px) so that it ends inside the canvas.
+  auto inside = [&](const std::string& text, double x, double size) {
+    const double space = frame_.width - x - 4;
+    const double wide = text_width(text, size);
+    return wide <= space ? size : std::max(7.0, size * space / wide);
+  };
   for (const legend_entry& e : legend_) {
     point a{lx, ly}, b{lx + 30, ly};
     switch (e.kind) {
@@ -360,12 +454,14 @@ std::string chart::render() const {
       case legend_entry::sample::none:
         break;
     }
-    out.text({lx + 38, ly + 4}, e.label, {.size = 12, .css_class = "legend-label"});
+    out.text({lx + 38, ly + 4}, e.label,
+             {.size = inside(e.label, lx + 38, 12), .css_class = "legend-label"});
     ly += 21;
   }
   ly += 6;
   for (const std::string& note : notes_) {
-    out.text({lx, ly + 4}, note, {.size = 11, .fill = "#555555", .css_class = "note"});
+    out.text({lx, ly + 4}, note,
+             {.size = inside(note, lx, 11), .fill = "#555555", .css_class = "note"});
     ly += 16;
   }
   out.close_group();

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -236,9 +237,165 @@ using beams::testing::run_cli;
 const double pixel_rounding = 0.006;
 const double read_back_slack = 2 * pixel_rounding;
 
+/// A text element's box in canvas pixels, estimated independently of the writer: 0.6 em per
+/// character (DejaVu Sans digits are 0.64 em, most letters narrower), ascent 0.8 em, descent
+/// 0.2 em; rotated by +-90 degrees about its anchor when the element says so. Offsets of
+/// enclosing translate() groups and nested <svg x= y=> elements are added.
+struct text_box {
+  double x0, y0, x1, y1;
+  std::string text, where;  // the text, and the class of its nearest classed group
+};
+
+std::size_t utf8_characters(const std::string& text) {
+  return static_cast<std::size_t>(std::count_if(
+      text.begin(), text.end(), [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
+}
+
+void collect_boxes(const element& e, double dx, double dy, const std::string& where,
+                   std::vector<text_box>& out) {
+  double ox = dx, oy = dy;
+  std::string here = where;
+  if (e.name == "svg" && e.parent != nullptr) {
+    ox += e.attributes.count("x") ? e.number("x") : 0;
+    oy += e.attributes.count("y") ? e.number("y") : 0;
+  }
+  if (e.name == "g") {
+    if (e.attributes.count("transform")) {
+      auto [tx, ty] = translation(e);
+      ox += tx, oy += ty;
+    }
+    if (e.attributes.count("class")) here = e.attributes.at("class");
+  }
+  if (e.name == "text") {
+    const double size = e.number("font-size");
+    const double w = 0.6 * size * static_cast<double>(utf8_characters(e.text));
+    const double x = ox + e.number("x"), y = oy + e.number("y");
+    const std::string anchor =
+        e.attributes.count("text-anchor") ? e.attributes.at("text-anchor") : "start";
+    double rotate = 0;
+    if (e.attributes.count("transform"))
+      REQUIRE(std::sscanf(e.attributes.at("transform").c_str(), "rotate(%lf", &rotate) == 1);
+    const double a = anchor == "start" ? 0 : (anchor == "middle" ? -w / 2 : -w);
+    text_box b{};
+    if (rotate == 0)
+      b = {x + a, y - 0.8 * size, x + a + w, y + 0.2 * size};
+    else if (rotate == -90)  // reads upwards: along -y, glyphs rise to the left
+      b = {x - 0.8 * size, y - a - w, x + 0.2 * size, y - a};
+    else if (rotate == 90)  // reads downwards, glyphs rise to the right
+      b = {x - 0.2 * size, y + a, x + 0.8 * size, y + a + w};
+    else
+      FAIL("unexpected rotation " << rotate);
+    b.text = e.text;
+    b.where = here;
+    if (!e.text.empty()) out.push_back(b);
+  }
+  for (const auto& child : e.children) collect_boxes(*child, ox, oy, here, out);
+}
+
+/// Every text inside the canvas (the root's viewBox), and no two label boxes overlapping
+/// (data annotations placed by the picture, "annotations", are left out of the overlap test).
+void check_readable(const std::string& svg_text) {
+  std::unique_ptr<element> root;
+  REQUIRE_NOTHROW(root = parse_xml(svg_text));
+  double vx = 0, vy = 0, vw = 0, vh = 0;
+  REQUIRE(std::sscanf(root->attributes.at("viewBox").c_str(), "%lf %lf %lf %lf", &vx, &vy, &vw,
+                      &vh) == 4);
+  REQUIRE(root->attributes.count("font-family") == 1);
+  for (const element* e : find_all(*root, "", ""))
+    if (e != root.get()) CHECK_MESSAGE(e->attributes.count("font-family") == 0, e->name);
+  std::vector<text_box> boxes;
+  collect_boxes(*root, 0, 0, "", boxes);
+  REQUIRE(!boxes.empty());
+  for (const text_box& b : boxes) {
+    CAPTURE(b.text);
+    CHECK(b.x0 >= vx - 0.5);
+    CHECK(b.y0 >= vy - 0.5);
+    CHECK(b.x1 <= vx + vw + 0.5);
+    CHECK(b.y1 <= vy + vh + 0.5);
+  }
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      const text_box &a = boxes[i], &b = boxes[j];
+      if (a.where == "annotations" || b.where == "annotations") continue;
+      const bool overlap = a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+      CHECK_MESSAGE(!overlap, "'" << a.text << "' (" << a.where << ") overlaps '" << b.text
+                                  << "' (" << b.where << ")");
+    }
+}
+
 }  // namespace
 
 TEST_SUITE("plot") {
+  TEST_CASE("every picture reads: one font, text inside the canvas, no label boxes overlapping") {
+    std::vector<std::string> pictures;
+    for (const char* command :
+         {"plot curve --code paper:4 --t1 1 --t0 1 --from 0 --to 26",
+          "plot curve --code paper:2", "plot curve --code 011101110111 --from-us 0 --to-us 2000",
+          "plot curve --code paper:3 --turret-rps 10 --from-deg 0.5 --to-deg 3",
+          "plot support --code 1101 --t1 1 --t0 2 --window 5/2",
+          "plot identify --family paper:1 paper:2 paper:3 --t1 1 --t0 1",
+          "plot identify --family 111111111110 011111111111 101111111111"}) {
+      CAPTURE(command);
+      const run_result r = run_cli(command);
+      REQUIRE(r.status == 0);
+      check_readable(r.out);
+      pictures.push_back(r.out);
+    }
+    // Degrees and microseconds given: the axes say so.
+    CHECK(pictures[2].find("window width W (µs)") != std::string::npos);
+    CHECK(pictures[3].find("window width W (deg)") != std::string::npos);
+    CHECK(pictures[3].find("(deg²)") != std::string::npos);
+  }
+
+  TEST_CASE("identify: P_id on its own 0..1 axis, sigma^2_id broken where nothing is identified") {
+    const run_result r = run_cli("plot identify --family paper:1 paper:2 --t1 1 --t0 1 --from 0 --to 20");
+    REQUIRE(r.status == 0);
+    std::unique_ptr<element> root = parse_xml(r.out);
+    const std::vector<const element*> panels = find_all(*root, "svg", "");
+    REQUIRE(panels.size() == 3);  // the root and two panels
+    for (std::size_t k = 1; k < panels.size(); ++k) {
+      const element& panel = *panels[k];
+      CHECK(find_all(panel, "g", "x-axis").size() == 1);
+      CHECK(find_all(panel, "g", "y-axis").size() == 1);
+      CHECK(find_all(panel, "g", "y2-axis").size() == 1);
+      const axis_map x = read_axis(panel, "x-tick", true);
+      const axis_map p = read_axis(panel, "y2-tick", false);
+      // The right axis runs 0..1 (and a little headroom), P_id drawn on it stays in 0..1.
+      const std::vector<const element*> p_lines = find_all(panel, "polyline", "p-identify");
+      REQUIRE(p_lines.size() == 1);
+      double most = 0;
+      for (auto [px, py] : polyline_points(*p_lines[0])) {
+        CHECK(p.data(py) >= -0.01);
+        CHECK(p.data(py) <= 1.01);
+        most = std::max(most, p.data(py));
+      }
+      CHECK(most == doctest::Approx(1).epsilon(0.01));  // identified from W_id on
+      // Below 3 ticks the window shows at most one gap of these codes' runs: some phase is
+      // not identified, and where P_id = 0 no sigma^2_id point is drawn.
+      std::vector<const element*> blue = find_all(panel, "polyline", "identified-variance");
+      REQUIRE(!blue.empty());
+      for (const element* line : blue)
+        for (auto [px, py] : polyline_points(*line)) CHECK(x.data(px) > 1.0 - 1e-6);
+    }
+  }
+
+  TEST_CASE("curve --family draws every code in one figure, one legend entry each") {
+    char dir[] = "/tmp/beams_plot_XXXXXX";
+    REQUIRE(mkdtemp(dir) != nullptr);
+    const std::string fam = std::string(dir) + "/f.json";
+    REQUIRE(run_cli({"search", "--ncodes", "3", "--save", fam}).status == 0);
+    const run_result r = run_cli({"plot", "curve", "--family", fam});
+    std::remove(fam.c_str());
+    rmdir(dir);
+    REQUIRE(r.status == 0);
+    check_readable(r.out);
+    std::unique_ptr<element> root = parse_xml(r.out);
+    CHECK(find_all(*root, "polyline", "curve").size() == 3);
+    CHECK(find_all(*root, "g", "x-axis").size() == 1);
+    CHECK(find_all(*root, "g", "y-axis").size() == 1);
+    CHECK(find_all(*root, "text", "legend-label").size() == 3);
+  }
+
   TEST_CASE("the tiny XML reader rejects what it should, so the other checks mean something") {
     CHECK_NOTHROW(
         parse_xml("<?xml version=\"1.0\"?>\n<a><b x=\"1\"/><c>t &amp; u</c><!-- <x> --></a>\n"));

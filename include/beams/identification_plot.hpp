@@ -6,6 +6,7 @@
 
 #include "beams/curve.hpp"
 #include "beams/identification.hpp"
+#include "beams/plot.hpp"
 
 namespace beams {
 
@@ -17,11 +18,12 @@ struct identification_panel {
   std::optional<rational> w_id;  ///< drawn as a vertical line when known
 };
 
-/// An SVG document with one panel per code, stacked: sigma^2(W) (grey), sigma^2_id(W)
-/// (blue, where P_id > 0) on the left axis in ticks^2, P_id(W) (orange, dashed) on a 0..1
-/// scale drawn over the same plot area, and W_id marked. Curves are sampled densely from the
-/// exact pieces (every piece end included). REQUIRES: at least one panel; each panel's two
-/// curves cover the same range.
-std::string plot_identification_svg(const std::vector<identification_panel>& panels);
+/// An SVG document with one panel per code, stacked: sigma^2(W) (grey) and sigma^2_id(W)
+/// (blue; undefined, so a break in the line, where nothing is identified) on the left axis,
+/// P_id(W) (orange, dashed) on its own 0..1 axis on the right, and W_id marked. W and the
+/// variances in `units`. Curves are sampled densely from the exact pieces (every piece end
+/// included). REQUIRES: at least one panel; each panel's two curves cover the same range.
+std::string plot_identification_svg(const std::vector<identification_panel>& panels,
+                                    const plot_units& units = {});
 
 }  // namespace beams

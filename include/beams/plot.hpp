@@ -22,11 +22,22 @@ struct point_series {
   std::string colour;  ///< an SVG colour; empty picks one from a fixed palette
 };
 
+/// The units the axes are drawn in: the window W in `window` (value = ticks * window_per_tick)
+/// and variances in `variance` (value = ticks^2 * window_per_tick^2). Default: ticks. The CLI
+/// draws in the unit the user gave the range in (us, deg).
+struct plot_units {
+  std::string window = "ticks";
+  std::string variance = "ticks²";
+  double window_per_tick = 1;
+  double variance_per_tick2() const { return window_per_tick * window_per_tick; }
+};
+
 struct curve_plot_options {
   std::string code_name;  ///< how the code is called in the title (default: its bits)
   std::string title;      ///< replaces the generated title when not empty
   double width = 1000, height = 580;
   std::vector<point_series> series;
+  plot_units units;
 };
 
 /// sigma^2(W) of `c` over the curve's range as an SVG document: the exact curve sampled
@@ -36,6 +47,20 @@ struct curve_plot_options {
 /// REQUIRES: `curve` was computed for `c`.
 std::string plot_curve_svg(const code& c, const variance_curve& curve,
                            const curve_plot_options& options = {});
+
+/// One code of a family curve plot.
+struct family_curve {
+  std::string name;
+  code c;
+  variance_curve curve;
+};
+
+/// sigma^2(W) of every code of a family in one figure: one colour per code (legend by name),
+/// each code's worst point marked; no case bands (they differ per code). W and sigma^2 in
+/// options.units; options.code_name names the family in the title.
+/// REQUIRES: at least one code; each curve computed for its code.
+std::string plot_family_curves_svg(const std::vector<family_curve>& codes,
+                                   const curve_plot_options& options = {});
 
 struct support_plot_options {
   std::string code_name;  ///< how the code is called in the title (default: its bits)

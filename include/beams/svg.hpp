@@ -1,6 +1,7 @@
 // A small SVG writer: shapes and text, and a chart with axes, ticks, bands and a legend.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -31,6 +32,14 @@ struct text_style {
   double rotate = 0;  ///< degrees, about the anchor point
   std::string css_class;
 };
+
+/// The one font family of every picture (set on each document's root element).
+inline constexpr const char* font_family = "DejaVu Sans, Helvetica, Arial, sans-serif";
+
+/// The estimated width in pixels of `text` at font `size`: 0.62 em per character, a little
+/// above DejaVu Sans's widest digits and lower-case letters, so boxes laid out with it do not
+/// touch when drawn.
+double text_width(std::string_view text, double size);
 
 /// `text` with &, <, >, " and ' replaced by entities: safe as element text and attribute value.
 std::string escape(std::string_view text);
@@ -107,8 +116,14 @@ class chart {
 
   void set_title(std::string title, std::string subtitle = {});
   void set_axis_labels(std::string x_label, std::string y_label);
-  /// Ticks on each axis, about this many (default 10 and 6).
+  /// Ticks on each axis, about this many (default 10 and 6); fewer are drawn when their labels
+  /// would overlap (every tick keeps its label).
   void set_tick_targets(int x_target, int y_target);
+
+  /// A second y axis on the right over [from, to] (e.g. a probability, 0..1), with its label;
+  /// add_polyline_right draws on it. The legend moves right of its tick labels.
+  /// REQUIRES: from < to.
+  void set_right_axis(double from, double to, std::string label);
 
   const linear_scale& x() const { return x_; }
   const linear_scale& y() const { return y_; }
@@ -121,8 +136,11 @@ class chart {
   /// A band over x in [from, to] across the whole plot area, `label` centred near its bottom
   /// (omitted when the band is too narrow to hold it). Bands paint under grid and data.
   void add_band(double from, double to, std::string_view label, const style& look);
-  /// Data shapes, in data units, clipped to the plot area.
+  /// Data shapes, in data units, clipped to the plot area. A polyline breaks at every point
+  /// whose coordinates are not finite (NaN: undefined there), so a gap stays a gap.
   void add_polyline(std::span<const point> data, const style& look);
+  /// A polyline on the right axis (set_right_axis), breaking like add_polyline.
+  void add_polyline_right(std::span<const point> data, const style& look);
   void add_line(point from, point to, const style& look);
   void add_markers(std::span<const point> data, double radius, const style& look);
   /// Text at a data position shifted by (dx, dy) pixels; not clipped.
@@ -130,7 +148,8 @@ class chart {
   /// Shapes in pixels drawn above the data (not clipped), for annotations the caller places.
   fragment& overlay() { return overlay_; }
   void add_legend(legend_entry entry);
-  /// A line of small text under the legend (wrapped by the caller).
+  /// A line of small text under the legend (wrapped by the caller). Legend and note text
+  /// shrinks to stay inside the canvas.
   void add_note(std::string note);
 
   /// The SVG file.
@@ -139,7 +158,8 @@ class chart {
  private:
   layout frame_;
   linear_scale x_, y_;
-  std::string title_, subtitle_, x_label_, y_label_;
+  std::optional<linear_scale> y_right_;
+  std::string title_, subtitle_, x_label_, y_label_, y_right_label_;
   int x_target_ = 10, y_target_ = 6;
   fragment bands_, band_labels_, data_, overlay_;
   std::vector<legend_entry> legend_;

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/identification_options.hpp"
 #include "cli/family_options.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 
@@ -15,6 +16,7 @@ namespace {
 constexpr const char* plot_usage =
     "usage: beams-design plot curve (--code C | --family FILE [--id K]) [--from A] [--to B] "
     "[--output FILE]\n"
+    "       (--family FILE without --id: every code of the family in one figure)\n"
     "       beams-design plot support (--code C | --family FILE [--id K]) --window W [--output "
     "FILE]\n"
     "       beams-design plot identify --family CODES... [--from A] [--to B] [--output FILE]\n\n"
@@ -23,7 +25,8 @@ constexpr const char* plot_usage =
     "  identify P_id(W) and sigma^2_id(W) over sigma^2(W), one panel per code of a family\n\n"
     "Units: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); --t1 1 --t0 1 gives the\n"
     "report's unit bits. Windows in ticks (--window), us (--window-us) or degrees (--window-deg,\n"
-    "with a turret speed); the axes are in ticks. SVG goes to standard output unless --output is\n"
+    "with a turret speed); the axes are in the unit the range was given in. SVG goes to standard\n"
+    "output unless --output is\n"
     "given. `beams-design plot curve --help` lists\n"
     "the options of each picture.\n";
 
@@ -35,6 +38,25 @@ void add_output_option(po::options_description& options) {
 void write_output(const po::variables_map& values, const std::string& svg) {
   if (!values.count("output")) return print(svg);
   write_output_file("--output", values["output"].as<std::string>(), svg);
+}
+
+/// The axes in the unit the user gave the range (or window) in: us or deg; else ticks.
+plot_units units_given(const po::variables_map& values, std::initializer_list<const char*> names,
+                       const unit_system& units) {
+  std::optional<unit> given;
+  for (const char* name : names)
+    if (!given) given = quantity_unit(values, name);
+  plot_units out;
+  if (given == unit::us) {
+    out.window = "µs";
+    out.variance = "µs²";
+    out.window_per_tick = to_double(units.tick_us());
+  } else if (given == unit::deg) {
+    out.window = "deg";
+    out.variance = "deg²";
+    out.window_per_tick = to_double(units.degrees_per_tick());
+  }
+  return out;
 }
 
 int run_plot_curve(arguments args) {
@@ -50,13 +72,29 @@ int run_plot_curve(arguments args) {
              "symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); W in ticks, us or degrees.",
              options, args, values))
     return 0;
-  const code_list codes = read_code_list(values, true);
-  const code& c = codes.codes.front();
+  // --family without --id draws every code of the family in one figure.
+  const bool whole_family = values.count("family") && !values.count("id");
+  const code_list codes = read_code_list(values, !whole_family);
   std::optional<rational> from = read_quantity(values, "from", codes.units),
                           to = read_quantity(values, "to", codes.units);
+  curve_plot_options look;
+  look.units = units_given(values, {"from", "to"}, codes.units);
+  if (whole_family) {
+    std::vector<family_curve> curves;
+    rational hi = 0;
+    for (const code& c : codes.codes) hi = std::max(hi, default_window_range(c).to);
+    for (std::size_t k = 0; k < codes.codes.size(); ++k) {
+      const code& c = codes.codes[k];
+      curves.push_back({codes.names[k], c,
+                        compute_curve(c, from ? *from : rational(0), to ? *to : hi)});
+    }
+    look.code_name = values["family"].as<std::string>();
+    write_output(values, plot_family_curves_svg(curves, look));
+    return 0;
+  }
+  const code& c = codes.codes.front();
   variance_curve curve =
       compute_curve(c, from ? *from : rational(0), to ? *to : default_window_range(c).to);
-  curve_plot_options look;
   look.code_name = codes.names.front();
   write_output(values, plot_curve_svg(c, curve, look));
   return 0;

@@ -126,6 +126,12 @@ void add_quantity_option(po::options_description& options, const std::string& na
         (meaning + ", in degrees of turret rotation (needs a turret speed)").c_str());
 }
 
+std::optional<unit> quantity_unit(const po::variables_map& values, const std::string& name) {
+  const auto forms = quantity_forms(values, name);
+  if (forms.empty()) return std::nullopt;
+  return forms.front().second;
+}
+
 bool has_quantity(const po::variables_map& values, const std::string& name) {
   return !quantity_forms(values, name).empty();
 }

@@ -36,6 +36,9 @@ void add_quantity_option(po::options_description& options, const std::string& na
 /// Degrees need a turret speed in `units` (input_error naming the flag otherwise).
 std::optional<rational> read_quantity(const po::variables_map& values, const std::string& name,
                                       const unit_system& units);
+/// The unit the quantity was given in (ticks, us or deg), or nullopt when it was not given:
+/// pictures draw their axes in it.
+std::optional<unit> quantity_unit(const po::variables_map& values, const std::string& name);
 /// Whether any form of the quantity was given.
 bool has_quantity(const po::variables_map& values, const std::string& name);
 
