@@ -27,6 +27,39 @@ TEST_SUITE("output") {
     CHECK(bits_range(1, 3, 64) == "1..3 bits");
   }
 
+  TEST_CASE("periodic codes are written as repeats, others as they are") {
+    CHECK(repeat_text("011101110111011101110111") == "(0111)^6");
+    CHECK(repeat_text("010101") == "(01)^3");
+    CHECK(repeat_text("001001") == "(001)^2");
+    CHECK(repeat_text("0111") == "0111");
+    CHECK(repeat_text("011101110110") == "011101110110");
+    CHECK(repeat_text("1") == "1");
+  }
+
+  TEST_CASE("text tables: every column lines up whatever its cells, empty optional columns go") {
+    const std::string long_fraction = "8050848481849/3024161280";
+    const std::string t = text_table({{"rank"}, {"worst"}, {"ties", true, true}, {"codes", false}},
+                                     {{"1", long_fraction, "", "0111 011"}, {"10", "2.5", "", "1"}});
+    // Split into lines; the columns start at the same offset on every line.
+    std::vector<std::string> lines;
+    for (std::size_t at = 0, end; (end = t.find('\n', at)) != std::string::npos; at = end + 1)
+      lines.push_back(t.substr(at, end - at));
+    REQUIRE(lines.size() == 3);
+    CHECK(lines[0].find("ties") == std::string::npos);  // all empty: dropped
+    const std::size_t codes = lines[0].find("codes");
+    CHECK(lines[1].find("0111 011") == codes);
+    CHECK(lines[2].rfind('1') == codes);
+    // Right-aligned numbers end in the same column.
+    CHECK(lines[1].find(long_fraction) + long_fraction.size() == lines[2].find("2.5") + 3);
+    CHECK(lines[0].find("worst") + 5 == lines[2].find("2.5") + 3);
+    // A column that says something stays.
+    CHECK(text_table({{"ties", true, true}}, {{""}, {">=3"}}).find("ties") != std::string::npos);
+    // Decimals lead; exact on request; integers as they are.
+    CHECK(table_number(rational(7, 3), {}) == "2.33333");
+    CHECK(table_number(rational(7, 3), {.exact = true}) == "7/3");
+    CHECK(table_number(rational(12), {}) == "12");
+  }
+
   TEST_CASE("CSV fields are quoted only when they hold a separator, quote or line break") {
     CHECK(csv_field("paper:1") == "paper:1");
     CHECK(csv_field("a,b") == "\"a,b\"");

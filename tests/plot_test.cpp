@@ -276,17 +276,18 @@ void collect_boxes(const element& e, double dx, double dy, const std::string& wh
     if (e.attributes.count("transform"))
       REQUIRE(std::sscanf(e.attributes.at("transform").c_str(), "rotate(%lf", &rotate) == 1);
     const double a = anchor == "start" ? 0 : (anchor == "middle" ? -w / 2 : -w);
-    text_box b{};
+    text_box b{0, 0, 0, 0, e.text, here};
+    auto set = [&b](double x0, double y0, double x1, double y1) {
+      b.x0 = x0, b.y0 = y0, b.x1 = x1, b.y1 = y1;
+    };
     if (rotate == 0)
-      b = {x + a, y - 0.8 * size, x + a + w, y + 0.2 * size};
+      set(x + a, y - 0.8 * size, x + a + w, y + 0.2 * size);
     else if (rotate == -90)  // reads upwards: along -y, glyphs rise to the left
-      b = {x - 0.8 * size, y - a - w, x + 0.2 * size, y - a};
+      set(x - 0.8 * size, y - a - w, x + 0.2 * size, y - a);
     else if (rotate == 90)  // reads downwards, glyphs rise to the right
-      b = {x - 0.2 * size, y + a, x + 0.8 * size, y + a + w};
+      set(x - 0.2 * size, y + a, x + 0.8 * size, y + a + w);
     else
       FAIL("unexpected rotation " << rotate);
-    b.text = e.text;
-    b.where = here;
     if (!e.text.empty()) out.push_back(b);
   }
   for (const auto& child : e.children) collect_boxes(*child, ox, oy, here, out);

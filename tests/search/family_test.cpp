@@ -6,6 +6,7 @@
 #include <atomic>
 #include <map>
 #include <random>
+#include <sstream>
 #include <tuple>
 
 #include "beams/error.hpp"
@@ -422,24 +423,24 @@ TEST_SUITE("family") {
   }
 
   TEST_CASE("the repeat predicate: periods, the root length and the roots' distance") {
-    CHECK(detail::code_period(from_bits("011101110111"), 12) == 4);
-    CHECK(detail::code_period(from_bits("0111"), 4) == 4);
-    CHECK(detail::code_period(from_bits("010101"), 6) == 2);
+    CHECK(beams::search::detail::code_period(from_bits("011101110111"), 12) == 4);
+    CHECK(beams::search::detail::code_period(from_bits("0111"), 4) == 4);
+    CHECK(beams::search::detail::code_period(from_bits("010101"), 6) == 2);
     const scored_code a{from_bits("00110011"), 8, exact_real(rational(1)), rational(1)},
         b{from_bits("01110111"), 8, exact_real(rational(1)), rational(1)},
         c{from_bits("01010101"), 8, exact_real(rational(1)), rational(1)},
         d{from_bits("00010111"), 8, exact_real(rational(1)), rational(1)};
     family_query q;
-    CHECK_FALSE(detail::is_repeat_family({&a, &b}, 8, q));  // repeats rank by default
+    CHECK_FALSE(beams::search::detail::is_repeat_family({&a, &b}, 8, q));  // repeats rank by default
     q.repeat_roots_from = 4;
-    CHECK(detail::is_repeat_family({&a, &b}, 8, q));      // (0011)^2 (0111)^2
-    CHECK(detail::is_repeat_family({&a, &c}, 8, q));      // (0011)^2 (01)^4: common k = 2
-    CHECK_FALSE(detail::is_repeat_family({&a, &d}, 8, q));  // 00010111 is not a repeat
+    CHECK(beams::search::detail::is_repeat_family({&a, &b}, 8, q));      // (0011)^2 (0111)^2
+    CHECK(beams::search::detail::is_repeat_family({&a, &c}, 8, q));      // (0011)^2 (01)^4: common k = 2
+    CHECK_FALSE(beams::search::detail::is_repeat_family({&a, &d}, 8, q));  // 00010111 is not a repeat
     q.repeat_roots_from = 5;
-    CHECK_FALSE(detail::is_repeat_family({&a, &b}, 8, q));  // the root length 4 is not searched
+    CHECK_FALSE(beams::search::detail::is_repeat_family({&a, &b}, 8, q));  // the root length 4 is not searched
     q.repeat_roots_from = 4;
     q.min_distance = 2;  // d(0011, 0111) = 1 < 2: the roots are no family, the repeat ranks
-    CHECK_FALSE(detail::is_repeat_family({&a, &b}, 8, q));
+    CHECK_FALSE(beams::search::detail::is_repeat_family({&a, &b}, 8, q));
   }
 
   TEST_CASE(
@@ -604,6 +605,52 @@ TEST_SUITE("family") {
     s.query.min_distance = 7;
     CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("no family of 3 codes"),
                          input_error);
+  }
+
+  TEST_CASE("search: repeats out of the ranks by default, decimals first, --exact, no '>=1'") {
+    using beams::search::testing::run_cli;
+    // Lengths 4..8 hold {0111, 0101} and, at 8, its repeat {(0111)^2, (01)^4}.
+    auto codes_of = [](const json& f) {
+      std::vector<std::string> out;
+      for (std::size_t k = 0; k < f.at("codes").size(); ++k)
+        out.push_back(f.at("codes").at(k).as_string());
+      return out;
+    };
+    const auto plain = run_cli("search --ncodes 2 --length-range 4:8 --top 200 --format json");
+    const auto all =
+        run_cli("search --ncodes 2 --length-range 4:8 --top 200 --include-repeats --format json");
+    REQUIRE(plain.status == 0);
+    REQUIRE(all.status == 0);
+    const json p = json::parse(plain.out), a = json::parse(all.out);
+    int repeats_with = 0;
+    for (std::size_t k = 0; k < a.at("ranked").size(); ++k)
+      repeats_with += brute_repeat(codes_of(a.at("ranked").at(k)), 4, 0);
+    CHECK(repeats_with > 0);
+    for (std::size_t k = 0; k < p.at("ranked").size(); ++k)
+      CHECK_FALSE(brute_repeat(codes_of(p.at("ranked").at(k)), 4, 0));
+    for (std::size_t k = 0; k < p.at("pareto").size(); ++k)
+      CHECK_FALSE(brute_repeat(codes_of(p.at("pareto").at(k)), 4, 0));
+    // Text: the repeat written as one, decimals, exact fractions only with --exact.
+    const auto text = run_cli("search --ncodes 2 --length-range 4:8 --top 200 --include-repeats");
+    CHECK(text.out.find("(0111)^2") != std::string::npos);
+    CHECK(text.out.find(">=1 ") == std::string::npos);
+    int rows = 0;
+    std::istringstream lines(text.out);
+    for (std::string line; std::getline(lines, line);) {
+      const auto first = line.find_first_not_of(' ');
+      if (first == std::string::npos || !std::isdigit(static_cast<unsigned char>(line[first])))
+        continue;
+      ++rows;
+      CHECK_MESSAGE(line.find('/') == std::string::npos, line);  // a table row: no p/q
+    }
+    CHECK(rows > 10);
+    const auto exact = run_cli("search --ncodes 2 --length-range 4:8 --exact");
+    CHECK(exact.out.find("worst (exact ticks^2)") != std::string::npos);
+    CHECK(exact.out.find("/") != std::string::npos);
+    // Identified (the clique search): no '>=1' on rows alone in their class.
+    const auto identified = run_cli("search --ncodes 3 --length 12 --identify-from 10000");
+    REQUIRE(identified.status == 0);
+    CHECK(identified.out.find(">=1 ") == std::string::npos);
   }
 
   TEST_CASE("beams-design search answers --ncodes 6 and refuses bad input with exit status 2") {
