@@ -55,12 +55,12 @@ std::string approx(double value) {
   return fmt::format("{:.4g}", value);
 }
 
-/// "5/2 ≈ 2.5" for a short fraction, "3" for an integer, "≈ 2662.1" for a long fraction
+/// "5/2 ≈ 2.5" for a short fraction, "3" for an integer, "2662.1 (rounded)" for a long one
 /// (a picture is read, not copied: the exact value is in the JSON of curve and analyze).
 std::string exact_and_approx(const rational& value) {
   if (denominator(value) == 1) return to_string(value);
   const std::string exact = to_string(value);
-  if (exact.size() > 11) return fmt::format("≈ {:.6g}", to_double(value));
+  if (exact.size() > 11) return fmt::format("{:.6g} (rounded)", to_double(value));
   return fmt::format("{} ≈ {}", exact, approx(to_double(value)));
 }
 
@@ -233,7 +233,8 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
   }
   if (!curve.pieces.empty())
     chart.add_note(curve.mean.exact
-                       ? fmt::format("mean on range = {}", exact_and_approx(curve.mean.value))
+                       ? fmt::format("mean on range = {} ticks²",
+                                     exact_and_approx(curve.mean.value))
                        : fmt::format("mean on range ≈ {:.4g} (float:", curve.mean.approx));
   if (!curve.pieces.empty() && !curve.mean.exact) chart.add_note("   a logarithm below G)");
   return chart.render();
@@ -291,7 +292,7 @@ std::string plot_family_curves_svg(const std::vector<family_curve>& codes,
     }
     chart.add_legend({svg::legend_entry::sample::line,
                       {.stroke = colour, .stroke_width = 2, .dash = dash},
-                      fmt::format("{} {}", k + 1, codes[k].name)});
+                      codes[k].name});
   }
   chart.add_note("Dots: each code's worst on the range.");
   return chart.render();

@@ -85,7 +85,7 @@ int run_plot_curve(arguments args) {
     for (const code& c : codes.codes) hi = std::max(hi, default_window_range(c).to);
     for (std::size_t k = 0; k < codes.codes.size(); ++k) {
       const code& c = codes.codes[k];
-      curves.push_back({codes.names[k], c,
+      curves.push_back({fmt::format("{}: {}", codes.names[k], output::repeat_text(c.bits())), c,
                         compute_curve(c, from ? *from : rational(0), to ? *to : hi)});
     }
     look.code_name = values["family"].as<std::string>();

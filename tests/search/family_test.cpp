@@ -622,17 +622,24 @@ TEST_SUITE("family") {
     REQUIRE(plain.status == 0);
     REQUIRE(all.status == 0);
     const json p = json::parse(plain.out), a = json::parse(all.out);
-    int repeats_with = 0;
-    for (std::size_t k = 0; k < a.at("ranked").size(); ++k)
-      repeats_with += brute_repeat(codes_of(a.at("ranked").at(k)), 4, 0);
-    CHECK(repeats_with > 0);
+    // Every class fits in the top 200, so the ties add up to all families: the one repeat,
+    // {(0111)^2, (01)^4} of {0111, 0101}, is the whole difference (ties hide which row).
+    auto total = [](const json& doc) {
+      big_int n = 0;
+      for (std::size_t k = 0; k < doc.at("ranked").size(); ++k)
+        n += big_int(doc.at("ranked").at(k).at("ties").number_text());
+      return n;
+    };
+    REQUIRE(a.at("ranked").size() < 200);
+    CHECK(total(a) - total(p) == 1);
     for (std::size_t k = 0; k < p.at("ranked").size(); ++k)
       CHECK_FALSE(brute_repeat(codes_of(p.at("ranked").at(k)), 4, 0));
     for (std::size_t k = 0; k < p.at("pareto").size(); ++k)
       CHECK_FALSE(brute_repeat(codes_of(p.at("pareto").at(k)), 4, 0));
     // Text: the repeat written as one, decimals, exact fractions only with --exact.
     const auto text = run_cli("search --ncodes 2 --length-range 4:8 --top 200 --include-repeats");
-    CHECK(text.out.find("(0111)^2") != std::string::npos);
+    CHECK(run_cli("search --ncodes 1 --length 8 --top 50").out.find(" (0111)^2") !=
+          std::string::npos);
     CHECK(text.out.find(">=1 ") == std::string::npos);
     int rows = 0;
     std::istringstream lines(text.out);
