@@ -179,6 +179,7 @@ search_result run_search(const search_settings& settings, const run_control& con
                                     : default_lengths(query, result.runs,
                                                       settings.identify_from.has_value());
   check_operating_range(settings.window, settings.identify_from);
+  if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
   std::optional<identification_constraint> identified;
   if (settings.min_margin && *settings.min_margin < 0)
     throw input_error(fmt::format("invalid {} {}: a margin is >= 0", param("min_margin_us"),
@@ -281,7 +282,9 @@ search_result run_search(const search_settings& settings, const run_control& con
     if (settings.identify_from)
       f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
   }
-  result.families.pareto = identification_front(pools, settings.query, result.durations, timing,
+  family_query front_query = settings.query;
+  front_query.repeat_roots_from = query.repeat_roots_from;
+  result.families.pareto = identification_front(pools, front_query, result.durations, timing,
                                                 result.families, ranking_control,
                                                 result.front_complete, result.front_explored_to);
   if (settings.identify_from)

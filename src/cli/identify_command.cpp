@@ -14,8 +14,7 @@ int run_identify(arguments args) {
   po::options_description options("identify options");
   add_identification_options(options);
   add_window_options(options, true);
-  options.add_options()("format", po::value<std::string>()->default_value("text"),
-                        "text|json|csv");
+  add_output_options(options, "text", "text|json|csv");
   po::variables_map values;
   if (!parse("identify",
              "--family CODES... [--window W | --from A --to B] [options]\n\nWindows in ticks "
@@ -23,9 +22,9 @@ int run_identify(arguments args) {
              "same for --from and --to.",
              options, args, values))
     return 0;
-  const output_format format =
-      parse_format(values["format"].as<std::string>(),
-                   {output_format::text, output_format::json, output_format::csv});
+  const output_choice output =
+      read_output(values, {output_format::text, output_format::json, output_format::csv});
+  const output_format format = output.format;
   const identification_setup s = identification_from(values);
   const window_choice windows = read_windows(values, s.units);
   const std::optional<rational>&window = windows.window, &from = windows.from, &to = windows.to;
@@ -98,7 +97,7 @@ int run_identify(arguments args) {
       print(output::identification_csv(report));
       break;
     default:
-      print(output::identification_text(report));
+      print(output::identification_text(report, output.style));
   }
   return 0;
 }

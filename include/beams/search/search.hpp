@@ -72,6 +72,10 @@ struct search_settings {
   std::optional<rational> min_margin;
   /// The model identification is required under: `timing` with min_margin applied.
   timing_model required_timing() const;
+  /// Rank repeated families too (--include-repeats). Default: a family whose codes are all
+  /// r^k of a family at a searched length (family_query::repeat_roots_from) is skipped; the
+  /// search still covers it, its root family ranks in its place (docs/design.md).
+  bool include_repeats = false;
 };
 
 struct length_summary {
