@@ -149,6 +149,7 @@ if(BEAMS_TESTS)
     tests/search/family_test.cpp
     tests/search/identified_test.cpp
     tests/search/verify_test.cpp
+    tests/search/scoring_test.cpp
     tests/search/export_test.cpp
     tests/output/atomic_file_test.cpp
     tests/output/printable_test.cpp

@@ -4,6 +4,7 @@ add_library(beams_search
   check.cpp
   cliques.cpp
   family.cpp
+  fast_score.cpp
   identified.cpp
   scoring.cpp
   search.cpp

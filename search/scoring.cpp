@@ -1,4 +1,4 @@
-// Parallel exact scoring: score_code (or compute_curve on a given range) per candidate.
+// Parallel exact scoring: closed forms on the runs (fast_score.cpp), else the curve engine.
 #include "beams/search/scoring.hpp"
 
 #include <fmt/format.h>
@@ -7,6 +7,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "beams/error.hpp"
+#include "fast_score.hpp"
 
 namespace beams::search {
 
@@ -14,8 +15,10 @@ code to_code(std::uint64_t bits, int length, symbol_ticks durations) {
   return code::from_bits(to_bits(bits, length), durations.t1, durations.t0);
 }
 
-code_score score(std::uint64_t bits, int length, symbol_ticks durations,
-                 const std::optional<window_option>& window) {
+namespace detail {
+
+code_score score_reference(std::uint64_t bits, int length, symbol_ticks durations,
+                           const std::optional<window_option>& window) {
   const code c = to_code(bits, length, durations);
   if (!window) return score_code(c);
   if (window->from < c.longest_gap())
@@ -26,6 +29,17 @@ code_score score(std::uint64_t bits, int length, symbol_ticks durations,
                     to_bits(bits, length), c.longest_gap(), c.longest_gap()));
   variance_curve curve = compute_curve(c, window->from, window->to);
   return {curve.worst.value, curve.mean.value};
+}
+
+}  // namespace detail
+
+code_score score(std::uint64_t bits, int length, symbol_ticks durations,
+                 const std::optional<window_option>& window) {
+  // The closed forms of docs/model.md section 5 where they apply, else the exact curve;
+  // identical rationals either way (tests/search/scoring_test.cpp).
+  if (std::optional<code_score> fast = detail::fast_score(bits, length, durations, window))
+    return std::move(*fast);
+  return detail::score_reference(bits, length, durations, window);
 }
 
 std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& candidates, int length,

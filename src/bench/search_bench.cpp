@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "beams/search/candidates.hpp"
+#include "beams/search/scoring.hpp"
+#include "../../search/fast_score.hpp"
 #include "beams/search/search.hpp"
 #include "beams/units.hpp"
 #include "bench/bench.hpp"
@@ -135,6 +137,48 @@ section search_bench() {
       md += fmt::format("| {} | {} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.0f}x |\n", length,
                         expected, t_gen, static_cast<double>(expected) / t_gen, t_all,
                         static_cast<double>(expected) / t_all, t_all / t_gen);
+  }
+  // Scoring, one core: the closed forms on the runs (score) against the full exact curve
+  // (score_reference) on every candidate of 24 bits, in the same run, results compared.
+  {
+    const search::symbol_ticks d = search::to_ticks(beams_limits);
+    const std::vector<std::uint64_t> pool = search::list_candidates(24, limits);
+    const unit_system deg_units(symbol_timing{}, turret_from_rps(10));
+    const std::optional<window_range> one_period,
+        degrees{window_range{deg_units.ticks_from_degrees(1), deg_units.ticks_from_degrees(10)}};
+    md += fmt::format(
+        "\nScoring, one core: every one of the {} candidates of 24 bits (default limits), "
+        "worst and mean exact, by the closed forms on the runs (`score`, docs/model.md section 5) "
+        "and by the full exact curve (`score_reference`, the previous path), medians of 3 runs "
+        "in this process; every result compared.\n\n"
+        "| range | closed forms (codes/s) | exact curve (codes/s) | speed-up | results |\n"
+        "|---|---|---|---|---|\n",
+        pool.size());
+    for (int which = 0; which < 2; ++which) {
+      const std::optional<window_range>& w = which == 0 ? one_period : degrees;
+      std::vector<code_score> fast(pool.size()), ref(pool.size());
+      const double t_fast = median_seconds(
+          [&] {
+            for (std::size_t k = 0; k < pool.size(); ++k)
+              fast[k] = search::score(pool[k], 24, d, w);
+          },
+          3);
+      const double t_ref = median_seconds(
+          [&] {
+            for (std::size_t k = 0; k < pool.size(); ++k)
+              ref[k] = search::detail::score_reference(pool[k], 24, d, w);
+          },
+          3);
+      std::size_t same = 0;
+      for (std::size_t k = 0; k < pool.size(); ++k)
+        same += fast[k].worst == ref[k].worst && fast[k].mean == ref[k].mean;
+      const double n = static_cast<double>(pool.size());
+      md += fmt::format(
+          "| {} | {:.3g} | {:.3g} | {:.0f}x | {} |\n",
+          which == 0 ? "one period above the longest gap" : "1..10 deg at 10 rev/s", n / t_fast,
+          n / t_ref, t_ref / t_fast,
+          same == pool.size() ? "identical" : fmt::format("MISMATCH on {}", pool.size() - same));
+    }
   }
   md +=
       "\nWhole searches (`beams-design search`, table output to /dev/null), median wall time and "

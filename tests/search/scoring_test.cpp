@@ -1,0 +1,96 @@
+// Tests for the search's scoring: the closed forms on the runs (search/fast_score.cpp) give
+// the same rationals as the full exact curve (score_reference) on every candidate tried.
+#include "beams/search/scoring.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "../../search/fast_score.hpp"
+#include "beams/search/candidates.hpp"
+
+namespace {
+
+using namespace beams;
+using namespace beams::search;
+
+struct tally {
+  long codes = 0, closed_form = 0;
+};
+
+/// score == score_reference on every candidate of `length`; counts how many the closed forms
+/// answered (so a test can require that they are the path actually taken).
+void compare_all(int length, const run_limits& limits, symbol_ticks d,
+                 const std::optional<window_range>& window, tally& t) {
+  for_each_candidate(length, limits, [&](std::uint64_t bits) {
+    const code c = to_code(bits, length, d);
+    if (window && window->from < c.longest_gap()) return true;
+    const code_score fast = score(bits, length, d, window);
+    const code_score ref = search::detail::score_reference(bits, length, d, window);
+    INFO("code ", to_bits(bits, length), " length ", length);
+    CHECK(fast.worst == ref.worst);
+    CHECK(fast.mean == ref.mean);
+    ++t.codes;
+    if (search::detail::fast_score(bits, length, d, window)) ++t.closed_form;
+    return true;
+  });
+}
+
+const run_limits no_double_zero{1, max_length, 1, 1};
+
+}  // namespace
+
+TEST_SUITE("scoring") {
+  TEST_CASE("one period: the closed forms equal the exact curve on every candidate, L = 16..24") {
+    tally t;
+    for (int length = 16; length <= 24; ++length)
+      compare_all(length, no_double_zero, {308, 308}, std::nullopt, t);
+    CHECK(t.codes > 10000);
+    CHECK(t.closed_form == t.codes);  // t1 = t0, no 00: every ON run covers the only gap length
+  }
+
+  TEST_CASE("1..10 degrees at 10 rev/s: the closed forms equal the exact curve, L = 16..24") {
+    // [1 / 3600 s, 10 / 3600 s] in 0.1 us ticks: [25000/9, 250000/9].
+    const window_range range{rational(25000, 9), rational(250000, 9)};
+    tally t;
+    for (int length = 16; length <= 24; length += 2)
+      compare_all(length, no_double_zero, {308, 308}, range, t);
+    CHECK(t.codes > 3000);
+    CHECK(t.closed_form == t.codes);
+  }
+
+  TEST_CASE("unequal symbols, runs of zeros and short ranges: identical, or the curve engine") {
+    // t1 < t0 makes some ON runs shorter than the gaps (no closed-form worst: fallback);
+    // zero runs of 1..3 bits give unequal gap lengths and all bump shapes.
+    const run_limits zeros_to_three{1, max_length, 1, 3};
+    tally t;
+    for (int length = 6; length <= 13; ++length) {
+      compare_all(length, zeros_to_three, {3, 2}, std::nullopt, t);
+      compare_all(length, zeros_to_three, {2, 3}, std::nullopt, t);
+      compare_all(length, zeros_to_three, {5, 5}, std::nullopt, t);
+      // Ranges with different denominators, shorter and longer than a period.
+      compare_all(length, zeros_to_three, {5, 5}, window_range{rational(31, 2), rational(200, 3)},
+                  t);
+      compare_all(length, zeros_to_three, {3, 2}, window_range{rational(16), rational(17)}, t);
+      compare_all(length, zeros_to_three, {5, 5}, window_range{rational(15), rational(1001, 7)}, t);
+      compare_all(length, zeros_to_three, {4, 1},
+                  window_range{rational(40, 3), rational(40, 3) + rational(1, 1000)}, t);
+    }
+    CHECK(t.closed_form > 1000);
+    CHECK(t.closed_form < t.codes);  // the fallback is exercised as well
+  }
+
+  TEST_CASE("the closed forms match the report's one-period formulas") {
+    // C_2 of the report: two isolated zeros in 12 bits, unit symbols: worst 1/36 (the bound
+    // sum g^3/(6P)), mean sum g^3/(6P) - (sum g^2)^2/(8P^2).
+    const auto s = search::detail::fast_score(0b110111111110, 12, {1, 1}, std::nullopt);
+    REQUIRE(s);
+    CHECK(s->worst == exact_real(rational(1, 36)));
+    CHECK(s->mean == rational(2, 72) - rational(4, 8 * 144));
+    // Two zeros: a 00 run is a gap of 2 ticks, longer than the 1-tick ON runs next to it.
+    CHECK_FALSE(search::detail::fast_score(0b1001, 4, {1, 1}, std::nullopt));
+  }
+}
