@@ -90,7 +90,10 @@ TEST_SUITE("scoring") {
     REQUIRE(s);
     CHECK(s->worst == exact_real(rational(1, 36)));
     CHECK(s->mean == rational(2, 72) - rational(4, 8 * 144));
-    // Two zeros: a 00 run is a gap of 2 ticks, longer than the 1-tick ON runs next to it.
-    CHECK_FALSE(search::detail::fast_score(0b1001, 4, {1, 1}, std::nullopt));
+    // 100: a 2-tick gap beside a 1-tick ON run, so no width in the range is free of
+    // gap-to-gap windows at the start: the closed forms step aside for the curve engine.
+    CHECK_FALSE(search::detail::fast_score(0b100, 3, {1, 1}, std::nullopt));
+    CHECK(search::score(0b100, 3, {1, 1}, std::nullopt).mean ==
+          search::detail::score_reference(0b100, 3, {1, 1}, std::nullopt).mean);
   }
 }
