@@ -63,6 +63,7 @@ add_library(beams
   src/table.cpp
   src/turret.cpp
   src/family_file.cpp
+  src/robot.cpp
   src/units.cpp
 )
 add_library(beams::beams ALIAS beams)
@@ -145,6 +146,7 @@ if(BEAMS_TESTS)
     tests/turret_test.cpp
     tests/units_test.cpp
     tests/family_file_test.cpp
+    tests/robot_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
     tests/search/identified_test.cpp

@@ -29,15 +29,6 @@ void add_code_list_options(po::options_description& options, bool many) {
   add_timing_options(options);
 }
 
-family_file load_family(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw input_error(fmt::format("cannot read --family '{}'", path));
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw input_error(fmt::format("cannot read --family '{}'", path));
-  return parse_family_text(text.str(), path);
-}
-
 code_list read_code_list(const po::variables_map& values, bool single,
                          const std::vector<std::string>& fallback) {
   const unit_choice choice = read_units(values);

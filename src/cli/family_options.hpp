@@ -7,6 +7,7 @@
 
 #include "beams/code.hpp"
 #include "beams/family_file.hpp"
+#include "beams/robot.hpp"
 #include "beams/search/search.hpp"
 #include "beams/search/verify.hpp"
 #include "cli/options.hpp"
@@ -35,9 +36,6 @@ struct code_list {
 /// `paper:I/NC`. With `single`, exactly one code results (--id picks it from a family).
 code_list read_code_list(const po::variables_map& values, bool single,
                          const std::vector<std::string>& fallback = {});
-
-/// Reads and parses a family file (input_error naming the file on any problem).
-family_file load_family(const std::string& path);
 
 /// The provenance of a file written now: this tool's version and the command line
 /// `beams-design COMMAND ARGS...` (arguments quoted for a POSIX shell where needed).
