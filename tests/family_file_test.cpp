@@ -174,7 +174,7 @@ TEST_SUITE("family_file") {
     std::string main_c =
         "#include \"fam.h\"\n#include <stdio.h>\n#include <string.h>\n"
         "int main(void) {\n  int bad = 0;\n"
-        "  if (MY_FAM_BEACONS != 3) bad |= 1;\n"
+        "  if (MY_FAM_COUNT != 3) bad |= 1;\n"
         "  if (MY_FAM_T1_TICKS != 3 || MY_FAM_T0_TICKS != 5) bad |= 2;\n";
     for (std::size_t k = 0; k < f.beacons.size(); ++k) {
       const family_beacon& b = f.beacons[k];
@@ -185,7 +185,7 @@ TEST_SUITE("family_file") {
         total += c == '1' ? 3 : 5;
       }
       main_c += fmt::format(
-          "  {{ const struct my_fam_beacon *b = my_fam_beacons[{0}]; long sum = 0; int r;\n"
+          "  {{ const struct my_fam_code *b = my_fam_codes[{0}]; long sum = 0; int r;\n"
           "    if (b->id != {1} || strcmp(b->bits, \"{2}\") != 0 || b->mask != {3}ULL ||\n"
           "        b->length != {4}) bad |= 4;\n"
           "    for (r = 0; r < b->runs; ++r) {{ sum += b->run_ticks[r];\n"
@@ -196,7 +196,8 @@ TEST_SUITE("family_file") {
           "    if (b->has_scores != {6}) bad |= 64;\n"
           "    if (b->has_scores && (b->worst_sigma2 < {7} - 1e-9 || b->worst_sigma2 > {7} + "
           "1e-9))\n"
-          "      bad |= 128; }}\n",
+          "      bad |= 128;\n"
+          "    if (b != &my_fam_code_{1}) bad |= 256; }}\n",
           k, b.id, b.bits, mask, b.bits.size(), total, b.worst && b.mean ? 1 : 0,
           b.worst ? b.worst->to_double() : 0.0);
     }
@@ -213,6 +214,10 @@ TEST_SUITE("family_file") {
     // The provenance's "*/" cannot close the comment early (the compile above proves it too).
     const std::string header = read_text(dir.path("fam.h"));
     CHECK(header.find("worst sigma^2 = 7/3 + 1/2*sqrt(5)") != std::string::npos);
+    // Numbers shortest-exact (0.3 us, not 0.30000000000000004), no doubled prefix.
+    CHECK(header.find("0000000") == std::string::npos);
+    CHECK(header.find("MY_FAM_MY_FAM") == std::string::npos);
+    CHECK(header.find("0.3, ") != std::string::npos);
     CHECK(error_of([&] { beams::output::family_c_header(f, "1x"); }).find("'1x'") !=
           std::string::npos);
   }
@@ -331,7 +336,8 @@ TEST_SUITE("family_file") {
     const std::string fam = dir.path("report.json");
     REQUIRE(run_cli({"verify", "--ncodes", "5", "--save", fam}).status == 0);
     const family_file f = parse_family_text(read_text(fam), fam);
-    // DESIGN.md section 6: every code of the report's Nc = 5 family is identified from 11 bits.
+    // docs/design.md section 4: every code of the report's Nc = 5 family is identified from 11
+    // bits.
     REQUIRE(f.w_id.has_value());
     CHECK(*f.w_id == rational(11 * 308));
     for (const family_beacon& b : f.beacons) CHECK(b.w_id == std::optional<rational>(11 * 308));

@@ -31,7 +31,9 @@ std::string c_string(std::string_view text) {
 }
 
 std::string c_double(double value) {
-  std::string text = fmt::format("{:.17g}", value);
+  // fmt's default is the shortest text that reads back as the same double: 30.8, not
+  // 30.800000000000001.
+  std::string text = fmt::format("{}", value);
   // A whole number gets ".0" so that the literal is a double in C ("1" would be an int).
   if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
   return text;

@@ -14,7 +14,8 @@ bool is_c_identifier(std::string_view text);
 /// so user text (code names, labels) cannot end the literal.
 std::string c_string(std::string_view text);
 
-/// A double as a C double literal, exact to the last bit ("%.17g", "1.0" for a whole number).
+/// A double as a C double literal: the shortest text that reads back as the same double
+/// ("30.8", not "30.800000000000001"; "1.0" for a whole number).
 std::string c_double(double value);
 
 /// Builds a C99 header piece by piece. Every comment line goes through comment_safe
