@@ -1,4 +1,4 @@
-// Exact shift enumeration for one window width (DESIGN.md section 3).
+// Exact shift enumeration for one window width (docs/model.md section 3).
 //
 // The phase tau runs over [0, P). Cutting it at tau = edge and tau = edge - W (mod P) leaves
 // pieces on which both window ends stay inside fixed runs, so er and ef are affine in tau

@@ -1,4 +1,4 @@
-// The exact piecewise sigma^2(W) (DESIGN.md section 3, as a function of W).
+// The exact piecewise sigma^2(W) (docs/model.md section 4).
 //
 // With E[e] = 0 (always), sigma^2(W) = (S3(W)/3 + X(W)) / (2 D(W)) where, over the gaps g,
 // S3 = sum min(g, W)^3 collects the squared errors of windows starting or ending in a gap,

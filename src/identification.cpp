@@ -1,4 +1,4 @@
-// Identification (DESIGN.md section 6): the observation predicate, P_id and sigma^2_id by
+// Identification (docs/design.md section 4): the observation predicate, P_id and sigma^2_id by
 // shift enumeration, their exact curves in W, and the identification windows W_id.
 //
 // A code is read as its cyclic burst/gap sequence B_0, G_0, B_1, G_1, ... (burst k followed

@@ -1,4 +1,4 @@
-// The turret simulator: exact lattice statistics and seeded Monte Carlo (DESIGN.md fact 6).
+// The turret simulator: exact lattice statistics and seeded Monte Carlo (docs/model.md section 6).
 //
 // Every position is an integer count of a fine unit 1/D tick (D = the common denominator of
 // the phase and the window), so a phase is observed exactly as the receiver would: the first

@@ -1,4 +1,4 @@
-// Tests of identification: DESIGN.md section 6 facts, and agreement with an independent
+// Tests of identification: the facts of docs/design.md section 4, and agreement with an independent
 // brute force on random families (tests/reference/identification_brute.hpp).
 #include "beams/identification.hpp"
 

@@ -1,4 +1,4 @@
-// Identification (DESIGN.md section 6): which windows tell the receiver which beacon it sees.
+// Identification (docs/design.md section 4): which windows tell the receiver which beacon it sees.
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // beams-design decode: which codes of a family are consistent with measured burst and gap
-// durations (the receiver's identification, DESIGN.md section 6).
+// durations (the receiver's identification, docs/design.md section 4).
 #include <fmt/format.h>
 
 #include "beams/error.hpp"

@@ -21,7 +21,7 @@ void add_limit_options(po::options_description& options, bool timing = true);
 search::receiver_limits limits_from(const po::variables_map& values,
                                     const std::optional<symbol_timing>& timing = std::nullopt);
 
-/// The operating range options of search and verify (DESIGN.md section 7):
+/// The operating range options of search and verify (docs/design.md section 5):
 /// --window-range[-us|-deg] A:B, --identify-from[-us|-deg] W, --no-identify and the turret
 /// speed (--turret-rps, --turret-period[-us]) that --window-range-deg needs. `scored` says
 /// what is scored without a range.

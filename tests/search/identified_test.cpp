@@ -1,4 +1,4 @@
-// Tests for the operating-range search (DESIGN.md section 7): identification as a search
+// Tests for the operating-range search (docs/design.md section 5): identification as a search
 // constraint, against brute force over every subset with the tick-string identification
 // reference (which checks whole families, not pairs), and the (worst, mean, W_id) front.
 #include "beams/search/identified.hpp"

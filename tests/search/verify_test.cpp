@@ -305,7 +305,7 @@ TEST_SUITE("verify") {
 // of NC = 7..9 searches lengths up to 24 under identification).
 TEST_SUITE("verify_identified") {
   TEST_CASE("Nc = 5 identified from its own W_id: derived here, the report's family is rank 1") {
-    // The report's family, its W_id by the reference: 11 bits (DESIGN.md section 6).
+    // The report's family, its W_id by the reference: 11 bits (docs/design.md section 4).
     std::vector<std::string> report;
     for (int i = 1; i <= 5; ++i)
       report.push_back(std::string(static_cast<std::size_t>(i), '1') + "0" +
@@ -430,7 +430,7 @@ TEST_SUITE("verify_scores") {
       const verify_result r = verify_report(nc, run_control{});
       REQUIRE(r.codes.size() == static_cast<std::size_t>(nc));
       // Two isolated one-bit gaps g = 308 in P = (2nc+2) * 308: the bound sum(g^3)/(6P) and the
-      // one-period mean sum(g^3)/(6P) - (sum g^2)^2/(8P^2) (DESIGN.md facts 4 and 5).
+      // one-period mean sum(g^3)/(6P) - (sum g^2)^2/(8P^2) (docs/model.md section 5).
       const rational g = 308, period = rational(2 * nc + 2) * 308;
       const rational bound = 2 * g * g * g / (6 * period);
       const rational mean = bound - (2 * g * g) * (2 * g * g) / (8 * period * period);

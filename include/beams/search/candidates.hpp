@@ -22,7 +22,7 @@ struct us_range {
   std::optional<rational> min, max;
 };
 
-/// The receiver limits and symbol timing in physical units (DESIGN.md section 4). The
+/// The receiver limits and symbol timing in physical units (docs/design.md section 1). The
 /// defaults are BeAMS: 30.8 us bits, 0.1 us ticks, bursts 22..500 us, gaps >= 26 us, no `00`.
 struct receiver_limits {
   rational t1_us{154, 5};

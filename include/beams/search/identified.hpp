@@ -1,4 +1,4 @@
-// Identification as a search constraint (DESIGN.md section 7): a family whose every code is
+// Identification as a search constraint (docs/design.md section 5): a family whose every code is
 // identified from W_lo on, as a vertex filter and the edges of a compatibility graph.
 #pragma once
 

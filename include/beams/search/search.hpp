@@ -27,7 +27,7 @@ struct length_range {
 /// Parses "A:B" for --length-range (input_error on bad text, A > B, or lengths outside 1..64).
 length_range parse_length_range(std::string_view text);
 
-/// A designer's operating range (DESIGN.md section 7), as search and verify take it.
+/// A designer's operating range (docs/design.md section 5), as search and verify take it.
 struct operating_range {
   /// The windows scored; none: one period of W above each code's longest gap.
   std::optional<window_option> window;
@@ -48,7 +48,7 @@ struct search_settings {
   /// clique search (max_clique_vertices; 25 bits under the report's limits).
   std::optional<length_range> lengths;
   std::optional<window_option> window;
-  /// Identification required from this width on (ticks; DESIGN.md section 7): every code
+  /// Identification required from this width on (ticks; docs/design.md section 5): every code
   /// of a family has W_id(i | F) <= identify_from. With a window range it must not exceed
   /// the range's start, so that sigma^2_id = sigma^2 on the whole range and the scores
   /// are those of the measurements the robot keeps. None: no identification constraint.
