@@ -146,6 +146,7 @@ if(BEAMS_TESTS)
     tests/turret_test.cpp
     tests/units_test.cpp
     tests/family_file_test.cpp
+    tests/decoder_test.cpp
     tests/robot_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp

@@ -22,11 +22,11 @@ TEST_SUITE("robot") {
     CHECK(ticks_from_measured_us(1.25, t) == rational(25, 2));
     // 30.8 is not: the double is round(30.8 * 2^48) / 2^48 (30.8 lies in [16, 32), where a
     // double's last bit is 2^-48), and 30.8 * 2^48 = 8669429282688204.8.
-    const rational expected = rational(big_int(8669429282688205LL), big_int(1) << 48) * 10;
+    const rational expected = rational(big_int(8669429282688205LL), big_int(big_int(1) << 48)) * 10;
     CHECK(ticks_from_measured_us(30.8, t) == expected);
     CHECK(ticks_from_measured_us(30.8, t) != rational(308));
     CHECK(ticks_from_measured_us(std::ldexp(1.0, -1074), t) ==
-          rational(big_int(10), big_int(1) << 1074));
+          rational(big_int(10), big_int(big_int(1) << 1074)));
     for (double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(),
                        std::numeric_limits<double>::quiet_NaN()})
       CHECK_THROWS_AS(ticks_from_measured_us(bad, t), input_error);

@@ -97,7 +97,8 @@ constexpr std::pair<output_format, const char*> format_names[] = {
     {output_format::json, "json"},
     {output_format::csv, "csv"},
     {output_format::md, "md"},
-    {output_format::header, "header"}};
+    {output_format::header, "header"},
+    {output_format::decoder, "decoder"}};
 }  // namespace
 
 const char* format_name(output_format format) {

@@ -46,7 +46,7 @@ std::string did_you_mean(std::string_view typed, const std::vector<std::string>&
 bool parse(std::string_view command, std::string_view usage, const po::options_description& options,
            arguments args, po::variables_map& values);
 
-enum class output_format { text, json, csv, md, header };
+enum class output_format { text, json, csv, md, header, decoder };
 
 /// Parses --format; `allowed` lists the formats this subcommand writes.
 output_format parse_format(std::string_view text, std::initializer_list<output_format> allowed);

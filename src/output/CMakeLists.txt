@@ -9,6 +9,7 @@ add_library(beams_output
   candidates_output.cpp
   check_output.cpp
   curve_output.cpp
+  decoder_output.cpp
   family_output.cpp
   identification_output.cpp
   printable.cpp
