@@ -150,8 +150,9 @@ decoder_files family_decoder(const family_file& f, std::string_view prefix,
       "                       uint16_t n);\n\n"
       "/* Decodes a window: {1}_DECODE_IDENTIFIED (and *index set, when index is not NULL)\n"
       " * when n >= 2 and exactly one beacon is consistent, {1}_DECODE_AMBIGUOUS when several\n"
-      " * are or none of the n = 1 bursts' gaps was seen, {1}_DECODE_NONE when none is. No\n"
-      " * allocation, no arithmetic on the durations: comparisons with precomputed bounds. */\n"
+      " * are, or one is but the window showed no gap (n = 1), {1}_DECODE_NONE when none\n"
+      " * is. The library's decode, exactly. No allocation, no arithmetic on the\n"
+      " * durations: comparisons with precomputed bounds. */\n"
       "uint8_t {0}_decode(const int32_t *bursts, const int32_t *gaps, uint16_t n,\n"
       "                   uint16_t *index);\n\n",
       name, upper));
@@ -159,8 +160,8 @@ decoder_files family_decoder(const family_file& f, std::string_view prefix,
       "sigma_id^2 for a Kalman filter, by MEASURED span (whole ticks): span = b_1 + g_1 + ...",
       "+ b_n, first edge seen to last edge seen. The true window W is longer by the unseen",
       "parts of the gaps before b_1 and after b_n: span <= W < span + 2 G_max (G_max the",
-      "beacon's longest gap), and sigma_id^2(W) swings within one code period of W, so the",
-      "span cannot stand for W (docs/design.md section 4). Each entry is the WORST",
+      "beacon's longest gap), and sigma_id^2(W) changes piece within a gap's width of W, so",
+      "the span cannot stand for W (docs/design.md section 4). Each entry is the WORST",
       "sigma_id^2(W) over every W a span of its cell can come from: cell k holds spans",
       fmt::format("[{0} + k*{1}, {0} + (k+1)*{1}) ticks, k < {2}, and the maximum of the exact",
                   table.from, table.step, table.cells),

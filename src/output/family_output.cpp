@@ -107,16 +107,16 @@ std::string family_c_header(const family_file& f, std::string_view prefix) {
   h.define(upper + "_T0_TICKS", fmt::format("{}", f.timing.t0));
   h.code(fmt::format(
       "\nstruct {0}_code {{\n"
-      "  int32_t id;                          /* the beacon's ID */\n"
+      "  int32_t id;               /* the beacon's ID: this table is {0}_code_ID */\n"
       "  const char *bits;\n"
       "  uint64_t mask;\n"
-      "  uint16_t length;\n"
-      "  uint16_t runs;                       /* entries used in the run arrays */\n"
-      "  uint8_t run_on[{1}_MAX_RUNS];         /* 1: carrier ON (burst), 0: OFF (gap) */\n"
+      "  uint16_t length;           /* bits */\n"
+      "  uint16_t runs;             /* entries used in the run arrays */\n"
+      "  uint8_t run_on[{1}_MAX_RUNS]; /* 1: carrier ON (burst), 0: OFF (gap) */\n"
       "  int32_t run_ticks[{1}_MAX_RUNS];\n"
       "  double run_us[{1}_MAX_RUNS];\n"
-      "  double worst_sigma2;                 /* ticks^2; 0 when unknown (has_scores 0) */\n"
-      "  double mean_sigma2;                  /* ticks^2 */\n"
+      "  double worst_sigma2;       /* ticks^2; 0 when unknown (has_scores 0) */\n"
+      "  double mean_sigma2;        /* ticks^2 */\n"
       "  uint8_t has_scores;\n"
       "}};\n\n",
       prefix, upper));
