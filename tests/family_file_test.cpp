@@ -217,7 +217,7 @@ TEST_SUITE("family_file") {
     // Numbers shortest-exact (0.3 us, not 0.30000000000000004), no doubled prefix.
     CHECK(header.find("0000000") == std::string::npos);
     CHECK(header.find("MY_FAM_MY_FAM") == std::string::npos);
-    CHECK(header.find("0.3, ") != std::string::npos);
+    CHECK(header.find("{0.3}") != std::string::npos);
     CHECK(error_of([&] { beams::output::family_c_header(f, "1x"); }).find("'1x'") !=
           std::string::npos);
   }
