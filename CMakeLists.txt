@@ -65,6 +65,7 @@ add_library(beams
   src/turret.cpp
   src/family_file.cpp
   src/text_file.cpp
+  src/robot.cpp
   src/units.cpp
 )
 add_library(beams::beams ALIAS beams)
@@ -148,6 +149,8 @@ if(BEAMS_TESTS)
     tests/turret_test.cpp
     tests/units_test.cpp
     tests/family_file_test.cpp
+    tests/decoder_test.cpp
+    tests/robot_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
     tests/search/identified_test.cpp

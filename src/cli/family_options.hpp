@@ -7,6 +7,7 @@
 
 #include "beams/code.hpp"
 #include "beams/family_file.hpp"
+#include "beams/robot.hpp"
 #include "beams/search/search.hpp"
 #include "beams/search/verify.hpp"
 #include "cli/options.hpp"
@@ -36,7 +37,8 @@ struct code_list {
 code_list read_code_list(const po::variables_map& values, bool single,
                          const std::vector<std::string>& fallback = {});
 
-/// Reads and parses a family file (input_error naming the file on any problem).
+/// Reads and parses the family file of a --family option: beams::read_family_file, whose
+/// messages name --family (input_error on any problem).
 family_file load_family(const std::string& path);
 
 /// The provenance of a file written now: this tool's version and the command line
