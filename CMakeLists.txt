@@ -50,6 +50,9 @@ add_library(beams
   src/curve.cpp
   src/error.cpp
   src/exact_real.cpp
+  src/field.cpp
+  src/field_file.cpp
+  src/field_plot.cpp
   src/identification.cpp
   src/identification_plot.cpp
   src/json.cpp
@@ -108,6 +111,7 @@ add_executable(beams-design
   src/cli/family_options.cpp
   src/cli/check_command.cpp
   src/cli/export_command.cpp
+  src/cli/field_command.cpp
 )
 target_include_directories(beams-design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # --version prints the version of project() above, the one place it is written.
@@ -117,7 +121,7 @@ target_link_libraries(beams-design PRIVATE beams::beams beams::search beams::out
 
 # Benchmarks (results/bench.md): the exact engine against the report's phase simulation etc.
 add_executable(beams-bench src/bench/bench_main.cpp src/bench/engine_bench.cpp src/bench/turret_bench.cpp src/bench/search_bench.cpp
-  src/bench/identification_bench.cpp)
+  src/bench/identification_bench.cpp src/bench/field_bench.cpp)
 # The identification bench times the tests' brute force as its baseline.
 target_include_directories(beams-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(beams-bench PRIVATE beams::beams beams::search fmt::fmt TBB::tbb)
@@ -145,6 +149,7 @@ if(BEAMS_TESTS)
     tests/turret_test.cpp
     tests/units_test.cpp
     tests/family_file_test.cpp
+    tests/field_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
     tests/search/identified_test.cpp
