@@ -11,5 +11,6 @@ scripts/results_analysis.sh "$tool"
 scripts/results_turret.sh "$tool"
 scripts/results_search.sh "$tool"
 scripts/results_identification.sh "$tool"
+scripts/results_field.sh "$tool"
 "$build/beams-bench" results/bench.md
 echo "make_results: results/ regenerated" >&2

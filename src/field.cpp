@@ -314,9 +314,66 @@ field_identification::field_identification(const field_model& m, const rational&
   curves_.resize(m.family.size());
   std::vector<char> needed(m.family.size(), all ? 1 : 0);
   for (const field_beacon& b : m.beacons) needed[b.code] = 1;
+  integer_.resize(m.family.size());
+  min_num_ = numerator(m.min_p_identify);
+  min_den_ = denominator(m.min_p_identify);
+  const rational r = m.window_resolution_ticks;
   for_each_row(m.family.size(), control, [&](std::size_t c) {
-    if (needed[c]) curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.tolerance);
+    if (!needed[c]) return;
+    curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.tolerance);
+    // Each piece in the key k (W = k r): a polynomial with rational coefficients c_i r^i, put
+    // over one integer denominator.
+    for (const identification_piece& p : curves_[c].pieces) {
+      integer_piece q;
+      const rational end = p.to / r;
+      big_int e = floor(end);
+      if (rational(e) < end) e += 1;
+      q.key_to = e > big_int(std::numeric_limits<std::int64_t>::max())
+                     ? std::numeric_limits<std::int64_t>::max()
+                     : static_cast<std::int64_t>(e);
+      auto over = [&](std::vector<rational> coefficients, big_int& d) {
+        rational power = 1;
+        for (rational& x : coefficients) x *= power, power *= r;
+        d = 1;
+        for (const rational& x : coefficients) d = boost::multiprecision::lcm(d, denominator(x));
+        std::vector<big_int> out;
+        for (const rational& x : coefficients) out.push_back(numerator(x) * (d / denominator(x)));
+        return out;
+      };
+      const auto l = over({p.length[0], p.length[1]}, q.dl);
+      q.a0 = l[0], q.a1 = l[1];
+      const auto f = over({p.first[0], p.first[1], p.first[2]}, q.df);
+      q.f0 = f[0], q.f1 = f[1], q.f2 = f[2];
+      const auto g = over({p.second[0], p.second[1], p.second[2], p.second[3]}, q.dg);
+      q.g0 = g[0], q.g1 = g[1], q.g2 = g[2], q.g3 = g[3];
+      // The period joins L's denominator: P_id = (a0 + a1 k) / (dl P).
+      integer_[c].push_back(std::move(q));
+    }
   });
+}
+
+field_identification::fast_value field_identification::at_key(std::size_t c,
+                                                              std::int64_t key) const {
+  const std::vector<integer_piece>& pieces = integer_[c];
+  auto it = std::upper_bound(pieces.begin(), pieces.end(), key,
+                             [](std::int64_t k, const integer_piece& p) { return k < p.key_to; });
+  if (it == pieces.end()) --it;
+  const integer_piece& p = *it;
+  const big_int k(key);
+  const big_int a = p.a0 + p.a1 * k;
+  fast_value v;
+  if (a <= 0) return v;
+  const big_int dlp = p.dl * big_int(curves_[c].period);
+  v.p_identify = a.convert_to<double>() / dlp.convert_to<double>();
+  v.identified = a * min_den_ >= min_num_ * dlp;
+  const big_int f = p.f0 + k * (p.f1 + k * p.f2);
+  const big_int g = p.g0 + k * (p.g1 + k * (p.g2 + k * p.g3));
+  // sigma^2 = S2/L - (S1/L)^2 = (g dl df^2 a - f^2 dl^2 dg) / (dg df^2 a^2).
+  const big_int df2 = p.df * p.df;
+  const big_int num = g * p.dl * df2 * a - f * f * p.dl * p.dl * p.dg;
+  const big_int den = p.dg * df2 * a * a;
+  v.variance = num.convert_to<double>() / den.convert_to<double>();
+  return v;
 }
 
 field_identification::value field_identification::at(std::size_t c, const rational& w) const {
@@ -406,9 +463,12 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
         if (v.window_key < lo) lo = v.window_key, lo_deg = v.window_deg;
         if (v.window_key > hi) hi = v.window_key, hi_deg = v.window_deg;
       }
-  std::optional<field_identification> ident;
+  std::shared_ptr<const field_identification> ident;
   if (hi > 0) {
-    if (!m.ideal_codes) ident.emplace(m, window_of_key(m, lo), window_of_key(m, hi), control);
+    if (!m.ideal_codes)
+      ident = std::make_shared<const field_identification>(m, window_of_key(m, lo),
+                                                           window_of_key(m, hi), control);
+    out.identification = ident;
     out.summary.window_min_deg = lo_deg;
     out.summary.window_max_deg = hi_deg;
     out.summary.window_min_ticks = window_of_key(m, lo);
@@ -433,10 +493,10 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
           ++r.identified;
           continue;
         }
-        const field_identification::value e = ident->at(m.beacons[b].code, window_of_key(m, v.window_key));
-        v.p_identify = to_double(e.p_identify);
-        if (e.variance) v.variance_rad2 = to_double(*e.variance) * rad_per_tick * rad_per_tick;
-        v.identified = e.p_identify > 0 && e.p_identify >= m.min_p_identify;
+        const field_identification::fast_value e = ident->at_key(m.beacons[b].code, v.window_key);
+        v.p_identify = e.p_identify;
+        v.variance_rad2 = e.variance * rad_per_tick * rad_per_tick;
+        v.identified = e.identified;
         if (v.identified) ++r.identified;
       }
       for (std::size_t b = 0; b < nb; ++b)
@@ -846,10 +906,9 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
         p.available[b] = v.seen && !v.collides && v.distance_mm > 0;
         if (!p.available[b]) continue;
         for (std::size_t c = 0; c < nc; ++c) {
-          const field_identification::value e = ident.at(c, window_of_key(m, v.window_key));
-          p.identified[b * nc + c] = e.p_identify > 0 && e.p_identify >= m.min_p_identify;
-          p.variance[b * nc + c] =
-              (e.variance ? to_double(*e.variance) * rad_per_tick * rad_per_tick : 0) + extra * extra;
+          const field_identification::fast_value e = ident.at_key(c, v.window_key);
+          p.identified[b * nc + c] = e.identified;
+          p.variance[b * nc + c] = e.variance * rad_per_tick * rad_per_tick + extra * extra;
         }
       }
       points.push_back(std::move(p));

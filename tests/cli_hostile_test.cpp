@@ -374,6 +374,37 @@ std::vector<hostile_case> hostile_cases() {
   };
   for (const auto& [args, name] : ranges) cases.push_back({args, {name}, 2, "out of range"});
 
+  // The field (issue 17): field, assign and plot field on a small fixture field file.
+  {
+    const std::string f = std::string(BEAMS_SOURCE_DIR) + "/tests/data/field/small.field.json";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> field_rows = {
+        {{"field"}, "--field"},
+        {{"field", "--field", "/nonexistent/f.json"}, "--field"},
+        {{"field", "--field", f, "--grid-mm", "0"}, "--grid-mm"},
+        {{"field", "--field", f, "--grid-mm", "-5"}, "--grid-mm"},
+        {{"field", "--field", f, "--grid-mm", "abc"}, "--grid-mm"},
+        {{"field", "--field", f, "--grid-mm", "1/0"}, "--grid-mm"},
+        {{"field", "--field", f, "--grid-mm", "0.001"}, "--grid-mm"},
+        {{"field", "--field", f, "--monte-carlo", "1"}, "--monte-carlo"},
+        {{"field", "--field", f, "--monte-carlo", "-1"}, "--monte-carlo"},
+        {{"field", "--field", f, "--monte-carlo", "abc"}, "--monte-carlo"},
+        {{"field", "--field", f, "--seed", "3"}, "--seed"},
+        {{"field", "--field", f, "--monte-carlo", "5", "--seed", "-3"}, "--seed"},
+        {{"field", "--field", f, "--format", "xml"}, "--format"},
+        {{"field", "--field", f, "--threads", "-1"}, "--threads"},
+        {{"field", "--field", f, "--bogus", "1"}, "--bogus"},
+        {{"assign"}, "--field"},
+        {{"assign", "--field", f, "--format", "csv"}, "--format"},
+        {{"assign", "--field", f, "--grid-mm", "0"}, "--grid-mm"},
+        {{"assign", "--field", "/nonexistent/f.json"}, "--field"},
+        {{"plot", "field"}, "--field"},
+        {{"plot", "field", "--field", f, "--grid-mm", "-1"}, "--grid-mm"},
+        {{"plot", "field", "--field", std::string(BEAMS_SOURCE_DIR) + "/tests/data/field/report.family.json"},
+         "report.family.json"},
+    };
+    for (const auto& [args, name] : field_rows) cases.push_back({args, {name}, 2, "field"});
+  }
+
   // 7. Output files that cannot be written (exit 1: the input was fine, the system refused).
   cases.push_back({{"plot", "curve", "--code", "1101", "-o", "/nonexistent/dir/x.svg"},
                    {"/nonexistent/dir/x.svg"},

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -157,8 +158,26 @@ class field_identification {
   value at(std::size_t code_index, const rational& window) const;
   const identification_curve& curve(std::size_t code_index) const { return curves_[code_index]; }
 
+  /// The same at W = key * window_resolution_ticks, fast: each piece's polynomials are held
+  /// over integers in the key, so P_id >= min_p_identify is decided exactly and sigma_id^2 is
+  /// the exact integer fraction rounded to double (numerator and denominator rounded once
+  /// each: within 4 ulps). REQUIRES: the window within [lo, hi].
+  struct fast_value {
+    bool identified = false;  ///< P_id > 0 and P_id >= min_p_identify, exactly
+    double p_identify = 0, variance = 0;  ///< variance in ticks^2, 0 when P_id = 0
+  };
+  fast_value at_key(std::size_t code_index, std::int64_t key) const;
+
  private:
+  struct integer_piece {
+    std::int64_t key_to = 0;  // the first key at or beyond the piece's end
+    big_int a0, a1, dl;                // L = (a0 + a1 k) / dl
+    big_int f0, f1, f2, df;            // S1 = (f0 + f1 k + f2 k^2) / df
+    big_int g0, g1, g2, g3, dg;        // S2 = (g0 + ... + g3 k^3) / dg
+  };
   std::vector<identification_curve> curves_;
+  std::vector<std::vector<integer_piece>> integer_;
+  big_int min_num_, min_den_;
 };
 
 /// What one beacon contributes at one point.
@@ -227,6 +246,9 @@ struct field_evaluation {
   field_grid grid;
   std::vector<field_point_result> points;  ///< row-major, as grid
   field_summary summary;
+  /// The exact identification the map was computed with (the beacons' codes over
+  /// [window_min_ticks, window_max_ticks]); empty when no beacon is seen or codes are ideal.
+  std::shared_ptr<const field_identification> identification;
 };
 
 /// Evaluates the model on the grid: windows, exact P_id and sigma_id^2, collisions, fix and

@@ -52,6 +52,10 @@ constexpr command commands[] = {
      beams::cli::run_check},
     {"export", "a family file as a firmware C header, one static const table per beacon",
      beams::cli::run_export},
+    {"field", "a field file's map: identification, collisions, fix coverage, pose sigma",
+     beams::cli::run_field},
+    {"assign", "the assignment of a family's codes to a field's beacons, exact",
+     beams::cli::run_assign},
 };
 
 void print_usage() {

@@ -2,11 +2,13 @@
 #include <fmt/format.h>
 
 #include "beams/error.hpp"
+#include "beams/field_plot.hpp"
 #include "beams/identification_plot.hpp"
 #include "beams/plot.hpp"
 #include "cli/commands.hpp"
 #include "cli/identification_options.hpp"
 #include "cli/family_options.hpp"
+#include "cli/field_options.hpp"
 
 namespace beams::cli {
 
@@ -17,10 +19,13 @@ constexpr const char* plot_usage =
     "[--output FILE]\n"
     "       beams-design plot support (--code C | --family FILE [--id K]) --window W [--output "
     "FILE]\n"
-    "       beams-design plot identify --family CODES... [--from A] [--to B] [--output FILE]\n\n"
+    "       beams-design plot identify --family CODES... [--from A] [--to B] [--output FILE]\n"
+    "       beams-design plot field --field FILE [--grid-mm G] [--output FILE]\n\n"
     "  curve    sigma^2(W) with the bound sum(g^3)/(6P) and the case bands (report Figures 14-18)\n"
     "  support  the joint support of (er, ef) at one window (report Tables 2 and 4)\n"
-    "  identify P_id(W) and sigma^2_id(W) over sigma^2(W), one panel per code of a family\n\n"
+    "  identify P_id(W) and sigma^2_id(W) over sigma^2(W), one panel per code of a family\n"
+    "  field    the field map: position sigma (heatmap, contours), no-fix and collision regions,\n"
+    "           the beacons, and the identified-beacon counts\n\n"
     "Units: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); --t1 1 --t0 1 gives the\n"
     "report's unit bits. Windows in ticks (--window), us (--window-us) or degrees (--window-deg,\n"
     "with a turret speed); the axes are in ticks. SVG goes to standard output unless --output is\n"
@@ -117,11 +122,29 @@ int run_plot_identify(arguments args) {
   return 0;
 }
 
+int run_plot_field(arguments args) {
+  po::options_description options("plot field options");
+  add_field_options(options);
+  add_output_option(options);
+  po::variables_map values;
+  if (!parse("plot field", "--field FILE [--grid-mm G] [--output FILE]", options, args, values))
+    return 0;
+  loaded_field f = read_field(values);
+  const field_evaluation map = evaluate_field(f.file.model, f.grid, f.control);
+  field_plot_options look;
+  look.title = f.file.description.empty() ? "field map: " + f.path : f.file.description;
+  for (std::size_t b = 0; b < f.file.model.beacons.size(); ++b)
+    look.beacon_labels.push_back(
+        fmt::format("{} (id {})", f.file.model.beacons[b].name, f.file.beacon_ids[b]));
+  write_output(values, plot_field_svg(f.file.model, map, look));
+  return 0;
+}
+
 }  // namespace
 
 int run_plot(arguments args) {
   if (args.empty())
-    throw hinted_error("plot: missing picture (curve, support or identify)",
+    throw hinted_error("plot: missing picture (curve, support, identify or field)",
                        "run 'beams-design plot --help' for the pictures and their options");
   const std::string& what = args[0];
   if (what == "--help" || what == "-h") {
@@ -131,9 +154,10 @@ int run_plot(arguments args) {
   if (what == "curve") return run_plot_curve(args.subspan(1));
   if (what == "support") return run_plot_support(args.subspan(1));
   if (what == "identify") return run_plot_identify(args.subspan(1));
-  throw input_error(fmt::format(
-      "plot: unknown picture '{}'{}", what,
-      did_you_mean(what, {"curve", "support", "identify"}, "expected curve, support or identify")));
+  if (what == "field") return run_plot_field(args.subspan(1));
+  throw input_error(fmt::format("plot: unknown picture '{}'{}", what,
+                                did_you_mean(what, {"curve", "support", "identify", "field"},
+                                             "expected curve, support, identify or field")));
 }
 
 }  // namespace beams::cli

@@ -10,6 +10,7 @@ add_library(beams_output
   check_output.cpp
   curve_output.cpp
   family_output.cpp
+  field_output.cpp
   identification_output.cpp
   printable.cpp
   search_output.cpp

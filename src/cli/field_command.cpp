@@ -1,0 +1,138 @@
+// beams-design field / assign: the field map of a field file (coverage, collisions, the pose
+// covariance, a Monte Carlo check) and the assignment of the family's codes to its beacons.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "beams/field.hpp"
+#include "beams/field_file.hpp"
+#include "cli/commands.hpp"
+#include "cli/family_options.hpp"
+#include "cli/field_options.hpp"
+#include "cli/search_options.hpp"
+#include "output/field_output.hpp"
+
+namespace beams::cli {
+
+void add_field_options(po::options_description& options) {
+  options.add_options()("field", po::value<std::string>(), "the field file (JSON, required)")(
+      "grid-mm", po::value<std::string>(), "grid step in mm (default: the file's grid_mm, else 50)")(
+      "threads", po::value<long long>()->default_value(0),
+      "worker threads (0: all cores); results do not depend on it");
+}
+
+loaded_field read_field(const po::variables_map& values) {
+  if (!values.count("field")) throw input_error("missing --field FILE (the field file)");
+  loaded_field out;
+  out.path = values["field"].as<std::string>();
+  std::ifstream file(out.path, std::ios::binary);
+  if (!file) throw input_error(fmt::format("cannot read --field '{}'", out.path));
+  std::stringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw input_error(fmt::format("cannot read --field '{}'", out.path));
+  const std::string directory = std::filesystem::path(out.path).parent_path().string();
+  out.file = parse_field_text(text.str(), out.path, directory, [](const std::string& path) {
+    return load_family(path);
+  });
+  double step = out.file.grid_mm;
+  if (values.count("grid-mm")) {
+    const std::string g = values["grid-mm"].as<std::string>();
+    step = to_double(parse_rational(g, "--grid-mm"));
+  }
+  out.grid = make_field_grid(out.file.model.shape, step);
+  out.control.threads = threads_option(values["threads"].as<long long>());
+  return out;
+}
+
+int run_field(arguments args) {
+  po::options_description options("field options");
+  add_field_options(options);
+  options.add_options()("monte-carlo", po::value<std::string>(),
+                        "also draw N phases per beacon at every fix point and compare the "
+                        "sample covariance with Sigma")(
+      "seed", po::value<std::string>(), "Monte Carlo: generator seed 0..2^64-1 (default 1)")(
+      "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+  po::variables_map values;
+  if (!parse("field",
+             "--field FILE [--grid-mm G] [--monte-carlo N [--seed S]] [--format text|json|csv]\n\n"
+             "Evaluates the field file's layout on a grid: where each beacon is identified (P_id,\n"
+             "exact), where windows collide, where the robot has a fix (3 identified, non-colliding\n"
+             "beacons), and the pose covariance Sigma = (H^T R^-1 H)^-1 with R = sigma_id^2 +\n"
+             "sigma_extra^2. Geometry is floating point; P_id and sigma_id^2 are exact at each\n"
+             "window rounded to the file's window_resolution_ticks (default 1/1000 tick).",
+             options, args, values))
+    return 0;
+  const output_format format =
+      parse_format(values["format"].as<std::string>(),
+                   {output_format::text, output_format::json, output_format::csv});
+  std::optional<std::size_t> draws;
+  if (values.count("monte-carlo")) draws = unsigned_option(values, "monte-carlo");
+  if (values.count("seed") && !draws)
+    throw input_error("--seed needs --monte-carlo N (it seeds the Monte Carlo phases)");
+  const std::uint64_t seed = values.count("seed") ? unsigned_option(values, "seed") : 1;
+  loaded_field f = read_field(values);
+  const field_evaluation map = evaluate_field(f.file.model, f.grid, f.control);
+  std::optional<field_monte_carlo> mc;
+  if (draws) mc = monte_carlo_field(f.file.model, map, *draws, seed, f.control);
+  output::field_report report{.source = f.path, .file = &f.file, .evaluation = &map,
+                              .worst_exact = worst_point_exact(f.file.model, map),
+                              .monte_carlo = mc ? &*mc : nullptr};
+  switch (format) {
+    case output_format::json:
+      print(output::field_json(report).dump(1) + "\n");
+      break;
+    case output_format::csv:
+      print(output::field_csv(report));
+      break;
+    default:
+      print(output::field_text(report));
+  }
+  return 0;
+}
+
+std::vector<output::field_exact_beacon> worst_point_exact(const field_model& m,
+                                                          const field_evaluation& map) {
+  std::vector<output::field_exact_beacon> out;
+  if (!map.summary.position_sigma_mm) return out;
+  const field_point w = map.summary.position_sigma_mm->worst_at;
+  const std::size_t i = static_cast<std::size_t>(std::llround((w.x - map.grid.x0) / map.grid.step_mm));
+  const std::size_t j = static_cast<std::size_t>(std::llround((w.y - map.grid.y0) / map.grid.step_mm));
+  const field_point_result& r = map.points[j * map.grid.columns + i];
+  for (std::size_t b = 0; b < m.beacons.size(); ++b) {
+    output::field_exact_beacon x;
+    x.window_ticks = window_of_key(m, r.beacons[b].window_key);
+    if (r.beacons[b].seen && map.identification)
+      x.value = map.identification->at(m.beacons[b].code, x.window_ticks);
+    out.push_back(x);
+  }
+  return out;
+}
+
+int run_assign(arguments args) {
+  po::options_description options("assign options");
+  add_field_options(options);
+  options.add_options()("format", po::value<std::string>()->default_value("text"), "text|json");
+  po::variables_map values;
+  if (!parse("assign",
+             "--field FILE [--grid-mm G] [--format text|json]\n\n"
+             "The assignment of the family's codes to the field's beacons that maximises the fix\n"
+             "coverage on the grid, then minimises the worst position sigma there: exact, by branch\n"
+             "and bound over all assignments (at most 8 beacons), with the gain over the file's.",
+             options, args, values))
+    return 0;
+  const output_format format =
+      parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
+  loaded_field f = read_field(values);
+  const field_assignment a = assign_field_codes(f.file.model, f.grid, f.control);
+  output::assign_report report{.source = f.path, .file = &f.file, .assignment = &a};
+  if (format == output_format::json)
+    print(output::assign_json(report).dump() + "\n");
+  else
+    print(output::assign_text(report));
+  return 0;
+}
+
+}  // namespace beams::cli
