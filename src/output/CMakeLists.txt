@@ -11,6 +11,7 @@ add_library(beams_output
   curve_output.cpp
   decoder_output.cpp
   family_output.cpp
+  field_output.cpp
   identification_output.cpp
   printable.cpp
   search_output.cpp
