@@ -65,6 +65,25 @@ bool class_better(const family& f, const exact_real& worst, const rational& mean
 
 }  // namespace
 
+family_file recomputed_family(const family_file& file) {
+  family_file f = file;
+  const symbol_ticks durations{f.timing.t1, f.timing.t0};
+  std::optional<window_option> window;
+  if (f.window_from && f.window_to) window = window_option{*f.window_from, *f.window_to};
+  rational total = 0;
+  f.worst.reset();
+  for (family_beacon& b : f.beacons) {
+    const code_score s = score(from_bits(b.bits), static_cast<int>(b.bits.size()), durations, window);
+    b.worst = s.worst;
+    b.mean = s.mean;
+    total += s.mean;
+    if (!f.worst || *f.worst < s.worst) f.worst = s.worst;
+  }
+  f.mean = total / static_cast<long long>(f.beacons.size());
+  set_identification_windows(f);
+  return f;
+}
+
 family_check check_family(const check_request& request, const run_control& control) {
   if (request.bits.empty()) throw input_error("check: the family has no codes");
   if (request.bits.size() > max_check_beacons)

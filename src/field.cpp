@@ -262,9 +262,6 @@ void validate(const field_model& m) {
     throw input_error(fmt::format("invalid {} '{}': must be > 0 ticks",
                                   param("window_resolution_ticks"),
                                   to_string(m.window_resolution_ticks)));
-  if (m.tolerance < 0)
-    throw input_error(
-        fmt::format("invalid {} '{}': must be >= 0", param("tolerance"), to_string(m.tolerance)));
 }
 
 field_grid make_field_grid(const field_shape& shape, double step) {
@@ -320,7 +317,7 @@ field_identification::field_identification(const field_model& m, const rational&
   const rational r = m.window_resolution_ticks;
   for_each_row(m.family.size(), control, [&](std::size_t c) {
     if (!needed[c]) return;
-    curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.tolerance);
+    curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.timing);
     // Each piece in the key k (W = k r): a polynomial with rational coefficients c_i r^i, put
     // over one integer denominator.
     for (const identification_piece& p : curves_[c].pieces) {
@@ -773,10 +770,12 @@ field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation
             alpha[k] = truth[k] + (extra > 0 ? extra * rng.gaussian() : 0);
             continue;
           }
-          const decoding dec = decode(m.family, observe_window(c, tau, windows[k]), m.tolerance);
+          // Kept when every measurement the timing model allows decodes to the beacon's code.
+          const bool kept = identifies(m.family, m.beacons[used[k]].code,
+                                       observe_window(c, tau, windows[k]), m.timing);
           const std::optional<rational> e = window_angle_error(c, tau, windows[k]);
           const double noise = extra > 0 ? extra * rng.gaussian() : 0;
-          if (!dec.identified || *dec.identified != m.beacons[used[k]].code || !e) {
+          if (!kept || !e) {
             all = false;
             continue;
           }

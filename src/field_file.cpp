@@ -147,14 +147,12 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
     if (const json* v = r.optional_member(*t, "mark_excess_us"))
       f.timing_model.mark_excess_us = r.exact(*v, "timing_model.mark_excess_us");
   }
-  if (f.timing_model.tolerance_us < 0)
-    r.fail("timing_model.tolerance_us", "must be >= 0 us");
-  if (f.timing_model.tolerance_rel != 0)
-    r.fail("timing_model.tolerance_rel",
-           "a relative tolerance is not supported by this version's identification engine (0 only)");
-  // The engine's tolerance d makes |D - D'| <= d confusable; the model's slack t does at
-  // |D - D'| <= 2t.
-  m.tolerance = 2 * m.units.ticks_from_us(f.timing_model.tolerance_us);
+  try {
+    m.timing = make_timing_model(f.timing_model.tolerance_us, f.timing_model.tolerance_rel,
+                                 f.timing_model.mark_excess_us, m.units.tick_us());
+  } catch (const input_error& e) {
+    r.fail("timing_model", e.what());
+  }
 
   // The window law.
   const json& window = r.member(doc, "window", "file");

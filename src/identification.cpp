@@ -374,6 +374,18 @@ decoding decode(const std::vector<code>& family, const observed_durations& o,
   return decode_with(sequences, o, measured_terms{timing});
 }
 
+bool identifies(const std::vector<code>& family, std::size_t i, const observed_durations& o,
+                const timing_model& timing) {
+  check_observation(o);
+  if (i >= family.size())
+    throw input_error(
+        fmt::format("invalid code index {} for a family of {} codes", i, family.size()));
+  std::vector<burst_profile> sequences;
+  for (const code& c : family) sequences.push_back(burst_profile(c));
+  const decoding d = decode_with(sequences, o, true_terms{timing});
+  return d.identified && *d.identified == i;
+}
+
 // ---- one window ------------------------------------------------------------------------
 
 namespace {

@@ -51,9 +51,10 @@ observed_durations observation_from_us(const std::vector<double>& bursts_us,
 }
 
 beacon_decoding decode_measured(const family_file& family, const std::vector<double>& bursts_us,
-                                const std::vector<double>& gaps_us, const rational& tolerance) {
-  const decoding d =
-      decode(family.codes(), observation_from_us(bursts_us, gaps_us, family.timing), tolerance);
+                                const std::vector<double>& gaps_us,
+                                const std::optional<timing_model>& timing) {
+  const decoding d = decode(family.codes(), observation_from_us(bursts_us, gaps_us, family.timing),
+                            timing ? *timing : family.design.timing);
   beacon_decoding out;
   for (std::size_t j : d.consistent) out.consistent.push_back(family.beacons[j].id);
   if (d.identified) {

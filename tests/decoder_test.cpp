@@ -142,7 +142,7 @@ TEST_SUITE("decoder") {
       for (int tolerance = 0; tolerance <= 1; ++tolerance) {
         const std::size_t decoder = prefixes.size();
         const std::string prefix = fmt::format("f{}t{}", family_number, tolerance);
-        output::decoder_timing timing;
+        timing_model timing;
         timing.tolerance = tolerance;
         const output::decoder_files files =
             output::family_decoder(f, prefix, prefix + "_decoder.h", timing, table, std::nullopt);

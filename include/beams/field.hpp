@@ -99,9 +99,9 @@ struct field_model {
   std::vector<int> family_ids;  ///< the family file's beacon IDs, one per code (for outputs)
   window_law law = window_law::gaussian(1, 1, 2);
   unit_system units;  ///< symbol timing and the turret speed (REQUIRED: has_degrees())
-  /// Identification tolerance in ticks, the engine's `tolerance` argument of today
-  /// (identification.hpp): durations within it are confusable.
-  rational tolerance = 0;
+  /// The receiver's timing model (timing_model.hpp), under which P_id and sigma_id^2 are
+  /// computed and the Monte Carlo keeps identified windows.
+  timing_model timing;
   double sigma_extra_deg = 0;  ///< the other angle errors (one sigma, deg), >= 0
   /// A beacon counts as identified at a point when P_id(b, W_b | F) >= this (default 1: on
   /// every turn). In (0, 1].

@@ -73,6 +73,12 @@ struct decoding {
 decoding decode(const std::vector<code>& family, const observed_durations& o,
                 const timing_model& timing = {});
 
+/// Whether the window whose TRUE durations are `o` identifies family[i] under `timing`: it
+/// shows a gap and every measurement the model allows decodes to i alone (docs/model.md). With
+/// the ideal model, decode(family, o).identified == i. REQUIRES: i < family.size().
+bool identifies(const std::vector<code>& family, std::size_t i, const observed_durations& o,
+                const timing_model& timing = {});
+
 // ---- one window, exactly -----------------------------------------------------------------
 
 /// Identification of code `family[i]` at one window width, exactly (shift enumeration with

@@ -42,13 +42,14 @@ struct beacon_decoding {
   bool ambiguous() const { return !id && !consistent.empty(); }
 };
 
-/// decode() of identification.hpp on observation_from_us(bursts_us, gaps_us) with the timing
-/// tolerance `tolerance` (ticks): the same predicate every identification result of the
-/// library is computed with (docs/design.md section 4), exact. With tolerance 0 a gap must
-/// equal its code's exactly, and a measured double seldom does (30.8 us is not a double):
-/// give the receiver's tolerance. REQUIRES: tolerance >= 0 (input_error otherwise).
+/// decode() of identification.hpp on observation_from_us(bursts_us, gaps_us) under the
+/// receiver's timing model `timing` (timing_model.hpp; default: the one the family file was
+/// designed under): the predicate the library's decoding uses (docs/design.md section 4),
+/// exact. With the ideal model a gap must equal its code's exactly, and a measured double
+/// seldom does (30.8 us is not a double): give the receiver's tolerance.
 beacon_decoding decode_measured(const family_file& family, const std::vector<double>& bursts_us,
-                                const std::vector<double>& gaps_us, const rational& tolerance = 0);
+                                const std::vector<double>& gaps_us,
+                                const std::optional<timing_model>& timing = std::nullopt);
 
 /// sigma_id^2 of beacon `index` at one window width, exactly.
 struct identified_variance_value {

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "beams/error.hpp"
+#include "beams/search/check.hpp"
 #include "beams/family_file.hpp"
 #include "beams/robot.hpp"
 #include "cli/commands.hpp"
@@ -48,9 +49,12 @@ void export_decoder(const po::variables_map& values, const family_file& family,
   const span_variance_table table = span_variance_table_of(
       family, static_cast<ticks>(floor(from)), static_cast<ticks>(big_int(-floor(rational(-to)))),
       static_cast<std::size_t>(cells));
+  // The receiver's timing model: the one the family was designed under, unless given.
+  const timing_model timing =
+      read_timing_model(values, family.timing.tick_us).value_or(family.design.timing);
   output::decoder_files files;
   try {
-    files = output::family_decoder(family, prefix, header_name, output::decoder_timing{}, table,
+    files = output::family_decoder(family, prefix, header_name, timing, table,
                                    turret);
   } catch (const overflow_error&) {
     throw;
@@ -82,6 +86,7 @@ int run_export(arguments args) {
       "decoder: the measured spans the sigma_id^2 table covers (default: "
       "the family's window range, else 0 to two periods of its longest code)");
   add_turret_speed_options(options, "decoder: for the sigma_id^2 table in deg^2");
+  add_timing_model_options(options);
   po::variables_map values;
   if (!parse("export",
              "--family FILE [--format header|decoder|json] [--prefix NAME] [--output FILE]\n\n"
@@ -96,7 +101,9 @@ int run_export(arguments args) {
     throw input_error(fmt::format(
         "--prefix '{}' names the C identifiers: it does not apply to --format json",
         values["prefix"].as<std::string>()));
-  const family_file family = load_family(values["family"].as<std::string>());
+  // Every number written is computed here from the codes and the design, never copied.
+  const family_file family =
+      search::recomputed_family(load_family(values["family"].as<std::string>()));
   const std::string prefix = values["prefix"].as<std::string>();
   if (format == output_format::decoder) {
     export_decoder(values, family, prefix);

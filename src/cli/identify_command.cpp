@@ -7,6 +7,7 @@
 #include "beams/identification.hpp"
 #include "cli/commands.hpp"
 #include "cli/identification_options.hpp"
+#include "cli/unit_options.hpp"
 
 namespace beams::cli {
 

@@ -28,10 +28,7 @@ namespace {
 constexpr std::size_t max_entries = 8191;  // int32_t tables under 32 KiB: 16-bit size_t is fine
 constexpr std::size_t max_beacons = 65535;
 
-rational slack(const decoder_timing& t, const rational& d) {
-  const rational r = t.relative * d;
-  return r > t.tolerance ? r : t.tolerance;
-}
+rational slack(const timing_model& t, const rational& d) { return t.slack(d); }
 
 rational ceil_of(const rational& x) {
   return rational(-floor(rational(-x)));
@@ -64,7 +61,7 @@ std::string double_literal(const std::optional<double>& value) {
 }  // namespace
 
 decoder_files family_decoder(const family_file& f, std::string_view prefix,
-                             std::string_view header_name, const decoder_timing& timing,
+                             std::string_view header_name, const timing_model& timing,
                              const span_variance_table& table,
                              const std::optional<turret_speed>& turret) {
   if (!is_c_identifier(prefix))

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "beams/family_file.hpp"
+#include "beams/timing_model.hpp"
 #include "beams/robot.hpp"
 #include "beams/units.hpp"
 
@@ -14,9 +15,6 @@ namespace beams::output {
 /// The timing model the decoder is generated for (docs/design.md section 4): a true burst B
 /// is measured in [B + m - t(B), B + m + t(B)], a gap G in [G - m - t(G), G - m + t(G)],
 /// t(d) = max(tolerance, relative * d), ticks. All zero: the exact predicate.
-struct decoder_timing {
-  rational tolerance = 0, relative = 0, mark_excess = 0;
-};
 
 /// What export --format decoder writes: a header and a source that includes it by name.
 struct decoder_files {
@@ -32,7 +30,7 @@ struct decoder_files {
 /// when `prefix` is not a C identifier or the family does not fit the 16-bit-safe tables
 /// (more than 8191 bursts in all, 65535 beacons, a duration or bound beyond int32_t).
 decoder_files family_decoder(const family_file& family, std::string_view prefix,
-                             std::string_view header_name, const decoder_timing& timing,
+                             std::string_view header_name, const timing_model& timing,
                              const span_variance_table& table,
                              const std::optional<turret_speed>& turret);
 

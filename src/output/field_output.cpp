@@ -3,9 +3,12 @@
 
 #include <fmt/format.h>
 
+#include "beams/family_file.hpp"
+
 #include <cmath>
 
 #include "output/text.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::output {
 
@@ -62,8 +65,8 @@ std::string field_text(const field_report& r) {
                                                     rounded(m.law.w_ref_deg(), 6), mm(m.law.d_ref_mm()),
                                                     mm(m.law.d_max_mm())),
                      rounded(m.sigma_extra_deg, 6), exact_text(m.min_p_identify));
-  out += fmt::format("  tolerance {} ticks; windows rounded to {} tick\n", exact_text(m.tolerance),
-                     exact(m.window_resolution_ticks));
+  out += fmt::format("  timing {}; windows rounded to {} tick\n",
+                     timing_model_text(m.timing, m.units.tick_us()), exact(m.window_resolution_ticks));
   for (std::size_t b = 0; b < m.beacons.size(); ++b)
     out += fmt::format("  beacon {}: {} at {}\n", m.beacons[b].name, beacon_code(f, b),
                        point_text(m.beacons[b].at));
@@ -134,7 +137,7 @@ json field_json(const field_report& r) {
   out.set("turret_rps", exact_json(m.units.turret()->revolutions_per_second()));
   out.set("sigma_extra_deg", m.sigma_extra_deg);
   out.set("min_p_identify", exact_json(m.min_p_identify));
-  out.set("tolerance_ticks", exact_json(m.tolerance));
+  out.set("timing", timing_model_json(m.timing, m.units.tick_us()));
   out.set("window_resolution_ticks", exact_json(m.window_resolution_ticks));
   json beacons = json::make_array();
   for (std::size_t b = 0; b < m.beacons.size(); ++b) {

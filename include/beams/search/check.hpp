@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "beams/family_file.hpp"
 #include "beams/run_control.hpp"
 #include "beams/search/family.hpp"
 #include "beams/search/scoring.hpp"
@@ -77,6 +78,12 @@ struct family_check {
 inline constexpr std::size_t max_check_beacons = 4096;
 /// The rotation pairs a check lists; beyond them it counts.
 inline constexpr std::size_t max_listed_rotation_pairs = 20;
+
+/// The family file with every number it states recomputed from its codes, its timing and its
+/// design (each beacon's worst and mean over its window, the family's, W_id under the design's
+/// timing model, the margin from design.identify_from): what export writes, never the
+/// numbers as the file gave them.
+family_file recomputed_family(const family_file& file);
 
 /// Checks a family, exactly. Throws input_error when a bit string is not a code (bad
 /// characters, no '1', more than max_length bits), the request has no codes or more than
