@@ -156,6 +156,7 @@ if(BEAMS_TESTS)
     tests/decoder_test.cpp
     tests/robot_test.cpp
     tests/field_test.cpp
+    tests/design_constraints_test.cpp
     tests/search/candidates_test.cpp
     tests/search/family_test.cpp
     tests/search/identified_test.cpp

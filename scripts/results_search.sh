@@ -37,6 +37,16 @@ tables range_8_beacons_1_10deg_10rps_max_zero_run_2 --ncodes 8 --window-range-de
   --turret-rps 10 --max-zero-run 2
 tables range_8_beacons_25_35us_2_10deg --ncodes 8 --t1-us 25 --t0-us 35 --window-range-deg 2:10 \
   --turret-rps 12
+# The receiver as it is (docs/design.md section 7): 5 beacons at 1.5..8 degrees over a turret of
+# 10..12 rev/s (identified from 1.5 degrees at 12 rev/s, scored to 8 degrees at 10 rev/s), every
+# burst and gap measured within +-3 us and bursts 20 us long; the margin column says how much
+# timing error beyond that the family still survives.
+tables range_robust_5_beacons_1.5_8deg_10_12rps_3us_mark_20us --ncodes 5 --window-range-deg 1.5:8 \
+  --turret-rps 10:12 --tolerance-us 3 --mark-excess-us 20
+"$cli" search --ncodes 5 --window-range-deg 1.5:8 --turret-rps 10:12 --tolerance-us 3 \
+  --mark-excess-us 20 --save "$out/range_robust_5_beacons.family.json" >/dev/null
+"$cli" check --family "$out/range_robust_5_beacons.family.json" >"$out/range_robust_5_beacons.check.txt" || true
+
 # Rank 1 as the length range widens, up to the longest the clique search takes (the default).
 widening="$out/range_widening.md"
 {

@@ -48,7 +48,7 @@ rational timing_model::end_limit(const rational& burst) const {
 timing_model make_timing_model(const rational& tolerance_us, const rational& relative,
                                const rational& mark_excess_us, const rational& tick_us) {
   if (tolerance_us < 0)
-    throw input_error(fmt::format("invalid {} '{}': must be >= 0 us", param("tolerance_us"),
+    throw input_error(fmt::format("invalid {} '{}': must be >= 0", param("tolerance_us"),
                                   to_decimal(tolerance_us)));
   if (relative < 0 || relative >= 1)
     throw input_error(fmt::format("invalid {} '{}': must be in [0, 1) (a fraction of the duration)",

@@ -78,7 +78,7 @@ TEST_SUITE("cli") {
     CHECK(exact(best.at("worst_units").at("deg2")) == exact(best.at("worst")) * deg * deg);
     CHECK(exact(best.at("mean_units").at("us2")) == exact(best.at("mean")) * rational(1, 100));
     // Identified from 1 degree on: W_id <= 998400 / 360 ticks.
-    CHECK(rational(std::stoll(best.at("w_id_ticks").number_text())) <= rational(998400, 360));
+    CHECK(beams::parse_rational(best.at("w_id_ticks").as_string(), "w_id") <= rational(998400, 360));
     const outcome text = run({"search", "--ncodes", "5", "--window-range-deg", "1:10",
                               "--turret-period", "998400", "--length-range", "8:16", "--top",
                               "1"});

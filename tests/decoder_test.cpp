@@ -80,12 +80,12 @@ std::string line_of(std::size_t decoder, const std::vector<long long>& bursts,
 
 /// What the library says, in the driver's output format: status, index, consistent flags.
 std::string expected_of(const std::vector<code>& family, const observed_durations& o,
-                        const rational& tolerance) {
+                        const timing_model& timing) {
   for (const rational& d : o.bursts)
     if (d < 1) return "0 - " + std::string(family.size(), '0');
   for (const rational& d : o.gaps)
     if (d < 1) return "0 - " + std::string(family.size(), '0');
-  const decoding d = decode(family, o, tolerance);
+  const decoding d = decode(family, o, timing);
   std::string flags(family.size(), '0');
   for (std::size_t j : d.consistent) flags[j] = '1';
   if (d.identified) return fmt::format("1 {} {}", *d.identified, flags);
@@ -138,12 +138,15 @@ TEST_SUITE("decoder") {
       ticks longest = 0;
       for (const code& c : codes) longest = std::max(longest, c.period());
       const span_variance_table table = span_variance_table_of(f, 0, 2 * longest, 3);
-      // Tolerance 0 (exact) and 1 tick (today's decode: |g - G| <= 1, b_1 <= B + 1, ...).
-      for (int tolerance = 0; tolerance <= 1; ++tolerance) {
+      // The exact receiver; 1 tick (|g - G| <= 1, b_1 <= B + 1, ...); and the whole model:
+      // 1/2 tick or 15 % of the duration, the larger, with bursts 1 tick long (mark excess).
+      const std::vector<timing_model> models{
+          timing_model{}, timing_model{1}, timing_model{rational(1, 2), rational(3, 20), 1}};
+      for (std::size_t model = 0; model < models.size(); ++model) {
+        const timing_model& timing = models[model];
+        const int tolerance = model == 0 ? 0 : 1;
         const std::size_t decoder = prefixes.size();
-        const std::string prefix = fmt::format("f{}t{}", family_number, tolerance);
-        timing_model timing;
-        timing.tolerance = tolerance;
+        const std::string prefix = fmt::format("f{}t{}", family_number, model);
         const output::decoder_files files =
             output::family_decoder(f, prefix, prefix + "_decoder.h", timing, table, std::nullopt);
         write(dir.path(prefix + "_decoder.h"), files.header);
@@ -164,7 +167,7 @@ TEST_SUITE("decoder") {
                 bursts.push_back(static_cast<long long>(numerator(b)));
               for (const rational& g : o.gaps) gaps.push_back(static_cast<long long>(numerator(g)));
               input += line_of(decoder, bursts, gaps);
-              expected += expected_of(codes, o, rational(tolerance)) + "\n";
+              expected += expected_of(codes, o, timing) + "\n";
               ++windows;
               // A distortion of every duration by -2..2 ticks: within the model for the
               // tolerance-1 decoder when by at most 1, outside it otherwise (both must agree).
@@ -178,7 +181,7 @@ TEST_SUITE("decoder") {
                 d.gaps.push_back(rational(g));
               }
               input += line_of(decoder, bursts, gaps);
-              expected += expected_of(codes, d, rational(tolerance)) + "\n";
+              expected += expected_of(codes, d, timing) + "\n";
               ++distorted;
             }
       }

@@ -340,7 +340,7 @@ TEST_SUITE("field") {
     const field_file f = parse_field_text(base, "f.json", "dir", loader);
     CHECK(f.model.beacons.size() == 3);
     CHECK(f.model.beacons[1].code == 1);
-    CHECK(f.model.tolerance == rational(1, 2));
+    CHECK(f.model.timing.tolerance * f.model.units.tick_us() == rational(1, 4));
     CHECK(f.model.law.is_table());
     auto refused = [&](std::string text, const std::string& member) {
       try {
@@ -361,7 +361,7 @@ TEST_SUITE("field") {
     refused(with("[4000,2]", "[400,2]"), "window.table");
     refused(with("\"period_us\":\"720\"", "\"period_us\":\"0\""), "turret.period_us");
     refused(with("\"beams-field\"", "\"beams-family\""), "format");
-    refused(with("\"tolerance_us\":\"1/4\"", "\"tolerance_rel\":\"1/4\""), "tolerance_rel");
+    refused(with("\"tolerance_us\":\"1/4\"", "\"tolerance_rel\":\"1\""), "tolerance_rel");
     refused(with("\"sigma_extra_deg\":0.05", "\"sigma_extra_deg\":-1"), "sigma_extra_deg");
     refused("{", "not JSON");
   }

@@ -50,6 +50,12 @@ std::vector<std::string> random_family(beams_test::random_source& rng, int size,
 
 }  // namespace
 
+namespace {
+/// The reference's tolerance d (|a - b| <= d confusable, b_1 <= B + d) is the timing model's
+/// absolute tolerance d/2: both measurements may be off by it (docs/design.md section 7).
+beams::timing_model model_of(long d) { return beams::timing_model{rational(d, 2)}; }
+}  // namespace
+
 TEST_SUITE("identification") {
   TEST_CASE("every code of the report's Nc = 5 family has W_id = 11 bits (3388 ticks)") {
     const auto family = family_of(report_bits(5), 308, 308);
@@ -143,12 +149,12 @@ TEST_SUITE("identification") {
         CAPTURE(bits[1]);
         CAPTURE(i);
         CAPTURE(tolerance);
-        auto w = beams::identification_window(family, i, tolerance);
+        auto w = beams::identification_window(family, i, model_of(tolerance));
         rational pairwise_max = 0;
         bool never = false;
         for (std::size_t j = 0; j < family.size(); ++j) {
           if (j == i) continue;
-          auto p = beams::pairwise_identification_window(family[i], family[j], tolerance);
+          auto p = beams::pairwise_identification_window(family[i], family[j], model_of(tolerance));
           if (!p) never = true;
           if (p) pairwise_max = std::max(pairwise_max, rational(*p));
           // The pairwise value is itself W_id in the two-code family.
@@ -186,7 +192,7 @@ TEST_SUITE("identification") {
       const std::size_t i =
           static_cast<std::size_t>(rng.uniform(0, static_cast<long>(family.size()) - 1));
       const rational top = 3 * rational(family[i].period());
-      const auto curve = beams::compute_identification_curve(family, i, 0, top, tolerance);
+      const auto curve = beams::compute_identification_curve(family, i, 0, top, model_of(tolerance));
       for (int k = 0; k < 5; ++k) {
         const rational w =
             beams_test::random_window(rng, 0, static_cast<long>(3 * family[i].period()), 3);
@@ -194,7 +200,7 @@ TEST_SUITE("identification") {
         CAPTURE(i);
         CAPTURE(beams::to_string(w));
         const auto ref = beams_test::reference::analyze_identification(f, i, w, tolerance);
-        const auto exact = beams::analyze_identification(family, i, w, tolerance);
+        const auto exact = beams::analyze_identification(family, i, w, model_of(tolerance));
         CHECK(exact.p_identify == ref.p_identify);
         const auto v = beams::identification_value_at(curve, w);
         CHECK(v.p_identify == ref.p_identify);
@@ -222,7 +228,7 @@ TEST_SUITE("identification") {
         const rational w(width_chars, r);
         for (long start = 1; start < family[i].period() * r; start += 2) {
           const rational tau(start, r);
-          const auto d = beams::decode(family, beams::observe_window(family[i], tau, w), tolerance);
+          const auto d = beams::decode(family, beams::observe_window(family[i], tau, w), beams::timing_model{tolerance});
           const bool brute =
               beams_test::reference::identifies_at(f, i, r, start, width_chars, tolerance);
           CAPTURE(bits[i]);
@@ -257,9 +263,8 @@ TEST_SUITE("identification") {
   TEST_CASE("bad inputs are refused naming them") {
     const auto family = family_of({"110", "100"});
     CHECK_THROWS_AS(beams::analyze_identification(family, 2, 1), beams::input_error);
-    CHECK_THROWS_AS(beams::analyze_identification(family, 0, 1, -1), beams::input_error);
-    CHECK_THROWS_AS(beams::pairwise_identification_window(family[0], family[1], beams::ticks(-1)),
-                    beams::input_error);
+    CHECK_THROWS_AS(beams::make_timing_model(-1, 0, 0, 1), beams::input_error);
+    CHECK_THROWS_AS(beams::make_timing_model(0, 1, 0, 1), beams::input_error);
     beams::observed_durations bad{{rational(1)}, {rational(1)}};
     CHECK_THROWS_AS(beams::decode(family, bad), beams::input_error);
   }

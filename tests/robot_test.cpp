@@ -57,7 +57,7 @@ TEST_SUITE("robot") {
     CHECK(d.consistent == std::vector<int>{4, 9});
     // A 1.5-bit gap fits nothing at tolerance 0; at 1 tick (0.5 us) it fits both gaps.
     CHECK(decode_measured(f, {1.0, 1.0}, {1.5}).none());
-    CHECK(decode_measured(f, {1.0, 1.0}, {1.5}, rational(1)).consistent.size() == 2);
+    CHECK(decode_measured(f, {1.0, 1.0}, {1.5}, timing_model{rational(1)}).consistent.size() == 2);
     CHECK_THROWS_AS(decode_measured(f, {1.0, 1.0}, {}), input_error);
     // From a wide window on, every phase identifies, and sigma_id^2 is the plain sigma^2.
     const rational wide(40);

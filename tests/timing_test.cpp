@@ -292,7 +292,7 @@ TEST_SUITE("timing") {
       CHECK(ref::tb_family_identified(family, w_lo, at) == margin->attained);
       CHECK_FALSE(ref::tb_family_identified(family, w_lo, above));
       if (m > 0) {
-        below.tolerance = m - std::min(m / 2, rational(1, 1000));
+        below.tolerance = m - std::min(rational(m / 2), rational(1, 1000));
         CHECK(ref::tb_family_identified(family, w_lo, below));
       }
       // The pair that sets it is not identified above the margin on its own.

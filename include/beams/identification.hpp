@@ -69,12 +69,12 @@ struct decoding {
 /// shows at least one gap (n >= 2) and exactly one code is consistent. This is the one
 /// predicate robot-side code calls on measured durations (ticks, rational). Identification
 /// (everything below) asks it of every measurement the model allows for a true observation:
-/// a window identifies i when all of them decode to i (docs/model.md).
+/// a window identifies i when all of them decode to i (docs/design.md section 7).
 decoding decode(const std::vector<code>& family, const observed_durations& o,
                 const timing_model& timing = {});
 
 /// Whether the window whose TRUE durations are `o` identifies family[i] under `timing`: it
-/// shows a gap and every measurement the model allows decodes to i alone (docs/model.md). With
+/// shows a gap and every measurement the model allows decodes to i alone (docs/design.md section 7). With
 /// the ideal model, decode(family, o).identified == i. REQUIRES: i < family.size().
 bool identifies(const std::vector<code>& family, std::size_t i, const observed_durations& o,
                 const timing_model& timing = {});
@@ -195,7 +195,7 @@ std::optional<rational> family_identification_window(const std::vector<code>& fa
 
 // ---- the timing margin ------------------------------------------------------------------
 
-/// How much timing error a family survives (docs/model.md, "The margin"): the supremum of the
+/// How much timing error a family survives (docs/design.md section 7): the supremum of the
 /// absolute tolerance, with the model's relative tolerance and mark excess, at which every
 /// code is identified from W_lo. Identification holds for every tolerance below it and fails
 /// for every tolerance above; `attained` says whether it holds at the margin itself.

@@ -1,4 +1,4 @@
-// The receiver's timing distortion (docs/model.md, "The receiver as it is"): how measured
+// The receiver's timing distortion (docs/design.md section 7): how measured
 // burst and gap durations relate to the true ones, for decoding and for identification.
 #pragma once
 

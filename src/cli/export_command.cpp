@@ -99,7 +99,7 @@ int run_export(arguments args) {
                    {output_format::header, output_format::decoder, output_format::json});
   if (format == output_format::json && !values["prefix"].defaulted())
     throw input_error(fmt::format(
-        "--prefix '{}' names the C identifiers: it does not apply to --format json",
+        "--prefix '{}' names the C header's identifiers: it does not apply to --format json",
         values["prefix"].as<std::string>()));
   // Every number written is computed here from the codes and the design, never copied.
   const family_file family =

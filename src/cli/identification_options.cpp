@@ -134,17 +134,21 @@ window_choice read_windows(const po::variables_map& values, const unit_system& u
   w.from = read_quantity(values, "from", units);
   w.to = read_quantity(values, "to", units);
   if (w.window && (w.from || w.to))
-    throw input_error(fmt::format("give either a window ({}) or a range ({}), not both",
+    throw input_error(fmt::format("give either --window or --from/--to, not both (got {} and {})",
                                   quantity_flag(values, "window"),
                                   quantity_flag(values, w.from ? "from" : "to")));
-  for (const char* name : {"window", "from", "to"}) {
-    const std::optional<rational>& v = name[0] == 'w' ? w.window : name[0] == 'f' ? w.from : w.to;
-    if (v && *v < 0)
-      throw input_error(fmt::format("invalid {}: must be >= 0", quantity_flag(values, name)));
-  }
+  // A window is a width, > 0; a range starts at 0 at the least and ends above it. Messages
+  // quote the option as typed, in its unit.
+  auto refuse = [&](const char* name, const char* bound) {
+    throw input_error(fmt::format("invalid {}: must be {} {}", quantity_flag(values, name), bound,
+                                  unit_name(*quantity_unit(values, name))));
+  };
+  if (w.window && *w.window <= 0) refuse("window", "> 0");
+  if (w.from && *w.from < 0) refuse("from", ">= 0");
+  if (w.to && *w.to <= 0) refuse("to", "> 0");
   if (w.from && w.to && *w.to < *w.from)
-    throw input_error(fmt::format("contradictory {}: below the start {}", quantity_flag(values, "to"),
-                                  quantity_flag(values, "from")));
+    throw input_error(fmt::format("contradictory {} {}: A is above B", quantity_flag(values, "from"),
+                                  quantity_flag(values, "to")));
   return w;
 }
 

@@ -29,11 +29,6 @@ int run_identify(arguments args) {
   const identification_setup s = identification_from(values);
   const window_choice windows = read_windows(values, s.units);
   const std::optional<rational>&window = windows.window, &from = windows.from, &to = windows.to;
-  // A window is a width: positive; a range of widths ends above 0.
-  if (window && *window <= 0)
-    throw input_error(fmt::format("invalid {}: must be > 0", quantity_flag(values, "window")));
-  if (to && *to <= 0)
-    throw input_error(fmt::format("invalid {}: must be > 0", quantity_flag(values, "to")));
   check_identification_family(s, "identify");
   const std::size_t n = s.family.size();
 
@@ -41,7 +36,9 @@ int run_identify(arguments args) {
   output::identification_report report{.family = output_family(s),
                                        .family_w_id = std::nullopt,
                                        .window = window,
-                                       .codes = std::vector<output::code_identification>(n)};
+                                       .codes = std::vector<output::code_identification>(n),
+                                       .margin_from = std::nullopt,
+                                       .margin = std::nullopt};
   for (std::size_t i = 0; i < n; ++i) {
     const code& c = s.family[i];
     output::code_identification& ci = report.codes[i];
@@ -57,6 +54,12 @@ int run_identify(arguments args) {
     }
   }
   report.family_w_id = family_identification_window(s.family, s.timing);
+  // The margin from the narrowest width asked about: the window, or the range's start.
+  if (window)
+    report.margin_from = *window;
+  else if (from && *from > 0)
+    report.margin_from = *from;
+  if (report.margin_from) report.margin = family_margin(s.family, *report.margin_from, s.timing);
   // The ranges first, and their size, so that nothing runs for hours.
   double total = 0;
   std::string given;
@@ -65,7 +68,7 @@ int run_identify(arguments args) {
     output::code_identification& ci = report.codes[i];
     if (window) {
       if (*window < 0) continue;  // refused by the analysis, naming the window
-      given = "--window " + values["window"].as<std::string>();
+      given = quantity_flag(values, "window");
       total += check_identification_work(s, i, std::nullopt, *window, "identify", given,
                                          "narrow --window");
       continue;
@@ -73,7 +76,8 @@ int run_identify(arguments args) {
     ci.from = from.value_or(rational(0));
     ci.to = to ? *to : (ci.w_id ? *ci.w_id : rational(c.longest_gap())) + c.period();
     if (ci.from < 0 || ci.to < ci.from) continue;  // refused by the curve, naming them
-    given = to ? fmt::format("--from {} --to {}", to_string(ci.from), to_string(ci.to))
+    given = to ? fmt::format("{} {}", quantity_as_typed(values, "from").value_or("--from 0"),
+                             quantity_flag(values, "to"))
                : fmt::format("the default range {}..{} (W_id + period)", to_string(ci.from),
                              to_string(ci.to));
     total += check_identification_work(s, i, ci.from, ci.to, "identify", given,

@@ -21,7 +21,7 @@ void add_timing_options(po::options_description& options);
 /// what the subcommand does with it, for --help.
 void add_turret_speed_options(po::options_description& options, const std::string& use);
 
-/// Adds the receiver's timing model (docs/model.md, "The receiver as it is"):
+/// Adds the receiver's timing model (docs/design.md section 7):
 /// --tolerance-us (absolute), --tolerance-rel (a fraction of the duration) and
 /// --mark-excess-us (bursts measured longer and gaps shorter by that much).
 void add_timing_model_options(po::options_description& options);

@@ -8,6 +8,7 @@
 
 #include "beams/error.hpp"
 #include "output/c_header.hpp"
+#include "output/units_output.hpp"
 
 namespace beams::output {
 
@@ -80,8 +81,26 @@ std::string family_c_header(const family_file& f, std::string_view prefix) {
   if (f.w_id)
     about.push_back(fmt::format(
         "Identified from W_id = {} ticks ({} us) on: every window at least this wide tells "
-        "every beacon apart (exact timing).",
-        to_decimal(*f.w_id), to_decimal(*f.w_id * f.timing.tick_us)));
+        "every beacon apart (timing: {}).",
+        to_decimal(*f.w_id), to_decimal(*f.w_id * f.timing.tick_us),
+        timing_model_text(f.design.timing, f.timing.tick_us)));
+  // The design constraints it was made under (docs/design.md section 7), and its margin.
+  const family_design& d = f.design;
+  if (d.identify_from)
+    about.push_back(fmt::format(
+        "Designed to be identified from {} ticks ({} us) on{}{}.", to_decimal(*d.identify_from),
+        to_decimal(*d.identify_from * f.timing.tick_us),
+        d.turret_rps_from ? fmt::format(", turret {}..{} rev/s", to_decimal(*d.turret_rps_from),
+                                        to_decimal(*d.turret_rps_to))
+                          : "",
+        d.min_distance > 1 ? fmt::format(", cyclic distance >= {}", d.min_distance) : ""));
+  if (f.margin)
+    about.push_back(
+        f.margin->tolerance
+            ? fmt::format("Timing margin: {} us ({}): identified for any tolerance below it.",
+                          to_decimal(*f.margin->tolerance * f.timing.tick_us),
+                          f.margin->attained ? "attained" : "not attained")
+            : std::string("Timing margin: unbounded."));
   if (f.worst)
     about.push_back(fmt::format("Family worst sigma^2 = {} (exact).", f.worst->to_string()));
   if (f.mean) about.push_back(fmt::format("Family mean sigma^2 = {} (exact).", to_string(*f.mean)));

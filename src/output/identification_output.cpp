@@ -149,6 +149,15 @@ json identification_json(const identification_report& r) {
       .set("tick_us", exact_json(f.tick_us))
       .set("timing", timing_model_json(f.timing, f.tick_us))
       .set("family_w_id_ticks", optional_json(r.family_w_id))
+      .set("margin_from_ticks", optional_json(r.margin_from))
+      .set("margin", !r.margin ? json()
+                               : json::make_object()
+                                     .set("tolerance_ticks", optional_json(r.margin->tolerance))
+                                     .set("tolerance_us", r.margin->tolerance
+                                                              ? exact_json(*r.margin->tolerance *
+                                                                           f.tick_us)
+                                                              : json())
+                                     .set("attained", r.margin->attained))
       .set("codes", codes);
 }
 
@@ -156,6 +165,16 @@ std::string identification_text(const identification_report& r, const text_style
   const identification_family& f = r.family;
   std::string text = fmt::format("family W_id: {}  (bits of t1 = {} ticks)\n",
                                  window_text(r.family_w_id, f), f.bit_ticks);
+  text += fmt::format("timing: {}\n", timing_model_text(f.timing, f.tick_us));
+  if (r.margin_from)
+    text += fmt::format(
+        "timing margin from {}: {}\n", window_text(r.margin_from, f),
+        !r.margin ? std::string("none (not every code is identified there even without error)")
+        : !r.margin->tolerance
+            ? std::string("unbounded")
+            : fmt::format("{} us{} (identified for every --tolerance-us below it, not above)",
+                          to_decimal(*r.margin->tolerance * f.tick_us),
+                          r.margin->attained ? ", attained" : ", not attained"));
   for (std::size_t i = 0; i < r.codes.size(); ++i) {
     const code& c = f.codes[i];
     const code_identification& ci = r.codes[i];

@@ -45,6 +45,10 @@ struct identification_report {
   std::optional<rational> family_w_id;
   std::optional<rational> window;
   std::vector<code_identification> codes;  ///< one per code of the family, in order
+  /// The family's timing margin from `margin_from` (the window, or the range's start when it
+  /// is above 0); nullopt when not identified there even at tolerance 0, or no width to ask.
+  std::optional<rational> margin_from;
+  std::optional<timing_margin> margin;
 };
 
 /// JSON: `tick_us`, `timing` (units_output's timing_model_json), `family_w_id_ticks` and `codes`, each with `code`,

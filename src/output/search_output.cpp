@@ -384,9 +384,21 @@ std::string search_text(const search_result& r, const text_style& style) {
   out += fmt::format("symbols: 1 = {} us ({} ticks), 0 = {} us ({} ticks), tick {} us{}\n",
                      decimal_text(s.limits.t1_us), r.durations.t1, decimal_text(s.limits.t0_us),
                      r.durations.t0, decimal_text(s.limits.tick_us),
-                     s.turret ? fmt::format(", turret {} rev/s",
-                                            float_text(s.turret->revolutions_per_second()))
-                              : "");
+                     !s.turret ? ""
+                     : s.turret_fast
+                         ? fmt::format(", turret {}..{} rev/s (degrees at the range's narrow end "
+                                       "at the fast speed, at its wide end at the slow one; deg^2 "
+                                       "columns at the fast speed, the larger)",
+                                       float_text(s.turret->revolutions_per_second()),
+                                       float_text(s.turret_fast->revolutions_per_second()))
+                         : fmt::format(", turret {} rev/s",
+                                       float_text(s.turret->revolutions_per_second())));
+  out += fmt::format("timing: {}{}\n", timing_model_text(s.timing, s.limits.tick_us),
+                     s.min_margin ? fmt::format("; a margin of at least {} us required",
+                                                decimal_text(*s.min_margin * s.limits.tick_us))
+                                  : "");
+  // The narrow end of a speed range's windows is decided by the fast speed.
+  const std::optional<turret_speed>& narrow_speed = s.turret_fast ? s.turret_fast : s.turret;
   out +=
       fmt::format("limits: ON runs {} (bursts {} us), OFF runs {} (gaps {} us, max zero run {})\n",
                   bits_range(r.runs.min_on, r.runs.max_on), limits_range(s.limits.burst_us),
@@ -394,13 +406,13 @@ std::string search_text(const search_result& r, const text_style& style) {
                   max_zero_run_text(s.limits.max_zero_run));
   out += fmt::format("scores: exact sigma^2 in ticks^2 over {}; {} beside\n",
                      s.window ? fmt::format("W from {} to {}",
-                                            width_text(s.window->from, s.limits.tick_us, s.turret),
+                                            width_text(s.window->from, s.limits.tick_us, narrow_speed),
                                             width_text(s.window->to, s.limits.tick_us, s.turret))
                               : "one period of W above each code's longest gap",
                      display_unit(units));
   out += s.identify_from
              ? fmt::format("identification: every code identified from {} on (W_id <= it){}\n",
-                           width_text(*s.identify_from, s.limits.tick_us, s.turret),
+                           width_text(*s.identify_from, s.limits.tick_us, narrow_speed),
                            s.window ? "; so on the whole range sigma^2_id = sigma^2, the variance "
                                       "of the measurements kept"
                                     : "")
@@ -510,20 +522,26 @@ std::string search_csv(const search_result& r) {
   if (r.partial) out += fmt::format("# partial: {}\n", r.partial_reason);
   out +=
       "table,rank,length,ties,worst,worst_approx,mean,mean_approx,worst_sigma_us_approx,codes,"
-      "masks,w_id_ticks,worst_us2_approx,mean_us2_approx,worst_deg2_approx,mean_deg2_approx\n";
+      "masks,w_id_ticks,worst_us2_approx,mean_us2_approx,worst_deg2_approx,mean_deg2_approx,"
+      "margin_us,margin_attained,worst_deg2_fast_approx\n";
   const score_units units = units_of(r.settings.limits, r.settings.turret, r.settings.turret_fast);
   auto scaled = [](const exact_real& v, const std::optional<rational>& unit2) {
     return unit2 ? fmt::format("{:.9g}", approx(v) * approx(*unit2)) : std::string();
   };
   auto row = [&](const char* table, int rank, const family& f) {
     const exact_real mean(f.mean);
-    out += fmt::format("{},{},{},{},{},{:.17g},{},{:.17g},{:.6g},{},{},{},{},{},{},{}\n", table,
+    // The margin: exact us, "inf" when unbounded, empty without identification.
+    const std::string margin =
+        !f.margin ? "" : f.margin->tolerance ? exact(*f.margin->tolerance * r.settings.limits.tick_us) : "inf";
+    out += fmt::format("{},{},{},{},{},{:.17g},{},{:.17g},{:.6g},{},{},{},{},{},{},{},{},{},{}\n", table,
                        rank, f.length, ties_text(f), exact(f.worst), approx(f.worst),
                        exact(f.mean), approx(f.mean), sigma_us(f.worst, r.settings.limits.tick_us),
                        join(code_bits(f), " "), join(code_masks(f), " "),
                        f.identification_window ? exact(*f.identification_window) : "",
                        scaled(f.worst, units.us2), scaled(mean, units.us2),
-                       scaled(f.worst, units.deg2), scaled(mean, units.deg2));
+                       scaled(f.worst, units.deg2), scaled(mean, units.deg2), margin,
+                       f.margin ? (f.margin->attained ? "yes" : "no") : "",
+                       scaled(f.worst, units.deg2_fast));
   };
   int rank = 0;
   for (const family& f : r.families.ranked) row("ranked", ++rank, f);

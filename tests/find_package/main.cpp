@@ -70,7 +70,7 @@ int main() {
   // in microseconds (doubles, within a 1-tick tolerance: 30.8 us is not a double): only C_2
   // has a burst of at least 2 bits followed by a 1-bit gap and one of at least 8 bits.
   const beams::beacon_decoding seen =
-      beams::decode_measured(family, {61.6, 246.4}, {30.8}, beams::rational(1));
+      beams::decode_measured(family, {61.6, 246.4}, {30.8}, beams::timing_model{beams::rational(1)});
   if (!seen.id || *seen.id != 2) {
     std::printf("FAIL decode_measured did not identify beacon 2\n");
     ++failures;
@@ -88,7 +88,8 @@ int main() {
     ++failures;
   } else {
     expect_equal("identified_variance(C_2, 13 bits).ticks2", *v.ticks2, plain);
-    const beams::rational deg_per_tick = beams::rational(360, 1000000) / 10;  // 0.1 us ticks
+    // 10 rev/s: one turn is 100000 us = 1000000 ticks of 0.1 us.
+    const beams::rational deg_per_tick = beams::rational(360, 1000000);
     expect_equal("identified_variance(C_2, 13 bits).deg2", *v.deg2,
                  plain * deg_per_tick * deg_per_tick);
   }

@@ -86,7 +86,7 @@ TEST_SUITE("export") {
         CHECK(line ==
               "table,rank,length,ties,worst,worst_approx,mean,mean_approx,worst_sigma_us_approx,"
               "codes,masks,w_id_ticks,worst_us2_approx,mean_us2_approx,worst_deg2_approx,"
-              "mean_deg2_approx");
+              "mean_deg2_approx,margin_us,margin_attained,worst_deg2_fast_approx");
         saw_header = true;
         continue;
       }
@@ -98,7 +98,7 @@ TEST_SUITE("export") {
       const bool ranked = k < r.families.ranked.size();
       const family& f =
           ranked ? r.families.ranked[k] : r.families.pareto[k - r.families.ranked.size()];
-      REQUIRE(rows[k].size() == 16);
+      REQUIRE(rows[k].size() == 19);
       CHECK(rows[k][0] == (ranked ? "ranked" : "pareto"));
       CHECK(rows[k][1] == (ranked ? std::to_string(k + 1) : "0"));
       CHECK(std::stoi(rows[k][2]) == f.length);
@@ -109,7 +109,7 @@ TEST_SUITE("export") {
       CHECK(rows[k][9] == joined_bits(f));
       // W_id, and the scores in us^2: ticks^2 times the tick (in us) squared.
       CHECK(rows[k][11] ==
-            (f.identification_window ? std::to_string(*f.identification_window) : ""));
+            (f.identification_window ? beams::to_string(*f.identification_window) : ""));
       const double tick = to_double(r.settings.limits.tick_us);
       CHECK(std::stod(rows[k][12]) == doctest::Approx(f.worst.to_double() * tick * tick));
       CHECK(std::stod(rows[k][13]) == doctest::Approx(to_double(f.mean) * tick * tick));
