@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "scratch_dir.hpp"
 #include "output/printable.hpp"
 
 namespace {
@@ -500,14 +501,7 @@ struct family_hostile_case {
 };
 
 /// A folder of hostile family files, removed at the end.
-struct family_folder {
-  std::string dir;
-  family_folder() {
-    char name[] = "/tmp/beams_hostile_family_XXXXXX";
-    REQUIRE(mkdtemp(name) != nullptr);
-    dir = name;
-  }
-  ~family_folder() { std::filesystem::remove_all(dir); }
+struct family_folder : beams::testing::scratch_dir {
   std::string write(const std::string& name, const std::string& text) const {
     const std::string path = dir + "/" + name;
     std::ofstream(path, std::ios::binary) << text;

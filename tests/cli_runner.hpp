@@ -35,7 +35,10 @@ inline std::string read_all(int fd) {
 }  // namespace detail
 
 /// Runs BEAMS_CLI with `args` (no shell), capturing stdout and stderr in temporary files.
-inline cli_outcome run_cli(const std::vector<std::string>& args) {
+/// `while_running`, when given, is called with the child's pid once it is started (to signal
+/// it, say) before the runner waits for it.
+template <class WhileRunning>
+cli_outcome run_cli_with(const std::vector<std::string>& args, WhileRunning&& while_running) {
   char out_name[] = "/tmp/beams_cli_out_XXXXXX", err_name[] = "/tmp/beams_cli_err_XXXXXX";
   const int out_fd = mkstemp(out_name), err_fd = mkstemp(err_name);
   REQUIRE(out_fd >= 0);
@@ -56,6 +59,7 @@ inline cli_outcome run_cli(const std::vector<std::string>& args) {
     execv(argv[0], argv.data());
     _exit(127);
   }
+  while_running(pid);
   int wstatus = 0;
   REQUIRE(waitpid(pid, &wstatus, 0) == pid);
   cli_outcome result;
@@ -66,6 +70,10 @@ inline cli_outcome run_cli(const std::vector<std::string>& args) {
   close(out_fd);
   close(err_fd);
   return result;
+}
+
+inline cli_outcome run_cli(const std::vector<std::string>& args) {
+  return run_cli_with(args, [](pid_t) {});
 }
 
 /// The same with the arguments as one string of words separated by spaces (no quoting).

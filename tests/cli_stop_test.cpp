@@ -35,38 +35,14 @@ timed_outcome run_timed(const std::vector<std::string>& args) {
 /// the signal to its exit.
 timed_outcome run_interrupted(const std::vector<std::string>& args,
                               std::chrono::milliseconds after) {
-  char out_name[] = "/tmp/beams_stop_out_XXXXXX", err_name[] = "/tmp/beams_stop_err_XXXXXX";
-  const int out_fd = mkstemp(out_name), err_fd = mkstemp(err_name);
-  REQUIRE(out_fd >= 0);
-  REQUIRE(err_fd >= 0);
-  unlink(out_name);
-  unlink(err_name);
-  std::vector<std::string> storage{BEAMS_CLI};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : storage) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    dup2(out_fd, 1);
-    dup2(err_fd, 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  std::this_thread::sleep_for(after);
-  const auto signalled = clock_type::now();
-  kill(pid, SIGINT);
-  int wstatus = 0;
-  REQUIRE(waitpid(pid, &wstatus, 0) == pid);
+  clock_type::time_point signalled;
   timed_outcome t;
+  t.result = beams::testing::run_cli_with(args, [&](pid_t pid) {
+    std::this_thread::sleep_for(after);
+    signalled = clock_type::now();
+    kill(pid, SIGINT);
+  });
   t.seconds = std::chrono::duration<double>(clock_type::now() - signalled).count();
-  t.result.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
-  t.result.out = beams::testing::detail::read_all(out_fd);
-  t.result.err = beams::testing::detail::read_all(err_fd);
-  t.result.output = t.result.out + t.result.err;
-  close(out_fd);
-  close(err_fd);
   return t;
 }
 

@@ -18,22 +18,14 @@
 #include "beams/identification.hpp"
 #include "beams/robot.hpp"
 #include "cli_runner.hpp"
+#include "scratch_dir.hpp"
 #include "output/decoder_output.hpp"
 
 using namespace beams;
 
 namespace {
 
-struct scratch {
-  std::string dir;
-  scratch() {
-    char name[] = "/tmp/beams_decoder_XXXXXX";
-    REQUIRE(mkdtemp(name) != nullptr);
-    dir = name;
-  }
-  ~scratch() { std::system(fmt::format("rm -rf '{}'", dir).c_str()); }
-  std::string path(const std::string& name) const { return dir + "/" + name; }
-};
+using scratch = beams::testing::scratch_dir;
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream file(path, std::ios::binary);

@@ -11,6 +11,7 @@
 #include "beams/json.hpp"
 #include "beams/rational.hpp"
 #include "cli_runner.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
@@ -23,16 +24,7 @@ rational exact(const json& value) {
                            : rational(std::stoll(value.number_text()));
 }
 
-struct scratch {
-  std::string dir;
-  scratch() {
-    char name[] = "/tmp/beams_design_XXXXXX";
-    REQUIRE(mkdtemp(name) != nullptr);
-    dir = name;
-  }
-  ~scratch() { std::system(("rm -rf '" + dir + "'").c_str()); }
-  std::string path(const std::string& name) const { return dir + "/" + name; }
-};
+using scratch = beams::testing::scratch_dir;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -191,5 +183,13 @@ TEST_SUITE("design_constraints") {
     CHECK(inverted.err.find("--turret-rps") != std::string::npos);
     const auto one_speed = run_cli({"identify", "--family", "110", "--turret-rps", "10:12"});
     CHECK(one_speed.status == 2);
+    // verify is the ideal receiver's verdict: a timing model is refused, not ignored.
+    const auto verify = run_cli({"verify", "--ncodes", "3", "--tolerance-us", "1"});
+    CHECK(verify.status == 2);
+    CHECK(verify.err.find("--tolerance-us") != std::string::npos);
+    // A field file is read through the bounded reader: /dev/zero is refused at once.
+    const auto zero = run_cli({"field", "--field", "/dev/zero"});
+    CHECK(zero.status == 2);
+    CHECK(zero.err.find("--field") != std::string::npos);
   }
 }

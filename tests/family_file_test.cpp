@@ -18,6 +18,7 @@
 #include "beams/error.hpp"
 #include "beams/text_file.hpp"
 #include "cli_runner.hpp"
+#include "scratch_dir.hpp"
 #include "input_errors.hpp"
 #include "output/family_output.hpp"
 
@@ -29,17 +30,7 @@ using beams::testing::run_cli;
 
 using beams::testing::error_of;
 
-/// A fresh scratch directory under /tmp, removed at the end of the test.
-struct scratch {
-  std::string dir;
-  scratch() {
-    char name[] = "/tmp/beams_family_XXXXXX";
-    REQUIRE(mkdtemp(name) != nullptr);
-    dir = name;
-  }
-  ~scratch() { std::system(fmt::format("rm -rf '{}'", dir).c_str()); }
-  std::string path(const std::string& name) const { return dir + "/" + name; }
-};
+using scratch = beams::testing::scratch_dir;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

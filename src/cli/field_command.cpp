@@ -9,6 +9,8 @@
 
 #include "beams/field.hpp"
 #include "beams/field_file.hpp"
+#include "beams/family_file.hpp"
+#include "beams/text_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
 #include "cli/field_options.hpp"
@@ -28,13 +30,10 @@ loaded_field read_field(const po::variables_map& values) {
   if (!values.count("field")) throw input_error("missing --field FILE (the field file)");
   loaded_field out;
   out.path = values["field"].as<std::string>();
-  std::ifstream file(out.path, std::ios::binary);
-  if (!file) throw input_error(fmt::format("cannot read --field '{}'", out.path));
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw input_error(fmt::format("cannot read --field '{}'", out.path));
+  // The one bounded reader (a size cap checked before parsing), as for family files.
+  const std::string text = read_text_file(out.path, family_file_max_bytes, "--field");
   const std::string directory = std::filesystem::path(out.path).parent_path().string();
-  out.file = parse_field_text(text.str(), out.path, directory, [](const std::string& path) {
+  out.file = parse_field_text(text, out.path, directory, [](const std::string& path) {
     return load_family(path);
   });
   double step = out.file.grid_mm;

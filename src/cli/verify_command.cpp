@@ -34,6 +34,13 @@ int run_verify(arguments args) {
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
   const search::operating_range range = read_operating_range(values);
+  // verify settles the report's claim for the ideal receiver at one speed; the timing model,
+  // speed ranges and margins are search's and check's (docs/design.md section 7).
+  if (range.timing || range.min_margin || range.turret_fast)
+    throw input_error(
+        "verify judges the report's family for the exact receiver at one turret speed: drop "
+        "--tolerance-us/--tolerance-rel/--mark-excess-us/--min-margin-us and speed ranges A:B "
+        "(search and check --family take them)");
   if (values.count("save")) check_output_file("--save", values["save"].as<std::string>());
   const search::verify_result result =
       long_run(values, [&](const run_control& control) {
