@@ -19,10 +19,13 @@
  *   window_range: one period of W above each code's longest gap
  *   identify_from: none (no identification constraint)
  *   turret_period_us: none
+ *   timing: exact (no timing distortion)
+ *   margin: none (no identification constraint)
  *   units: sigma^2 in ticks^2, us^2 beside
  *   ranking: by (worst, mean, length)
  *   tie_break: families with equal (worst, mean, length) share one rank and are counted exactly (ties); the family shown is the first of its class in candidate order: its codes, listed by (mean, worst, bit string), are lexicographically first
  *   periodic_necklaces: included (each is a distinct necklace)
+ *   repeated_families: not ranked: a family of codes r^k whose root family is at a searched length is the same signals; the root ranks
  * sigma^2 is the variance of the angle error in ticks^2; exact values are strings, doubles
  * beside them. mask: bit (length - 1) is the first symbol sent; bits: the same, as text.
  * bound: sum(g^3)/(6P) over the gaps g, the generalised Theorem 1 bound. */
@@ -77,17 +80,17 @@ static const beams_family beams_ranked[10] = {
     {"0101111", UINT64_C(0x2F), 5, "13552/3", 4517.333333333333, "10648/3", 3549.3333333333335, "13552/3", 4517.333333333333},
     {"0110111", UINT64_C(0x37), 5, "13552/3", 4517.333333333333, "10648/3", 3549.3333333333335, "13552/3", 4517.333333333333},
   }},
-  {4, 6, "1", "47432/9", 5270.2222222222226, "183799/54", 3403.6851851851852, {
-    {"011111", UINT64_C(0x1F), 5, "23716/9", 2635.1111111111113, "41503/18", 2305.7222222222222, "23716/9", 2635.1111111111113},
-    {"010111", UINT64_C(0x17), 4, "47432/9", 5270.2222222222226, "11858/3", 3952.6666666666665, "47432/9", 5270.2222222222226},
-    {"011011", UINT64_C(0x1B), 4, "47432/9", 5270.2222222222226, "11858/3", 3952.6666666666665, "47432/9", 5270.2222222222226},
+  {4, 6, "1", "47432/9", 5270.222222222223, "183799/54", 3403.685185185185, {
+    {"011111", UINT64_C(0x1F), 5, "23716/9", 2635.1111111111113, "41503/18", 2305.722222222222, "23716/9", 2635.1111111111113},
+    {"010111", UINT64_C(0x17), 4, "47432/9", 5270.222222222223, "11858/3", 3952.6666666666665, "47432/9", 5270.222222222223},
+    {"011011", UINT64_C(0x1B), 4, "47432/9", 5270.222222222223, "11858/3", 3952.6666666666665, "47432/9", 5270.222222222223},
   }},
   {5, 8, "6", "5929", 5929.0, "148225/48", 3088.0208333333335, {
     {"01111111", UINT64_C(0x7F), 7, "5929/3", 1976.3333333333333, "171941/96", 1791.0520833333333, "5929/3", 1976.3333333333333},
     {"01011111", UINT64_C(0x5F), 6, "11858/3", 3952.6666666666665, "77077/24", 3211.5416666666665, "11858/3", 3952.6666666666665},
     {"01010111", UINT64_C(0x57), 5, "5929", 5929.0, "136367/32", 4261.46875, "5929", 5929.0},
   }},
-  {6, 8, "1", "5929", 5929.0, "990143/288", 3437.9965277777778, {
+  {6, 8, "1", "5929", 5929.0, "990143/288", 3437.996527777778, {
     {"01111111", UINT64_C(0x7F), 7, "5929/3", 1976.3333333333333, "171941/96", 1791.0520833333333, "5929/3", 1976.3333333333333},
     {"01010111", UINT64_C(0x57), 5, "5929", 5929.0, "136367/32", 4261.46875, "5929", 5929.0},
     {"01011011", UINT64_C(0x5B), 5, "5929", 5929.0, "136367/32", 4261.46875, "5929", 5929.0},
