@@ -32,7 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const beams_test::reference::id_family f{bits, t1, t0};
 
   // The whole window: P_id and the moments given identification.
-  const auto exact = beams::analyze_identification(family, i, w, tolerance);
+  // The reference's tolerance d (confusable at |a - b| <= d) is the timing model's d / 2 for
+  // identification, d for decoding measured durations (docs/design.md section 7).
+  const auto exact =
+      beams::analyze_identification(family, i, w, beams::timing_model{beams::rational(tolerance, 2)});
   const auto ref = beams_test::reference::analyze_identification(f, i, w, tolerance);
   BEAMS_FUZZ_CHECK(exact.p_identify == ref.p_identify);
   if (ref.identified) {
@@ -45,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const long k = in.in(0, static_cast<int>(cells - 1));
   const beams::rational tau(2 * k + 1, 2 * q);  // the reference starts bit 0 at time 0
   const beams::observed_durations o = beams::observe_window(family[i], tau, w);
-  const beams::decoding d = beams::decode(family, o, tolerance);
+  const beams::decoding d = beams::decode(family, o, beams::timing_model{beams::rational(tolerance)});
   const bool engine = d.identified && *d.identified == i;
   BEAMS_FUZZ_CHECK(engine == beams_test::reference::identifies_at(f, i, 2 * q, 2 * k + 1, 2 * p,
                                                                   tolerance));
