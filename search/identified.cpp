@@ -119,14 +119,22 @@ bool w_id_leq(const std::optional<rational>& a, const std::optional<rational>& b
   return !b || (a && *a <= *b);
 }
 
-/// Keeps the points no other point dominates in (worst, mean, W_id); of equal points, the
-/// first in (worst, mean, W_id, length, candidate order). Sorted by worst, then mean.
-std::vector<family> front_of(std::vector<family> points) {
-  auto key_less = [](const family& a, const family& b) {
+/// Whether a's third axis is at least as good as b's: a W_id no wider, or a margin no less.
+bool axis_no_worse(const family& a, const family& b, front_axis axis) {
+  if (axis == front_axis::identification_window)
+    return w_id_leq(a.identification_window, b.identification_window);
+  if (!a.margin || !b.margin) return a.margin.has_value() || !b.margin.has_value();
+  return !margin_below(*a.margin, *b.margin);
+}
+
+/// Keeps the points no other point dominates in (worst, mean, axis); of equal points, the
+/// first in (worst, mean, axis, length, candidate order). Sorted by worst, then mean.
+std::vector<family> front_of(std::vector<family> points, front_axis axis) {
+  auto key_less = [axis](const family& a, const family& b) {
     if (a.worst != b.worst) return a.worst < b.worst;
     if (a.mean != b.mean) return a.mean < b.mean;
-    if (a.identification_window != b.identification_window)
-      return w_id_leq(a.identification_window, b.identification_window);
+    const bool ab = axis_no_worse(a, b, axis), ba = axis_no_worse(b, a, axis);
+    if (ab != ba) return ab;
     return a.length < b.length;
   };
   std::stable_sort(points.begin(), points.end(), key_less);
@@ -135,14 +143,19 @@ std::vector<family> front_of(std::vector<family> points) {
     bool dominated = false;
     // Every kept q is before p: q.worst <= p.worst, and q.mean <= p.mean when worsts tie.
     for (const family& q : front)
-      dominated = dominated || (q.mean <= p.mean && q.worst <= p.worst &&
-                                w_id_leq(q.identification_window, p.identification_window));
+      dominated = dominated ||
+                  (q.mean <= p.mean && q.worst <= p.worst && axis_no_worse(q, p, axis));
     if (dominated) continue;
-    p.ties = 1;  // the front's classes are (worst, mean, W_id): not counted
+    p.ties = 1;  // the front's classes are (worst, mean, axis): not counted
     p.ties_exact = false;
     front.push_back(std::move(p));
   }
   return front;
+}
+
+timing_model with_tolerance(timing_model timing, const rational& tolerance) {
+  timing.tolerance = tolerance;
+  return timing;
 }
 
 }  // namespace
@@ -208,7 +221,85 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     if (!next.complete) explored_to = threshold + step;
     pass = &next;
   }
-  return front_of(std::move(points));
+  return front_of(std::move(points), front_axis::identification_window);
+}
+
+std::vector<family> margin_front(std::span<const scored_pool> pools, const family_query& query,
+                                 symbol_ticks durations, const rational& from,
+                                 const timing_model& timing, const family_ranking& first,
+                                 const run_control& control, bool& complete,
+                                 rational& explored_to) {
+  complete = true;
+  explored_to = 0;
+  std::vector<family> points;
+  auto take = [&](const family_ranking& pass) {  // the least margin on the pass's front
+    std::optional<timing_margin> least;
+    for (const family& f : pass.pareto) {
+      family g = f;
+      g.identification_window = family_identification_window(g, durations, timing);
+      g.margin = family_timing_margin(g, durations, from, timing);
+      if (g.margin && (!least || margin_below(*g.margin, *least))) least = g.margin;
+      points.push_back(std::move(g));
+    }
+    return least;
+  };
+  std::optional<timing_margin> least = take(first);
+  auto stop_at = [&](const timing_margin& at) {
+    complete = false;
+    explored_to = *at.tolerance;
+  };
+  if (!first.complete) {
+    complete = false;
+    if (least && least->tolerance) explored_to = *least->tolerance;
+    return front_of(std::move(points), front_axis::margin);
+  }
+  std::uint64_t pairs = 0, nodes = 0;
+  family_ranking next;
+  // An unbounded margin has nothing above it: the front is complete.
+  while (!first.pareto.empty() && least && least->tolerance) {
+    std::vector<scored_pool> kept(pools.begin(), pools.end());
+    std::uint64_t pass_pairs = 0;
+    for (const scored_pool& p : kept) {
+      const std::uint64_t n = p.codes.size();
+      if (n >= static_cast<std::uint64_t>(query.ncodes)) pass_pairs += n * (n - 1) / 2;
+    }
+    if (pairs + pass_pairs > max_front_pairs || nodes >= max_front_nodes || control.stopped()) {
+      stop_at(*least);
+      break;
+    }
+    pairs += pass_pairs;
+    // "Margin above K = (M, attained)" per pair: identified at tolerance M, and when K is
+    // attained, more: identified at M + step settles it for most pairs (then the margin is
+    // at least M + step), the exact pairwise margin for the rest. Identification at M is at
+    // least the search's own requirement (M is a margin of the first pass's front), so these
+    // edges replace query.compatible.
+    const rational M = *least->tolerance;
+    identification_constraint at(from, durations, with_tolerance(timing, M));
+    identification_constraint beyond(from, durations, with_tolerance(timing, M + rational(1, 64)));
+    at.prepare(kept);
+    if (least->attained) beyond.prepare(kept);
+    family_query q = query;
+    q.top = 1;
+    q.count_ties = false;
+    q.clique_budget = max_front_nodes - nodes;
+    q.compatible = [&, K = *least](const scored_code& a, const scored_code& b) {
+      if (!at.compatible(a, b)) return false;
+      if (!K.attained || beyond.compatible(a, b)) return true;
+      const code ca = to_code(a.bits, a.length, durations), cb = to_code(b.bits, b.length, durations);
+      const auto ab = pairwise_margin(ca, cb, from, timing), ba = pairwise_margin(cb, ca, from, timing);
+      return ab && ba && margin_below(K, *ab) && margin_below(K, *ba);
+    };
+    next = rank_families(kept, q, control);
+    nodes += next.nodes;
+    if (next.pareto.empty() && next.complete) break;  // no family has a larger margin
+    const std::optional<timing_margin> next_least = take(next);
+    if (!next.complete) {
+      stop_at(*least);
+      break;
+    }
+    least = next_least;
+  }
+  return front_of(std::move(points), front_axis::margin);
 }
 
 }  // namespace beams::search

@@ -168,6 +168,16 @@ void check_operating_range(const std::optional<window_option>& window,
         param("window_range"), to_string(*identify_from), to_string(window->from)));
 }
 
+void check_margin_requirement(const std::optional<rational>& min_margin, bool identified) {
+  if (min_margin && *min_margin < 0)
+    throw input_error(fmt::format("invalid {} {}: a margin is >= 0", param("min_margin_us"),
+                                  to_readable(*min_margin, "ticks")));
+  if (min_margin && !identified)
+    throw input_error(fmt::format("{} needs identification (a margin is about identifying from "
+                                  "the narrowest window): drop --no-identify",
+                                  param("min_margin_us")));
+}
+
 search_result run_search(const search_settings& settings, const run_control& control) {
   check_query(settings.query);
   search_result result;
@@ -181,13 +191,11 @@ search_result run_search(const search_settings& settings, const run_control& con
   check_operating_range(settings.window, settings.identify_from);
   if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
   std::optional<identification_constraint> identified;
-  if (settings.min_margin && *settings.min_margin < 0)
-    throw input_error(fmt::format("invalid {} {}: a margin is >= 0", param("min_margin_us"),
-                                  to_readable(*settings.min_margin, "ticks")));
-  if (settings.min_margin && !settings.identify_from)
-    throw input_error(fmt::format("{} needs identification (a margin is about identifying from "
-                                  "the narrowest window): drop --no-identify",
-                                  param("min_margin_us")));
+  check_margin_requirement(settings.min_margin, settings.identify_from.has_value());
+  if (settings.front == front_axis::margin && !settings.identify_from)
+    throw input_error(fmt::format("{} margin needs identification (the margin is about "
+                                  "identifying from the narrowest window): drop --no-identify",
+                                  param("front_axis")));
   const timing_model timing = settings.required_timing();
   if (settings.identify_from) identified.emplace(*settings.identify_from, result.durations, timing);
 
@@ -284,12 +292,22 @@ search_result run_search(const search_settings& settings, const run_control& con
   }
   family_query front_query = settings.query;
   front_query.repeat_roots_from = query.repeat_roots_from;
-  result.families.pareto = identification_front(pools, front_query, result.durations, timing,
-                                                result.families, ranking_control,
-                                                result.front_complete, result.front_explored_to);
-  if (settings.identify_from)
-    for (family& f : result.families.pareto)
-      f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
+  if (settings.front == front_axis::margin) {
+    // `query` carries the search's identification edges; the margin, like the search's own,
+    // is measured under the model without min_margin.
+    result.families.pareto =
+        margin_front(pools, query, result.durations, *settings.identify_from,
+                     settings.timing, result.families, ranking_control, result.front_complete,
+                     result.front_explored_to);
+  } else {
+    result.families.pareto = identification_front(pools, front_query, result.durations, timing,
+                                                  result.families, ranking_control,
+                                                  result.front_complete, result.front_explored_to);
+    if (settings.identify_from)
+      for (family& f : result.families.pareto)
+        f.margin =
+            family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
+  }
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(fmt::format(
         "no family of {} codes meets these constraints at lengths {}..{}{}{} (proven: every "

@@ -61,6 +61,18 @@ std::vector<std::string> violations_of(const report_code& c, const receiver_limi
   return out;
 }
 
+/// The report's codes as written, in its symbol durations.
+std::vector<code> written_family(const verify_result& r) {
+  std::vector<code> out;
+  for (const report_code& c : r.codes)
+    out.push_back(code::from_bits(c.written, r.durations.t1, r.durations.t0));
+  return out;
+}
+
+bool w_id_within(const std::optional<rational>& w_id, const rational& from) {
+  return w_id && *w_id <= from;
+}
+
 std::vector<scored_pool> pools_in(const std::vector<scored_pool>& pools, length_range lengths) {
   std::vector<scored_pool> out;
   for (const scored_pool& p : pools)
@@ -111,9 +123,15 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
     v.excluded = fmt::format("two of its codes are closer than cyclic distance {}", min_distance);
   else if (constraints.identify_from && !w_id)
     v.excluded = "one of its codes is never identified";
-  else if (constraints.identify_from && rational(*w_id) > *constraints.identify_from)
-    v.excluded = fmt::format("its W_id {} ticks is above {}", *w_id,
+  else if (constraints.identify_from && *w_id > *constraints.identify_from)
+    v.excluded = fmt::format("its W_id {} is above {}", to_readable(*w_id, "ticks"),
                              to_readable(*constraints.identify_from, "ticks"));
+  else if (constraints.identify_from && report.required_timing != report.timing &&
+           !w_id_within(family_identification_window(written_family(report),
+                                                     report.required_timing),
+                        *constraints.identify_from))
+    v.excluded = fmt::format("its timing margin is below the {} required",
+                             to_readable(report.required_timing.tolerance, "ticks"));
   v.report_admissible = v.excluded.empty();
   std::vector<scored_pool> pools = pools_in(all_pools, lengths);
   family_query query;
@@ -124,7 +142,7 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   query.count_ties = true;  // "uniquely" needs the exact count under a distance too
   std::optional<identification_constraint> identified;
   if (constraints.identify_from) {
-    identified.emplace(*constraints.identify_from, report.durations);
+    identified.emplace(*constraints.identify_from, report.durations, report.required_timing);
     identified->restrict(pools, query, control);
     if (control.stopped()) complete = false;  // codes may have been left unchecked
   }
@@ -177,6 +195,7 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
         fmt::format("invalid {} {}: the Pareto set reaches length 2NC+6 = {}, beyond {} bits",
                     param("ncodes"), ncodes, 2 * static_cast<long long>(ncodes) + 6, max_length));
   check_operating_range(range.window, range.identify_from);
+  check_margin_requirement(range.min_margin, range.identify);
   verify_result r;
   r.ncodes = ncodes;
   r.range = range;
@@ -204,12 +223,19 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
     r.codes.push_back(std::move(c));
   }
   r.mean /= ncodes;
-  std::vector<code> written;
-  for (const report_code& c : r.codes)
-    written.push_back(code::from_bits(c.written, r.durations.t1, r.durations.t0));
-  // W_id is a sum of whole-tick runs: an integer.
-  if (auto w = beams::family_identification_window(written))
-    r.identification_window = numerator(*w).convert_to<ticks>();
+  // Identification under the receiver's timing model (docs/design.md section 7); the sets
+  // require the tolerance raised to the margin asked for, as search does.
+  r.timing = range.timing.value_or(timing_model{});
+  {
+    search_settings required;
+    required.timing = r.timing;
+    required.min_margin = range.min_margin;
+    r.required_timing = required.required_timing();
+  }
+  const std::vector<code> written = written_family(r);
+  r.identification_window = beams::family_identification_window(written, r.timing);
+  r.identify_from = range.identify_from ? range.identify_from : r.identification_window;
+  if (r.identify_from) r.margin = family_margin(written, *r.identify_from, r.timing);
 
   family_query query;
   query.ncodes = ncodes;
@@ -224,10 +250,9 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
         param("ncodes"), ncodes, widest.from, widest.to, total, max_search_candidates));
   // The clique search's ceiling, known before anything is scored: the distance set takes
   // every candidate of length L, the identified sets the codes identified alone.
-  std::optional<rational> identify_from = range.identify_from;
-  if (!identify_from && r.identification_window) identify_from = rational(*r.identification_window);
   std::optional<identification_constraint> alone;
-  if (identify_from && range.identify) alone.emplace(*identify_from, r.durations);
+  if (r.identify_from && range.identify)
+    alone.emplace(*r.identify_from, r.durations, r.required_timing);
   for (int length = widest.from; length <= widest.to; ++length) {
     const std::uint64_t count = count_candidates(length, r.runs);
     std::uint64_t vertices = length == r.length ? count : 0;
@@ -297,20 +322,22 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
                         widest.from, widest.to),
             widest, {});
   // The identified sets: from range.identify_from, else from the report family's own W_id.
-  std::optional<rational> from;
+  const std::optional<rational>& from = r.identify_from;
   std::string from_text;
   if (range.identify_from) {
-    from = range.identify_from;
     from_text = to_readable(*from, "ticks");
-  } else if (r.identification_window) {
-    const ticks w = *r.identification_window;
-    from = rational(w);
+  } else if (from) {
+    const rational bits = *from / r.durations.t1;
     from_text = fmt::format(
-        "the report family's own W_id = {}",
-        r.durations.t1 == r.durations.t0 && w % r.durations.t1 == 0
-            ? fmt::format("{} ticks ({} bits)", w, w / r.durations.t1)
-            : fmt::format("{} ticks", w));
+        "the report family's own W_id = {}{}", to_readable(*from, "ticks"),
+        r.durations.t1 == r.durations.t0 && denominator(bits) == 1
+            ? fmt::format(" ({} bits)", to_string(bits))
+            : "");
   }
+  if (from && !r.timing.ideal()) from_text += " under the timing model";
+  if (from && range.min_margin)
+    from_text += fmt::format(" with a margin of at least {}",
+                             to_readable(*range.min_margin, "ticks"));
   if (from && range.identify) {
     const set_constraints identified{
         .constant_weight = false, .min_distance = 0, .identify_from = from};

@@ -1065,14 +1065,13 @@ std::optional<timing_margin> margin_of(const burst_profile& si, const burst_prof
   return out;
 }
 
-/// Orders margins from the least: a smaller tolerance, or the same one not attained.
+}  // namespace
+
 bool margin_below(const timing_margin& a, const timing_margin& b) {
   if (!a.tolerance || !b.tolerance) return a.tolerance.has_value() && !b.tolerance.has_value();
   if (*a.tolerance != *b.tolerance) return *a.tolerance < *b.tolerance;
   return !a.attained && b.attained;
 }
-
-}  // namespace
 
 // ---- reading an observation -----------------------------------------------------------
 
@@ -1089,6 +1088,11 @@ std::string_view trimmed_blanks(std::string_view text) {
 std::optional<timing_margin> pairwise_margin(const code& i, const code& j, const rational& from,
                                              const timing_model& timing) {
   return margin_of(burst_profile(i), burst_profile(j), from, timing);
+}
+
+std::optional<timing_margin> pairwise_margin(const burst_profile& i, const burst_profile& j,
+                                             const rational& from, const timing_model& timing) {
+  return margin_of(i, j, from, timing);
 }
 
 std::optional<timing_margin> family_margin(const std::vector<code>& family, const rational& from,

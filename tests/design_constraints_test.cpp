@@ -183,10 +183,22 @@ TEST_SUITE("design_constraints") {
     CHECK(inverted.err.find("--turret-rps") != std::string::npos);
     const auto one_speed = run_cli({"identify", "--family", "110", "--turret-rps", "10:12"});
     CHECK(one_speed.status == 2);
-    // verify is the ideal receiver's verdict: a timing model is refused, not ignored.
-    const auto verify = run_cli({"verify", "--ncodes", "3", "--tolerance-us", "1"});
-    CHECK(verify.status == 2);
-    CHECK(verify.err.find("--tolerance-us") != std::string::npos);
+    // verify takes the timing model too, and refuses a margin without identification.
+    const auto verify = run_cli({"verify", "--ncodes", "3", "--tolerance-us", "1", "--format",
+                                 "json"});
+    CHECK(verify.status == 0);
+    CHECK(json::parse(verify.out).at("parameters").at("command").as_string().find(
+              "--tolerance-us 1") != std::string::npos);
+    const auto verify_no_id = run_cli({"verify", "--ncodes", "3", "--no-identify",
+                                       "--min-margin-us", "1"});
+    CHECK(verify_no_id.status == 2);
+    CHECK(verify_no_id.err.find("--min-margin-us") != std::string::npos);
+    const auto axis = run_cli({"search", "--ncodes", "3", "--front-axis", "margins"});
+    CHECK(axis.status == 2);
+    CHECK(axis.err.find("--front-axis") != std::string::npos);
+    const auto axis_no_id = run_cli({"search", "--ncodes", "3", "--front-axis", "margin"});
+    CHECK(axis_no_id.status == 2);
+    CHECK(axis_no_id.err.find("--front-axis") != std::string::npos);
     // A field file is read through the bounded reader: /dev/zero is refused at once.
     const auto zero = run_cli({"field", "--field", "/dev/zero"});
     CHECK(zero.status == 2);

@@ -206,12 +206,20 @@ struct timing_margin {
   std::size_t code = 0, against = 0;
 };
 
+/// Orders margins from the least: a smaller tolerance, or the same one not attained (an
+/// unbounded margin is above every bounded one). Identification at tolerance d holds exactly
+/// for the margins not below {d, attained}. The pair fields are ignored.
+bool margin_below(const timing_margin& a, const timing_margin& b);
+
 /// The margin of identifying `family[i]` against `family[j]` from `from` (j == i: the code
 /// alone, whose windows show a gap or not whatever the timing), exactly. The model's own
 /// tolerance is ignored (it is what the margin measures). nullopt when the pair is not
 /// identified from `from` even at tolerance 0.
 std::optional<timing_margin> pairwise_margin(const code& i, const code& j, const rational& from,
                                              const timing_model& timing = {});
+/// The same from the codes' burst profiles (built once by a caller testing many pairs).
+std::optional<timing_margin> pairwise_margin(const burst_profile& i, const burst_profile& j,
+                                             const rational& from, const timing_model& timing = {});
 
 /// The family's margin: the least over its ordered pairs (and its codes alone). nullopt when
 /// some code is not identified from `from` even at tolerance 0.

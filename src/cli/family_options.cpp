@@ -161,6 +161,20 @@ family_file family_from_verify(const search::verify_result& r, family_provenance
     f.beacons.push_back({c.index, c.written, c.scores.worst, c.scores.mean, std::nullopt});
   f.worst = r.worst;
   f.mean = r.mean;
+  if (r.range.window) {
+    f.window_from = r.range.window->from;
+    f.window_to = r.range.window->to;
+  }
+  // What verify judged it under (its identified sets), for check to re-verify.
+  family_design& d = f.design;
+  d.timing = r.required_timing;
+  d.identify_from = r.range.identify ? r.identify_from : std::nullopt;
+  if (r.range.turret) {
+    d.turret_rps_from = r.range.turret->revolutions_per_second();
+    d.turret_rps_to = r.range.turret_fast ? r.range.turret_fast->revolutions_per_second()
+                                          : *d.turret_rps_from;
+  }
+  d.length_from = d.length_to = r.length;
   f.provenance = std::move(provenance);
   set_identification_windows(f);
   return f;

@@ -50,6 +50,9 @@ int run_search(arguments raw_args) {
       "include-repeats", po::bool_switch(),
       "rank a family whose codes all repeat a family of a searched length (r^k) as a family of "
       "its own (default: its root family ranks in its place; the search covers both)")(
+      "front-axis", po::value<std::string>()->default_value("wid"),
+      "the Pareto front's third axis beside (worst, mean): wid (W_id, narrower is better) or "
+      "margin (the timing margin from the narrowest window, larger is better)")(
       "save", po::value<std::string>(),
       "also write the family of rank --save-rank as a family file (JSON) for --family FILE")(
       "save-rank", po::value<int>()->default_value(1), "the rank --save writes");
@@ -76,6 +79,11 @@ int run_search(arguments raw_args) {
   settings.query.min_distance = values["min-distance"].as<int>();
   settings.query.top = values["top"].as<int>();
   settings.include_repeats = values["include-repeats"].as<bool>();
+  if (const std::string& axis = values["front-axis"].as<std::string>(); axis == "margin")
+    settings.front = search::front_axis::margin;
+  else if (axis != "wid")
+    throw input_error(
+        fmt::format("invalid --front-axis '{}': expected wid or margin", axis));
   if (values.count("count-ties")) {
     const std::string text = values["count-ties"].as<std::string>();
     settings.query.count_ties = true;

@@ -27,20 +27,16 @@ int run_verify(arguments args) {
              "symbols and receiver limits in us (the report's: 30.8 us bits of 0.1 us ticks), "
              "or symbols\nin ticks (--t1/--t0); windows in ticks, us or degrees; scores sigma^2 "
              "in ticks^2.\nThe identified sets require identification from the report family's "
-             "own W_id, or from\nthe start of --window-range (or --identify-from).",
+             "own W_id, or from\nthe start of --window-range (or --identify-from), under the timing model "
+             "(--tolerance-us,\n--tolerance-rel, --mark-excess-us; --min-margin-us to require a "
+             "margin). A speed range A:B\ntakes the window range's narrow end at the fast speed "
+             "(docs/design.md section 7).",
              options, args, values))
     return 0;
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::md});
   const search::operating_range range = read_operating_range(values);
-  // verify settles the report's claim for the ideal receiver at one speed; the timing model,
-  // speed ranges and margins are search's and check's (docs/design.md section 7).
-  if (range.timing || range.min_margin || range.turret_fast)
-    throw input_error(
-        "verify judges the report's family for the exact receiver at one turret speed: drop "
-        "--tolerance-us/--tolerance-rel/--mark-excess-us/--min-margin-us and speed ranges A:B "
-        "(search and check --family take them)");
   if (values.count("save")) check_output_file("--save", values["save"].as<std::string>());
   const search::verify_result result =
       long_run(values, [&](const run_control& control) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "beams/analysis.hpp"
+#include "beams/family_file.hpp"
 #include "beams/search/identified.hpp"
 #include "output/c_header.hpp"
 #include "output/text.hpp"
@@ -70,24 +71,22 @@ std::string w_id_text(const family& f) {
   return f.identification_window ? to_string(*f.identification_window) : "never";
 }
 
-/// A family's timing margin in us ("-" when identification is not required, "inf" when no
+/// A timing margin in us ("-" when identification is not required, "inf" when no
 /// tolerance breaks it; a trailing "-" when the margin itself is not attained).
-std::string margin_text(const family& f, const rational& tick_us) {
-  if (!f.margin) return "-";
-  if (!f.margin->tolerance) return "inf";
-  return fmt::format("{:.4g}{}", to_double(*f.margin->tolerance * tick_us),
-                     f.margin->attained ? "" : "-");
+std::string margin_text(const std::optional<timing_margin>& m, const rational& tick_us) {
+  if (!m) return "-";
+  if (!m->tolerance) return "inf";
+  return fmt::format("{:.4g}{}", to_double(*m->tolerance * tick_us), m->attained ? "" : "-");
 }
 
-json margin_json(const family& f, const rational& tick_us) {
-  if (!f.margin) return json(nullptr);
+json margin_json(const std::optional<timing_margin>& m, const rational& tick_us) {
+  if (!m) return json(nullptr);
   return json::make_object()
-      .set("tolerance_ticks", f.margin->tolerance ? exact(*f.margin->tolerance) : json(nullptr))
-      .set("tolerance_us",
-           f.margin->tolerance ? exact(*f.margin->tolerance * tick_us) : json(nullptr))
+      .set("tolerance_ticks", m->tolerance ? exact(*m->tolerance) : json(nullptr))
+      .set("tolerance_us", m->tolerance ? exact(*m->tolerance * tick_us) : json(nullptr))
       .set("tolerance_us_approx",
-           f.margin->tolerance ? json(approx(*f.margin->tolerance * tick_us)) : json(nullptr))
-      .set("attained", f.margin->attained);
+           m->tolerance ? json(approx(*m->tolerance * tick_us)) : json(nullptr))
+      .set("attained", m->attained);
 }
 
 std::string readable(const rational& v) {
@@ -160,7 +159,7 @@ json family_json(const family& f, int rank, symbol_ticks durations, const ration
         .set("mean_units_fast", physical_json(exact_real(f.mean), fast));
   }
   out.set("w_id_ticks", f.identification_window ? exact(*f.identification_window) : json(nullptr));
-  out.set("margin", margin_json(f, tick_us));
+  out.set("margin", margin_json(f.margin, tick_us));
   json codes = json::make_array(), masks = json::make_array(), per_code = json::make_array();
   for (const scored_code& c : f.codes) {
     codes.push(to_bits(c.bits, c.length));
@@ -226,7 +225,7 @@ std::string family_table(const std::vector<family>& families, bool ranked, const
     row.push_back(rounded(display_variance(f.worst, u), 5));
     row.push_back(rounded(display_variance(exact_real(f.mean), u), 5));
     row.push_back(w_id_text(f));
-    row.push_back(f.margin ? margin_text(f, u.tick_us) : "");
+    row.push_back(f.margin ? margin_text(f.margin, u.tick_us) : "");
     row.push_back(ties_cell(f));
     if (style.exact) {
       row.push_back(exact(f.worst));
@@ -242,7 +241,7 @@ std::string md_row(const family& f, const std::string& first, const score_units&
   return fmt::format("| {}{} | {} | {} | {:.5g} | {:.5g} | {} | {} | {} | {} |\n", first, f.length,
                      readable(f.worst), readable(f.mean), display_variance(f.worst, u),
                      display_variance(exact_real(f.mean), u), w_id_text(f),
-                     margin_text(f, u.tick_us), ties_text(f), join(code_bits(f), " "));
+                     margin_text(f.margin, u.tick_us), ties_text(f), join(code_bits(f), " "));
 }
 
 std::string md_header(const std::string& first, const score_units& u) {
@@ -312,6 +311,10 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   p.emplace_back("units", s.turret ? "sigma^2 in ticks^2, us^2 and deg^2 beside"
                                    : "sigma^2 in ticks^2, us^2 beside");
   p.emplace_back("ranking", "by (worst, mean, length)");
+  p.emplace_back("pareto_front",
+                 s.front == front_axis::margin
+                     ? "over (worst, mean, margin): the larger margin is better"
+                     : "over (worst, mean, W_id): the narrower W_id is better");
   p.emplace_back("tie_break", tie_break_rule);
   p.emplace_back("periodic_necklaces", "included (each is a distinct necklace)");
   p.emplace_back("repeated_families",
@@ -321,19 +324,41 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   return p;
 }
 
-/// The operating-range flags that reproduce a run: --window-range, --identify-from (or
-/// --no-identify under a range) and the turret period; empty without any.
+/// The operating-range flags that reproduce a run: --window-range and --identify-from (or
+/// --no-identify under a range); empty without either.
 std::string range_flags(const std::optional<window_option>& window,
-                        const std::optional<rational>& identify_from,
-                        const std::optional<turret_speed>& turret) {
+                        const std::optional<rational>& identify_from) {
   std::string out;
   if (window) out += fmt::format(" --window-range {}:{}", exact(window->from), exact(window->to));
   if (identify_from)
     out += fmt::format(" --identify-from {}", exact(*identify_from));
   else if (window)
     out += " --no-identify";
-  if (turret) out += fmt::format(" --turret-period-us {}", decimal_or_exact(turret->period_us));
   return out;
+}
+
+/// The timing-model flags that reproduce a run (none for the exact receiver), and
+/// --min-margin-us when a margin was required.
+std::string timing_flags(const timing_model& timing, const std::optional<rational>& min_margin,
+                         const rational& tick_us) {
+  std::string out;
+  if (!timing.ideal())
+    out += fmt::format(" --tolerance-us {} --tolerance-rel {} --mark-excess-us {}",
+                       decimal_or_exact(timing.tolerance * tick_us),
+                       decimal_or_exact(timing.relative),
+                       decimal_or_exact(timing.mark_excess * tick_us));
+  if (min_margin)
+    out += fmt::format(" --min-margin-us {}", decimal_or_exact(*min_margin * tick_us));
+  return out;
+}
+
+/// The speed flags: one period, or a range A:B from the fast end to the slow one.
+std::string turret_flags(const std::optional<turret_speed>& slow,
+                         const std::optional<turret_speed>& fast) {
+  if (!slow) return "";
+  if (!fast) return fmt::format(" --turret-period-us {}", decimal_or_exact(slow->period_us));
+  return fmt::format(" --turret-period-us {}:{}", decimal_or_exact(fast->period_us),
+                     decimal_or_exact(slow->period_us));
 }
 
 std::string search_command_line(const search_result& r) {
@@ -347,17 +372,8 @@ std::string search_command_line(const search_result& r) {
                      limits_range(l.gap_us), max_zero_run_text(l.max_zero_run));
   if (s.query.constant_weight) cmd += " --constant-weight";
   if (s.query.min_distance > 0) cmd += fmt::format(" --min-distance {}", s.query.min_distance);
-  cmd += range_flags(s.window, s.identify_from, s.turret_fast ? std::nullopt : s.turret);
-  if (s.turret_fast)  // a speed range, as periods from the fast end to the slow one
-    cmd += fmt::format(" --turret-period-us {}:{}", decimal_or_exact(s.turret_fast->period_us),
-                       decimal_or_exact(s.turret->period_us));
-  if (!s.timing.ideal())
-    cmd += fmt::format(" --tolerance-us {} --tolerance-rel {} --mark-excess-us {}",
-                       decimal_or_exact(s.timing.tolerance * l.tick_us),
-                       decimal_or_exact(s.timing.relative),
-                       decimal_or_exact(s.timing.mark_excess * l.tick_us));
-  if (s.min_margin)
-    cmd += fmt::format(" --min-margin-us {}", decimal_or_exact(*s.min_margin * l.tick_us));
+  cmd += range_flags(s.window, s.identify_from) + turret_flags(s.turret, s.turret_fast);
+  cmd += timing_flags(s.timing, s.min_margin, l.tick_us);
   if (s.include_repeats) cmd += " --include-repeats";
   cmd += fmt::format(" --top {}", s.query.top);
   return cmd;
@@ -371,6 +387,28 @@ std::string width_text(const rational& w, const rational& tick_us,
   std::string out = fmt::format("{} ticks ({:.6g} us", exact(w), approx(u.us_from_ticks(w)));
   if (u.has_degrees()) out += fmt::format(", {:.6g} deg", approx(u.degrees_from_ticks(w)));
   return out + ")";
+}
+
+/// The front's third axis as the outputs name it.
+std::string front_axis_text(front_axis axis) {
+  return axis == front_axis::margin ? "margin" : "W_id";
+}
+
+/// Why the front is incomplete and how far it is exact, in words.
+std::string front_incomplete_text(const search_result& r) {
+  if (r.settings.front == front_axis::margin)
+    return r.front_explored_to > 0
+               ? fmt::format("incomplete: exact for margins up to {} us; families with a larger "
+                             "margin were not all searched (the budget of {} pairs, {} nodes, or "
+                             "a stop)",
+                             decimal_or_exact(r.front_explored_to * r.settings.limits.tick_us),
+                             max_front_pairs, max_front_nodes)
+               : "incomplete: the search stopped early";
+  return r.front_explored_to > 0
+             ? fmt::format("incomplete: W_id explored down to {} ticks; the budget of the "
+                           "threshold passes ({} pairs, {} nodes) ran out below",
+                           exact(r.front_explored_to), max_front_pairs, max_front_nodes)
+             : "incomplete: the search stopped early";
 }
 
 std::string search_text(const search_result& r, const text_style& style) {
@@ -469,13 +507,9 @@ std::string search_text(const search_result& r, const text_style& style) {
         r.families.nodes);
   else
     out += "optimality: proven: every family is ranked (exhaustive, exact)\n";
-  out += "\nPareto front over (worst, mean, W_id), length a column (ties not counted):\n";
-  if (!r.front_complete)
-    out += r.front_explored_to > 0
-               ? fmt::format("(incomplete: W_id explored down to {} ticks; the budget of the "
-                             "threshold passes ({} pairs, {} nodes) ran out below)\n",
-                             exact(r.front_explored_to), max_front_pairs, max_front_nodes)
-               : "(incomplete: the search stopped early)\n";
+  out += fmt::format("\nPareto front over (worst, mean, {}), length a column (ties not counted):\n",
+                     front_axis_text(s.front));
+  if (!r.front_complete) out += fmt::format("({})\n", front_incomplete_text(r));
   out += family_table(r.families.pareto, false, units, style);
   return out;
 }
@@ -502,9 +536,14 @@ json search_json(const search_result& r) {
   out.set("parameters", std::move(params)).set("candidates", std::move(counts));
   out.set("tie_break", tie_break_rule);
   out.set("ranked", std::move(ranked)).set("pareto", std::move(pareto));
-  out.set("pareto_axes", json::make_array().push("worst").push("mean").push("w_id"));
+  const bool margin_axis = r.settings.front == front_axis::margin;
+  out.set("pareto_axes",
+          json::make_array().push("worst").push("mean").push(margin_axis ? "margin" : "w_id"));
   out.set("pareto_complete", r.front_complete);
-  if (!r.front_complete) out.set("pareto_w_id_explored_to", exact(r.front_explored_to));
+  if (!r.front_complete)
+    out.set(margin_axis ? "pareto_margin_exact_to_ticks" : "pareto_w_id_explored_to",
+            exact(r.front_explored_to))
+        .set("pareto_incomplete_reason", front_incomplete_text(r));
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", r.ranks_proven());
@@ -565,12 +604,10 @@ std::string search_markdown(const search_result& r) {
   for (const family& f : r.families.ranked)
     out += md_row(f, fmt::format("{} | ", ++rank), units);
   out +=
-      fmt::format("\nTies: {}.\n\n## Pareto front over (worst, mean, W_id)\n\nLength is a column; "
+      fmt::format("\nTies: {}.\n\n## Pareto front over (worst, mean, {})\n\nLength is a column; "
                   "ties on the front are not counted.{}\n\n",
-                  tie_break_rule,
-                  r.front_complete ? ""
-                                   : fmt::format(" Incomplete: W_id explored down to {} ticks.",
-                                                 exact(r.front_explored_to)));
+                  tie_break_rule, front_axis_text(r.settings.front),
+                  r.front_complete ? "" : fmt::format(" {}.", front_incomplete_text(r)));
   out += md_header("", units);
   for (const family& f : r.families.pareto) out += md_row(f, "", units);
   return out;
@@ -701,13 +738,31 @@ std::string beats_text(const better_family& b) {
 
 }  // namespace
 
+/// The command that reproduces a verify run (its range, speeds and timing flags).
+std::string verify_command_line(const verify_result& r) {
+  return fmt::format("beams-design verify --ncodes {}{}{}{}", r.ncodes,
+                     range_flags(r.range.window, r.range.identify_from),
+                     turret_flags(r.range.turret, r.range.turret_fast),
+                     timing_flags(r.timing, r.range.min_margin, r.limits.tick_us));
+}
+
 /// What verify scores over, in words: the operating range, or one period above the gap.
 std::string verify_scoring_text(const verify_result& r) {
   const operating_range& g = r.range;
   if (!g.window) return "exact sigma^2 in ticks^2 over one period of W above each code's longest gap";
+  // A speed range: the narrow end is decided by the fast speed, the wide end by the slow one.
   return fmt::format("exact sigma^2 in ticks^2 over W from {} to {}",
-                     width_text(g.window->from, r.limits.tick_us, g.turret),
+                     width_text(g.window->from, r.limits.tick_us,
+                                g.turret_fast ? g.turret_fast : g.turret),
                      width_text(g.window->to, r.limits.tick_us, g.turret));
+}
+
+/// The report family's timing margin from the identified sets' width, in words.
+std::string verify_margin_text(const verify_result& r) {
+  if (!r.identify_from) return "no timing margin (no width to identify from)";
+  if (!r.margin) return "not identified from it: no timing margin";
+  return fmt::format("timing margin {} us from {}", margin_text(r.margin, r.limits.tick_us),
+                     to_readable(*r.identify_from, "ticks"));
 }
 
 std::string verify_text(const verify_result& r) {
@@ -717,16 +772,22 @@ std::string verify_text(const verify_result& r) {
       r.ncodes, r.length, decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
       decimal_text(r.limits.tick_us));
   out += fmt::format("scores: {}\n", verify_scoring_text(r));
+  out += fmt::format("timing: {}{}\n", timing_model_text(r.timing, r.limits.tick_us),
+                     r.range.min_margin
+                         ? fmt::format("; the identified sets require a margin of at least {} us",
+                                       decimal_text(*r.range.min_margin * r.limits.tick_us))
+                         : "");
   out += fmt::format("verdict: {}\n", verify_summary(r));
   for (const report_code& c : r.codes)
     out += fmt::format("  C_{:<2} = {}   necklace {}   worst {}   mean {}   bound {}\n", c.index,
                        c.written, to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
                        readable(c.scores.mean), readable(c.bound));
-  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2, W_id {}\n", readable(r.worst),
-                     readable(r.mean),
+  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2, W_id {}, {}\n",
+                     readable(r.worst), readable(r.mean),
                      r.identification_window
-                         ? fmt::format("{} ticks", *r.identification_window)
-                         : std::string("none (some code is never identified)"));
+                         ? to_readable(*r.identification_window, "ticks")
+                         : std::string("none (some code is never identified)"),
+                     verify_margin_text(r));
   if (r.within_limits)
     out += fmt::format("  receiver limits: met (ON runs {}, OFF runs {})\n",
                        bits_range(r.runs.min_on, r.runs.max_on),
@@ -806,18 +867,20 @@ json verify_json(const verify_result& r) {
                                              .push(exact(r.range.window->to))
                                        : json(nullptr))
               .set("scores", verify_scoring_text(r))
-              .set("command", fmt::format("beams-design verify --ncodes {}{}", r.ncodes,
-                                          range_flags(r.range.window, r.range.identify_from,
-                                                      r.range.turret))));
+              .set("timing", timing_model_json(r.timing, r.limits.tick_us))
+              .set("min_margin_us", r.range.min_margin
+                                        ? exact(*r.range.min_margin * r.limits.tick_us)
+                                        : json(nullptr))
+              .set("command", verify_command_line(r)));
   out.set("report_family", json::make_object()
                                .set("codes", std::move(codes))
                                .set("worst", exact(r.worst))
                                .set("mean", exact(r.mean))
                                .set("within_limits", r.within_limits)
                                .set("violations", std::move(violations))
-                               .set("w_id_ticks", r.identification_window
-                                                      ? json(*r.identification_window)
-                                                      : json(nullptr)));
+                               .set("w_id_ticks", exact_or_null(r.identification_window))
+                               .set("identify_from_ticks", exact_or_null(r.identify_from))
+                               .set("margin", margin_json(r.margin, tick)));
   out.set("verdict", verify_summary(r));
   out.set("sets", std::move(sets)).set("partial", r.partial);
   if (r.partial) {
@@ -854,11 +917,10 @@ std::string verify_summary(const verify_result& r) {
 
 std::string verify_markdown(const verify_result& r) {
   std::string out = fmt::format(
-      "## Nc = {} (length {})\n\nGenerated by `beams-design verify --ncodes {}{} --format md`; "
+      "## Nc = {} (length {})\n\nGenerated by `{} --format md`; "
       "1 = {} us, 0 = {} us, tick {} us, bursts {} us, gaps {} us, max zero run {}; "
       "{}.\n\n",
-      r.ncodes, r.length, r.ncodes,
-      range_flags(r.range.window, r.range.identify_from, r.range.turret),
+      r.ncodes, r.length, verify_command_line(r),
       decimal_text(r.limits.t1_us), decimal_text(r.limits.t0_us),
       decimal_text(r.limits.tick_us), limits_range(r.limits.burst_us),
       limits_range(r.limits.gap_us), max_zero_run_text(r.limits.max_zero_run),
@@ -870,9 +932,11 @@ std::string verify_markdown(const verify_result& r) {
     out += fmt::format("| C_{} | {} | {} | {} | {} | {} |\n", c.index, c.written,
                        to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
                        readable(c.scores.mean), readable(c.bound));
-  out += fmt::format("\nFamily: worst {}, mean {}, W_id {} ticks. ", readable(r.worst),
+  out += fmt::format("\nFamily: worst {}, mean {}, W_id {}, {}. ", readable(r.worst),
                      readable(r.mean),
-                     r.identification_window ? std::to_string(*r.identification_window) : "none");
+                     r.identification_window ? to_readable(*r.identification_window, "ticks")
+                                             : "none",
+                     verify_margin_text(r));
   out += r.within_limits ? "Receiver limits: met.\n" : "Receiver limits: **broken**:\n";
   for (const std::string& v : r.violations) out += fmt::format("- {}\n", v);
   out +=

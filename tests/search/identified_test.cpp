@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "beams/identification.hpp"
+#include "beams/search/check.hpp"
 #include "beams/search/search.hpp"
 #include "reference/identification_brute.hpp"
 #include "search/search_test_util.hpp"
@@ -290,5 +291,161 @@ TEST_SUITE("identified") {
         CHECK(f.identification_window == std::get<2>(front[k]));
       }
     }
+  }
+  TEST_CASE("the front over (worst, mean, margin) matches a brute-force front") {
+    // Every subset of every length's admitted codes, its margin by family_margin (checked
+    // against the interval brute force in the timing suite), dominance written out here.
+    int fronts_with_several_margins = 0;
+    for (const timing_model timing :
+         {timing_model{}, timing_model{rational(1, 4), rational(1, 10), rational(1, 2)}}) {
+      for (int ncodes : {2, 3}) {
+        CAPTURE(ncodes);
+        search_settings s = beams::search::testing::small_symbol_settings();
+        s.lengths = length_range{5, 8};
+        s.window = window_range{rational(16), rational(28)};
+        s.identify_from = rational(16);
+        s.timing = timing;
+        s.query.ncodes = ncodes;
+        s.front = front_axis::margin;
+        const search_result r = run_search(s, run_control{});
+        REQUIRE(r.front_complete);
+        struct point {
+          exact_real worst;
+          rational mean;
+          timing_margin margin;
+        };
+        std::vector<point> all;
+        for (int length = s.lengths->from; length <= s.lengths->to; ++length) {
+          std::vector<scored_code> codes;
+          for_each_candidate(length, r.runs, [&](std::uint64_t bits) {
+            // A gap as long as W_lo hides the code from some window: never identified alone.
+            if (to_code(bits, length, r.durations).longest_gap() >= 16) return true;
+            const code_score sc = score(bits, length, r.durations, s.window);
+            codes.push_back({bits, length, sc.worst, sc.mean});
+            return true;
+          });
+          const std::size_t n = codes.size(), k = static_cast<std::size_t>(ncodes);
+          if (n < k) continue;
+          std::vector<std::size_t> pick(k);
+          std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
+                                                                     std::size_t from) {
+            if (depth == k) {
+              std::vector<code> family;
+              point q{codes[pick[0]].worst, 0, {}};
+              for (std::size_t a : pick) {
+                family.push_back(to_code(codes[a].bits, length, r.durations));
+                q.worst = std::max(q.worst, codes[a].worst);
+                q.mean += codes[a].mean / ncodes;
+              }
+              const auto m = family_margin(family, *s.identify_from, timing);
+              // Identified at the model's own tolerance: the margin reaches it, attained there.
+              if (!m || (m->tolerance && (*m->tolerance < timing.tolerance ||
+                                          (*m->tolerance == timing.tolerance && !m->attained))))
+                return;
+              q.margin = *m;
+              all.push_back(q);
+              return;
+            }
+            for (std::size_t i = from; i + (k - depth) <= n; ++i) {
+              pick[depth] = i;
+              choose(depth + 1, i + 1);
+            }
+          };
+          choose(0, 0);
+        }
+        auto no_less = [](const timing_margin& a, const timing_margin& b) {  // a >= b
+          if (!a.tolerance) return true;
+          if (!b.tolerance) return false;
+          return *a.tolerance > *b.tolerance ||
+                 (*a.tolerance == *b.tolerance && (a.attained || !b.attained));
+        };
+        auto same = [&](const timing_margin& a, const timing_margin& b) {
+          return no_less(a, b) && no_less(b, a);
+        };
+        std::vector<point> front;
+        for (const point& p : all) {
+          bool dominated = false;
+          for (const point& q : all)
+            dominated = dominated ||
+                        (q.worst <= p.worst && q.mean <= p.mean && no_less(q.margin, p.margin) &&
+                         (q.worst < p.worst || q.mean < p.mean || !same(q.margin, p.margin)));
+          bool repeated = false;
+          for (const point& f : front)
+            repeated = repeated || (f.worst == p.worst && f.mean == p.mean && same(f.margin, p.margin));
+          if (!dominated && !repeated) front.push_back(p);
+        }
+        std::sort(front.begin(), front.end(), [](const point& a, const point& b) {
+          return std::tie(a.worst, a.mean) < std::tie(b.worst, b.mean);
+        });
+        REQUIRE(r.families.pareto.size() == front.size());
+        for (std::size_t k = 0; k < front.size(); ++k) {
+          const family& f = r.families.pareto[k];
+          CHECK(f.worst == front[k].worst);
+          CHECK(f.mean == front[k].mean);
+          REQUIRE(f.margin);
+          CHECK(same(*f.margin, front[k].margin));
+        }
+        bool several = false;
+        for (const point& p : front) several = several || !same(p.margin, front.front().margin);
+        fronts_with_several_margins += several;
+      }
+    }
+    CHECK(fronts_with_several_margins >= 2);  // the axis is exercised, not a single pass
+  }
+  TEST_CASE("check and search agree on random constraint sets") {
+    // Rank 1 of a search, checked under the same constraints, is rank 1 with the same scores
+    // and margin: one set of design constraints from search to check (docs/design.md).
+    std::mt19937_64 random(20261218);
+    auto pick = [&](int n) { return static_cast<int>(random() % static_cast<std::uint64_t>(n)); };
+    int agreed = 0, timed = 0;
+    for (int trial = 0; trial < 14; ++trial) {
+      search_settings s = beams::search::testing::small_symbol_settings();
+      const int from = 5 + pick(2);
+      s.lengths = length_range{from, from + pick(3)};
+      const long w_lo = 10 + pick(7);
+      s.window = window_range{rational(w_lo), rational(w_lo + 6 + pick(9))};
+      if (pick(4) != 0) s.identify_from = rational(w_lo);
+      if (s.identify_from)
+        s.timing = timing_model{rational(pick(3), 4), rational(pick(2), 10), rational(pick(2), 2)};
+      s.query.ncodes = 2 + pick(2);
+      s.query.min_distance = pick(2) * 2;
+      s.query.constant_weight = pick(3) == 0;
+      s.query.top = 3;
+      CAPTURE(trial);
+      search_result r;
+      try {
+        r = run_search(s, run_control{});
+      } catch (const input_error&) {
+        continue;  // no family under this set: nothing to check
+      }
+      REQUIRE_FALSE(r.families.ranked.empty());
+      const family& best = r.families.ranked.front();
+      check_request q;
+      for (const scored_code& c : best.codes) q.bits.push_back(to_bits(c.bits, c.length));
+      q.limits = s.limits;
+      q.window = s.window;
+      q.constant_weight = s.query.constant_weight;
+      q.min_distance = s.query.min_distance;
+      q.identify_from = s.identify_from;
+      q.timing = s.timing;
+      q.lengths = r.lengths;
+      const family_check c = check_family(q, run_control{});
+      REQUIRE(c.ranked);
+      CHECK(c.rank == 1);
+      CHECK(c.ties_optimum);
+      CHECK(c.worst == best.worst);
+      CHECK(c.mean == best.mean);
+      CHECK(c.identified);
+      if (s.identify_from) {
+        REQUIRE(c.margin);
+        REQUIRE(best.margin);
+        CHECK(c.margin->tolerance == best.margin->tolerance);
+        CHECK(c.margin->attained == best.margin->attained);
+        timed += !s.timing.ideal();
+      }
+      ++agreed;
+    }
+    CHECK(agreed >= 6);
+    CHECK(timed >= 3);
   }
 }

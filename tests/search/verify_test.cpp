@@ -352,7 +352,8 @@ TEST_SUITE("verify_identified") {
   TEST_CASE("verify over an operating range: range scores, identified from its start") {
     const verify_result plain = verify_report(3, run_control{});
     REQUIRE(plain.identification_window);
-    const ticks w = *plain.identification_window;
+    REQUIRE(denominator(*plain.identification_window) == 1);  // whole ticks without timing
+    const ticks w = numerator(*plain.identification_window).convert_to<ticks>();
     auto set_named = [](const verify_result& r, const std::string& name) {
       for (const constraint_verdict& v : r.sets)
         if (v.name == name) return v;
@@ -420,6 +421,79 @@ TEST_SUITE("verify_identified") {
       const auto& p = e.parameters();
       CHECK(std::find(p.begin(), p.end(), "identify_from") != p.end());
     }
+  }
+}
+
+TEST_SUITE("verify_timing") {
+  TEST_CASE("verify judges identification under the timing model and a required margin") {
+    const receiver_limits limits;
+    const symbol_ticks d = to_ticks(limits);
+    // The report's family for Nc = 3, written here from its definition.
+    std::vector<code> report;
+    for (int i = 1; i <= 3; ++i)
+      report.push_back(code::from_bits(std::string(static_cast<std::size_t>(i), '1') + "0" +
+                                           std::string(static_cast<std::size_t>(6 - i), '1') + "0",
+                                       d.t1, d.t0));
+    const timing_model timing{rational(30), rational(0), rational(200)};  // +-3 us, 20 us marks
+    operating_range range;
+    range.timing = timing;
+    const verify_result r = verify_report(3, run_control{}, limits, range);
+    const auto ideal_w = family_identification_window(report);
+    const auto timed_w = family_identification_window(report, timing);
+    REQUIRE(ideal_w);
+    REQUIRE(timed_w);
+    CHECK(*timed_w > *ideal_w);  // the tolerance costs width
+    REQUIRE(r.identification_window);
+    CHECK(*r.identification_window == *timed_w);
+    REQUIRE(r.identify_from);
+    CHECK(*r.identify_from == *timed_w);
+    // Identified from its own W_id under +-3 us: its margin covers them.
+    REQUIRE(r.margin);
+    REQUIRE(r.margin->tolerance);
+    CHECK(*r.margin->tolerance >= timing.tolerance);
+    // The identified set over the lengths is the search's, under the same model.
+    const constraint_verdict* over = nullptr;
+    for (const constraint_verdict& v : r.sets)
+      if (v.name == "identified-up-to-2nc+6") over = &v;
+    REQUIRE(over);
+    REQUIRE(over->best);
+    search_settings s;
+    s.query.ncodes = 3;
+    s.lengths = over->lengths;
+    s.identify_from = r.identify_from;
+    s.timing = timing;
+    const search_result searched = run_search(s, run_control{});
+    REQUIRE_FALSE(searched.families.ranked.empty());
+    CHECK(over->best->worst == searched.families.ranked.front().worst);
+    CHECK(over->best->mean == searched.families.ranked.front().mean);
+    // A margin above the report family's: the report is no longer a candidate, and every
+    // family the identified sets show reaches that margin (recomputed here).
+    operating_range strict = range;
+    strict.min_margin = *r.margin->tolerance + 1;
+    const verify_result m = verify_report(3, run_control{}, limits, strict);
+    int judged = 0;
+    for (const constraint_verdict& v : m.sets) {
+      if (!v.identify_from) continue;
+      ++judged;
+      CHECK_FALSE(v.report_admissible);
+      CHECK(v.excluded.find("margin") != std::string::npos);
+      std::vector<family> shown = v.front;
+      if (v.best) shown.push_back(*v.best);
+      for (const family& f : shown) {
+        std::vector<code> codes;
+        for (const scored_code& c : f.codes) codes.push_back(to_code(c.bits, c.length, d));
+        const auto fm = family_margin(codes, *m.identify_from, timing);
+        REQUIRE(fm);
+        CHECK((!fm->tolerance || *fm->tolerance >= *strict.min_margin));
+      }
+    }
+    CHECK(judged == 2);
+    // The outputs name the model and reproduce the run.
+    const std::string command = verify_json(m).at("parameters").at("command").as_string();
+    CHECK(command.find("--tolerance-us 3 ") != std::string::npos);
+    CHECK(command.find("--mark-excess-us 20") != std::string::npos);
+    CHECK(command.find("--min-margin-us") != std::string::npos);
+    CHECK(verify_text(m).find("timing: ") != std::string::npos);
   }
 }
 

@@ -81,6 +81,10 @@ struct family {
   std::optional<timing_margin> margin;
 };
 
+/// The third axis of a search's Pareto front, beside (worst, mean): the family's W_id (the
+/// narrower the better) or its timing margin from identify_from (the larger the better).
+enum class front_axis { identification_window, margin };
+
 struct family_ranking {
   std::vector<family> ranked;  ///< the best `top` classes, by (worst, mean, length)
   /// Non-dominated classes in (worst, mean, length), by worst. A search replaces it by its

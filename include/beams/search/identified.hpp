@@ -97,4 +97,21 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
                                          const run_control& control, bool& complete,
                                          rational& explored_to);
 
+/// The Pareto front over (worst, mean, margin) of the families of `pools` under `query`
+/// (filtered and `first` ranked under identification from `from` with `timing`, as for
+/// identification_front), the margin being family_timing_margin from `from` and larger
+/// being better. By epsilon constraints on the margin: rank the (worst, mean) front of the
+/// families whose margin is above K, take K' as the least margin on it, and go on above K'
+/// until no family is left. A family's margin is the least of its pairs' (family_margin),
+/// so "above K" is a condition on pairs, an edge of the compatibility graph: identified at
+/// K's tolerance, and beyond it when K is attained (docs/design.md section 7). The passes
+/// share identification_front's budgets (max_front_pairs, max_front_nodes). Sets `complete`
+/// false, and `explored_to` to the margin (ticks) up to which the front is exact, when a
+/// budget or control stops it (families with a larger margin were not all searched).
+std::vector<family> margin_front(std::span<const scored_pool> pools, const family_query& query,
+                                 symbol_ticks durations, const rational& from,
+                                 const timing_model& timing, const family_ranking& first,
+                                 const run_control& control, bool& complete,
+                                 rational& explored_to);
+
 }  // namespace beams::search

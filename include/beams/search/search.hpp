@@ -72,6 +72,9 @@ struct search_settings {
   std::optional<rational> min_margin;
   /// The model identification is required under: `timing` with min_margin applied.
   timing_model required_timing() const;
+  /// The Pareto front's third axis (--front-axis): W_id, or the timing margin from
+  /// identify_from (which it then needs).
+  front_axis front = front_axis::identification_window;
   /// Rank repeated families too (--include-repeats). Default: a family whose codes are all
   /// r^k of a family at a searched length (family_query::repeat_roots_from) is skipped; the
   /// search still covers it, its root family ranks in its place (docs/design.md).
@@ -92,9 +95,10 @@ struct search_result {
   run_limits runs;
   length_range lengths;
   std::vector<length_summary> per_length;
-  /// `families.pareto` is the front over (worst, mean, W_id), length a column: ties there are
-  /// not counted (">= 1"). Exact unless `front_complete` is false: then it covers W_id down
-  /// to `front_explored_to` ticks only (the pairwise budget ran out below it).
+  /// `families.pareto` is the front over (worst, mean, settings.front), length a column: ties
+  /// there are not counted (">= 1"). Exact unless `front_complete` is false: then it covers
+  /// W_id down to `front_explored_to` ticks only (the pairwise budget ran out below it), or
+  /// on the margin axis the margins up to `front_explored_to` ticks only.
   family_ranking families;
   bool front_complete = true;
   rational front_explored_to = 0;
@@ -129,6 +133,10 @@ std::vector<scored_pool> score_pools(length_range lengths, const run_limits& run
 /// sigma^2 there, per code, as the search scores it).
 void check_operating_range(const std::optional<window_option>& window,
                            const std::optional<rational>& identify_from);
+
+/// Throws input_error naming param("min_margin_us") for a negative margin, or for a margin
+/// required without identification (`identified` false).
+void check_margin_requirement(const std::optional<rational>& min_margin, bool identified);
 
 /// Runs a search. Throws input_error for bad settings: ncodes < 1, more codes than
 /// candidates (saying how many exist), lengths outside 1..64, too many candidates.

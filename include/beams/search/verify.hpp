@@ -57,8 +57,18 @@ struct verify_result {
   run_limits runs;
   std::vector<report_code> codes;
   exact_real worst;  ///< the report family's worst (ticks^2)
-  /// The report family's W_id (ticks); nullopt when some code is never identified.
-  std::optional<ticks> identification_window;
+  /// The receiver's timing model (range.timing, ideal when not given) and the one the
+  /// identified sets require: its tolerance raised to range.min_margin (search_settings).
+  timing_model timing, required_timing;
+  /// The report family's W_id (ticks) under `timing`; nullopt when some code is never
+  /// identified. An integer under the exact receiver, a rational under a timing model.
+  std::optional<rational> identification_window;
+  /// The width the identified sets require identification from: range.identify_from, else
+  /// the report family's own W_id; nullopt when neither exists.
+  std::optional<rational> identify_from;
+  /// The report family's timing margin from identify_from (identification.hpp), under the
+  /// model's relative tolerance and mark excess; nullopt when not identified from it.
+  std::optional<timing_margin> margin;
   rational mean;     ///< the report family's mean
   bool within_limits = true;
   std::vector<std::string> violations;  ///< one line per broken limit, naming the code
@@ -75,7 +85,10 @@ struct verify_result {
 /// constant weight implies); any single length up to 2NC+2; the Pareto front of lengths
 /// up to 2NC+6; and two identification sets, every code identified from the report
 /// family's own W_id (or range.identify_from), at its length and over every length up to
-/// 2NC+6. With range.window every score is over that range. Exact throughout.
+/// 2NC+6. With range.window every score is over that range. Identification is judged under
+/// range.timing (docs/design.md section 7), with a margin of range.min_margin required when
+/// given; a speed range is already in range.window (its narrow end at the fast speed).
+/// Exact throughout.
 /// Throws input_error when ncodes < 1, the lengths needed are beyond the search's limits,
 /// or range.identify_from exceeds the window's start.
 verify_result verify_report(int ncodes, const run_control& control,
