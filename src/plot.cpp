@@ -96,6 +96,20 @@ std::vector<rational> sample_windows(const variance_curve& curve, const svg::lin
 
 }  // namespace
 
+plot_units plot_units_in(unit u, const unit_system& units) {
+  plot_units out;
+  if (u == unit::us) {
+    out.window = "µs";
+    out.variance = "µs²";
+    out.window_per_tick = to_double(units.tick_us());
+  } else if (u == unit::deg) {
+    out.window = "deg";
+    out.variance = "deg²";
+    out.window_per_tick = to_double(units.degrees_per_tick("an axis in degrees"));
+  }
+  return out;
+}
+
 std::string plot_curve_svg(const code& c, const variance_curve& curve,
                            const curve_plot_options& options) {
   const double kx = options.units.window_per_tick, ky = options.units.variance_per_tick2();
@@ -228,8 +242,12 @@ std::string plot_curve_svg(const code& c, const variance_curve& curve,
   if (has_worst) {
     chart.add_note(worst.exact ? fmt::format("worst = {} ticks²", exact_and_approx(worst.value))
                                : fmt::format("worst ≈ {:.6g} (root of a cubic)", worst.approx));
-    chart.add_note(worst.exact ? fmt::format("   at W = {}", exact_and_approx(worst.where))
-                               : fmt::format("   at W ≈ {:.6g}", worst.where_approx));
+    chart.add_note(worst.exact ? fmt::format("   at W = {} ticks", exact_and_approx(worst.where))
+                               : fmt::format("   at W ≈ {:.6g} ticks", worst.where_approx));
+    if (!options.units.in_ticks())  // the same point in the axes' unit
+      chart.add_note(fmt::format("   = {} {} at W = {} {}", approx(worst_v * ky),
+                                 options.units.variance, approx(worst_w * kx),
+                                 options.units.window));
   }
   if (!curve.pieces.empty())
     chart.add_note(curve.mean.exact
@@ -343,7 +361,10 @@ placement place(const support_piece& p) {
 
 std::string plot_support_svg(const code& c, const window_analysis& analysis,
                              const support_plot_options& options) {
-  const double gap = c.longest_gap() > 0 ? static_cast<double>(c.longest_gap()) : 1.0;
+  // Everything is placed in ticks and drawn in options.units: per_tick converts a duration.
+  const plot_units& units = options.units;
+  const double per_tick = units.window_per_tick;
+  const double gap = (c.longest_gap() > 0 ? static_cast<double>(c.longest_gap()) : 1.0) * per_tick;
   const double pad = 0.14 * gap;
   svg::chart::layout frame;
   frame.margin_left = 80;
@@ -354,19 +375,32 @@ std::string plot_support_svg(const code& c, const window_analysis& analysis,
   frame.height = options.size + frame.margin_top + frame.margin_bottom;
   svg::chart chart(frame, -pad, gap + pad, -gap - pad, pad);
   chart.set_tick_targets(6, 6);
-  chart.set_axis_labels("entering error er (ticks)", "leaving error ef (ticks)");
+  chart.set_axis_labels(fmt::format("entering error er ({})", units.window),
+                        fmt::format("leaving error ef ({})", units.window));
 
-  std::string window_text = exact_and_approx(analysis.window);
-  std::string title = options.title.empty()
-                          ? fmt::format("Joint support of (er, ef): code {}, W = {} ticks",
-                                        name_of(c, options.code_name), to_string(analysis.window))
-                          : options.title;
+  // In ticks the exact values; in us or deg their decimals (the exact ones are in ticks, in
+  // analyze's JSON).
+  auto duration = [&](const rational& value) {
+    return units.in_ticks()
+               ? fmt::format("{} ticks", exact_and_approx(value))
+               : fmt::format("{} {}", approx(to_double(value) * per_tick), units.window);
+  };
+  auto variance = [&](const exact_real& ticks2) {
+    return units.in_ticks() ? exact_and_approx(ticks2)
+                            : fmt::format("{} {}", approx(ticks2.to_double() * per_tick * per_tick),
+                                          units.variance);
+  };
+  std::string window_text = duration(analysis.window);
+  std::string title =
+      options.title.empty()
+          ? fmt::format("Joint support of (er, ef): code {}, W = {}", name_of(c, options.code_name),
+                        units.in_ticks() ? to_string(analysis.window) + " ticks" : window_text)
+          : options.title;
   std::string subtitle =
       analysis.detected()
           ? fmt::format("case {};  P(detect) = {};  σ² = {};  bound {}", analysis.case_label,
-                        exact_and_approx(analysis.p_detect),
-                        exact_and_approx(analysis.moments.var_error),
-                        exact_and_approx(analysis.bound))
+                        exact_and_approx(analysis.p_detect), variance(analysis.moments.var_error),
+                        variance(exact_real(analysis.bound)))
           : fmt::format("W = {}: no window of this width sees the beacon, nothing to draw",
                         window_text);
   chart.set_title(title, subtitle);
@@ -442,8 +476,9 @@ std::string plot_support_svg(const code& c, const window_analysis& analysis,
         ux = uy = std::sqrt(0.5);
     }
     double offset = levels[i] * level_spacing;
-    svg::point a{x(to_double(p.er_from)) + ux * offset, y(to_double(p.ef_from)) + uy * offset};
-    svg::point b{x(to_double(p.er_to)) + ux * offset, y(to_double(p.ef_to)) + uy * offset};
+    svg::point a{x(to_double(p.er_from) * per_tick) + ux * offset,
+                 y(to_double(p.ef_from) * per_tick) + uy * offset};
+    svg::point b{x(to_double(p.er_to) * per_tick) + ux * offset, y(to_double(p.ef_to) * per_tick) + uy * offset};
     support_look look = look_of(p.kind);
     ink.line(a, b,
              {.stroke = look.colour,
@@ -470,7 +505,7 @@ std::string plot_support_svg(const code& c, const window_analysis& analysis,
   }
   for (const support_piece& p : analysis.support) {
     if (p.kind != support_kind::atom) continue;
-    svg::point at{x(to_double(p.er_from)), y(to_double(p.ef_from))};
+    svg::point at{x(to_double(p.er_from) * per_tick), y(to_double(p.ef_from) * per_tick)};
     double radius = 3 + 14 * std::sqrt(to_double(p.weight));
     ink.circle(at, radius,
                {.stroke = "#ffffff",
@@ -494,14 +529,17 @@ std::string plot_support_svg(const code& c, const window_analysis& analysis,
   }
   chart.add_legend({svg::legend_entry::sample::line,
                     {.stroke = "#9a9a9a", .dash = "5 4"},
-                    fmt::format("|er|, |ef| ≤ longest gap {}", c.longest_gap())});
+                    fmt::format("|er|, |ef| ≤ longest gap {}",
+                                units.in_ticks() ? std::to_string(c.longest_gap())
+                                                 : duration(rational(c.longest_gap())))});
   chart.add_legend({svg::legend_entry::sample::line,
                     {.stroke = "#b5b5b5", .dash = "2 4"},
                     "e = (er + ef)/2 = 0: errors cancel"});
   chart.add_note("numbers: exact probability of each part");
   chart.add_note("dot area grows with the atom's probability;");
   chart.add_note("stroke width and darkness with probability");
-  chart.add_note("per tick (uniform along each segment)");
+  chart.add_note(
+      fmt::format("per {} (uniform along each segment)", units.in_ticks() ? "tick" : units.window));
   chart.add_note("parallel strokes: separate parts of the");
   chart.add_note("mixture on one line (report cases B, C)");
   if (!analysis.support.empty()) chart.add_note(fmt::format("{} parts", analysis.support.size()));

@@ -2,8 +2,10 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -166,10 +168,32 @@ TEST_SUITE("identification_cli") {
     const auto svg = run_cli({"plot", "identify", "--family", "paper:1", "paper:2", "--from",
                               "1000", "--to", "4000"});
     REQUIRE(svg.status == 0);
-    CHECK(run_cli({"plot", "identify", "--family", "paper:1", "paper:2", "--from-us", "100",
-                   "--to-deg", beams::to_string(rational(360 * 400, 99840)), "--turret-rps",
-                   "3125/312"})
-              .out == svg.out);
+    // The same range in us and degrees: the same curves (polylines on the same pixels), the
+    // axes in the unit of --from, the first given (tests/plot_test.cpp checks the tick values).
+    const auto mixed = run_cli({"plot", "identify", "--family", "paper:1", "paper:2", "--from-us",
+                                "100", "--to-deg", beams::to_string(rational(360 * 400, 99840)),
+                                "--turret-rps", "3125/312"});
+    REQUIRE(mixed.status == 0);
+    auto polylines = [](const std::string& text) {  // every vertex, in document order
+      std::vector<double> out;
+      for (std::size_t at = text.find("points=\""); at != std::string::npos;
+           at = text.find("points=\"", at + 1)) {
+        std::istringstream points(text.substr(at + 8, text.find('"', at + 8) - at - 8));
+        for (std::string pair; points >> pair;) {
+          const std::size_t comma = pair.find(',');
+          out.push_back(std::stod(pair.substr(0, comma)));
+          out.push_back(std::stod(pair.substr(comma + 1)));
+        }
+      }
+      return out;
+    };
+    const std::vector<double> in_ticks = polylines(svg.out), in_units = polylines(mixed.out);
+    CHECK(!in_ticks.empty());
+    REQUIRE(in_units.size() == in_ticks.size());
+    for (std::size_t k = 0; k < in_ticks.size(); ++k)  // coordinates have two decimals
+      CHECK(std::abs(in_units[k] - in_ticks[k]) <= 0.011);
+    CHECK(mixed.out.find("window W (µs)") != std::string::npos);
+    CHECK(svg.out.find("window W (ticks)") != std::string::npos);
     // Wrong units are refused naming the flag as typed.
     const std::vector<std::pair<std::vector<std::string>, std::string>> refused{
         {{"identify", "--family", "110", "--window-deg", "1"}, "--window-deg"},

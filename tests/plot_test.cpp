@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
@@ -17,6 +18,7 @@
 
 #include "beams/svg.hpp"
 #include "cli_runner.hpp"
+#include "scratch_dir.hpp"
 
 using namespace beams;
 
@@ -324,6 +326,70 @@ void check_readable(const std::string& svg_text) {
     }
 }
 
+/// The data shapes of class `css_class` (polyline vertices, line ends, circle centres), in
+/// document order, in pixels of the canvas of `scope`.
+std::vector<std::pair<double, double>> shape_pixels(const element& scope,
+                                                    const std::string& css_class) {
+  std::vector<std::pair<double, double>> out;
+  for (const element* e : find_all(scope, "", css_class)) {
+    if (e->name == "polyline")
+      for (auto p : polyline_points(*e)) out.push_back(p);
+    else if (e->name == "line")
+      out.insert(out.end(),
+                 {{e->number("x1"), e->number("y1")}, {e->number("x2"), e->number("y2")}});
+    else if (e->name == "circle")
+      out.push_back({e->number("cx"), e->number("cy")});
+  }
+  return out;
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The x axis label.
+std::string x_axis_label(const element& scope) {
+  const std::vector<const element*> labels = find_all(scope, "text", "x-label");
+  REQUIRE(labels.size() == 1);
+  return labels.front()->text;
+}
+
+/// One picture drawn twice, its window given in a unit (`in_unit`) and in ticks (`in_ticks`,
+/// the same window): the shapes of `classes` lie on the same pixels, the x axis label names
+/// `unit`, and every pixel reads back on the unit's axes as `per_tick` times its value on the
+/// ticks' axes (the y axis by per_tick^y_power: 2 for a variance, 1 for a duration, 0 when
+/// it is not converted). `panel` picks a nested <svg> (0: the root).
+void check_axes_in_unit(const std::string& in_unit, const std::string& in_ticks,
+                        const std::string& unit, double per_tick, int y_power,
+                        const std::vector<std::string>& classes, std::size_t panel = 0) {
+  std::unique_ptr<element> root_u = parse_xml(in_unit), root_t = parse_xml(in_ticks);
+  const element& u = *find_all(*root_u, "svg", "").at(panel);
+  const element& t = *find_all(*root_t, "svg", "").at(panel);
+  CHECK(x_axis_label(u).find("(" + unit + ")") != std::string::npos);
+  CHECK(x_axis_label(t).find("(ticks)") != std::string::npos);
+  const axis_map xu = read_axis(u, "x-tick", true), xt = read_axis(t, "x-tick", true);
+  const axis_map yu = read_axis(u, "y-tick", false), yt = read_axis(t, "y-tick", false);
+  const double y_factor = std::pow(per_tick, y_power);
+  for (const std::string& css_class : classes) {
+    CAPTURE(css_class);
+    const auto pu = shape_pixels(u, css_class), pt = shape_pixels(t, css_class);
+    REQUIRE(!pu.empty());
+    REQUIRE(pu.size() == pt.size());
+    for (std::size_t k = 0; k < pu.size(); ++k) {
+      CHECK(pu[k].first == doctest::Approx(pt[k].first).epsilon(1e-4));
+      CHECK(pu[k].second == doctest::Approx(pt[k].second).epsilon(1e-4));
+      const double scale_x = std::abs(xt.data(pt[k].first)) + 1;
+      CHECK(std::abs(xu.data(pu[k].first) - per_tick * xt.data(pt[k].first)) <=
+            per_tick * (2e-3 * scale_x));
+      const double scale_y = std::abs(yt.data(pt[k].second)) + xt.data_per_pixel();
+      CHECK(std::abs(yu.data(pu[k].second) - y_factor * yt.data(pt[k].second)) <=
+            y_factor * 2e-3 * scale_y);
+    }
+  }
+}
 }  // namespace
 
 TEST_SUITE("plot") {
@@ -346,6 +412,71 @@ TEST_SUITE("plot") {
     CHECK(pictures[2].find("window width W (µs)") != std::string::npos);
     CHECK(pictures[3].find("window width W (deg)") != std::string::npos);
     CHECK(pictures[3].find("(deg²)") != std::string::npos);
+  }
+
+  TEST_CASE("every window-width picture draws its axes in the unit the window was given in") {
+    // The conversions, computed here: degrees per tick = 360 * tick_us / turret period in us,
+    // the period 10^6 / rps us; us per tick = tick_us. BeAMS ticks are 0.1 us.
+    const rational tick_us(1, 10);
+    const rational deg_per_tick = rational(360) * tick_us / (rational(1000000) / 10);  // 10 rps
+    const double deg = to_double(deg_per_tick), us = to_double(tick_us);
+    auto ticks = [](const rational& value, const rational& per_tick) {
+      return to_string(value / per_tick);
+    };
+    {  // plot curve, degrees and microseconds
+      CAPTURE("curve");
+      const std::string unit_run =
+          run_cli("plot curve --code paper:3 --turret-rps 10 --from-deg 0.5 --to-deg 3").out;
+      const std::string tick_run =
+          run_cli("plot curve --code paper:3 --from " + ticks(rational(1, 2), deg_per_tick) +
+                  " --to " + ticks(rational(3), deg_per_tick))
+              .out;
+      check_axes_in_unit(unit_run, tick_run, "deg", deg, 2, {"curve", "bound", "worst"});
+      check_axes_in_unit(
+          run_cli("plot curve --code 011101110111 --from-us 10 --to-us 2000").out,
+          run_cli("plot curve --code 011101110111 --from " + ticks(rational(10), tick_us) +
+                  " --to " + ticks(rational(2000), tick_us))
+              .out,
+          "µs", us, 2, {"curve", "bound"});
+    }
+    {  // plot support: er and ef are durations, in the window's unit
+      CAPTURE("support");
+      check_axes_in_unit(
+          run_cli("plot support --code paper:2 --turret-rps 10 --window-deg 1.2").out,
+          run_cli("plot support --code paper:2 --window " + ticks(rational(6, 5), deg_per_tick))
+              .out,
+          "deg", deg, 1, {"segment", "atom", "domain"});
+      check_axes_in_unit(run_cli("plot support --code paper:2 --window-us 380").out,
+                         run_cli("plot support --code paper:2 --window 3800").out, "µs", us, 1,
+                         {"segment", "atom", "domain"});
+    }
+    {  // plot identify: one panel (the root is svg 0), its W axis converted, P_id not
+      CAPTURE("identify");
+      const std::string unit_run =
+          run_cli(
+              "plot identify --family paper:1 paper:2 --turret-rps 10 --from-deg 0.9 "
+              "--to-deg 1.6")
+              .out;
+      const std::string tick_run = run_cli("plot identify --family paper:1 paper:2 --from " +
+                                           ticks(rational(9, 10), deg_per_tick) + " --to " +
+                                           ticks(rational(8, 5), deg_per_tick))
+                                       .out;
+      for (std::size_t panel : {1, 2})
+        check_axes_in_unit(unit_run, tick_run, "deg", deg, 2,
+                           {"plain-variance", "identified-variance", "p-identify"}, panel);
+    }
+    {  // simulate --plot: the sweep's unit
+      CAPTURE("simulate");
+      beams::testing::scratch_dir scratch;
+      const std::string a = scratch.path("us.svg"), b = scratch.path("ticks.svg");
+      REQUIRE(run_cli({"simulate", "--code", "paper:2", "--random", "200", "--from-us", "100",
+                       "--to-us", "800", "--step-us", "50", "--plot", a})
+                  .status == 0);
+      REQUIRE(run_cli({"simulate", "--code", "paper:2", "--random", "200", "--from", "1000", "--to",
+                       "8000", "--step", "500", "--plot", b})
+                  .status == 0);
+      check_axes_in_unit(file_text(a), file_text(b), "µs", us, 2, {"curve", "series-0"});
+    }
   }
 
   TEST_CASE("identify: P_id on its own 0..1 axis, sigma^2_id broken where nothing is identified") {

@@ -7,6 +7,7 @@
 #include "beams/analysis.hpp"
 #include "beams/code.hpp"
 #include "beams/curve.hpp"
+#include "beams/units.hpp"
 
 namespace beams {
 
@@ -22,15 +23,21 @@ struct point_series {
   std::string colour;  ///< an SVG colour; empty picks one from a fixed palette
 };
 
-/// The units the axes are drawn in: the window W in `window` (value = ticks * window_per_tick)
-/// and variances in `variance` (value = ticks^2 * window_per_tick^2). Default: ticks. The CLI
-/// draws in the unit the user gave the range in (us, deg).
+/// The units the axes are drawn in: durations (the window W, the errors er and ef) in `window`
+/// (value = ticks * window_per_tick) and variances in `variance` (value = ticks^2 *
+/// window_per_tick^2). Default: ticks. Every picture takes one; the CLI draws in the unit
+/// the user gave the window (or range) in (plot_units_in).
 struct plot_units {
   std::string window = "ticks";
   std::string variance = "ticks²";
   double window_per_tick = 1;
   double variance_per_tick2() const { return window_per_tick * window_per_tick; }
+  bool in_ticks() const { return window == "ticks"; }
 };
+
+/// The axes in unit `u` of `units`: ticks, µs (tick_us per tick) or deg (degrees_per_tick,
+/// which needs a turret speed: input_error otherwise, as unit_system says).
+plot_units plot_units_in(unit u, const unit_system& units);
 
 struct curve_plot_options {
   std::string code_name;  ///< how the code is called in the title (default: its bits)
@@ -43,7 +50,8 @@ struct curve_plot_options {
 /// sigma^2(W) of `c` over the curve's range as an SVG document: the exact curve sampled
 /// densely from its pieces (every piece end included), the bound sum(g^3)/(6P) dashed, the
 /// report's case bands shaded and lettered along the bottom (adjacent pieces with the same
-/// label form one band), the worst point marked, and any extra point series. W in ticks.
+/// label form one band), the worst point marked, and any extra point series. W and sigma^2
+/// drawn in options.units (the series are given in ticks and converted like the curve).
 /// REQUIRES: `curve` was computed for `c`.
 std::string plot_curve_svg(const code& c, const variance_curve& curve,
                            const curve_plot_options& options = {});
@@ -66,6 +74,7 @@ struct support_plot_options {
   std::string code_name;  ///< how the code is called in the title (default: its bits)
   std::string title;      ///< replaces the generated title when not empty
   double size = 560;      ///< side of the square plot area's frame, pixels (about)
+  plot_units units;       ///< er, ef and the window in units.window, sigma^2 in units.variance
 };
 
 /// The joint support of (er, ef) as an SVG document, like the report's Tables 2 and 4: er
@@ -73,7 +82,8 @@ struct support_plot_options {
 /// area grows with its probability; axis and slanted segments as lines whose width and
 /// opacity grow with their probability density (weight per tick of er or ef); every part
 /// annotated with its exact weight. Parts lying on the same line and overlapping are drawn
-/// as parallel strokes, as the report draws cases B and C. REQUIRES: `analysis` is of `c`.
+/// as parallel strokes, as the report draws cases B and C. er, ef and W in options.units.
+/// REQUIRES: `analysis` is of `c`.
 std::string plot_support_svg(const code& c, const window_analysis& analysis,
                              const support_plot_options& options = {});
 

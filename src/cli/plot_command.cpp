@@ -51,25 +51,6 @@ void write_output(const po::variables_map& values, const std::string& svg) {
   write_output_file("--output", values["output"].as<std::string>(), svg);
 }
 
-/// The axes in the unit the user gave the range (or window) in: us or deg; else ticks.
-plot_units units_given(const po::variables_map& values, std::initializer_list<const char*> names,
-                       const unit_system& units) {
-  std::optional<unit> given;
-  for (const char* name : names)
-    if (!given) given = quantity_unit(values, name);
-  plot_units out;
-  if (given == unit::us) {
-    out.window = "µs";
-    out.variance = "µs²";
-    out.window_per_tick = to_double(units.tick_us());
-  } else if (given == unit::deg) {
-    out.window = "deg";
-    out.variance = "deg²";
-    out.window_per_tick = to_double(units.degrees_per_tick());
-  }
-  return out;
-}
-
 int run_plot_curve(arguments args) {
   po::options_description options("plot curve options");
   add_code_list_options(options, false);
@@ -90,7 +71,7 @@ int run_plot_curve(arguments args) {
   std::optional<rational> from = read_quantity(values, "from", codes.units),
                           to = read_quantity(values, "to", codes.units);
   curve_plot_options look;
-  look.units = units_given(values, {"from", "to"}, codes.units);
+  look.units = axis_units(values, {"from", "to"}, codes.units);
   if (whole_family) {
     std::vector<family_curve> curves;
     rational hi = 0;
@@ -133,6 +114,7 @@ int run_plot_support(arguments args) {
   window_analysis analysis = analyze_window(c, *window);
   support_plot_options look;
   look.code_name = codes.names.front();
+  look.units = axis_units(values, {"window"}, codes.units);
   write_output(values, plot_support_svg(c, analysis, look));
   return 0;
 }
@@ -182,7 +164,8 @@ int run_plot_identify(arguments args) {
     panel.identified = compute_identification_curve(s.family, i, lo, hi, s.timing);
     panel.plain = compute_curve(c, lo, hi);
   }
-  write_output(values, plot_identification_svg(panels));
+  write_output(values,
+               plot_identification_svg(panels, axis_units(values, {"from", "to"}, s.units)));
   return 0;
 }
 

@@ -8,8 +8,9 @@
 #include "beams/error.hpp"
 #include "beams/simulation.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_files.hpp"
 #include "cli/family_options.hpp"
+#include "cli/output_files.hpp"
+#include "cli/unit_options.hpp"
 #include "output/simulate_output.hpp"
 
 namespace beams::cli {
@@ -101,9 +102,10 @@ int run_simulate(arguments args) {
     const variance_curve curve =
         compute_curve(c, report.rows.front().window, report.rows.back().window);
     write_output_file("--plot", values["plot"].as<std::string>(),
-                      output::simulate_svg(report, curve,
-                                           values.count("title") ? values["title"].as<std::string>()
-                                                                 : std::string()));
+                      output::simulate_svg(
+                          report, curve,
+                          values.count("title") ? values["title"].as<std::string>() : std::string(),
+                          axis_units(values, {"from", "to", "step"}, u)));
   }
   switch (format) {
     case output_format::json:

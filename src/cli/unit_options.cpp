@@ -172,6 +172,14 @@ std::optional<unit> quantity_unit(const po::variables_map& values, const std::st
   return forms.front().second;
 }
 
+plot_units axis_units(const po::variables_map& values, std::initializer_list<const char*> names,
+                      const unit_system& units) {
+  for (const char* name : names)
+    if (const std::optional<unit> given = quantity_unit(values, name))
+      return plot_units_in(*given, units);
+  return plot_units{};
+}
+
 bool has_quantity(const po::variables_map& values, const std::string& name) {
   return !quantity_forms(values, name).empty();
 }

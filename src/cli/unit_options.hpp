@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "beams/plot.hpp"
 #include "beams/timing_model.hpp"
 #include "beams/units.hpp"
 #include "cli/options.hpp"
@@ -56,6 +57,11 @@ std::optional<rational> read_quantity(const po::variables_map& values, const std
 /// The unit the quantity was given in (ticks, us or deg), or nullopt when it was not given:
 /// pictures draw their axes in it.
 std::optional<unit> quantity_unit(const po::variables_map& values, const std::string& name);
+/// The axes of a picture whose x axis is a window width (or a duration): in the unit the first
+/// of the quantities `names` that was given is in (--from-deg: degrees, --window-us: us), else
+/// in ticks. Every plot takes its units from here.
+plot_units axis_units(const po::variables_map& values, std::initializer_list<const char*> names,
+                      const unit_system& units);
 /// Whether any form of the quantity was given.
 bool has_quantity(const po::variables_map& values, const std::string& name);
 /// The form of the quantity the user typed, for messages: "--window-us 'TEXT'"; nullopt when

@@ -272,9 +272,11 @@ std::string sweep_text(const simulation_report& q, const std::vector<simulation_
 
 /// The exact curve as a line with the lattice and sampled variances as markers.
 std::string sweep_svg(const simulation_report& q, const std::vector<simulation_row>& rows,
-                      const variance_curve& curve, const std::string& title) {
+                      const variance_curve& curve, const std::string& title,
+                      const plot_units& units) {
   curve_plot_options options;
   options.title = title;
+  options.units = units;
   if (q.lattice) {
     point_series s;
     const turret_lattice& l = *q.lattice;
@@ -314,8 +316,8 @@ std::string simulate_csv(const simulation_report& report) {
 }
 
 std::string simulate_svg(const simulation_report& report, const variance_curve& curve,
-                         const std::string& title) {
-  return sweep_svg(report, report.rows, curve, title);
+                         const std::string& title, const plot_units& units) {
+  return sweep_svg(report, report.rows, curve, title, units);
 }
 
 }  // namespace beams::output

@@ -5,9 +5,9 @@
 
 #include "beams/curve.hpp"
 #include "beams/json.hpp"
+#include "beams/plot.hpp"
 #include "beams/simulation.hpp"
 #include "beams/units.hpp"
-
 #include "output/text.hpp"
 
 namespace beams::output {
@@ -29,8 +29,8 @@ json simulate_json(const simulation_report& report, const unit_system& units);
 /// CSV: one row per window, exact values with floats beside them.
 std::string simulate_csv(const simulation_report& report);
 /// SVG: `curve` (the exact sigma^2(W) over the sweep) as a line, the lattice and sampled
-/// variances as markers.
+/// variances as markers; W and sigma^2 drawn in `units`.
 std::string simulate_svg(const simulation_report& report, const variance_curve& curve,
-                         const std::string& title);
+                         const std::string& title, const plot_units& units = {});
 
 }  // namespace beams::output
