@@ -32,9 +32,9 @@ int run_check(arguments args) {
       "rank against constant-weight families only (default: the file's design)")(
       "min-distance", po::value<int>(),
       "rank against families with at least this cyclic Hamming distance (default: the file's "
-      "design, else 0)")(
-      "top", po::value<int>()->default_value(20), "ranks of the exhaustive search to compare with")(
-      "format", po::value<std::string>()->default_value("text"), "text|json");
+      "design, else 0)")("top", po::value<int>()->default_value(20),
+                         "ranks of the exhaustive search to compare with");
+  add_output_options(options, "text", "text|json");
   add_long_run_options(options);
   po::variables_map values;
   if (!parse("check",
@@ -44,8 +44,8 @@ int run_check(arguments args) {
              "limits or two codes are rotations of each other.",
              options, args, values))
     return 0;
-  const output_format format =
-      parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
+  const output_choice output = read_output(values, {output_format::text, output_format::json});
+  const output_format format = output.format;
   output::check_report c;
   c.path = values["family"].as<std::string>();
   c.file = load_family(c.path);
@@ -107,7 +107,7 @@ int run_check(arguments args) {
     c.disagreements.insert(c.disagreements.end(), more.begin(), more.end());
   }
   print(format == output_format::json ? output::check_json(c).dump() + "\n"
-                                      : output::check_text(c));
+                                      : output::check_text(c, output.style));
   return output::check_passes(c) && !c.result.partial ? 0 : 1;
 }
 

@@ -15,24 +15,25 @@ int run_verify(arguments args) {
   po::options_description options("verify options");
   options.add_options()("ncodes", po::value<int>()->default_value(5),
                         "the report's family size NC (codes of 2NC+2 bits)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|md")(
       "save", po::value<std::string>(),
       "also write the report's family C_1..C_NC, scored, as a family file (JSON)");
+  add_output_options(options, "text", "text|json|md");
   add_limit_options(options);
   add_operating_range_options(options, "one period above each code's longest gap");
   add_long_run_options(options);
   po::variables_map values;
-  if (!parse("verify",
-             "[--ncodes NC] [limits] [--window-range A:B] [--format text|json|md]\n\nUnits: "
-             "symbols and receiver limits in us (the report's: 30.8 us bits of 0.1 us ticks), "
-             "or symbols\nin ticks (--t1/--t0); windows in ticks, us or degrees; scores sigma^2 "
-             "in ticks^2.\nThe identified sets require identification from the report family's "
-             "own W_id, or from\nthe start of --window-range (or --identify-from).",
-             options, args, values))
+  if (!parse(
+          "verify",
+          "[--ncodes NC] [limits] [--window-range A:B] [--format text|json|md] [--exact]\n\nUnits: "
+          "symbols and receiver limits in us (the report's: 30.8 us bits of 0.1 us ticks), "
+          "or symbols\nin ticks (--t1/--t0); windows in ticks, us or degrees; scores sigma^2 "
+          "in ticks^2.\nThe identified sets require identification from the report family's "
+          "own W_id, or from\nthe start of --window-range (or --identify-from).",
+          options, args, values))
     return 0;
-  const output_format format =
-      parse_format(values["format"].as<std::string>(),
-                   {output_format::text, output_format::json, output_format::md});
+  const output_choice output =
+      read_output(values, {output_format::text, output_format::json, output_format::md});
+  const output_format format = output.format;
   const search::operating_range range = read_operating_range(values);
   // verify settles the report's claim for the ideal receiver at one speed; the timing model,
   // speed ranges and margins are search's and check's (docs/design.md section 7).
@@ -62,7 +63,7 @@ int run_verify(arguments args) {
   else if (format == output_format::md)
     print(output::verify_markdown(result));
   else
-    print(output::verify_text(result));
+    print(output::verify_text(result, output.style));
   return result.partial ? 1 : 0;
 }
 

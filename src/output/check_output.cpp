@@ -154,7 +154,7 @@ json check_json(const check_report& c) {
   return out;
 }
 
-std::string check_text(const check_report& c) {
+std::string check_text(const check_report& c, const text_style& style) {
   const search::family_check& r = c.result;
   std::string out = fmt::format("family    {} ({} beacons)\n", c.path, r.beacons.size());
   out += fmt::format("units     {}\n", units_text(c.units));
@@ -167,13 +167,30 @@ std::string check_text(const check_report& c) {
              ? fmt::format("window    W in [{}, {}] ticks\n", to_string(c.request.window->from),
                            to_string(c.request.window->to))
              : "window    one period of W above each code's longest gap\n";
+  // The beacons as a table (decimals; the exact values in columns of their own under
+  // --exact), then each beacon's broken limits.
+  std::vector<text_column> columns{{"id"}, {"code", false}, {"worst ticks^2"}, {"mean ticks^2"}};
+  if (style.exact) {
+    columns.push_back({"worst (exact ticks^2)", false});
+    columns.push_back({"mean (exact ticks^2)", false});
+  }
+  columns.push_back({"limits", false});
+  std::vector<std::vector<std::string>> rows;
   for (std::size_t k = 0; k < r.beacons.size(); ++k) {
     const search::beacon_check& b = r.beacons[k];
-    out += fmt::format("  id {:<4} {}  worst {}  mean {}  {}\n", c.file.beacons[k].id, b.bits,
-                       exact_text(b.worst), exact_text(b.mean),
-                       b.violations.empty() ? "within limits" : "BREAKS LIMITS");
-    for (const std::string& v : b.violations) out += fmt::format("           {}\n", v);
+    std::vector<std::string> row{std::to_string(c.file.beacons[k].id), b.bits,
+                                 text_number(b.worst, {}), text_number(b.mean, {})};
+    if (style.exact) {
+      row.push_back(exact(b.worst));
+      row.push_back(exact(b.mean));
+    }
+    row.push_back(b.violations.empty() ? "within limits" : "BREAKS LIMITS");
+    rows.push_back(std::move(row));
   }
+  out += text_table(std::move(columns), std::move(rows), "  ");
+  for (std::size_t k = 0; k < r.beacons.size(); ++k)
+    for (const std::string& v : r.beacons[k].violations)
+      out += fmt::format("  id {}: {}\n", c.file.beacons[k].id, v);
   if (r.distinct) out += "rotation  distinct: no code is a rotation of another\n";
   for (auto [i, j] : r.rotations)
     out += fmt::format("rotation  NOT DISTINCT: ids {} and {} are rotations of each other\n",
@@ -184,8 +201,8 @@ std::string check_text(const check_report& c) {
   out += r.min_distance
              ? fmt::format("distance  least cyclic Hamming distance {}\n", *r.min_distance)
              : "distance  n/a (one code, or codes of different lengths)\n";
-  out += fmt::format("scores    worst {}  mean {} (ticks^2){}\n", exact_text(r.worst),
-                     exact_text(r.mean), r.constant_weight ? ", constant weight" : "");
+  out += fmt::format("scores    worst {}  mean {} (ticks^2){}\n", text_number(r.worst, style),
+                     text_number(r.mean, style), r.constant_weight ? ", constant weight" : "");
   const rational& tick_us = c.units.tick_us();
   out += fmt::format("timing    {}\n", timing_model_text(c.request.timing, tick_us));
   out += fmt::format("W_id      {}\n", r.family_w_id ? quantity_text(*r.family_w_id, c.units)
@@ -226,7 +243,7 @@ std::string check_text(const check_report& c) {
       for (const search::scored_code& s : r.optimum->codes)
         codes += (codes.empty() ? "" : " ") + search::to_bits(s.bits, s.length);
       out += fmt::format("optimum   worst {}  mean {}  ({} famil{}), e.g. {}\n",
-                         exact_text(r.optimum->worst), exact_text(r.optimum->mean),
+                         text_number(r.optimum->worst, style), text_number(r.optimum->mean, style),
                          r.optimum->ties.str(), r.optimum->ties == 1 ? "y" : "ies", codes);
     }
   }
@@ -237,6 +254,8 @@ std::string check_text(const check_report& c) {
            "the rank search was stopped\n";
   else
     out += "verdict   OK: within the receiver limits and distinct under rotation\n";
+  if (!style.exact)
+    out += "(scores to 6 digits; --exact shows the exact rationals, as JSON has them)\n";
   return out;
 }
 

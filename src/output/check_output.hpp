@@ -9,6 +9,7 @@
 #include "beams/json.hpp"
 #include "beams/search/check.hpp"
 #include "beams/units.hpp"
+#include "output/text.hpp"
 
 namespace beams::output {
 
@@ -46,7 +47,8 @@ bool check_passes(const check_report& report);
 /// rotations, distance and scores, `file_scores_agree` with the disagreements, `rank` (against
 /// the exhaustive search, with the optimum) and `passes`. Exact values are "p/q" strings.
 json check_json(const check_report& report);
-/// Text: one labelled line per result, the beacons indented, and a closing verdict line.
-std::string check_text(const check_report& report);
+/// Text: one labelled line per result, the beacons as a table, and a closing verdict line.
+/// Decimals lead; `style.exact` adds the exact values (text_style).
+std::string check_text(const check_report& report, const text_style& style = {});
 
 }  // namespace beams::output

@@ -22,11 +22,16 @@ json window_json(const std::optional<rational>& w, const identification_family& 
   return out;
 }
 
-std::string window_text(const std::optional<rational>& w, const identification_family& f) {
+/// W_id in ticks (exact: whole ticks or a short fraction) and in us, bits and degrees
+/// (decimals; exact too under style.exact).
+std::string window_text(const std::optional<rational>& w, const identification_family& f,
+                        const text_style& style) {
   if (!w) return "never (some phase is never identified)";
-  std::string out = fmt::format("{} ticks = {} us = {} bits", to_string(*w),
-                                exact_text(*w * f.tick_us), exact_text(*w / f.bit_ticks));
-  if (f.degrees_per_tick) out += fmt::format(" = {} deg", exact_text(*w * *f.degrees_per_tick));
+  std::string out =
+      fmt::format("{} ticks = {} us = {} bits", text_number(*w, style),
+                  text_number(*w * f.tick_us, style), text_number(*w / f.bit_ticks, style));
+  if (f.degrees_per_tick)
+    out += fmt::format(" = {} deg", text_number(*w * *f.degrees_per_tick, style));
   return out;
 }
 
@@ -89,39 +94,43 @@ json range_json(json entry, const code_identification& ci) {
   return entry;
 }
 
-std::string window_analysis_text(const rational& window, const identification_analysis& a) {
+std::string window_analysis_text(const rational& window, const identification_analysis& a,
+                                 const text_style& style) {
   const bool kept = a.p_identify > 0, seen = a.all.p_detect > 0;
-  std::string text = fmt::format("  W = {} ticks: P_detect {}, P_id {}\n", to_string(window),
-                                 exact_text(a.all.p_detect), exact_text(a.p_identify));
+  std::string text =
+      fmt::format("  W = {} ticks: P_detect {}, P_id {}\n", text_number(window, style),
+                  text_number(a.all.p_detect, style), text_number(a.p_identify, style));
   if (kept)
     text += fmt::format("  bias_id {}, sigma^2_id {} ticks^2\n",
-                        exact_text(a.identified.moments.mean_error),
-                        exact_text(a.identified.moments.var_error));
+                        text_number(a.identified.moments.mean_error, style),
+                        text_number(a.identified.moments.var_error, style));
   if (seen)
     text += fmt::format("  sigma^2  {} ticks^2 (all detected windows)\n",
-                        exact_text(a.all.moments.var_error));
+                        text_number(a.all.moments.var_error, style));
   return text;
 }
 
-std::string range_text(const code_identification& ci) {
+std::string range_text(const code_identification& ci, const text_style& style) {
   const identification_summary& sum = ci.curve->summary;
   const variance_curve& plain = *ci.plain;
-  std::string text = fmt::format("  W in [{}, {}] ticks: P_id from {}, mean {}\n",
-                                 to_string(ci.from), to_string(ci.to),
-                                 exact_text(sum.min_p_identify), exact_text(sum.mean_p_identify));
+  std::string text =
+      fmt::format("  W in [{}, {}] ticks: P_id from {}, mean {}\n", text_number(ci.from, style),
+                  text_number(ci.to, style), text_number(sum.min_p_identify, style),
+                  text_number(sum.mean_p_identify, style));
   if (sum.worst)
-    text += fmt::format("  worst sigma^2_id {} at W = {}{}\n", exact_text(sum.worst->value),
-                        exact_text(sum.worst->where),
+    text += fmt::format("  worst sigma^2_id {} at W = {}{}\n", text_number(sum.worst->value, style),
+                        text_number(sum.worst->where, style),
                         sum.worst->exact ? "" : " (numeric: a root of a quartic, not exact)");
   if (sum.mean)
-    text += sum.mean->exact ? fmt::format("  mean sigma^2_id {}\n", exact_text(sum.mean->value))
-                            : fmt::format(
-                                  "  mean sigma^2_id ~ {:.12g} (floating point: P_id varies, a "
-                                  "logarithm appears)\n",
-                                  sum.mean->approx);
+    text += sum.mean->exact
+                ? fmt::format("  mean sigma^2_id {}\n", text_number(sum.mean->value, style))
+                : fmt::format(
+                      "  mean sigma^2_id ~ {:.12g} (floating point: P_id varies, a "
+                      "logarithm appears)\n",
+                      sum.mean->approx);
   text += fmt::format("  sigma^2 over the same range: worst {}, mean {}\n",
-                      exact_text(plain.worst.value),
-                      plain.mean.exact ? exact_text(plain.mean.value)
+                      text_number(plain.worst.value, style),
+                      plain.mean.exact ? text_number(plain.mean.value, style)
                                        : fmt::format("~ {:.12g}", plain.mean.approx));
   return text;
 }
@@ -164,11 +173,11 @@ json identification_json(const identification_report& r) {
 std::string identification_text(const identification_report& r, const text_style& style) {
   const identification_family& f = r.family;
   std::string text = fmt::format("family W_id: {}  (bits of t1 = {} ticks)\n",
-                                 window_text(r.family_w_id, f), f.bit_ticks);
+                                 window_text(r.family_w_id, f, style), f.bit_ticks);
   text += fmt::format("timing: {}\n", timing_model_text(f.timing, f.tick_us));
   if (r.margin_from)
     text += fmt::format(
-        "timing margin from {}: {}\n", window_text(r.margin_from, f),
+        "timing margin from {}: {}\n", window_text(r.margin_from, f, style),
         !r.margin ? std::string("none (not every code is identified there even without error)")
         : !r.margin->tolerance
             ? std::string("unbounded")
@@ -179,8 +188,9 @@ std::string identification_text(const identification_report& r, const text_style
     const code& c = f.codes[i];
     const code_identification& ci = r.codes[i];
     text += fmt::format("\ncode {} ({}), period {} ticks\n  W_id  {}\n", f.specs[i], c.label(),
-                        c.period(), window_text(ci.w_id, f));
-    text += r.window ? window_analysis_text(*r.window, *ci.at_window) : range_text(ci);
+                        c.period(), window_text(ci.w_id, f, style));
+    text +=
+        r.window ? window_analysis_text(*r.window, *ci.at_window, style) : range_text(ci, style);
   }
   text += "\npairwise W_id(row | {row, column}), ticks (diagonal: W_id(i | {i}))\n";
   std::vector<text_column> columns{{"", false}};

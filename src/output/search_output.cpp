@@ -456,10 +456,10 @@ std::string search_text(const search_result& r, const text_style& style) {
     out += fmt::format(
         "optimality: NOT proven optimal; every family not yet ranked has worst >= {}: the gap to "
         "rank 1 is at most {} ticks^2 ({} of its worst)\n",
-        readable(*r.families.worst_bound),
+        text_number(*r.families.worst_bound, style),
         float_text(approx(r.families.ranked.front().worst) - approx(*r.families.worst_bound)),
         fmt::format("{:.3g}%", 100 * (1 - approx(*r.families.worst_bound) /
-                                          approx(r.families.ranked.front().worst))));
+                                              approx(r.families.ranked.front().worst))));
   else if (r.partial)
     out += "optimality: NOT proven optimal (the search stopped early)\n";
   else if (s.query.pairwise() || s.identify_from)
@@ -643,10 +643,21 @@ std::string count_text(const big_int& n, std::string_view what) {
   return fmt::format("{} {}", n.str(), noun);
 }
 
+/// How verify writes a score: the Markdown report exactly ("p/q (~x)"); text decimals first,
+/// the exact value beside only under --exact (text_number).
+struct score_text {
+  std::optional<text_style> text;  ///< nullopt: Markdown
+  template <class T>
+  std::string operator()(const T& value) const {
+    return text ? text_number(value, *text) : readable(value);
+  }
+};
+
 /// "worst"/"mean": how the report's value compares with the best of the set.
 template <class T>
 std::string score_line(const char* what, const T& report, const T& best,
-                       const std::optional<big_int>& ties, const constraint_verdict& v) {
+                       const std::optional<big_int>& ties, const constraint_verdict& v,
+                       const score_text& number) {
   const bool admissible = v.report_admissible;
   const std::string reached = ties ? count_text(*ties, "family") + " reach it"
                                    : "families reaching it are not counted under a pairwise constraint";
@@ -654,19 +665,24 @@ std::string score_line(const char* what, const T& report, const T& best,
     return fmt::format(
         "{}: {} is below every family here (best {}, {}), only because the report's family is "
         "not a candidate ({})",
-        what, readable(report), readable(best), reached, v.excluded);
+        what, number(report), number(best), reached, v.excluded);
   if (report == best) {
     if (admissible && ties && *ties == 1)
-      return fmt::format("{}: optimal, uniquely: {}", what, readable(report));
-    return ties ? fmt::format("{}: optimal, {}, tied: {}", what, readable(report), reached)
-                : fmt::format("{}: optimal, {} ({})", what, readable(report), reached);
+      return fmt::format("{}: optimal, uniquely: {}", what, number(report));
+    return ties ? fmt::format("{}: optimal, {}, tied: {}", what, number(report), reached)
+                : fmt::format("{}: optimal, {} ({})", what, number(report), reached);
   }
-  return fmt::format("{}: NOT optimal, {} > best {} ({})", what, readable(report), readable(best),
+  // Scores that differ past the digits shown say by how much.
+  std::string best_text = number(best);
+  if (best_text == number(report))
+    best_text += fmt::format(" (lower by {:.3g})", approx(report) - approx(best));
+  return fmt::format("{}: NOT optimal, {} > best {} ({})", what, number(report), best_text,
                      reached);
 }
 
 /// One line per score: what the report's family achieves against the best here.
-std::vector<std::string> verdict_lines(const verify_result& r, const constraint_verdict& v) {
+std::vector<std::string> verdict_lines(const verify_result& r, const constraint_verdict& v,
+                                       const score_text& number) {
   std::vector<std::string> lines;
   if (!v.best) {
     lines.push_back("no family of these codes exists here");
@@ -677,8 +693,8 @@ std::vector<std::string> verdict_lines(const verify_result& r, const constraint_
         "the report's family is not a candidate here ({}); it is compared with the families "
         "that are",
         v.excluded));
-  lines.push_back(score_line("worst", r.worst, v.best_worst, v.worst_ties, v));
-  lines.push_back(score_line("mean", r.mean, v.best_mean, v.mean_ties, v));
+  lines.push_back(score_line("worst", r.worst, v.best_worst, v.worst_ties, v, number));
+  lines.push_back(score_line("mean", r.mean, v.best_mean, v.mean_ties, v, number));
   if (v.unique)
     lines.push_back("rank 1 by (worst, mean, length), uniquely");
   else if (v.optimal)
@@ -686,7 +702,7 @@ std::vector<std::string> verdict_lines(const verify_result& r, const constraint_
                                 count_text(v.best->ties - 1, "other family")));
   else
     lines.push_back(fmt::format("not rank 1: rank 1 is length {}, worst {}, mean {} ({}): {}",
-                                v.best->length, readable(v.best->worst), readable(v.best->mean),
+                                v.best->length, number(v.best->worst), number(v.best->mean),
                                 count_text(v.best->ties, "family"), join(code_bits(*v.best), " ")));
   lines.push_back(v.on_front ? "on the Pareto front (worst, mean, length)"
                              : (v.report_admissible
@@ -710,7 +726,8 @@ std::string verify_scoring_text(const verify_result& r) {
                      width_text(g.window->to, r.limits.tick_us, g.turret));
 }
 
-std::string verify_text(const verify_result& r) {
+std::string verify_text(const verify_result& r, const text_style& style) {
+  const score_text number{style};
   std::string out = fmt::format(
       "verify: the report's family C_i = 1^i 0 1^(2Nc-i) 0, Nc = {} (length {}), 1 = {} us, 0 = {} "
       "us, tick {} us\n",
@@ -718,15 +735,32 @@ std::string verify_text(const verify_result& r) {
       decimal_text(r.limits.tick_us));
   out += fmt::format("scores: {}\n", verify_scoring_text(r));
   out += fmt::format("verdict: {}\n", verify_summary(r));
-  for (const report_code& c : r.codes)
-    out += fmt::format("  C_{:<2} = {}   necklace {}   worst {}   mean {}   bound {}\n", c.index,
-                       c.written, to_bits(c.scores.bits, c.scores.length), readable(c.scores.worst),
-                       readable(c.scores.mean), readable(c.bound));
-  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2, W_id {}\n", readable(r.worst),
-                     readable(r.mean),
-                     r.identification_window
-                         ? fmt::format("{} ticks", *r.identification_window)
-                         : std::string("none (some code is never identified)"));
+  // The codes as a table: decimals, the exact values in columns of their own under --exact.
+  std::vector<text_column> columns{{"code", false},   {"as written", false}, {"necklace", false},
+                                   {"worst ticks^2"}, {"mean ticks^2"},      {"bound ticks^2"}};
+  if (style.exact)
+    for (const char* what : {"worst", "mean", "bound"})
+      columns.push_back({fmt::format("{} (exact ticks^2)", what), false});
+  std::vector<std::vector<std::string>> rows;
+  for (const report_code& c : r.codes) {
+    std::vector<std::string> row{fmt::format("C_{}", c.index),
+                                 c.written,
+                                 to_bits(c.scores.bits, c.scores.length),
+                                 text_number(c.scores.worst, {}),
+                                 text_number(c.scores.mean, {}),
+                                 text_number(c.bound, {})};
+    if (style.exact) {
+      row.push_back(exact(c.scores.worst));
+      row.push_back(exact(c.scores.mean));
+      row.push_back(exact(c.bound));
+    }
+    rows.push_back(std::move(row));
+  }
+  out += text_table(std::move(columns), std::move(rows), "  ");
+  out += fmt::format("  family: worst {} ticks^2, mean {} ticks^2, W_id {}\n", number(r.worst),
+                     number(r.mean),
+                     r.identification_window ? fmt::format("{} ticks", *r.identification_window)
+                                             : std::string("none (some code is never identified)"));
   if (r.within_limits)
     out += fmt::format("  receiver limits: met (ON runs {}, OFF runs {})\n",
                        bits_range(r.runs.min_on, r.runs.max_on),
@@ -737,12 +771,14 @@ std::string verify_text(const verify_result& r) {
   if (r.partial) out += fmt::format("PARTIAL RESULT: {}\n", r.partial_reason);
   for (const constraint_verdict& v : r.sets) {
     out += fmt::format("\n[{}] {}\n", v.name, v.description);
-    for (const std::string& line : verdict_lines(r, v)) out += fmt::format("  {}\n", line);
+    for (const std::string& line : verdict_lines(r, v, number)) out += fmt::format("  {}\n", line);
     for (const better_family& b : v.better)
       out += fmt::format("  beaten on {} by: length {}, worst {}, mean {} ({}): {}\n",
-                         beats_text(b), b.f.length, readable(b.f.worst), readable(b.f.mean),
+                         beats_text(b), b.f.length, number(b.f.worst), number(b.f.mean),
                          count_text(b.f.ties, "family"), join(code_bits(b.f), " "));
   }
+  if (!style.exact)
+    out += "\nscores in ticks^2 to 6 digits; --exact shows the exact rationals (JSON has them)\n";
   return out;
 }
 
@@ -887,7 +923,8 @@ std::string verify_markdown(const verify_result& r) {
                        yes(v.on_front));
   for (const constraint_verdict& v : r.sets) {
     out += fmt::format("\n**{}**: {}.\n\n", v.name, v.description);
-    for (const std::string& line : verdict_lines(r, v)) out += fmt::format("- {}\n", line);
+    for (const std::string& line : verdict_lines(r, v, score_text{}))
+      out += fmt::format("- {}\n", line);
     for (const better_family& b : v.better)
       out += fmt::format("- beaten on {} by length {}, worst {}, mean {} ({}): `{}`\n",
                          beats_text(b), b.f.length, readable(b.f.worst), readable(b.f.mean),

@@ -38,7 +38,8 @@ std::string search_c_header(const search::search_result& result);
 /// Verdicts. JSON per constraint set: `name`, the report family's `worst` and `mean`,
 /// `optimal_worst`, `optimal_mean`, `optimal`, `unique`, `on_front`, `best`, `better`...;
 /// `parameters` holds limits_json() with the tick durations and the command.
-std::string verify_text(const search::verify_result& result);
+/// Text: decimals lead; `style.exact` adds the exact values (text_style).
+std::string verify_text(const search::verify_result& result, const text_style& style = {});
 json verify_json(const search::verify_result& result);
 std::string verify_markdown(const search::verify_result& result);
 /// One line: "NC = 5: report-length: rank 1, unique; ..." (each set's verdict in a few words).

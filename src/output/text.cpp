@@ -100,6 +100,18 @@ std::string table_number(const rational& value, const text_style& style) {
   return rounded(value, 6);
 }
 
+std::string text_number(const rational& value, const text_style& style) {
+  if (boost::multiprecision::denominator(value) == 1) return exact(value);
+  const std::string decimal = rounded(value, 6);
+  return style.exact ? fmt::format("{} (= {})", decimal, exact(value)) : decimal;
+}
+
+std::string text_number(const exact_real& value, const text_style& style) {
+  if (value.is_rational()) return text_number(value.rational_part(), style);
+  const std::string decimal = rounded(value.to_double(), 6);
+  return style.exact ? fmt::format("{} (= {})", decimal, exact(value)) : decimal;
+}
+
 std::string text_table(std::vector<text_column> columns, std::vector<std::vector<std::string>> rows,
                        std::string_view indent) {
   for (std::vector<std::string>& row : rows) row.resize(columns.size());

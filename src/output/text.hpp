@@ -72,6 +72,12 @@ struct text_style {
 /// exact "p/q" under style.exact.
 std::string table_number(const rational& value, const text_style& style);
 
+/// A number in running text (a verdict line, a summary): an integer as it is; otherwise 6
+/// significant digits, followed by the exact value, "2662.1 (= 8050848481849/3024161280)",
+/// under style.exact.
+std::string text_number(const rational& value, const text_style& style);
+std::string text_number(const exact_real& value, const text_style& style);
+
 /// A column of text_table: its header, right-aligned (numbers) or left, and whether it is
 /// dropped when every cell is empty (a column that says nothing, e.g. ties all 1).
 struct text_column {

@@ -2,10 +2,13 @@
 #include "beams/search/verify.hpp"
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "beams/analysis.hpp"
@@ -281,6 +284,50 @@ TEST_SUITE("verify") {
     const auto r = beams::search::testing::run_cli("verify --ncodes 0");
     CHECK(r.status == 2);
     CHECK(r.err.find("--ncodes 0") != std::string::npos);
+  }
+
+  TEST_CASE("verify text leads with decimals, the exact rationals only with --exact") {
+    const auto plain = beams::search::testing::run_cli("verify --ncodes 5");
+    const auto exact = beams::search::testing::run_cli("verify --ncodes 5 --exact");
+    REQUIRE(plain.status == 0);
+    REQUIRE(exact.status == 0);
+    // Without --exact: no fraction p/q anywhere and no "(~x)" beside one.
+    const std::regex fraction("[0-9]+/[0-9]+");
+    CHECK_MESSAGE(!std::regex_search(plain.out, fraction), plain.out);
+    CHECK(plain.out.find("(~") == std::string::npos);
+    CHECK(plain.out.find("--exact") != std::string::npos);  // it says where the exact ones are
+    // The report family's worst, 23716/9 ticks^2 (verified above), as 6 digits: 2635.11.
+    const std::string worst = fmt::format("{:.6g}", 23716.0 / 9);
+    CHECK(worst == "2635.11");
+    CHECK(plain.out.find("family: worst " + worst + " ticks^2") != std::string::npos);
+    // With --exact: the exact values too, each code's as JSON gives them.
+    CHECK(std::regex_search(exact.out, fraction));
+    CHECK(exact.out.find("23716/9") != std::string::npos);
+    const auto doc =
+        json::parse(beams::search::testing::run_cli("verify --ncodes 5 --format json").out);
+    const json& codes = doc.at("report_family").at("codes");
+    REQUIRE(codes.size() == 5);
+    for (std::size_t k = 0; k < codes.size(); ++k)
+      for (const char* what : {"worst", "mean", "bound"}) {
+        const std::string value = codes.at(k).at(what).as_string();
+        CAPTURE(value);
+        CHECK(exact.out.find(value) != std::string::npos);
+        if (value.find('/') != std::string::npos) CHECK(plain.out.find(value) == std::string::npos);
+      }
+    // The codes' table: each column starts at the same place on every row.
+    std::istringstream lines(plain.out);
+    std::vector<std::string> table;
+    for (std::string line; std::getline(lines, line);)
+      if (line.starts_with("  code ") || line.starts_with("  C_")) table.push_back(line);
+    REQUIRE(table.size() == 6);
+    const std::size_t worst_end =
+        table[0].find("worst ticks^2") + std::string("worst ticks^2").size();
+    for (std::size_t k = 1; k < table.size(); ++k) {
+      CAPTURE(table[k]);
+      REQUIRE(table[k].size() > worst_end);
+      CHECK(table[k][worst_end] == ' ');
+      CHECK(table[k][worst_end - 1] != ' ');
+    }
   }
 
   TEST_CASE("beams-design verify --format json carries the verdict fields") {
