@@ -441,6 +441,33 @@ TEST_SUITE("family_file") {
     CHECK(rank.at("rank").number_text() != "1");
   }
 
+  TEST_CASE("check text leads with decimals in an aligned beacon table; --exact adds p/q") {
+    scratch dir;
+    const std::string fam = dir.path("report.json");
+    REQUIRE(run_cli({"verify", "--ncodes", "5", "--save", fam}).status == 0);
+    const auto plain = run_cli({"check", "--family", fam, "--top", "3"});
+    const auto exact = run_cli({"check", "--family", fam, "--top", "3", "--exact"});
+    REQUIRE(plain.status == 0);
+    REQUIRE(exact.status == 0);
+    // Each report code's worst is 23716/9 ticks^2 (the verify suite derives it): 2635.11.
+    CHECK(plain.out.find("23716/9") == std::string::npos);
+    CHECK(plain.out.find("(~") == std::string::npos);
+    CHECK(plain.out.find(fmt::format("{:.6g}", 23716.0 / 9)) != std::string::npos);
+    CHECK(exact.out.find("23716/9") != std::string::npos);
+    // The beacon table: the limits column starts at one place on every row.
+    std::istringstream lines(plain.out);
+    std::vector<std::string> table;
+    for (std::string line; std::getline(lines, line);)
+      if (line.starts_with("  id ") || line.ends_with("within limits")) table.push_back(line);
+    REQUIRE(table.size() == 6);  // the header and five beacons
+    const std::size_t limits = table[0].find("limits");
+    REQUIRE(limits != std::string::npos);
+    for (std::size_t k = 1; k < table.size(); ++k) {
+      CAPTURE(table[k]);
+      CHECK(table[k].find("within limits") == limits);
+    }
+  }
+
   TEST_CASE("a saved family carries W_id, and identify reads the file as it reads the codes") {
     scratch dir;
     const std::string fam = dir.path("report.json");
