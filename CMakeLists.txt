@@ -168,6 +168,7 @@ if(BEAMS_TESTS)
     tests/cli_hostile_test.cpp
     tests/cli_stop_test.cpp
     tests/cli_usage_test.cpp
+    tests/time_readme_test.cpp
   )
   target_include_directories(beams_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_definitions(beams_test PRIVATE BEAMS_CLI="$<TARGET_FILE:beams-design>"

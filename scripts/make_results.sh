@@ -12,5 +12,7 @@ scripts/results_turret.sh "$tool"
 scripts/results_search.sh "$tool"
 scripts/results_identification.sh "$tool"
 scripts/results_field.sh "$tool"
-"$build/beams-bench" results/bench.md
+# The Fresh machine section: the table scripts/time_readme.sh results/fresh_machine.md wrote
+# (run by hand on the machine described; it clones and builds from scratch).
+"$build/beams-bench" --fresh-machine results/fresh_machine.md results/bench.md
 echo "make_results: results/ regenerated" >&2

@@ -2,6 +2,9 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,16 +18,60 @@ section identification_bench();
 section field_bench();
 }  // namespace beams::bench
 
+namespace {
+
+/// The "Fresh machine" section: the table scripts/time_readme.sh wrote to `path` (the README's
+/// two commands timed from a fresh clone), or nothing when the file does not exist.
+std::optional<beams::bench::section> fresh_machine(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr,
+                 "beams-bench: no '%s': no Fresh machine section (scripts/time_readme.sh %s "
+                 "measures it)\n",
+                 path.c_str(), path.c_str());
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string table = text.str();
+  if (!table.empty() && table.back() != '\n') table += '\n';
+  return beams::bench::section{
+      "Fresh machine",
+      fmt::format("How long the README's two commands take from a fresh clone, each as the README "
+                  "writes it (the first one step by step). Not measured by beams-bench: "
+                  "`scripts/time_readme.sh {}` ran them and wrote this table.\n\n{}",
+                  path, table)};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace beams::bench;
-  if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
-    const bool help = argc == 2 && std::string(argv[1]) == "--help";
-    std::fputs("usage: beams-bench [OUT.md]\n"
-               "Runs every benchmark (a few minutes on 2 cores) and writes the Markdown report to\n"
-               "OUT.md, or to standard output; progress on stderr.\n",
-               help ? stdout : stderr);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::optional<std::string> fresh_path, out_path;
+  bool usage_error = false, help = false;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--help")
+      help = true;
+    else if (args[k] == "--fresh-machine" && k + 1 < args.size() && !fresh_path)
+      fresh_path = args[++k];
+    else if (!args[k].starts_with("-") && !out_path)
+      out_path = args[k];
+    else
+      usage_error = true;
+  }
+  if (help || usage_error) {
+    std::fputs(
+        "usage: beams-bench [--fresh-machine TIMES.md] [OUT.md]\n"
+        "Runs every benchmark (a few minutes on 2 cores) and writes the Markdown report to\n"
+        "OUT.md, or to standard output; progress on stderr. With --fresh-machine, the\n"
+        "table scripts/time_readme.sh wrote to TIMES.md (the README's commands timed on a\n"
+        "fresh clone) becomes the report's Fresh machine section, when that file exists.\n",
+        help ? stdout : stderr);
     return help ? 0 : 2;
   }
+  // Read first, so that a missing file is said before minutes of benchmarks.
+  const std::optional<section> fresh = fresh_path ? fresh_machine(*fresh_path) : std::nullopt;
   std::vector<section (*)()> benches{engine_bench, turret_bench, search_bench,
                                      identification_bench, field_bench};
   std::string out =
@@ -36,10 +83,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "beams-bench: %s done\n", s.title.c_str());
     out += fmt::format("\n## {}\n\n{}", s.title, s.markdown);
   }
-  if (argc > 1) {
-    std::FILE* f = std::fopen(argv[1], "w");
+  if (fresh) out += fmt::format("\n## {}\n\n{}", fresh->title, fresh->markdown);
+  if (out_path) {
+    std::FILE* f = std::fopen(out_path->c_str(), "w");
     if (!f) {
-      std::fprintf(stderr, "beams-bench: error: cannot write '%s'\n", argv[1]);
+      std::fprintf(stderr, "beams-bench: error: cannot write '%s'\n", out_path->c_str());
       return 1;
     }
     std::fputs(out.c_str(), f);
