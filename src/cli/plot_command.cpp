@@ -31,10 +31,9 @@ constexpr const char* plot_usage =
     "           the beacons, and the identified-beacon counts\n\n"
     "Units: symbols default to BeAMS (30.8 us = 308 ticks of 0.1 us); --t1 1 --t0 1 gives the\n"
     "report's unit bits. Windows in ticks (--window), us (--window-us) or degrees (--window-deg,\n"
-    "with a turret speed); the axes are in the unit the range was given in. SVG goes to standard\n"
-    "output unless --output is\n"
-    "given. `beams-design plot curve --help` lists\n"
-    "the options of each picture.\n";
+    "with a turret speed); the axes (W, er and ef, and the variances) are in the unit of --window,\n"
+    "or of the first of --from/--to given. SVG goes to standard output unless --output is given.\n"
+    "`beams-design plot curve --help` lists the options of each picture.\n";
 
 void add_output_option(po::options_description& options) {
   options.add_options()("output,o", po::value<std::string>(),
