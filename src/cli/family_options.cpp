@@ -165,10 +165,11 @@ family_file family_from_verify(const search::verify_result& r, family_provenance
     f.window_from = r.range.window->from;
     f.window_to = r.range.window->to;
   }
-  // What verify judged it under (its identified sets), for check to re-verify.
+  // What verify judged it under, for check to re-verify: the report's requirements at its
+  // length (verify's first set, without identification), the receiver's timing model (for
+  // its W_id) and the turret speeds.
   family_design& d = f.design;
-  d.timing = r.required_timing;
-  d.identify_from = r.range.identify ? r.identify_from : std::nullopt;
+  d.timing = r.timing;
   if (r.range.turret) {
     d.turret_rps_from = r.range.turret->revolutions_per_second();
     d.turret_rps_to = r.range.turret_fast ? r.range.turret_fast->revolutions_per_second()
