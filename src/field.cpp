@@ -17,6 +17,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -415,6 +416,47 @@ double heading_sigma_deg(const pose_covariance& s) {
 
 // ---- the map -----------------------------------------------------------------------------
 
+namespace {
+
+// The geometry of one beacon from one point: distance, bearing, W(d) and its rounding key.
+beacon_view view_of(const field_model& m, field_point p, field_point beacon) {
+  beacon_view v;
+  const double dx = beacon.x - p.x, dy = beacon.y - p.y;
+  v.distance_mm = std::hypot(dx, dy);
+  double theta = std::atan2(dy, dx) * 180 / std::numbers::pi;
+  if (theta < 0) theta += 360;
+  v.bearing_deg = theta >= 360 ? 0 : theta;
+  if (v.distance_mm > 0) {
+    v.window_deg = m.law.window_deg(v.distance_mm);
+    v.window_key = v.window_deg > 0 ? window_key(m, v.window_deg) : 0;
+  }
+  v.seen = v.window_key > 0;
+  return v;
+}
+
+}  // namespace
+
+std::optional<field_window_span> field_window_range(const field_model& m, const field_grid& grid) {
+  validate(m);
+  std::optional<field_window_span> span;
+  for (std::size_t j = 0; j < grid.rows; ++j)
+    for (std::size_t i = 0; i < grid.columns; ++i) {
+      if (!grid.inside[j * grid.columns + i]) continue;
+      for (const field_beacon& b : m.beacons) {
+        const beacon_view v = view_of(m, grid.at(i, j), b.at);
+        if (!v.seen) continue;
+        if (!span) span = field_window_span{v.window_deg, v.window_deg, v.window_key, v.window_key};
+        if (v.window_key < span->min_key) span->min_key = v.window_key, span->min_deg = v.window_deg;
+        if (v.window_key > span->max_key) span->max_key = v.window_key, span->max_deg = v.window_deg;
+      }
+    }
+  if (span) {
+    span->min_ticks = window_of_key(m, span->min_key);
+    span->max_ticks = window_of_key(m, span->max_key);
+  }
+  return span;
+}
+
 field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
                                 const run_control& control) {
   validate(m);
@@ -428,27 +470,22 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
   const double extra2 = extra_rad * extra_rad;
 
   // Pass 1: geometry and windows.
+  progress_meter meter(control, "field map rows", 2 * grid.rows);
+  std::atomic<bool> stopped{false};
   for_each_row(grid.rows, control, [&](std::size_t j) {
+    if (control.stopped()) {
+      stopped.store(true);
+      return;  // the row's points stay outside: the summary covers the points done
+    }
     for (std::size_t i = 0; i < grid.columns; ++i) {
       field_point_result& r = out.points[j * grid.columns + i];
       r.inside = grid.inside[j * grid.columns + i] != 0;
       if (!r.inside) continue;
       const field_point p = grid.at(i, j);
       r.beacons.resize(nb);
-      for (std::size_t b = 0; b < nb; ++b) {
-        beacon_view& v = r.beacons[b];
-        const double dx = m.beacons[b].at.x - p.x, dy = m.beacons[b].at.y - p.y;
-        v.distance_mm = std::hypot(dx, dy);
-        double theta = std::atan2(dy, dx) * 180 / std::numbers::pi;
-        if (theta < 0) theta += 360;
-        v.bearing_deg = theta >= 360 ? 0 : theta;
-        if (v.distance_mm > 0) {
-          v.window_deg = m.law.window_deg(v.distance_mm);
-          v.window_key = v.window_deg > 0 ? window_key(m, v.window_deg) : 0;
-        }
-        v.seen = v.window_key > 0;
-      }
+      for (std::size_t b = 0; b < nb; ++b) r.beacons[b] = view_of(m, p, m.beacons[b].at);
     }
+    meter.add();
   });
 
   // The window range the field needs, and the exact identification over it.
@@ -476,8 +513,11 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
   for_each_row(grid.rows, control, [&](std::size_t j) {
     std::vector<field_point> at;
     std::vector<double> var, code_var;
+    const bool skip = control.stopped();
+    if (skip) stopped.store(true);
     for (std::size_t i = 0; i < grid.columns; ++i) {
       field_point_result& r = out.points[j * grid.columns + i];
+      if (skip) r.inside = false;  // not evaluated
       if (!r.inside) continue;
       const field_point p = grid.at(i, j);
       for (std::size_t b = 0; b < nb; ++b) {
@@ -538,7 +578,9 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
       r.code_sigma_mm = std::sqrt(std::max(0.0, sc[0] + sc[3]));
       r.extra_sigma_mm = std::sqrt(std::max(0.0, se[0] + se[3]));
     }
+    if (!skip) meter.add();
   });
+  out.partial = stopped.load();
 
   // Summary.
   field_summary& s = out.summary;
@@ -739,11 +781,16 @@ field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation
   const double rad_per_tick =
       to_double(m.units.degrees_per_tick("the field's windows")) * std::numbers::pi / 180;
   const double extra = m.sigma_extra_deg * std::numbers::pi / 180;
+  std::atomic<bool> stopped{false};
   for_each_row(grid.rows, control, [&](std::size_t j) {
     for (std::size_t i = 0; i < grid.columns; ++i) {
       const std::size_t index = j * grid.columns + i;
       const field_point_result& r = map.points[index];
-      if (!r.fix || control.stopped()) continue;
+      if (!r.fix) continue;
+      if (control.stopped()) {
+        stopped.store(true);
+        continue;
+      }
       const field_point p = grid.at(i, j);
       std::vector<std::size_t> used;
       for (std::size_t b = 0; b < r.beacons.size(); ++b)
@@ -815,6 +862,7 @@ field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation
       q.heading_sigma_deg = heading_sigma_deg(cov);
     }
   });
+  out.partial = stopped.load();
   // The comparison with Sigma: the ratio of sigmas, and whether the sample's trace variance is
   // within 1.96 standard errors of Sigma's (the standard error from the sample itself).
   std::vector<double> ratios;
@@ -881,6 +929,7 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
   // every code's curve over the field's window range.
   const field_evaluation map = evaluate_field(m, grid, control);
   field_assignment out;
+  out.partial = map.partial;
   out.points = map.summary.points;
   for (const field_beacon& b : m.beacons) out.file_codes.push_back(b.code);
   std::vector<assign_point> points;
@@ -994,9 +1043,14 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
   auto better = [&](const score& s) {
     return !have || s.covered > best.covered || (s.covered == best.covered && s.worst < best.worst);
   };
+  progress_meter meter(control, "assignment search nodes", 0);
   auto explore = [&](auto&& self, std::size_t depth) -> void {
-    if (control.stopped()) return;
+    if (control.stopped()) {
+      out.partial = true;
+      return;
+    }
     ++out.nodes;
+    meter.add();
     if (depth == nb) {
       ++out.leaves;
       const score s = evaluate(codes);
@@ -1019,7 +1073,8 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
       used[c] = 0;
     }
   };
-  explore(explore, 0);
+  if (!out.partial) explore(explore, 0);
+  if (!have) best = file, best_codes = out.file_codes;  // stopped before any leaf
   out.codes = best_codes;
   out.covered = best.covered;
   out.worst_sigma_mm = best.worst;

@@ -222,4 +222,29 @@ field_file parse_field_text(std::string_view text, std::string_view source,
   return parse_field(doc, source, directory, load);
 }
 
+field_file with_family(field_file f, family_file family, const std::vector<std::size_t>& codes) {
+  field_model& m = f.model;
+  if (codes.size() != m.beacons.size())
+    throw input_error(fmt::format("invalid {}: {} codes for {} beacons", param("beacons"),
+                                  codes.size(), m.beacons.size()));
+  f.family = std::move(family);
+  f.family_path.clear();
+  m.family = f.family.codes();
+  m.family_ids.clear();
+  for (const family_beacon& b : f.family.beacons) m.family_ids.push_back(b.id);
+  m.units = unit_system(f.family.timing, m.units.turret());
+  m.timing = make_timing_model(f.timing_model.tolerance_us, f.timing_model.tolerance_rel,
+                               f.timing_model.mark_excess_us, m.units.tick_us());
+  f.beacon_ids.clear();
+  for (std::size_t b = 0; b < codes.size(); ++b) {
+    if (codes[b] >= m.family.size())
+      throw input_error(fmt::format("invalid {} '{}': code {} is not in the family of {}",
+                                    param("beacons"), m.beacons[b].name, codes[b], m.family.size()));
+    m.beacons[b].code = codes[b];
+    f.beacon_ids.push_back(m.family_ids[codes[b]]);
+  }
+  validate(m);
+  return f;
+}
+
 }  // namespace beams

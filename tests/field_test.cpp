@@ -8,15 +8,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <map>
+#include <optional>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "beams/error.hpp"
+#include "beams/family_file.hpp"
 #include "beams/field_file.hpp"
 #include "beams/identification.hpp"
+#include "beams/json.hpp"
+#include "beams/text_file.hpp"
+#include "cli_runner.hpp"
 #include "reference/field_brute.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
@@ -45,6 +53,68 @@ const std::vector<std::string> report5 = {"101111111110", "110111111110", "11101
 const std::vector<field_point> three = {{-100, -100}, {2100, -100}, {1000, 1100}};
 
 double rel(double a, double b) { return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), 1e-300}); }
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// The best assignment by brute force: every permutation of the family's codes over the
+// beacons (all codes when as many as beacons), each point scored with the engine's one-window
+// analysis at the map's rounded windows (not its curves), the covariance by the reference.
+struct brute_assignment {
+  std::size_t covered = 0;
+  double worst = 0;
+  std::vector<std::size_t> codes;
+};
+brute_assignment brute_force_assignment(const field_model& m, const field_grid& g) {
+  const field_evaluation geometry = evaluate_field(m, g);
+  const double rad_per_tick = to_double(m.units.degrees_per_tick("test")) * deg;
+  const double extra2 = m.sigma_extra_deg * deg * m.sigma_extra_deg * deg;
+  std::map<std::pair<std::size_t, std::int64_t>, identification_analysis> analyses;
+  auto analysis = [&](std::size_t c, std::int64_t key) -> const identification_analysis& {
+    auto it = analyses.find({c, key});
+    if (it == analyses.end())
+      it = analyses
+               .emplace(std::pair{c, key},
+                        analyze_identification(m.family, c, window_of_key(m, key), m.timing))
+               .first;
+    return it->second;
+  };
+  const std::size_t nb = m.beacons.size();
+  REQUIRE(m.family.size() == nb);
+  std::vector<std::size_t> perm(nb);
+  for (std::size_t k = 0; k < nb; ++k) perm[k] = k;
+  brute_assignment best;
+  bool have = false;
+  do {
+    std::size_t cov = 0;
+    double worst = 0;
+    for (std::size_t k = 0; k < geometry.points.size(); ++k) {
+      const field_point_result& r = geometry.points[k];
+      if (!r.inside) continue;
+      const field_point p = g.at(k % g.columns, k / g.columns);
+      std::vector<std::array<double, 2>> b;
+      std::vector<double> var;
+      for (std::size_t i = 0; i < nb; ++i) {
+        const beacon_view& v = r.beacons[i];
+        if (!v.seen || v.collides) continue;
+        const identification_analysis& an = analysis(perm[i], v.window_key);
+        if (an.p_identify <= 0 || an.p_identify < m.min_p_identify) continue;
+        b.push_back({m.beacons[i].at.x, m.beacons[i].at.y});
+        var.push_back(to_double(an.identified.moments.var_error) * rad_per_tick * rad_per_tick +
+                      extra2);
+      }
+      if (b.size() < 3) continue;
+      const auto s = ref::bearing_only_position_covariance(p.x, p.y, b, var);
+      if (!s) continue;
+      ++cov;
+      worst = std::max(worst, std::sqrt((*s)[0] + (*s)[2]));
+    }
+    if (!have || cov > best.covered || (cov == best.covered && worst < best.worst * (1 - 1e-9)))
+      have = true, best = {cov, worst, perm};
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
 
 }  // namespace
 
@@ -276,48 +346,9 @@ TEST_SUITE("field") {
     m.sigma_extra_deg = 0.01;
     const field_grid g = make_field_grid(m.shape, 400);
     const field_assignment a = assign_field_codes(m, g);
-    // Brute force: every permutation scored with the engine's one-window analysis.
-    const field_evaluation geometry = evaluate_field(m, g);
-    const double rad_per_tick = 0.5 * deg;
-    std::map<std::pair<std::size_t, std::int64_t>, identification_analysis> analyses;
-    auto analysis = [&](std::size_t c, std::int64_t key) -> const identification_analysis& {
-      auto it = analyses.find({c, key});
-      if (it == analyses.end())
-        it = analyses.emplace(std::pair{c, key}, analyze_identification(m.family, c, window_of_key(m, key)))
-                 .first;
-      return it->second;
-    };
-    std::vector<std::size_t> perm{0, 1, 2, 3};
-    std::size_t best_cov = 0;
-    double best_worst = 0;
-    bool have = false;
-    do {
-      std::size_t cov = 0;
-      double worst = 0;
-      for (std::size_t k = 0; k < geometry.points.size(); ++k) {
-        const field_point_result& r = geometry.points[k];
-        if (!r.inside) continue;
-        const field_point p = g.at(k % g.columns, k / g.columns);
-        std::vector<std::array<double, 2>> b;
-        std::vector<double> var;
-        for (std::size_t i = 0; i < 4; ++i) {
-          const beacon_view& v = r.beacons[i];
-          if (!v.seen || v.collides) continue;
-          const identification_analysis& an = analysis(perm[i], v.window_key);
-          if (an.p_identify < 1) continue;
-          b.push_back({m.beacons[i].at.x, m.beacons[i].at.y});
-          var.push_back(to_double(an.identified.moments.var_error) * rad_per_tick * rad_per_tick +
-                        0.01 * deg * 0.01 * deg);
-        }
-        if (b.size() < 3) continue;
-        const auto s = ref::bearing_only_position_covariance(p.x, p.y, b, var);
-        if (!s) continue;
-        ++cov;
-        worst = std::max(worst, std::sqrt((*s)[0] + (*s)[2]));
-      }
-      if (!have || cov > best_cov || (cov == best_cov && worst < best_worst * (1 - 1e-9)))
-        have = true, best_cov = cov, best_worst = worst;
-    } while (std::next_permutation(perm.begin(), perm.end()));
+    const brute_assignment brute = brute_force_assignment(m, g);
+    const std::size_t best_cov = brute.covered;
+    const double best_worst = brute.worst;
     CHECK(a.covered == best_cov);
     CHECK(rel(a.worst_sigma_mm, best_worst) < 1e-6);
     CHECK(a.leaves <= a.assignments);
@@ -364,5 +395,87 @@ TEST_SUITE("field") {
     refused(with("\"tolerance_us\":\"1/4\"", "\"tolerance_rel\":\"1\""), "tolerance_rel");
     refused(with("\"sigma_extra_deg\":0.05", "\"sigma_extra_deg\":-1"), "sigma_extra_deg");
     refused("{", "not JSON");
+  }
+}
+
+TEST_SUITE("field") {
+  TEST_CASE("search --field: the range from the field, a family identified from its narrow end, "
+            "and the assignment of brute force") {
+    beams::testing::scratch_dir dir;
+    const std::string family_text =
+        R"({"format":"beams-family","version":1,"timing":{"tick_us":"1","t1_ticks":1,"t0_ticks":1},)"
+        R"("beacons":[{"id":1,"bits":"101111111110"},{"id":2,"bits":"110111111110"},{"id":3,"bits":"111011111110"}]})";
+    // 720 ticks per turn (2 ticks per degree); beacons at most 2506 mm from a cell centre, so
+    // every beacon is seen everywhere (the table reaches 3000 mm).
+    const std::string field_text =
+        R"({"format":"beams-field","version":1,"field":{"width_mm":2000,"height_mm":1000},)"
+        R"("family":"placeholder.family.json","turret":{"period_us":"720"},)"
+        R"("window":{"table":[[500,15],[3000,8]]},)"
+        R"("beacons":[{"name":"A","x_mm":-100,"y_mm":-100,"id":1},{"name":"B","x_mm":2100,"y_mm":-100,"id":2},)"
+        R"({"name":"C","x_mm":1000,"y_mm":1100,"id":3}],)"
+        R"("sigma_extra_deg":0.05,"timing_model":{"tolerance_us":"1/8"},"grid_mm":250})";
+    write_file(dir.path("placeholder.family.json"), family_text);
+    write_file(dir.path("f.field.json"), field_text);
+    const std::string saved = dir.path("found.family.json");
+    const beams::testing::cli_outcome o =
+        beams::testing::run_cli({"search", "--field", dir.path("f.field.json"), "--length-range",
+                                 "6:10", "--burst-us", "1:", "--gap-us", "1:", "--top", "1",
+                                 "--threads", "2", "--save", saved, "--format", "json"});
+    INFO(o.output);
+    REQUIRE(o.status == 0);
+    const json j = json::parse(o.out);
+    CHECK(j.at("format").as_string() == "beams-field-design");
+
+    // 1. The range: an independent min and max of the rounded windows over the cell centres.
+    const std::vector<std::array<double, 2>> beacons{{-100, -100}, {2100, -100}, {1000, 1100}};
+    std::int64_t lo = std::numeric_limits<std::int64_t>::max(), hi = 0;
+    for (int row = 0; row < 4; ++row)
+      for (int column = 0; column < 8; ++column) {
+        const double x = 125 + 250.0 * column, y = 125 + 250.0 * row;
+        for (const auto& b : beacons) {
+          const double d = std::hypot(b[0] - x, b[1] - y);
+          REQUIRE(d < 3000);
+          // deg: the first row's window nearer than 500 mm, else the table's one segment
+          const double w = d <= 500 ? 15 : 15 + (d - 500) / 2500 * (8 - 15);
+          const std::int64_t key = std::llround(w / 0.5 / 0.001);
+          lo = std::min(lo, key), hi = std::max(hi, key);
+        }
+      }
+    const rational from(lo, 1000), to(hi, 1000);
+    const json& range = j.at("window_range");
+    CHECK(parse_rational(range.at("from_ticks").as_string(), "from") == from);
+    CHECK(parse_rational(range.at("to_ticks").as_string(), "to") == to);
+    CHECK(parse_rational(range.at("identify_from_ticks").as_string(), "identify") == from);
+
+    // 2. The family found (the one --save wrote) is identified from the narrow end under the
+    // file's timing model, by the library's own W_id; and it is the family on the beacons.
+    const family_file found = parse_family_text(read_text_file(saved, 1 << 20, "saved"), saved);
+    REQUIRE(found.beacons.size() == 3);
+    const timing_model timing = make_timing_model(rational(1, 8), 0, 0, 1);
+    const std::optional<rational> w_id = family_identification_window(found.codes(), timing);
+    REQUIRE(w_id);
+    CHECK(*w_id <= from);
+    std::vector<std::string> on_beacons, in_family;
+    for (const json& b : j.at("field").at("beacons").items()) on_beacons.push_back(b.at("bits").as_string());
+    for (const family_beacon& b : found.beacons) in_family.push_back(b.bits);
+    std::sort(on_beacons.begin(), on_beacons.end());
+    std::sort(in_family.begin(), in_family.end());
+    CHECK(on_beacons == in_family);
+
+    // 3. The assignment: brute force over the permutations of the found family's codes.
+    const field_file f = parse_field_text(field_text, "f.field.json", dir.dir, [](const std::string& p) {
+      return parse_family_text(read_text_file(p, 1 << 20, "family"), p);
+    });
+    const field_file with_found = with_family(f, found, {0, 1, 2});
+    const field_grid g = make_field_grid(f.model.shape, 250);
+    const brute_assignment brute = brute_force_assignment(with_found.model, g);
+    const json& best = j.at("assignment").at("best");
+    CHECK(static_cast<std::size_t>(best.at("covered").as_double()) == brute.covered);
+    REQUIRE(brute.covered > 0);
+    CHECK(rel(best.at("worst_sigma_mm").as_double(), brute.worst) < 1e-6);
+    // The map printed is the map under that assignment.
+    CHECK(static_cast<std::size_t>(j.at("field").at("summary").at("fix").as_double()) == brute.covered);
+    CHECK(rel(j.at("field").at("summary").at("position_sigma_mm").at("worst").as_double(),
+              brute.worst) < 1e-6);
   }
 }

@@ -249,11 +249,28 @@ struct field_evaluation {
   /// The exact identification the map was computed with (the beacons' codes over
   /// [window_min_ticks, window_max_ticks]); empty when no beacon is seen or codes are ideal.
   std::shared_ptr<const field_identification> identification;
+  /// Stopped early (run_control::stop): rows not reached count as outside the field, so the
+  /// summary covers only the points evaluated.
+  bool partial = false;
 };
+
+/// The narrowest and the widest W_b over the grid points inside the field and the beacons that
+/// see them (W_b > 0 after rounding), as the map computes them: degrees (double) and the exact
+/// rounded window in ticks (key * window_resolution_ticks).
+struct field_window_span {
+  double min_deg = 0, max_deg = 0;
+  std::int64_t min_key = 0, max_key = 0;
+  rational min_ticks, max_ticks;
+};
+/// The span of the windows the field needs (geometry only: no identification). nullopt when no
+/// beacon is seen anywhere. Throws input_error on a bad model.
+std::optional<field_window_span> field_window_range(const field_model& model,
+                                                    const field_grid& grid);
 
 /// Evaluates the model on the grid: windows, exact P_id and sigma_id^2, collisions, fix and
 /// the pose covariance at every point. Rows run in parallel (oneTBB, control.threads); the
-/// result does not depend on the number of threads. Throws input_error on a bad model.
+/// result does not depend on the number of threads. Reports progress by rows and stops early
+/// on control.stop (the result then says `partial`). Throws input_error on a bad model.
 field_evaluation evaluate_field(const field_model& model, const field_grid& grid,
                                 const run_control& control = {});
 
@@ -303,6 +320,7 @@ struct field_monte_carlo {
   /// and extremes, and the fraction of points where the sample variance lies within the 95%
   /// interval (monte_carlo_point::within_interval).
   double ratio_median = 0, ratio_min = 0, ratio_max = 0, within_interval = 0;
+  bool partial = false;  ///< stopped early (run_control::stop): some fix points not drawn
 };
 
 /// Per fix point of `map`, `draws` times: each usable beacon's phase uniform in [0, P) (a
@@ -330,6 +348,9 @@ struct field_assignment {
   double file_worst_sigma_mm = 0;
   std::size_t points = 0;  ///< grid points inside the field
   std::uint64_t nodes = 0, leaves = 0, pruned = 0, assignments = 0;  ///< assignments: n!/(n-k)!
+  /// Stopped early (run_control::stop): `codes` is the best complete assignment scored so
+  /// far (the file's own when none was), not proven optimal.
+  bool partial = false;
 };
 
 /// The assignment of distinct codes of the family to the beacons that maximises the number of
@@ -339,7 +360,8 @@ struct field_assignment {
 /// beacon identified wherever some unused code would be, with the least variance of those
 /// codes) is below the best, or equal to it with a lower bound on the worst sigma (the least
 /// sigma of that optimistic bound, over the points every completion covers) not below the
-/// best. REQUIRES: at most max_assign_beacons beacons and no more beacons than codes
+/// best. Reports progress by leaves scored and stops early on control.stop (`partial`).
+/// REQUIRES: at most max_assign_beacons beacons and no more beacons than codes
 /// (input_error naming param("beacons")).
 field_assignment assign_field_codes(const field_model& model, const field_grid& grid,
                                     const run_control& control = {});

@@ -18,10 +18,9 @@ namespace beams {
 inline constexpr const char* field_file_format = "beams-field";
 inline constexpr int field_file_version = 1;
 
-/// The timing model of the receiver as the file states it (docs/field.md), in microseconds.
-/// The identification engine takes the absolute tolerance today (a true duration D is
-/// confusable with D' when |D - D'| <= 2 tolerance_us); tolerance_rel must be 0 and
-/// mark_excess_us cancels out of identification (it only matters for decoding).
+/// The timing model of the receiver as the file states it (docs/field.md), in microseconds:
+/// the library's full model (timing_model.hpp, docs/design.md section 7), converted to exact
+/// ticks in field_model::timing.
 struct field_timing_model {
   rational tolerance_us = 0, tolerance_rel = 0, mark_excess_us = 0;
 };
@@ -58,5 +57,11 @@ field_file parse_field(const json& document, std::string_view source, std::strin
 /// The same from JSON text (a syntax error is an input_error naming `source`).
 field_file parse_field_text(std::string_view text, std::string_view source,
                             std::string_view directory, const family_loader& load);
+
+/// The same field with another family: `family` embedded (family_path empty), beacon b sending
+/// its code codes[b] (an index into family.beacons; beacon_ids follow), the symbol timing and
+/// the timing model in ticks from the family's timing, the turret unchanged. Throws
+/// input_error when codes does not give one distinct code per beacon (validate).
+field_file with_family(field_file file, family_file family, const std::vector<std::size_t>& codes);
 
 }  // namespace beams

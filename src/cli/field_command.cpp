@@ -19,11 +19,9 @@
 
 namespace beams::cli {
 
-void add_field_options(po::options_description& options) {
-  options.add_options()("field", po::value<std::string>(), "the field file (JSON, required)")(
-      "grid-mm", po::value<std::string>(), "grid step in mm (default: the file's grid_mm, else 50)")(
-      "threads", po::value<long long>()->default_value(0),
-      "worker threads (0: all cores); results do not depend on it");
+void add_field_options(po::options_description& options, const char* field_help) {
+  options.add_options()("field", po::value<std::string>(), field_help)(
+      "grid-mm", po::value<std::string>(), "grid step in mm (default: the file's grid_mm, else 50)");
 }
 
 loaded_field read_field(const po::variables_map& values) {
@@ -42,13 +40,13 @@ loaded_field read_field(const po::variables_map& values) {
     step = to_double(parse_rational(g, "--grid-mm"));
   }
   out.grid = make_field_grid(out.file.model.shape, step);
-  out.control.threads = threads_option(values["threads"].as<long long>());
   return out;
 }
 
 int run_field(arguments args) {
   po::options_description options("field options");
   add_field_options(options);
+  add_long_run_options(options);
   options.add_options()("monte-carlo", po::value<std::string>(),
                         "also draw N phases per beacon at every fix point and compare the "
                         "sample covariance with Sigma")(
@@ -73,9 +71,21 @@ int run_field(arguments args) {
     throw input_error("--seed needs --monte-carlo N (it seeds the Monte Carlo phases)");
   const std::uint64_t seed = values.count("seed") ? unsigned_option(values, "seed") : 1;
   loaded_field f = read_field(values);
-  const field_evaluation map = evaluate_field(f.file.model, f.grid, f.control);
-  std::optional<field_monte_carlo> mc;
-  if (draws) mc = monte_carlo_field(f.file.model, map, *draws, seed, f.control);
+  struct field_run {
+    field_evaluation map;
+    std::optional<field_monte_carlo> mc;
+    bool partial = false;
+  };
+  const field_run run = long_run(values, [&](const run_control& control) {
+    field_run r;
+    r.map = evaluate_field(f.file.model, f.grid, control);
+    // A Monte Carlo of a partial map would be partial too: it runs only on a complete one.
+    if (draws && !r.map.partial) r.mc = monte_carlo_field(f.file.model, r.map, *draws, seed, control);
+    r.partial = r.map.partial || (r.mc && r.mc->partial);
+    return r;
+  });
+  const field_evaluation& map = run.map;
+  const std::optional<field_monte_carlo>& mc = run.mc;
   output::field_report report{.source = f.path, .file = &f.file, .evaluation = &map,
                               .worst_exact = worst_point_exact(f.file.model, map),
                               .monte_carlo = mc ? &*mc : nullptr};
@@ -89,7 +99,7 @@ int run_field(arguments args) {
     default:
       print(output::field_text(report));
   }
-  return 0;
+  return run.partial ? 1 : 0;
 }
 
 std::vector<output::field_exact_beacon> worst_point_exact(const field_model& m,
@@ -113,6 +123,7 @@ std::vector<output::field_exact_beacon> worst_point_exact(const field_model& m,
 int run_assign(arguments args) {
   po::options_description options("assign options");
   add_field_options(options);
+  add_long_run_options(options);
   options.add_options()("format", po::value<std::string>()->default_value("text"), "text|json");
   po::variables_map values;
   if (!parse("assign",
@@ -125,13 +136,15 @@ int run_assign(arguments args) {
   const output_format format =
       parse_format(values["format"].as<std::string>(), {output_format::text, output_format::json});
   loaded_field f = read_field(values);
-  const field_assignment a = assign_field_codes(f.file.model, f.grid, f.control);
+  const field_assignment a = long_run(values, [&](const run_control& control) {
+    return assign_field_codes(f.file.model, f.grid, control);
+  });
   output::assign_report report{.source = f.path, .file = &f.file, .assignment = &a};
   if (format == output_format::json)
     print(output::assign_json(report).dump() + "\n");
   else
     print(output::assign_text(report));
-  return 0;
+  return a.partial ? 1 : 0;
 }
 
 }  // namespace beams::cli

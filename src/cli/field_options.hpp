@@ -1,4 +1,4 @@
-// Options shared by field, assign and plot field: the field file, the grid step, threads.
+// Options shared by field, assign, plot field and search --field: the field file, the grid step.
 #pragma once
 
 #include <string>
@@ -12,15 +12,16 @@
 
 namespace beams::cli {
 
-/// --field FILE, --grid-mm G, --threads T.
-void add_field_options(po::options_description& options);
+/// --field FILE (described as `field_help`) and --grid-mm G. The commands that evaluate a map
+/// take the long-run control beside (add_long_run_options: --threads, --time-limit, Ctrl-C).
+void add_field_options(po::options_description& options,
+                       const char* field_help = "the field file (JSON, required)");
 
-/// A field file read from --field, its grid and the run control.
+/// A field file read from --field and its grid.
 struct loaded_field {
   std::string path;
   field_file file;
   field_grid grid;
-  run_control control;
 };
 /// Reads --field (input_error naming it when missing or unreadable; the file's own errors
 /// name the file and the member) and builds the grid of --grid-mm or the file's grid_mm.

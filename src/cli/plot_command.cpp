@@ -11,6 +11,7 @@
 #include "cli/family_options.hpp"
 #include "cli/unit_options.hpp"
 #include "cli/field_options.hpp"
+#include "cli/search_options.hpp"
 
 namespace beams::cli {
 
@@ -189,19 +190,23 @@ int run_plot_identify(arguments args) {
 int run_plot_field(arguments args) {
   po::options_description options("plot field options");
   add_field_options(options);
+  add_long_run_options(options);
   add_output_option(options);
   po::variables_map values;
   if (!parse("plot field", "--field FILE [--grid-mm G] [--output FILE]", options, args, values))
     return 0;
   loaded_field f = read_field(values);
-  const field_evaluation map = evaluate_field(f.file.model, f.grid, f.control);
+  const field_evaluation map = long_run(values, [&](const run_control& control) {
+    return evaluate_field(f.file.model, f.grid, control);
+  });
   field_plot_options look;
   look.title = f.file.description.empty() ? "field map: " + f.path : f.file.description;
+  if (map.partial) look.title += " (partial: stopped before every row was evaluated)";
   for (std::size_t b = 0; b < f.file.model.beacons.size(); ++b)
     look.beacon_labels.push_back(
         fmt::format("{} (id {})", f.file.model.beacons[b].name, f.file.beacon_ids[b]));
   write_output(values, plot_field_svg(f.file.model, map, look));
-  return 0;
+  return map.partial ? 1 : 0;
 }
 
 }  // namespace

@@ -142,6 +142,14 @@ std::pair<std::string, std::string> typed(const po::variables_map& values,
 
 }  // namespace
 
+std::optional<rational> read_min_margin(const po::variables_map& values, const unit_system& units) {
+  if (!values.count("min-margin-us")) return std::nullopt;
+  const std::string& text = values["min-margin-us"].as<std::string>();
+  const rational us = parse_rational(text, "--min-margin-us");
+  if (us < 0) throw input_error(fmt::format("invalid --min-margin-us '{}': must be >= 0", text));
+  return units.ticks_from_us(us);
+}
+
 search::operating_range read_operating_range(const po::variables_map& values) {
   search::operating_range r;
   const unit_choice choice = read_units(values);
@@ -152,12 +160,7 @@ search::operating_range read_operating_range(const po::variables_map& values) {
   r.turret = units.turret();
   r.turret_fast = choice.turret_fast;
   r.timing = read_timing_model(values, units.tick_us());
-  if (values.count("min-margin-us")) {
-    const std::string& text = values["min-margin-us"].as<std::string>();
-    const rational us = parse_rational(text, "--min-margin-us");
-    if (us < 0) throw input_error(fmt::format("invalid --min-margin-us '{}': must be >= 0", text));
-    r.min_margin = units.ticks_from_us(us);
-  }
+  r.min_margin = read_min_margin(values, units);
   // The checks of search::check_operating_range, here so that the messages name the option
   // as typed, in its unit.
   const auto [range_flag, range_text] = typed(values, "window-range");

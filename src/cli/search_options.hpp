@@ -33,6 +33,9 @@ void add_operating_range_options(po::options_description& options, const std::st
 /// takes, --identify-from with --no-identify.
 search::operating_range read_operating_range(const po::variables_map& values);
 
+/// --min-margin-us in ticks of `units` (input_error when negative); nullopt when not given.
+std::optional<rational> read_min_margin(const po::variables_map& values, const unit_system& units);
+
 /// The value of a --threads option, through the library's one check (checked_threads):
 /// negative is an input_error, above the hardware threads it is capped with one note on
 /// stderr. 0 means all cores.

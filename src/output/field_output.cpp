@@ -73,6 +73,10 @@ std::string field_text(const field_report& r) {
   out += fmt::format("  windows on the field: {} .. {} deg ({} .. {} ticks)\n",
                      rounded(s.window_min_deg, 5), rounded(s.window_max_deg, 5),
                      exact_text(s.window_min_ticks), exact_text(s.window_max_ticks));
+  if (e.partial)
+    out += fmt::format("partial: stopped before every row was evaluated; the summary covers the {} "
+                       "points evaluated\n",
+                       s.points);
   out += "summary\n";
   out += fmt::format("  fix coverage: {} of the field ({} of {} points)\n", pct(s.fix_fraction), s.fix,
                      s.points);
@@ -106,8 +110,9 @@ std::string field_text(const field_report& r) {
   }
   if (r.monte_carlo) {
     const field_monte_carlo& mc = *r.monte_carlo;
-    out += fmt::format("Monte Carlo ({} draws per point, seed {}): {} fix points compared\n", mc.draws,
-                       mc.seed, mc.compared);
+    out += fmt::format("Monte Carlo ({} draws per point, seed {}): {} fix points compared{}\n",
+                       mc.draws, mc.seed, mc.compared,
+                       mc.partial ? " (partial: stopped before every fix point was drawn)" : "");
     if (mc.compared > 0)
       out += fmt::format(
           "  sample position sigma / Sigma's: median {}, range {} .. {}; sample variance within "
@@ -126,6 +131,7 @@ json field_json(const field_report& r) {
   const field_summary& s = e.summary;
   json out = json::make_object();
   out.set("format", "beams-field-map").set("version", 1).set("source", r.source);
+  out.set("partial", e.partial);
   out.set("floats", floats_note);
   json corners = json::make_array();
   for (const field_point& p : m.shape.corners())
@@ -205,7 +211,8 @@ json field_json(const field_report& r) {
                                .set("ratio_median", mc.ratio_median)
                                .set("ratio_min", mc.ratio_min)
                                .set("ratio_max", mc.ratio_max)
-                               .set("within_interval", mc.within_interval));
+                               .set("within_interval", mc.within_interval)
+                               .set("partial", mc.partial));
   } else {
     out.set("monte_carlo", nullptr);
   }
@@ -261,8 +268,10 @@ std::string assign_text(const assign_report& r) {
                        covered, a.points, covered ? rounded(worst, 5) + " mm" : "none");
   };
   std::string out = fmt::format("assignment of the family's codes to the beacons of '{}'\n", r.source);
+  if (a.partial)
+    out += "partial: stopped early; the best assignment scored so far, not proven optimal\n";
   out += fmt::format("  best: {}\n        {}\n", codes_text(a.codes), score(a.covered, a.worst_sigma_mm));
-  out += fmt::format("  file: {}\n        {}\n", codes_text(a.file_codes),
+  out += fmt::format("  {}: {}\n        {}\n", r.baseline, codes_text(a.file_codes),
                      score(a.file_covered, a.file_worst_sigma_mm));
   out += fmt::format("  gain: {} more points with a fix, worst sigma {}\n",
                      static_cast<long long>(a.covered) - static_cast<long long>(a.file_covered),
@@ -270,16 +279,17 @@ std::string assign_text(const assign_report& r) {
                          ? fmt::format("{} mm lower ({} -> {})", rounded(a.file_worst_sigma_mm - a.worst_sigma_mm, 5),
                                        rounded(a.file_worst_sigma_mm, 5), rounded(a.worst_sigma_mm, 5))
                          : std::string("not compared (coverage differs)"));
-  out += fmt::format(
-      "proof: depth-first branch and bound over all {} assignments of distinct codes; {} nodes, "
-      "{} complete assignments scored, {} subtrees pruned. A subtree is pruned only when its "
-      "coverage upper bound (each unassigned beacon identified wherever some unused code is, "
-      "with the least variance among them: a larger usable set and a Loewner-larger information "
-      "matrix, so a smaller covariance) is below the best coverage, or equal to it while its "
-      "lower bound on the worst sigma (that optimistic sigma over the points every completion "
-      "covers) is not below the best: no completion there beats the incumbent, so the result is "
-      "optimal over the grid.\n",
-      a.assignments, a.nodes, a.leaves, a.pruned);
+  if (!a.partial)
+    out += fmt::format(
+        "proof: depth-first branch and bound over all {} assignments of distinct codes; {} nodes, "
+        "{} complete assignments scored, {} subtrees pruned. A subtree is pruned only when its "
+        "coverage upper bound (each unassigned beacon identified wherever some unused code is, "
+        "with the least variance among them: a larger usable set and a Loewner-larger information "
+        "matrix, so a smaller covariance) is below the best coverage, or equal to it while its "
+        "lower bound on the worst sigma (that optimistic sigma over the points every completion "
+        "covers) is not below the best: no completion there beats the incumbent, so the result is "
+        "optimal over the grid.\n",
+        a.assignments, a.nodes, a.leaves, a.pruned);
   out += fmt::format("note: {}\n", floats_note);
   return out;
 }
@@ -298,8 +308,10 @@ json assign_json(const assign_report& r) {
   };
   json out = json::make_object();
   out.set("format", "beams-field-assignment").set("version", 1).set("source", r.source);
+  out.set("partial", a.partial);
   out.set("floats", floats_note);
   out.set("points", a.points);
+  out.set("baseline", r.baseline);
   out.set("best", json::make_object()
                       .set("assignment", codes_json(a.codes))
                       .set("covered", a.covered)
@@ -314,6 +326,43 @@ json assign_json(const assign_report& r) {
                        .set("nodes", static_cast<unsigned long long>(a.nodes))
                        .set("leaves", static_cast<unsigned long long>(a.leaves))
                        .set("pruned", static_cast<unsigned long long>(a.pruned)));
+  return out;
+}
+
+std::string field_design_text(const field_design_report& r) {
+  const field_window_span& w = r.span;
+  std::string out = fmt::format(
+      "field design for '{}': the window range from the field (the narrowest and widest W_b over "
+      "the grid points and the beacons that see them): {} .. {} deg = {} .. {} ticks; the "
+      "search above scored that range, every code identified from its narrow end under the "
+      "field's timing model\n",
+      r.source, rounded(w.min_deg, 6), rounded(w.max_deg, 6), exact_text(w.min_ticks),
+      exact_text(w.max_ticks));
+  if (!r.assignment || !r.map) {
+    out += r.search_partial
+               ? "the search was stopped: no assignment and no map (run it to the end)\n"
+               : fmt::format("no family of codes is identified from {} ticks under these limits: "
+                             "nothing to assign to the {} beacons\n",
+                             exact_text(w.min_ticks), r.beacons);
+    return out;
+  }
+  out += "\n" + assign_text(*r.assignment) + "\n" + field_text(*r.map);
+  return out;
+}
+
+json field_design_json(const field_design_report& r, json search) {
+  const field_window_span& w = r.span;
+  json out = json::make_object();
+  out.set("format", "beams-field-design").set("version", 1).set("source", r.source);
+  out.set("window_range", json::make_object()
+                              .set("from_deg", w.min_deg)
+                              .set("to_deg", w.max_deg)
+                              .set("from_ticks", exact_json(w.min_ticks))
+                              .set("to_ticks", exact_json(w.max_ticks))
+                              .set("identify_from_ticks", exact_json(w.min_ticks)));
+  out.set("search", std::move(search));
+  out.set("assignment", r.assignment ? assign_json(*r.assignment) : json());
+  out.set("field", r.map ? field_json(*r.map) : json());
   return out;
 }
 

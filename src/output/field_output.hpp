@@ -47,8 +47,29 @@ struct assign_report {
   std::string source;
   const field_file* file = nullptr;
   const field_assignment* assignment = nullptr;
+  /// What the assignment's file_codes are, for the comparison line: the file's own
+  /// assignment, or (search --field) the found family's codes in order.
+  std::string baseline = "file";
 };
 std::string assign_text(const assign_report& report);
 json assign_json(const assign_report& report);
+
+/// What search --field shows beside the search: the window range derived from the field, then
+/// the assignment of the found family's codes to the beacons and the map under it (both null
+/// when the search found no family or was stopped).
+struct field_design_report {
+  std::string source;
+  field_window_span span;
+  std::size_t beacons = 0;
+  const assign_report* assignment = nullptr;
+  const field_report* map = nullptr;
+  bool search_partial = false;
+};
+/// Text: the derived range (deg and exact ticks) and what the search required, then
+/// assign_text and field_text.
+std::string field_design_text(const field_design_report& report);
+/// JSON: `format` "beams-field-design", `window_range` (deg, exact ticks, identify_from),
+/// `search` (given: the search's own JSON), `assignment` and `field` (or null).
+json field_design_json(const field_design_report& report, json search);
 
 }  // namespace beams::output
