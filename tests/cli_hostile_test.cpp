@@ -465,6 +465,18 @@ std::vector<hostile_case> hostile_cases() {
         {{"plot", "field", "--field", f, "--grid-mm", "-1"}, "--grid-mm"},
         {{"plot", "field", "--field", std::string(BEAMS_SOURCE_DIR) + "/tests/data/field/report.family.json"},
          "report.family.json"},
+        {{"field", "--field", f, "--time-limit", "-1"}, "--time-limit"},
+        {{"assign", "--field", f, "--time-limit", "abc"}, "--time-limit"},
+        // search --field: the field gives the timing, turret, timing model and window range.
+        {{"search", "--field", f, "--turret-rps", "10"}, "--turret-rps"},
+        {{"search", "--field", f, "--window-range", "1:2"}, "--window-range"},
+        {{"search", "--field", f, "--tolerance-us", "1"}, "--tolerance-us"},
+        {{"search", "--field", f, "--t1-us", "30"}, "--t1-us"},
+        {{"search", "--field", f, "--no-identify"}, "--no-identify"},
+        {{"search", "--field", f, "--ncodes", "2"}, "--ncodes"},
+        {{"search", "--field", f, "--format", "csv"}, "--format"},
+        {{"search", "--field", "/nonexistent/f.json"}, "--field"},
+        {{"search", "--ncodes", "3", "--grid-mm", "10"}, "--grid-mm"},
     };
     for (const auto& [args, name] : field_rows) cases.push_back({args, {name}, 2, "field"});
   }
