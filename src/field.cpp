@@ -316,9 +316,38 @@ field_identification::field_identification(const field_model& m, const rational&
   min_num_ = numerator(m.min_p_identify);
   min_den_ = denominator(m.min_p_identify);
   const rational r = m.window_resolution_ticks;
+  periodic_from_.resize(m.family.size());
+  periodic_key_.assign(m.family.size(), 0);
+  period_keys_.assign(m.family.size(), 0);
   for_each_row(m.family.size(), control, [&](std::size_t c) {
     if (!needed[c]) return;
-    curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.timing);
+    // Above W_id(c | F) and the longest gap, the sums repeat with the period: compute one
+    // period there when the range is longer, and check P_id = 1 on it (else the whole range).
+    const rational period(m.family[c].period());
+    const rational keys_per_period = period / r;
+    bool periodic = false;
+    if (denominator(keys_per_period) == 1 && hi - lo > period) {
+      if (const std::optional<rational> w_id = identification_window(m.family, c, m.timing)) {
+        rational start = std::max(lo, std::max(*w_id, rational(m.family[c].longest_gap())));
+        big_int first_key = floor(start / r);
+        if (rational(first_key) * r < start) first_key += 1;
+        start = rational(first_key) * r;
+        if (start + period < hi) {
+          curves_[c] = compute_identification_curve(m.family, c, lo, start + period, m.timing);
+          periodic = std::all_of(curves_[c].pieces.begin(), curves_[c].pieces.end(),
+                                 [&](const identification_piece& p) {
+                                   return p.to <= start ||
+                                          (p.length[1] == 0 && p.length[0] == period);
+                                 });
+          if (periodic) {
+            periodic_from_[c] = start;
+            periodic_key_[c] = static_cast<std::int64_t>(first_key);
+            period_keys_[c] = static_cast<std::int64_t>(numerator(keys_per_period));
+          }
+        }
+      }
+    }
+    if (!periodic) curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.timing);
     // Each piece in the key k (W = k r): a polynomial with rational coefficients c_i r^i, put
     // over one integer denominator.
     for (const identification_piece& p : curves_[c].pieces) {
@@ -352,6 +381,8 @@ field_identification::field_identification(const field_model& m, const rational&
 
 field_identification::fast_value field_identification::at_key(std::size_t c,
                                                               std::int64_t key) const {
+  if (period_keys_[c] > 0 && key >= periodic_key_[c] + period_keys_[c])
+    key = periodic_key_[c] + (key - periodic_key_[c]) % period_keys_[c];
   const std::vector<integer_piece>& pieces = integer_[c];
   auto it = std::upper_bound(pieces.begin(), pieces.end(), key,
                              [](std::int64_t k, const integer_piece& p) { return k < p.key_to; });
@@ -374,8 +405,13 @@ field_identification::fast_value field_identification::at_key(std::size_t c,
   return v;
 }
 
-field_identification::value field_identification::at(std::size_t c, const rational& w) const {
+field_identification::value field_identification::at(std::size_t c, const rational& given) const {
   const identification_curve& curve = curves_[c];
+  rational w = given;
+  if (period_keys_[c] > 0 && w > curve.to) {
+    const rational period = curve.period;
+    w -= rational(floor((w - periodic_from_[c]) / period)) * period;
+  }
   if (curve.pieces.empty() || w < curve.from || w > curve.to)
     throw std::logic_error("field_identification: window outside the computed range");
   // The piece [from, to) holding w (the last piece also holds its end), by bisection.

@@ -479,3 +479,29 @@ TEST_SUITE("field") {
               brute.worst) < 1e-6);
   }
 }
+
+TEST_SUITE("field") {
+  TEST_CASE("windows several periods above W_id: exact values, reduced by whole periods, equal "
+            "the engine's one-window analysis") {
+    // Unit-tick report family (period 12, W_id 11): a range of five periods, so the curves are
+    // computed over one period above W_id and longer windows reduced into it.
+    const field_model m = small_model(report5, three);
+    const field_identification ident(m, rational(5), rational(70));
+    for (std::size_t c : {0u, 1u, 2u}) CHECK(ident.curve(c).to < 70);  // reduced: one period
+    for (std::size_t c : {0u, 1u, 2u})
+      for (std::int64_t key = 5000; key <= 70000; key += 1237) {
+        const rational w = window_of_key(m, key);
+        const identification_analysis a = analyze_identification(m.family, c, w, m.timing);
+        const field_identification::fast_value f = ident.at_key(c, key);
+        const field_identification::value v = ident.at(c, w);
+        CHECK_MESSAGE(v.p_identify == a.p_identify, "code ", c, " W ", to_string(w));
+        CHECK(rel(f.p_identify, to_double(a.p_identify)) < 1e-12);
+        if (a.p_identify > 0) {
+          REQUIRE(v.variance);
+          CHECK_MESSAGE(*v.variance == a.identified.moments.var_error, "code ", c, " W ", to_string(w));
+          CHECK(rel(f.variance, to_double(a.identified.moments.var_error)) < 1e-12);
+          CHECK(*v.bias == a.identified.moments.mean_error);
+        }
+      }
+  }
+}

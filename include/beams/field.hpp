@@ -154,7 +154,11 @@ class field_identification {
     std::optional<rational> variance;  ///< sigma_id^2 in ticks^2, nullopt when P_id = 0
     std::optional<rational> bias;      ///< ticks
   };
-  /// Exact P_id(code, W | F) and sigma_id^2(W) at W in [lo, hi].
+  /// Exact P_id(code, W | F) and sigma_id^2(W) at W in [lo, hi]. Above W_id(code | F) and the
+  /// code's longest gap every phase identifies and a window one period P longer sees the same
+  /// first and last ON instants (er depends on tau mod P, ef on tau + W mod P), so the curve is
+  /// computed over one period there (checked: P_id = 1 on it) and longer windows reduced by
+  /// whole periods, exactly.
   value at(std::size_t code_index, const rational& window) const;
   const identification_curve& curve(std::size_t code_index) const { return curves_[code_index]; }
 
@@ -177,6 +181,12 @@ class field_identification {
   };
   std::vector<identification_curve> curves_;
   std::vector<std::vector<integer_piece>> integer_;
+  // Windows from `periodic_from_` on (where P_id = 1: at or above W_id(i | F) and the longest
+  // gap) have the sums of the window one period shorter, so a curve is computed over one
+  // period there and longer windows are reduced into it; period_keys_ = P / resolution
+  // (0: no reduction, the curve covers [lo, hi]).
+  std::vector<rational> periodic_from_;
+  std::vector<std::int64_t> periodic_key_, period_keys_;
   big_int min_num_, min_den_;
 };
 
