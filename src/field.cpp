@@ -292,12 +292,29 @@ double window_ticks(const field_model& m, double deg) {
   return deg / to_double(m.units.degrees_per_tick("the field's windows"));
 }
 
-std::int64_t window_key(const field_model& m, double deg) {
-  const double t = window_ticks(m, deg) / to_double(m.window_resolution_ticks);
+namespace {
+
+// The model's conversion factors as doubles, taken once per map (the same operations as
+// window_ticks and window_key, so the keys are the same bits).
+struct key_scale {
+  double degrees_per_tick, resolution;
+  explicit key_scale(const field_model& m)
+      : degrees_per_tick(to_double(m.units.degrees_per_tick("the field's windows"))),
+        resolution(to_double(m.window_resolution_ticks)) {}
+};
+
+std::int64_t scaled_key(const key_scale& scale, double deg) {
+  const double t = deg / scale.degrees_per_tick / scale.resolution;
   if (!(t < 9e15))
     throw input_error(fmt::format("invalid {}: window {} deg is {} resolution steps, too many",
                                   param("window_resolution_ticks"), number(deg), number(t)));
   return std::llround(t);
+}
+
+}  // namespace
+
+std::int64_t window_key(const field_model& m, double deg) {
+  return scaled_key(key_scale(m), deg);
 }
 
 rational window_of_key(const field_model& m, std::int64_t key) {
@@ -455,7 +472,8 @@ double heading_sigma_deg(const pose_covariance& s) {
 namespace {
 
 // The geometry of one beacon from one point: distance, bearing, W(d) and its rounding key.
-beacon_view view_of(const field_model& m, field_point p, field_point beacon) {
+beacon_view view_of(const field_model& m, const key_scale& scale, field_point p,
+                    field_point beacon) {
   beacon_view v;
   const double dx = beacon.x - p.x, dy = beacon.y - p.y;
   v.distance_mm = std::hypot(dx, dy);
@@ -464,7 +482,7 @@ beacon_view view_of(const field_model& m, field_point p, field_point beacon) {
   v.bearing_deg = theta >= 360 ? 0 : theta;
   if (v.distance_mm > 0) {
     v.window_deg = m.law.window_deg(v.distance_mm);
-    v.window_key = v.window_deg > 0 ? window_key(m, v.window_deg) : 0;
+    v.window_key = v.window_deg > 0 ? scaled_key(scale, v.window_deg) : 0;
   }
   v.seen = v.window_key > 0;
   return v;
@@ -474,12 +492,13 @@ beacon_view view_of(const field_model& m, field_point p, field_point beacon) {
 
 std::optional<field_window_span> field_window_range(const field_model& m, const field_grid& grid) {
   validate(m);
+  const key_scale scale(m);
   std::optional<field_window_span> span;
   for (std::size_t j = 0; j < grid.rows; ++j)
     for (std::size_t i = 0; i < grid.columns; ++i) {
       if (!grid.inside[j * grid.columns + i]) continue;
       for (const field_beacon& b : m.beacons) {
-        const beacon_view v = view_of(m, grid.at(i, j), b.at);
+        const beacon_view v = view_of(m, scale, grid.at(i, j), b.at);
         if (!v.seen) continue;
         if (!span) span = field_window_span{v.window_deg, v.window_deg, v.window_key, v.window_key};
         if (v.window_key < span->min_key) span->min_key = v.window_key, span->min_deg = v.window_deg;
@@ -507,6 +526,7 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
 
   // Pass 1: geometry and windows.
   progress_meter meter(control, "field map rows", 2 * grid.rows);
+  const key_scale scale(m);
   std::atomic<bool> stopped{false};
   for_each_row(grid.rows, control, [&](std::size_t j) {
     if (control.stopped()) {
@@ -519,7 +539,7 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
       if (!r.inside) continue;
       const field_point p = grid.at(i, j);
       r.beacons.resize(nb);
-      for (std::size_t b = 0; b < nb; ++b) r.beacons[b] = view_of(m, p, m.beacons[b].at);
+      for (std::size_t b = 0; b < nb; ++b) r.beacons[b] = view_of(m, scale, p, m.beacons[b].at);
     }
     meter.add();
   });
