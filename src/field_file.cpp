@@ -9,67 +9,14 @@
 #include <set>
 
 #include "beams/error.hpp"
+#include "json_reader.hpp"
 
 namespace beams {
 
 namespace {
 
-class reader {
- public:
-  explicit reader(std::string_view source) : source_(source) {}
-
-  [[noreturn]] void fail(std::string_view member, std::string_view problem) const {
-    throw input_error(fmt::format("invalid field file '{}': {}: {}", source_, member, problem));
-  }
-  const json& member(const json& object, std::string_view key, std::string_view where) const {
-    if (!object.is_object()) fail(where, "expected an object");
-    if (!object.contains(key)) fail(fmt::format("{}.{}", where, key), "missing");
-    return object.at(key);
-  }
-  const json* optional_member(const json& object, std::string_view key) const {
-    if (!object.is_object() || !object.contains(key) || object.at(key).is_null()) return nullptr;
-    return &object.at(key);
-  }
-  std::string string(const json& value, std::string_view where) const {
-    if (!value.is_string()) fail(where, "expected a string");
-    return value.as_string();
-  }
-  double real(const json& value, std::string_view where) const {
-    if (!value.is_number()) fail(where, "expected a number (mm or deg)");
-    const double v = value.as_double();
-    if (!std::isfinite(v)) fail(where, fmt::format("{} is not finite", value.number_text()));
-    return v;
-  }
-  long long integer(const json& value, std::string_view where) const {
-    if (!value.is_number()) fail(where, "expected an integer");
-    const std::string& text = value.number_text();
-    if (text.find_first_not_of("-0123456789") != std::string::npos || text.size() > 18)
-      fail(where, fmt::format("expected an integer, got {}", text));
-    return std::stoll(text);
-  }
-  rational exact(const json& value, std::string_view where) const {
-    if (value.is_number()) {
-      integer(value, where);
-      return rational(big_int(value.number_text()));
-    }
-    try {
-      return parse_rational(string(value, where), where);
-    } catch (const input_error& e) {
-      fail(where, e.what());
-    }
-  }
-  // Runs `f`, turning a library input_error into one naming the member.
-  template <class F>
-  auto checked(std::string_view where, F&& f) const {
-    try {
-      return f();
-    } catch (const input_error& e) {
-      fail(where, e.what());
-    }
-  }
-
- private:
-  std::string source_;
+struct reader : detail::json_reader {
+  explicit reader(std::string_view source) : json_reader("field file", source) {}
 };
 
 }  // namespace
@@ -87,12 +34,12 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
   if (f.version < 1 || f.version > field_file_version)
     r.fail("version", fmt::format("{} is not supported (this tool reads 1..{})", f.version,
                                   field_file_version));
-  if (const json* d = r.optional_member(doc, "description"))
+  if (const json* d = r.optional_member(doc, "description", "file"))
     f.description = r.string(*d, "description");
 
   // The shape.
   const json& shape = r.member(doc, "field", "file");
-  if (const json* poly = r.optional_member(shape, "polygon_mm")) {
+  if (const json* poly = r.optional_member(shape, "polygon_mm", "field")) {
     if (!poly->is_array()) r.fail("field.polygon_mm", "expected an array of [x, y]");
     std::vector<field_point> corners;
     for (std::size_t k = 0; k < poly->size(); ++k) {
@@ -127,11 +74,11 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
   // The turret speed.
   const json& turret = r.member(doc, "turret", "file");
   std::optional<turret_speed> speed;
-  if (const json* v = r.optional_member(turret, "rps")) {
-    const rational rps = r.exact(*v, "turret.rps");
+  if (const json* v = r.optional_member(turret, "rps", "turret")) {
+    const rational rps = r.exact_rational(*v, "turret.rps");
     speed = r.checked("turret.rps", [&] { return turret_from_rps(rps); });
-  } else if (const json* p = r.optional_member(turret, "period_us")) {
-    const rational us = r.exact(*p, "turret.period_us");
+  } else if (const json* p = r.optional_member(turret, "period_us", "turret")) {
+    const rational us = r.exact_rational(*p, "turret.period_us");
     speed = r.checked("turret.period_us", [&] { return turret_from_period_us(us); });
   } else {
     r.fail("turret", "expected rps or period_us");
@@ -139,13 +86,13 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
   m.units = unit_system(f.family.timing, speed);
 
   // The timing model.
-  if (const json* t = r.optional_member(doc, "timing_model")) {
-    if (const json* v = r.optional_member(*t, "tolerance_us"))
-      f.timing_model.tolerance_us = r.exact(*v, "timing_model.tolerance_us");
-    if (const json* v = r.optional_member(*t, "tolerance_rel"))
-      f.timing_model.tolerance_rel = r.exact(*v, "timing_model.tolerance_rel");
-    if (const json* v = r.optional_member(*t, "mark_excess_us"))
-      f.timing_model.mark_excess_us = r.exact(*v, "timing_model.mark_excess_us");
+  if (const json* t = r.optional_member(doc, "timing_model", "file")) {
+    if (const json* v = r.optional_member(*t, "tolerance_us", "timing_model"))
+      f.timing_model.tolerance_us = r.exact_rational(*v, "timing_model.tolerance_us");
+    if (const json* v = r.optional_member(*t, "tolerance_rel", "timing_model"))
+      f.timing_model.tolerance_rel = r.exact_rational(*v, "timing_model.tolerance_rel");
+    if (const json* v = r.optional_member(*t, "mark_excess_us", "timing_model"))
+      f.timing_model.mark_excess_us = r.exact_rational(*v, "timing_model.mark_excess_us");
   }
   try {
     m.timing = make_timing_model(f.timing_model.tolerance_us, f.timing_model.tolerance_rel,
@@ -156,7 +103,7 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
 
   // The window law.
   const json& window = r.member(doc, "window", "file");
-  if (const json* table = r.optional_member(window, "table")) {
+  if (const json* table = r.optional_member(window, "table", "window")) {
     if (!table->is_array()) r.fail("window.table", "expected an array of [distance_mm, window_deg]");
     std::vector<window_law::calibration_point> rows;
     for (std::size_t k = 0; k < table->size(); ++k) {
@@ -182,7 +129,7 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
     const std::string where = fmt::format("beacons[{}]", k);
     const json& item = beacons.at(k);
     field_beacon b;
-    b.name = r.optional_member(item, "name") ? r.string(item.at("name"), where + ".name")
+    b.name = r.optional_member(item, "name", where) ? r.string(item.at("name"), where + ".name")
                                             : fmt::format("B{}", k + 1);
     if (!names.insert(b.name).second) r.fail(where + ".name", fmt::format("'{}' appears twice", b.name));
     b.at.x = r.real(r.member(item, "x_mm", where), where + ".x_mm");
@@ -196,13 +143,13 @@ field_file parse_field(const json& doc, std::string_view source, std::string_vie
     m.beacons.push_back(std::move(b));
   }
 
-  if (const json* v = r.optional_member(doc, "sigma_extra_deg"))
+  if (const json* v = r.optional_member(doc, "sigma_extra_deg", "file"))
     m.sigma_extra_deg = r.real(*v, "sigma_extra_deg");
-  if (const json* v = r.optional_member(doc, "min_p_identify"))
-    m.min_p_identify = r.exact(*v, "min_p_identify");
-  if (const json* v = r.optional_member(doc, "window_resolution_ticks"))
-    m.window_resolution_ticks = r.exact(*v, "window_resolution_ticks");
-  if (const json* v = r.optional_member(doc, "grid_mm")) f.grid_mm = r.real(*v, "grid_mm");
+  if (const json* v = r.optional_member(doc, "min_p_identify", "file"))
+    m.min_p_identify = r.exact_rational(*v, "min_p_identify");
+  if (const json* v = r.optional_member(doc, "window_resolution_ticks", "file"))
+    m.window_resolution_ticks = r.exact_rational(*v, "window_resolution_ticks");
+  if (const json* v = r.optional_member(doc, "grid_mm", "file")) f.grid_mm = r.real(*v, "grid_mm");
   r.checked("grid_mm", [&] { return make_field_grid(m.shape, f.grid_mm).size(); });
   r.checked("file", [&] {
     validate(m);
