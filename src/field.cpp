@@ -337,7 +337,9 @@ field_identification::field_identification(const field_model& m, const rational&
   periodic_key_.assign(m.family.size(), 0);
   period_keys_.assign(m.family.size(), 0);
   for_each_row(m.family.size(), control, [&](std::size_t c) {
-    if (!needed[c]) return;
+    // A stopped map skips the curves not started (evaluate_field then skips every row); the
+    // assignment's curves of every code are always completed.
+    if (!needed[c] || (!all && control.stopped())) return;
     // Above W_id(c | F) and the longest gap, the sums repeat with the period: compute one
     // period there when the range is longer, and check P_id = 1 on it (else the whole range).
     const rational period(m.family[c].period());
