@@ -12,7 +12,7 @@
 #   results/field/report3.svg            plot field
 #   results/field/report3_mc.txt         Monte Carlo (2000 draws per point, 200 mm grid)
 #   results/field/report3_assign.txt     assign
-#   results/field/design5.family.json    search --ncodes 5 over the window range of the field
+#   results/field/design5.family.json    search --field: 5 codes over the window range of the field
 #   results/field/design5.field.json     5 beacons, calibration table
 #   results/field/design5.txt|json|csv|svg, design5_mc.txt, design5_assign.txt
 set -euo pipefail
@@ -69,17 +69,11 @@ cat >"$out/design5.field.json" <<'JSON'
  "sigma_extra_deg": 0.05,
  "grid_mm": 10}
 JSON
-# The range from the map of the same layout with the report's family (windows do not depend on
-# the codes).
+# search --field: the window range from the layout (windows do not depend on the codes, so the
+# report's family stands in for the family not yet found: it gives the symbol timing), every
+# code identified from its narrow end, the best family's codes assigned to the beacons, the map.
 sed 's/"design5.family.json"/"report.family.json"/' "$out/design5.field.json" >"$out/design5_report.field.json"
-range=$("$bin" field --field "$out/design5_report.field.json" --grid-mm 50 --format json |
-  python3 -c 'import json,sys; s=json.load(sys.stdin)["summary"]; print(f"{s[\"window_min_ticks\"]}:{s[\"window_max_ticks\"]}")')
-lo=${range%%:*}
-hi=${range##*:}
-lo_ticks=$(python3 -c "from fractions import Fraction as F; import math; print(math.floor(F('$lo')))")
-hi_ticks=$(python3 -c "from fractions import Fraction as F; import math; print(math.ceil(F('$hi')))")
-echo "design5: window range $lo_ticks:$hi_ticks ticks" >&2
-"$bin" search --ncodes 5 --window-range "$lo_ticks:$hi_ticks" --turret-period-us 99840 --top 1 \
+"$bin" search --field "$out/design5_report.field.json" --grid-mm 50 --top 1 \
   --save "$out/design5.family.json" >"$out/design5_search.txt"
 rm -f "$out/design5_report.field.json"
 
