@@ -17,6 +17,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -291,12 +292,29 @@ double window_ticks(const field_model& m, double deg) {
   return deg / to_double(m.units.degrees_per_tick("the field's windows"));
 }
 
-std::int64_t window_key(const field_model& m, double deg) {
-  const double t = window_ticks(m, deg) / to_double(m.window_resolution_ticks);
+namespace {
+
+// The model's conversion factors as doubles, taken once per map (the same operations as
+// window_ticks and window_key, so the keys are the same bits).
+struct key_scale {
+  double degrees_per_tick, resolution;
+  explicit key_scale(const field_model& m)
+      : degrees_per_tick(to_double(m.units.degrees_per_tick("the field's windows"))),
+        resolution(to_double(m.window_resolution_ticks)) {}
+};
+
+std::int64_t scaled_key(const key_scale& scale, double deg) {
+  const double t = deg / scale.degrees_per_tick / scale.resolution;
   if (!(t < 9e15))
     throw input_error(fmt::format("invalid {}: window {} deg is {} resolution steps, too many",
                                   param("window_resolution_ticks"), number(deg), number(t)));
   return std::llround(t);
+}
+
+}  // namespace
+
+std::int64_t window_key(const field_model& m, double deg) {
+  return scaled_key(key_scale(m), deg);
 }
 
 rational window_of_key(const field_model& m, std::int64_t key) {
@@ -315,9 +333,40 @@ field_identification::field_identification(const field_model& m, const rational&
   min_num_ = numerator(m.min_p_identify);
   min_den_ = denominator(m.min_p_identify);
   const rational r = m.window_resolution_ticks;
+  periodic_from_.resize(m.family.size());
+  periodic_key_.assign(m.family.size(), 0);
+  period_keys_.assign(m.family.size(), 0);
   for_each_row(m.family.size(), control, [&](std::size_t c) {
-    if (!needed[c]) return;
-    curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.timing);
+    // A stopped map skips the curves not started (evaluate_field then skips every row); the
+    // assignment's curves of every code are always completed.
+    if (!needed[c] || (!all && control.stopped())) return;
+    // Above W_id(c | F) and the longest gap, the sums repeat with the period: compute one
+    // period there when the range is longer, and check P_id = 1 on it (else the whole range).
+    const rational period(m.family[c].period());
+    const rational keys_per_period = period / r;
+    bool periodic = false;
+    if (denominator(keys_per_period) == 1 && hi - lo > period) {
+      if (const std::optional<rational> w_id = identification_window(m.family, c, m.timing)) {
+        rational start = std::max(lo, std::max(*w_id, rational(m.family[c].longest_gap())));
+        big_int first_key = floor(start / r);
+        if (rational(first_key) * r < start) first_key += 1;
+        start = rational(first_key) * r;
+        if (start + period < hi) {
+          curves_[c] = compute_identification_curve(m.family, c, lo, start + period, m.timing);
+          periodic = std::all_of(curves_[c].pieces.begin(), curves_[c].pieces.end(),
+                                 [&](const identification_piece& p) {
+                                   return p.to <= start ||
+                                          (p.length[1] == 0 && p.length[0] == period);
+                                 });
+          if (periodic) {
+            periodic_from_[c] = start;
+            periodic_key_[c] = static_cast<std::int64_t>(first_key);
+            period_keys_[c] = static_cast<std::int64_t>(numerator(keys_per_period));
+          }
+        }
+      }
+    }
+    if (!periodic) curves_[c] = compute_identification_curve(m.family, c, lo, hi, m.timing);
     // Each piece in the key k (W = k r): a polynomial with rational coefficients c_i r^i, put
     // over one integer denominator.
     for (const identification_piece& p : curves_[c].pieces) {
@@ -351,6 +400,8 @@ field_identification::field_identification(const field_model& m, const rational&
 
 field_identification::fast_value field_identification::at_key(std::size_t c,
                                                               std::int64_t key) const {
+  if (period_keys_[c] > 0 && key >= periodic_key_[c] + period_keys_[c])
+    key = periodic_key_[c] + (key - periodic_key_[c]) % period_keys_[c];
   const std::vector<integer_piece>& pieces = integer_[c];
   auto it = std::upper_bound(pieces.begin(), pieces.end(), key,
                              [](std::int64_t k, const integer_piece& p) { return k < p.key_to; });
@@ -373,8 +424,13 @@ field_identification::fast_value field_identification::at_key(std::size_t c,
   return v;
 }
 
-field_identification::value field_identification::at(std::size_t c, const rational& w) const {
+field_identification::value field_identification::at(std::size_t c, const rational& given) const {
   const identification_curve& curve = curves_[c];
+  rational w = given;
+  if (period_keys_[c] > 0 && w > curve.to) {
+    const rational period = curve.period;
+    w -= rational(floor((w - periodic_from_[c]) / period)) * period;
+  }
   if (curve.pieces.empty() || w < curve.from || w > curve.to)
     throw std::logic_error("field_identification: window outside the computed range");
   // The piece [from, to) holding w (the last piece also holds its end), by bisection.
@@ -415,6 +471,49 @@ double heading_sigma_deg(const pose_covariance& s) {
 
 // ---- the map -----------------------------------------------------------------------------
 
+namespace {
+
+// The geometry of one beacon from one point: distance, bearing, W(d) and its rounding key.
+beacon_view view_of(const field_model& m, const key_scale& scale, field_point p,
+                    field_point beacon) {
+  beacon_view v;
+  const double dx = beacon.x - p.x, dy = beacon.y - p.y;
+  v.distance_mm = std::hypot(dx, dy);
+  double theta = std::atan2(dy, dx) * 180 / std::numbers::pi;
+  if (theta < 0) theta += 360;
+  v.bearing_deg = theta >= 360 ? 0 : theta;
+  if (v.distance_mm > 0) {
+    v.window_deg = m.law.window_deg(v.distance_mm);
+    v.window_key = v.window_deg > 0 ? scaled_key(scale, v.window_deg) : 0;
+  }
+  v.seen = v.window_key > 0;
+  return v;
+}
+
+}  // namespace
+
+std::optional<field_window_span> field_window_range(const field_model& m, const field_grid& grid) {
+  validate(m);
+  const key_scale scale(m);
+  std::optional<field_window_span> span;
+  for (std::size_t j = 0; j < grid.rows; ++j)
+    for (std::size_t i = 0; i < grid.columns; ++i) {
+      if (!grid.inside[j * grid.columns + i]) continue;
+      for (const field_beacon& b : m.beacons) {
+        const beacon_view v = view_of(m, scale, grid.at(i, j), b.at);
+        if (!v.seen) continue;
+        if (!span) span = field_window_span{v.window_deg, v.window_deg, v.window_key, v.window_key};
+        if (v.window_key < span->min_key) span->min_key = v.window_key, span->min_deg = v.window_deg;
+        if (v.window_key > span->max_key) span->max_key = v.window_key, span->max_deg = v.window_deg;
+      }
+    }
+  if (span) {
+    span->min_ticks = window_of_key(m, span->min_key);
+    span->max_ticks = window_of_key(m, span->max_key);
+  }
+  return span;
+}
+
 field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
                                 const run_control& control) {
   validate(m);
@@ -428,27 +527,23 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
   const double extra2 = extra_rad * extra_rad;
 
   // Pass 1: geometry and windows.
+  progress_meter meter(control, "field map rows", 2 * grid.rows);
+  const key_scale scale(m);
+  std::atomic<bool> stopped{false};
   for_each_row(grid.rows, control, [&](std::size_t j) {
+    if (control.stopped()) {
+      stopped.store(true);
+      return;  // the row's points stay outside: the summary covers the points done
+    }
     for (std::size_t i = 0; i < grid.columns; ++i) {
       field_point_result& r = out.points[j * grid.columns + i];
       r.inside = grid.inside[j * grid.columns + i] != 0;
       if (!r.inside) continue;
       const field_point p = grid.at(i, j);
       r.beacons.resize(nb);
-      for (std::size_t b = 0; b < nb; ++b) {
-        beacon_view& v = r.beacons[b];
-        const double dx = m.beacons[b].at.x - p.x, dy = m.beacons[b].at.y - p.y;
-        v.distance_mm = std::hypot(dx, dy);
-        double theta = std::atan2(dy, dx) * 180 / std::numbers::pi;
-        if (theta < 0) theta += 360;
-        v.bearing_deg = theta >= 360 ? 0 : theta;
-        if (v.distance_mm > 0) {
-          v.window_deg = m.law.window_deg(v.distance_mm);
-          v.window_key = v.window_deg > 0 ? window_key(m, v.window_deg) : 0;
-        }
-        v.seen = v.window_key > 0;
-      }
+      for (std::size_t b = 0; b < nb; ++b) r.beacons[b] = view_of(m, scale, p, m.beacons[b].at);
     }
+    meter.add();
   });
 
   // The window range the field needs, and the exact identification over it.
@@ -476,8 +571,11 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
   for_each_row(grid.rows, control, [&](std::size_t j) {
     std::vector<field_point> at;
     std::vector<double> var, code_var;
+    const bool skip = control.stopped();
+    if (skip) stopped.store(true);
     for (std::size_t i = 0; i < grid.columns; ++i) {
       field_point_result& r = out.points[j * grid.columns + i];
+      if (skip) r.inside = false;  // not evaluated
       if (!r.inside) continue;
       const field_point p = grid.at(i, j);
       for (std::size_t b = 0; b < nb; ++b) {
@@ -538,7 +636,9 @@ field_evaluation evaluate_field(const field_model& m, const field_grid& grid,
       r.code_sigma_mm = std::sqrt(std::max(0.0, sc[0] + sc[3]));
       r.extra_sigma_mm = std::sqrt(std::max(0.0, se[0] + se[3]));
     }
+    if (!skip) meter.add();
   });
+  out.partial = stopped.load();
 
   // Summary.
   field_summary& s = out.summary;
@@ -739,11 +839,16 @@ field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation
   const double rad_per_tick =
       to_double(m.units.degrees_per_tick("the field's windows")) * std::numbers::pi / 180;
   const double extra = m.sigma_extra_deg * std::numbers::pi / 180;
+  std::atomic<bool> stopped{false};
   for_each_row(grid.rows, control, [&](std::size_t j) {
     for (std::size_t i = 0; i < grid.columns; ++i) {
       const std::size_t index = j * grid.columns + i;
       const field_point_result& r = map.points[index];
-      if (!r.fix || control.stopped()) continue;
+      if (!r.fix) continue;
+      if (control.stopped()) {
+        stopped.store(true);
+        continue;
+      }
       const field_point p = grid.at(i, j);
       std::vector<std::size_t> used;
       for (std::size_t b = 0; b < r.beacons.size(); ++b)
@@ -815,6 +920,7 @@ field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation
       q.heading_sigma_deg = heading_sigma_deg(cov);
     }
   });
+  out.partial = stopped.load();
   // The comparison with Sigma: the ratio of sigmas, and whether the sample's trace variance is
   // within 1.96 standard errors of Sigma's (the standard error from the sample itself).
   std::vector<double> ratios;
@@ -881,6 +987,7 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
   // every code's curve over the field's window range.
   const field_evaluation map = evaluate_field(m, grid, control);
   field_assignment out;
+  out.partial = map.partial;
   out.points = map.summary.points;
   for (const field_beacon& b : m.beacons) out.file_codes.push_back(b.code);
   std::vector<assign_point> points;
@@ -994,9 +1101,14 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
   auto better = [&](const score& s) {
     return !have || s.covered > best.covered || (s.covered == best.covered && s.worst < best.worst);
   };
+  progress_meter meter(control, "assignment search nodes", 0);
   auto explore = [&](auto&& self, std::size_t depth) -> void {
-    if (control.stopped()) return;
+    if (control.stopped()) {
+      out.partial = true;
+      return;
+    }
     ++out.nodes;
+    meter.add();
     if (depth == nb) {
       ++out.leaves;
       const score s = evaluate(codes);
@@ -1019,7 +1131,8 @@ field_assignment assign_field_codes(const field_model& m, const field_grid& grid
       used[c] = 0;
     }
   };
-  explore(explore, 0);
+  if (!out.partial) explore(explore, 0);
+  if (!have) best = file, best_codes = out.file_codes;  // stopped before any leaf
   out.codes = best_codes;
   out.covered = best.covered;
   out.worst_sigma_mm = best.worst;
