@@ -39,31 +39,38 @@ bool identification_constraint::admits(std::uint64_t bits, int length) const {
 }
 
 void identification_constraint::prepare(std::span<const scored_pool> pools) {
-  for (const scored_pool& pool : pools)
-    for (const scored_code& c : pool.codes)
-      if (!prepared_.contains({c.length, c.bits}))
-        prepared_.emplace(std::pair{c.length, c.bits}, profile_of(c));
+  for (const scored_pool& pool : pools) {
+    if (pool.codes.empty()) continue;
+    ranges_.push_back({pool.codes.data(), pool.codes.size(), profiles_.size()});
+    for (const scored_code& c : pool.codes) {
+      profiles_.push_back(profile_of(c));
+      keys_.emplace_back(c.length, c.bits);
+    }
+  }
 }
 
 burst_profile identification_constraint::profile_of(const scored_code& c) const {
   return burst_profile(to_code(c.bits, c.length, durations_));
 }
 
-std::size_t identification_constraint::code_key_hash::operator()(
-    const std::pair<int, std::uint64_t>& key) const {
-  // splitmix64 of the bits, offset by the length
-  std::uint64_t z = key.second + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(key.first + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return static_cast<std::size_t>(z ^ (z >> 31));
+const burst_profile* identification_constraint::prepared_profile(const scored_code& c) const {
+  const auto at = reinterpret_cast<std::uintptr_t>(&c);
+  for (const prepared_range& r : ranges_) {
+    const auto first = reinterpret_cast<std::uintptr_t>(r.first);
+    if (at < first || at >= first + r.size * sizeof(scored_code)) continue;
+    const std::size_t k = r.offset + (at - first) / sizeof(scored_code);
+    // A pool moved or freed since prepare() fails this check: then it is profiled anew.
+    if (keys_[k].first == c.length && keys_[k].second == c.bits) return &profiles_[k];
+  }
+  return nullptr;
 }
 
 bool identification_constraint::compatible(const scored_code& a, const scored_code& b) const {
-  const auto pa = prepared_.find({a.length, a.bits});
-  const auto pb = prepared_.find({b.length, b.bits});
+  const burst_profile* pa = prepared_profile(a);
+  const burst_profile* pb = prepared_profile(b);
   std::optional<burst_profile> own_a, own_b;
-  const burst_profile& fa = pa != prepared_.end() ? pa->second : own_a.emplace(profile_of(a));
-  const burst_profile& fb = pb != prepared_.end() ? pb->second : own_b.emplace(profile_of(b));
+  const burst_profile& fa = pa ? *pa : own_a.emplace(profile_of(a));
+  const burst_profile& fb = pb ? *pb : own_b.emplace(profile_of(b));
   if (timing_.ideal()) return identified_within(fa, fb, limit_) && identified_within(fb, fa, limit_);
   // A scale too large for integers: the exact rational W_id (slow, and rare: huge
   // denominators in the tolerances).

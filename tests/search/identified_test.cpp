@@ -119,7 +119,14 @@ TEST_SUITE("identified") {
         CHECK(c.compatible(a, b) == exact);  // profiled on the fly
         std::vector<scored_pool> pools{{a.length, {a}, 0}, {b.length, {b}, 0}};
         c.prepare(pools);
-        CHECK(c.compatible(a, b) == exact);  // prepared profiles
+        // Prepared profiles, found by the codes' addresses in the pools.
+        CHECK(c.compatible(pools[0].codes[0], pools[1].codes[0]) == exact);
+        CHECK(c.compatible(pools[1].codes[0], pools[0].codes[0]) == exact);
+        CHECK(c.compatible(a, b) == exact);  // copies: profiled on the fly
+        // A code at a prepared address but changed since: its own profile, not the stale one.
+        pools[0].codes[0] = b;  // b against itself: never identified
+        CHECK_FALSE(pairwise_identification_window(cb, cb));
+        CHECK_FALSE(c.compatible(pools[0].codes[0], pools[1].codes[0]));
         (exact ? accepted : rejected) += 1;
       }
     }

@@ -3,10 +3,10 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
 #include <optional>
 #include <span>
 #include <utility>
+#include <vector>
 
 #include "beams/code.hpp"
 #include "beams/identification.hpp"
@@ -37,7 +37,8 @@ class identification_constraint {
   /// W_id(i | {i}) <= from: every window of width `from` of the code alone shows a gap.
   bool admits(std::uint64_t bits, int length) const;
   /// Builds the burst profiles of every code of `pools` once, so that compatible() on
-  /// them allocates nothing. Call before the graph is built (not thread-safe).
+  /// them (those very elements, found by address: the pools must not move or change
+  /// after) allocates nothing. Call before the graph is built (not thread-safe).
   void prepare(std::span<const scored_pool> pools);
   /// Applies the constraint to a ranking's input: drops the codes it does not admit,
   /// prepares the rest, and ANDs compatible() into query.compatible. The query then refers
@@ -56,11 +57,20 @@ class identification_constraint {
   scaled_timing timing_;
   ticks limit_;  ///< floor(from * scale), capped at max_period_ticks * scale (no W_id is wider)
   symbol_ticks durations_;
-  /// Prepared profiles by (length, bits).
-  struct code_key_hash {
-    std::size_t operator()(const std::pair<int, std::uint64_t>& key) const;
+  /// The prepared profile of `c` when c is an element of a prepared pool (found by its
+  /// address, checked against its length and bits), else nullptr.
+  const burst_profile* prepared_profile(const scored_code& c) const;
+
+  /// Prepared profiles, indexed by position in the pools prepare() saw: a code's profile is
+  /// found from its address, with no hashing (the graph asks for it n^2 times).
+  struct prepared_range {
+    const scored_code* first = nullptr;
+    std::size_t size = 0;
+    std::size_t offset = 0;  ///< index of first's profile in profiles_
   };
-  std::unordered_map<std::pair<int, std::uint64_t>, burst_profile, code_key_hash> prepared_;
+  std::vector<prepared_range> ranges_;
+  std::vector<burst_profile> profiles_;
+  std::vector<std::pair<int, std::uint64_t>> keys_;  ///< (length, bits) of each profile
 };
 
 /// The family's W_id in ticks (max over its codes of W_id(i | F)) under `timing`, exactly;
