@@ -115,6 +115,18 @@ length_range default_lengths(const family_query& query, const run_limits& runs,
       param("length"), param("length_range")));
 }
 
+std::string default_lengths_reason(const family_query& /*query*/, const run_limits& runs,
+                                   bool identified, length_range lengths) {
+  if (lengths.to >= max_length) return fmt::format("{} bits is the longest code", max_length);
+  if (!identified)
+    return fmt::format("2N+2 = {} bits, the report's longest (without identification longer "
+                       "codes only lower sigma^2; give {} to search them)",
+                       lengths.to, param("length_range"));
+  return fmt::format("length {} has {} candidates, more than the {} per length the clique "
+                     "search takes",
+                     lengths.to + 1, count_candidates(lengths.to + 1, runs), max_clique_vertices);
+}
+
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
                                      symbol_ticks durations,
                                      const std::optional<window_option>& window,
@@ -178,6 +190,11 @@ search_result run_search(const search_settings& settings, const run_control& con
   result.lengths = settings.lengths ? *settings.lengths
                                     : default_lengths(query, result.runs,
                                                       settings.identify_from.has_value());
+  result.reach_reason =
+      settings.lengths
+          ? std::string("the lengths asked for")
+          : default_lengths_reason(query, result.runs, settings.identify_from.has_value(),
+                                   result.lengths);
   check_operating_range(settings.window, settings.identify_from);
   if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
   std::optional<identification_constraint> identified;

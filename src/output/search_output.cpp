@@ -469,6 +469,11 @@ std::string search_text(const search_result& r, const text_style& style) {
         r.families.nodes);
   else
     out += "optimality: proven: every family is ranked (exhaustive, exact)\n";
+  out += fmt::format(
+      "proof reach: {} lengths {}..{} only; nothing is claimed for longer codes (the lengths "
+      "stop there: {}; no bound on a longer family's worst is derived)\n",
+      r.ranks_proven() ? "covers" : "would cover (once finished)", r.lengths.from, r.lengths.to,
+      r.reach_reason);
   out += "\nPareto front over (worst, mean, W_id), length a column (ties not counted):\n";
   if (!r.front_complete)
     out += r.front_explored_to > 0
@@ -508,6 +513,8 @@ json search_json(const search_result& r) {
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", r.ranks_proven());
+  out.set("proof_lengths", json::make_array().push(r.lengths.from).push(r.lengths.to));
+  out.set("proof_lengths_stop", r.reach_reason);
   if (!r.ranks_proven() && r.scored_all && r.families.worst_bound)
     out.set("worst_lower_bound", exact(*r.families.worst_bound))
         .set("worst_lower_bound_approx", approx(*r.families.worst_bound));

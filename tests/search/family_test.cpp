@@ -2,6 +2,7 @@
 #include "beams/search/family.hpp"
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <atomic>
 #include <map>
@@ -512,6 +513,34 @@ TEST_SUITE("family") {
     CHECK(beams::search::testing::brute_candidates(r.to, runs).size() <= max_clique_vertices);
     CHECK(beams::search::testing::brute_candidates(r.to + 1, runs).size() > max_clique_vertices);
     CHECK(r.to > 2 * q.ncodes + 2);  // past the report's 2N+2
+  }
+
+  TEST_CASE("the proof's reach names the lengths searched and why they stop") {
+    // No run limits: 2^L / L necklaces; the reason names the first length past the clique
+    // search's size, with its count by brute force.
+    const run_limits runs{1, max_length, 1, max_length};
+    family_query q;
+    q.ncodes = 6;
+    const length_range r = default_lengths(q, runs, true);
+    const std::string why = default_lengths_reason(q, runs, true, r);
+    CHECK(why.find(fmt::format("length {} has {} candidates", r.to + 1,
+                               beams::search::testing::brute_candidates(r.to + 1, runs).size())) !=
+          std::string::npos);
+    CHECK(default_lengths_reason(q, runs, false, default_lengths(q, runs))
+              .find(fmt::format("2N+2 = {} bits", 2 * q.ncodes + 2)) != std::string::npos);
+    // A search states exactly the lengths it searched, in text and JSON.
+    search_settings s;
+    s.query.ncodes = 3;
+    s.lengths = length_range{6, 9};
+    const search_result res = run_search(s, run_control{});
+    CHECK(res.reach_reason == "the lengths asked for");
+    CHECK(search_text(res).find("proof reach: covers lengths 6..9 only; nothing is claimed for "
+                                "longer codes (the lengths stop there: the lengths asked for") !=
+          std::string::npos);
+    const json j = search_json(res);
+    CHECK(j.at("proof_lengths").at(0).number_text() == "6");
+    CHECK(j.at("proof_lengths").at(1).number_text() == "9");
+    CHECK(j.at("proof_lengths_stop").as_string() == res.reach_reason);
   }
 
   TEST_CASE("a stop request or an exhausted clique budget gives a partial result, said so") {

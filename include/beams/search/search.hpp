@@ -104,12 +104,21 @@ struct search_result {
   /// only after the branch and bound had finished ranking (during the front).
   bool ranks_proven() const { return !partial || (scored_all && families.ranks_proven); }
   std::string partial_reason;
+  /// Why the lengths stop at lengths.to: the proof covers lengths.from..lengths.to exactly
+  /// and nothing longer (docs/design.md section 5). No bound on a longer family's worst is
+  /// derived.
+  std::string reach_reason;
 };
 
 /// The lengths a query searches by default (see search_settings::lengths), or input_error
 /// naming how many candidates exist when no length up to the end has N of them.
 length_range default_lengths(const family_query& query, const run_limits& runs,
                              bool identified = false);
+
+/// Why default_lengths(query, runs, identified) ends where it does, in words (e.g. that the
+/// next length has more candidates than the clique search takes).
+std::string default_lengths_reason(const family_query& query, const run_limits& runs,
+                                   bool identified, length_range lengths);
 
 /// Which candidates a search scores: all of them, or those `keep` admits.
 using candidate_filter = std::function<bool(std::uint64_t bits, int length)>;
