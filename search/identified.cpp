@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <iterator>
 
 #include "beams/error.hpp"
 #include "beams/identification.hpp"
@@ -47,6 +49,10 @@ void identification_constraint::prepare(std::span<const scored_pool> pools) {
       keys_.emplace_back(c.length, c.bits);
     }
   }
+  // By address, for the binary search of prepared_profile (the graph asks n^2 times).
+  std::sort(ranges_.begin(), ranges_.end(), [](const prepared_range& a, const prepared_range& b) {
+    return reinterpret_cast<std::uintptr_t>(a.first) < reinterpret_cast<std::uintptr_t>(b.first);
+  });
 }
 
 burst_profile identification_constraint::profile_of(const scored_code& c) const {
@@ -55,13 +61,19 @@ burst_profile identification_constraint::profile_of(const scored_code& c) const 
 
 const burst_profile* identification_constraint::prepared_profile(const scored_code& c) const {
   const auto at = reinterpret_cast<std::uintptr_t>(&c);
-  for (const prepared_range& r : ranges_) {
-    const auto first = reinterpret_cast<std::uintptr_t>(r.first);
-    if (at < first || at >= first + r.size * sizeof(scored_code)) continue;
-    const std::size_t k = r.offset + (at - first) / sizeof(scored_code);
-    // A pool moved or freed since prepare() fails this check: then it is profiled anew.
-    if (keys_[k].first == c.length && keys_[k].second == c.bits) return &profiles_[k];
-  }
+  // The last range starting at or before the code (a stale range of a freed pool that
+  // overlaps a live one costs at most a fresh profile: the key check below).
+  auto after = std::upper_bound(ranges_.begin(), ranges_.end(), at,
+                                [](std::uintptr_t a, const prepared_range& r) {
+                                  return a < reinterpret_cast<std::uintptr_t>(r.first);
+                                });
+  if (after == ranges_.begin()) return nullptr;
+  const prepared_range& r = *std::prev(after);
+  const auto first = reinterpret_cast<std::uintptr_t>(r.first);
+  if (at >= first + r.size * sizeof(scored_code)) return nullptr;
+  const std::size_t k = r.offset + (at - first) / sizeof(scored_code);
+  // A pool moved or freed since prepare() fails this check: then it is profiled anew.
+  if (keys_[k].first == c.length && keys_[k].second == c.bits) return &profiles_[k];
   return nullptr;
 }
 
