@@ -19,6 +19,7 @@
 #include "beams/search/scoring.hpp"
 #include "../../search/fast_score.hpp"
 #include "beams/search/search.hpp"
+#include "beams/error.hpp"
 #include "beams/units.hpp"
 #include "bench/bench.hpp"
 
@@ -100,7 +101,14 @@ measured time_search(const std::vector<std::string>& args, const search::search_
       return m;
     }
   }
-  m.seconds = median_seconds([&] { keep(search::run_search(settings, run_control{})); }, repeats);
+  m.seconds = median_seconds(
+      [&] {
+        try {
+          keep(search::run_search(settings, run_control{}));
+        } catch (const input_error&) {  // an infeasibility proof ends in one: timed all the same
+        }
+      },
+      repeats);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   m.peak_kb = usage.ru_maxrss;
@@ -186,7 +194,9 @@ section search_bench() {
       "parent's high-water mark across exec, so a value equal to the bench's own resident size, "
       "about 23 MB, means at most that). Targets of the operating-range issue: the two "
       "distance searches below 10 s and 2 s, 8 codes identified from 11 bits over 8..24 below "
-      "5 s, 32 codes at distance 2 over 2..10 degrees proven or with its gap within 60 s. Under "
+      "5 s, 32 codes at distance 2 over 2..10 degrees proven or with its gap within 60 s; issue "
+      "19's: 5 and 7 codes over 1..10 degrees below 1 s each, 8 codes there proven impossible "
+      "below 10 s, the 32-code search below 10 s, 8 codes from 11 bits over 8..24 below 1 s. Under "
       "a window range the default lengths run to the longest the clique search takes (25 bits "
       "here). The "
       "times include the (worst, mean, W_id) front's threshold passes, capped at 10^6 pairs and "
@@ -197,7 +207,7 @@ section search_bench() {
     search::search_settings settings;
     int repeats = 5;
   };
-  std::vector<run> runs(8);
+  std::vector<run> runs(9);
   runs[0].args = {"search", "--ncodes", "6"};
   runs[0].settings.query.ncodes = 6;
   runs[1].args = {"search", "--ncodes", "8", "--length-range", "16:24"};
@@ -244,6 +254,12 @@ section search_bench() {
   runs[7].args = {"search", "--ncodes", "7", "--window-range-deg", "1:10", "--turret-rps", "10"};
   runs[7].settings.query.ncodes = 7;
   runs[7].repeats = 3;
+  // Issue 19: eight beacons are impossible at 1..10 degrees; the proof's time (the command
+  // exits 2, saying so).
+  runs[8] = runs[6];
+  runs[8].args = {"search", "--ncodes", "8", "--window-range-deg", "1:10", "--turret-rps", "10"};
+  runs[8].settings.query.ncodes = 8;
+  runs[8].repeats = 3;
   for (const run& r : runs) {
     const measured m = time_search(r.args, r.settings, r.repeats);
     std::string cmd = "beams-design";
