@@ -310,12 +310,14 @@ search_result run_search(const search_settings& settings, const run_control& con
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(fmt::format(
         "no family of {} codes meets these constraints at lengths {}..{}{}{} (proven: every "
-        "candidate was scored and every clique searched){}",
+        "candidate was scored and every clique searched; nothing is claimed for longer codes, "
+        "the lengths stop at {}: {}){}",
         query.ncodes, result.lengths.from, result.lengths.to,
         query.min_distance > 1
             ? fmt::format(" with {} {}", param("min_distance"), query.min_distance)
             : "",
         identified ? fmt::format(", identified from {}", to_readable(identified->from(), "ticks")) : "",
+        result.lengths.to, result.reach_reason,
         identified ? fmt::format("; fewer codes, a larger {} (the narrowest window) or looser receiver limits may allow one",
                                  param("identify_from"))
                    : ""));

@@ -634,6 +634,11 @@ TEST_SUITE("family") {
     s.query.min_distance = 7;
     CHECK_THROWS_WITH_AS(run_search(s, run_control{}), doctest::Contains("no family of 3 codes"),
                          input_error);
+    // The infeasibility proof says how far it reaches.
+    CHECK_THROWS_WITH_AS(run_search(s, run_control{}),
+                         doctest::Contains("nothing is claimed for longer codes, the lengths stop "
+                                           "at 8: the lengths asked for"),
+                         input_error);
   }
 
   TEST_CASE("search: repeats out of the ranks by default, decimals first, --exact, no '>=1'") {
