@@ -274,7 +274,11 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   p.emplace_back(
       "lengths",
       fmt::format("{}..{}{}", r.lengths.from, r.lengths.to,
-                  s.lengths ? "" : " (default: shortest length with ncodes candidates to 2N+2)"));
+                  s.lengths ? ""
+                  : s.identify_from
+                      ? " (default: shortest length with ncodes candidates to the longest whose "
+                        "candidates all fit the clique search)"
+                      : " (default: shortest length with ncodes candidates to 2N+2)"));
   p.emplace_back("t1_us", decimal_text(l.t1_us));
   p.emplace_back("t0_us", decimal_text(l.t0_us));
   p.emplace_back("tick_us", decimal_text(l.tick_us));
@@ -507,6 +511,11 @@ std::string search_text(const search_result& r, const text_style& style) {
         r.families.nodes);
   else
     out += "optimality: proven: every family is ranked (exhaustive, exact)\n";
+  out += fmt::format(
+      "proof reach: {} lengths {}..{} only; nothing is claimed for longer codes (the lengths "
+      "stop there: {}; no bound on a longer family's worst is derived)\n",
+      r.ranks_proven() ? "covers" : "would cover (once finished)", r.lengths.from, r.lengths.to,
+      r.reach_reason);
   out += fmt::format("\nPareto front over (worst, mean, {}), length a column (ties not counted):\n",
                      front_axis_text(s.front));
   if (!r.front_complete) out += fmt::format("({})\n", front_incomplete_text(r));
@@ -547,6 +556,8 @@ json search_json(const search_result& r) {
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", r.ranks_proven());
+  out.set("proof_lengths", json::make_array().push(r.lengths.from).push(r.lengths.to));
+  out.set("proof_lengths_stop", r.reach_reason);
   if (!r.ranks_proven() && r.scored_all && r.families.worst_bound)
     out.set("worst_lower_bound", exact(*r.families.worst_bound))
         .set("worst_lower_bound_approx", approx(*r.families.worst_bound));
