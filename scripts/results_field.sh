@@ -8,7 +8,8 @@
 #
 #   results/field/report.family.json     the report's family, BeAMS timing
 #   results/field/report3.field.json     3 beacons, Gaussian gain (4 deg at 1 m, gone at 5 m)
-#   results/field/report3.txt|json|csv   its map at 10 mm: summary, grid (floats stated)
+#   results/field/report3.txt            its map at 10 mm: the summary
+#   results/field/report3.json|csv       the grid at 50 mm (10 mm would be 60,000 rows; floats stated)
 #   results/field/report3.svg            plot field
 #   results/field/report3_mc.txt         Monte Carlo (2000 draws per point, 200 mm grid)
 #   results/field/report3_assign.txt     assign
@@ -45,8 +46,8 @@ cat >"$out/report3.field.json" <<'JSON'
 JSON
 
 "$bin" field --field "$out/report3.field.json" >"$out/report3.txt"
-"$bin" field --field "$out/report3.field.json" --format json >"$out/report3.json"
-"$bin" field --field "$out/report3.field.json" --format csv >"$out/report3.csv"
+"$bin" field --field "$out/report3.field.json" --grid-mm 50 --format json >"$out/report3.json"
+"$bin" field --field "$out/report3.field.json" --grid-mm 50 --format csv >"$out/report3.csv"
 "$bin" plot field --field "$out/report3.field.json" --grid-mm 20 --output "$out/report3.svg"
 "$bin" field --field "$out/report3.field.json" --grid-mm 200 --monte-carlo 2000 --seed 1 \
   >"$out/report3_mc.txt"
@@ -78,8 +79,8 @@ sed 's/"design5.family.json"/"report.family.json"/' "$out/design5.field.json" >"
 rm -f "$out/design5_report.field.json"
 
 "$bin" field --field "$out/design5.field.json" >"$out/design5.txt"
-"$bin" field --field "$out/design5.field.json" --format json >"$out/design5.json"
-"$bin" field --field "$out/design5.field.json" --format csv >"$out/design5.csv"
+"$bin" field --field "$out/design5.field.json" --grid-mm 50 --format json >"$out/design5.json"
+"$bin" field --field "$out/design5.field.json" --grid-mm 50 --format csv >"$out/design5.csv"
 "$bin" plot field --field "$out/design5.field.json" --grid-mm 20 --output "$out/design5.svg"
 "$bin" field --field "$out/design5.field.json" --grid-mm 200 --monte-carlo 2000 --seed 1 \
   >"$out/design5_mc.txt"

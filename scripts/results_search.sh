@@ -47,8 +47,11 @@ tables range_robust_5_beacons_1.5_8deg_10_12rps_3us_mark_20us --ncodes 5 --windo
   --mark-excess-us 20 --save "$out/range_robust_5_beacons.family.json" >/dev/null
 "$cli" check --family "$out/range_robust_5_beacons.family.json" >"$out/range_robust_5_beacons.check.txt" || true
 # The same design with the margin as the front's third axis: which (worst, mean) each margin costs.
+# Over lengths 8..18, where the front's passes fit their budget (over 8..25 the 25-bit pool alone
+# has 6107 codes, and the front is exact only up to the first pass's margin).
 "$cli" search --ncodes 5 --window-range-deg 1.5:8 --turret-rps 10:12 --tolerance-us 3 \
-  --mark-excess-us 20 --front-axis margin --top 3 --format md >"$out/range_robust_5_beacons_margin_front.md"
+  --mark-excess-us 20 --front-axis margin --length-range 8:18 --top 3 --format md \
+  >"$out/range_robust_5_beacons_margin_front_8_18.md"
 
 # Rank 1 as the length range widens, up to the longest the clique search takes (the default).
 widening="$out/range_widening.md"

@@ -227,8 +227,14 @@ std::string check_text(const check_report& c, const text_style& style) {
   if (!r.ranked) {
     out += fmt::format("rank      not ranked: {}\n", r.not_ranked);
   } else {
+    const int length = r.beacons.front().length;
+    const search::length_range lengths = c.request.lengths.value_or(search::length_range{length, length});
     std::string constraints =
-        fmt::format("{} codes of {} bits", r.beacons.size(), r.beacons.front().length);
+        lengths.from == lengths.to
+            ? fmt::format("{} codes of {} bits", r.beacons.size(), length)
+            : fmt::format("{} codes, one length in {}..{} bits", r.beacons.size(), lengths.from,
+                          lengths.to);
+    if (c.request.identify_from) constraints += ", identified";
     if (c.request.constant_weight) constraints += ", constant weight";
     if (c.request.min_distance > 1)
       constraints += fmt::format(", cyclic distance >= {}", c.request.min_distance);

@@ -22,6 +22,7 @@ namespace {
 
 using namespace beams;
 using namespace beams::search;
+using beams::search::testing::for_each_subset;
 using beams::search::testing::string_distance;
 namespace ref = beams_test::reference;
 
@@ -55,28 +56,18 @@ std::vector<key> brute_keys(const search_settings& s, int ncodes, int min_distan
     });
     const std::size_t n = codes.size(), k = static_cast<std::size_t>(ncodes);
     if (n < k) continue;
-    std::vector<std::size_t> pick(k);
-    std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
-                                                               std::size_t from) {
-      if (depth == k) {
-        std::vector<std::string> bits;
-        for (std::size_t a : pick) bits.push_back(to_bits(codes[a].bits, length));
-        for (std::size_t a = 0; a < k; ++a)
-          for (std::size_t b = a + 1; b < k; ++b)
-            if (min_distance > 1 && string_distance(bits[a], bits[b]) < min_distance) return;
-        if (!brute_identified(bits, d, w_lo)) return;
-        exact_real worst = codes[pick[0]].worst;
-        rational sum = 0;
-        for (std::size_t a : pick) worst = std::max(worst, codes[a].worst), sum += codes[a].mean;
-        out.emplace_back(worst, sum / ncodes, length);
-        return;
-      }
-      for (std::size_t i = from; i + (k - depth) <= n; ++i) {
-        pick[depth] = i;
-        choose(depth + 1, i + 1);
-      }
-    };
-    choose(0, 0);
+    for_each_subset(n, k, [&](const std::vector<std::size_t>& pick) {
+      std::vector<std::string> bits;
+      for (std::size_t a : pick) bits.push_back(to_bits(codes[a].bits, length));
+      for (std::size_t a = 0; a < k; ++a)
+        for (std::size_t b = a + 1; b < k; ++b)
+          if (min_distance > 1 && string_distance(bits[a], bits[b]) < min_distance) return;
+      if (!brute_identified(bits, d, w_lo)) return;
+      exact_real worst = codes[pick[0]].worst;
+      rational sum = 0;
+      for (std::size_t a : pick) worst = std::max(worst, codes[a].worst), sum += codes[a].mean;
+      out.emplace_back(worst, sum / ncodes, length);
+    });
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -248,31 +239,21 @@ TEST_SUITE("identified") {
       for (const scored_pool& p : pools) {
         const std::size_t n = p.codes.size(), k = static_cast<std::size_t>(ncodes);
         if (n < k) continue;
-        std::vector<std::size_t> pick(k);
-        std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
-                                                                   std::size_t from) {
-          if (depth == k) {
-            point q{p.codes[pick[0]].worst, 0, 0};
-            for (std::size_t a : pick) {
-              q.worst = std::max(q.worst, p.codes[a].worst);
-              q.mean += p.codes[a].mean / ncodes;
-              for (std::size_t b : pick) {
-                if (a == b || !q.w_id) continue;
-                const auto w = pairwise_identification_window(
-                    to_code(p.codes[a].bits, p.length, r.durations),
-                    to_code(p.codes[b].bits, p.length, r.durations));
-                q.w_id = w ? std::optional<ticks>(std::max(*q.w_id, *w)) : std::nullopt;
-              }
+        for_each_subset(n, k, [&](const std::vector<std::size_t>& pick) {
+          point q{p.codes[pick[0]].worst, 0, 0};
+          for (std::size_t a : pick) {
+            q.worst = std::max(q.worst, p.codes[a].worst);
+            q.mean += p.codes[a].mean / ncodes;
+            for (std::size_t b : pick) {
+              if (a == b || !q.w_id) continue;
+              const auto w = pairwise_identification_window(
+                  to_code(p.codes[a].bits, p.length, r.durations),
+                  to_code(p.codes[b].bits, p.length, r.durations));
+              q.w_id = w ? std::optional<ticks>(std::max(*q.w_id, *w)) : std::nullopt;
             }
-            all.push_back(q);
-            return;
           }
-          for (std::size_t i = from; i + (k - depth) <= n; ++i) {
-            pick[depth] = i;
-            choose(depth + 1, i + 1);
-          }
-        };
-        choose(0, 0);
+          all.push_back(q);
+        });
       }
       auto leq = [](const std::optional<ticks>& a, const std::optional<ticks>& b) {
         return !b || (a && *a <= *b);
@@ -303,7 +284,7 @@ TEST_SUITE("identified") {
     // Every subset of every length's admitted codes, its margin by family_margin (checked
     // against the interval brute force in the timing suite), dominance written out here.
     int fronts_with_several_margins = 0;
-    for (const timing_model timing :
+    for (const timing_model& timing :
          {timing_model{}, timing_model{rational(1, 4), rational(1, 10), rational(1, 2)}}) {
       for (int ncodes : {2, 3}) {
         CAPTURE(ncodes);
@@ -333,32 +314,22 @@ TEST_SUITE("identified") {
           });
           const std::size_t n = codes.size(), k = static_cast<std::size_t>(ncodes);
           if (n < k) continue;
-          std::vector<std::size_t> pick(k);
-          std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth,
-                                                                     std::size_t from) {
-            if (depth == k) {
-              std::vector<code> family;
-              point q{codes[pick[0]].worst, 0, {}};
-              for (std::size_t a : pick) {
-                family.push_back(to_code(codes[a].bits, length, r.durations));
-                q.worst = std::max(q.worst, codes[a].worst);
-                q.mean += codes[a].mean / ncodes;
-              }
-              const auto m = family_margin(family, *s.identify_from, timing);
-              // Identified at the model's own tolerance: the margin reaches it, attained there.
-              if (!m || (m->tolerance && (*m->tolerance < timing.tolerance ||
-                                          (*m->tolerance == timing.tolerance && !m->attained))))
-                return;
-              q.margin = *m;
-              all.push_back(q);
+          for_each_subset(n, k, [&](const std::vector<std::size_t>& pick) {
+            std::vector<code> family;
+            point q{codes[pick[0]].worst, 0, {}};
+            for (std::size_t a : pick) {
+              family.push_back(to_code(codes[a].bits, length, r.durations));
+              q.worst = std::max(q.worst, codes[a].worst);
+              q.mean += codes[a].mean / ncodes;
+            }
+            const auto m = family_margin(family, *s.identify_from, timing);
+            // Identified at the model's own tolerance: the margin reaches it, attained there.
+            if (!m || (m->tolerance && (*m->tolerance < timing.tolerance ||
+                                        (*m->tolerance == timing.tolerance && !m->attained))))
               return;
-            }
-            for (std::size_t i = from; i + (k - depth) <= n; ++i) {
-              pick[depth] = i;
-              choose(depth + 1, i + 1);
-            }
-          };
-          choose(0, 0);
+            q.margin = *m;
+            all.push_back(q);
+          });
         }
         auto no_less = [](const timing_margin& a, const timing_margin& b) {  // a >= b
           if (!a.tolerance) return true;

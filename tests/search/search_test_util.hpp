@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,6 +34,22 @@ inline search_settings small_symbol_settings() {
   s.limits.gap_us = {};
   s.limits.max_zero_run = 2;
   return s;
+}
+
+/// Calls visit(pick) for every k-subset of {0, ..., n-1}, pick ascending, in lexicographic
+/// order: the brute force's enumeration of families.
+inline void for_each_subset(std::size_t n, std::size_t k,
+                            const std::function<void(const std::vector<std::size_t>&)>& visit) {
+  if (k > n) return;
+  std::vector<std::size_t> pick(k);
+  std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth, std::size_t from) {
+    if (depth == k) return visit(pick);
+    for (std::size_t i = from; i + (k - depth) <= n; ++i) {
+      pick[depth] = i;
+      choose(depth + 1, i + 1);
+    }
+  };
+  choose(0, 0);
 }
 
 /// Minimum Hamming distance between a and any rotation of b, on strings (independent of
