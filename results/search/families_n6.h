@@ -23,6 +23,7 @@
  *   margin: none (no identification constraint)
  *   units: sigma^2 in ticks^2, us^2 beside
  *   ranking: by (worst, mean, length)
+ *   pareto_front: over (worst, mean, W_id): the narrower W_id is better
  *   tie_break: families with equal (worst, mean, length) share one rank and are counted exactly (ties); the family shown is the first of its class in candidate order: its codes, listed by (mean, worst, bit string), are lexicographically first
  *   periodic_necklaces: included (each is a distinct necklace)
  *   repeated_families: not ranked: a family of codes r^k whose root family is at a searched length is the same signals; the root ranks

@@ -2,7 +2,7 @@
  * command: beams-design search --ncodes 5 --length-range 8:25 --t1-us 30.8 --t0-us 30.8 --tick-us 0.1 --burst-us 22:500 --gap-us 26: --max-zero-run 1 --window-range 8320/3:83200/3 --identify-from 8320/3 --turret-period-us 99840 --top 10
  * parameters:
  *   ncodes: 5
- *   lengths: 8..25 (default: shortest length with ncodes candidates to 2N+2)
+ *   lengths: 8..25 (default: shortest length with ncodes candidates to the longest whose candidates all fit the clique search)
  *   t1_us: 30.8
  *   t0_us: 30.8
  *   tick_us: 0.1
@@ -23,6 +23,7 @@
  *   margin: the largest --tolerance-us at which every code is still identified from identify_from, us ('-' after it: not at it)
  *   units: sigma^2 in ticks^2, us^2 and deg^2 beside
  *   ranking: by (worst, mean, length)
+ *   pareto_front: over (worst, mean, W_id): the narrower W_id is better
  *   tie_break: families with equal (worst, mean, length) share one rank and are counted exactly (ties); the family shown is the first of its class in candidate order: its codes, listed by (mean, worst, bit string), are lexicographically first
  *   periodic_necklaces: included (each is a distinct necklace)
  *   repeated_families: not ranked: a family of codes r^k whose root family is at a searched length is the same signals; the root ranks
