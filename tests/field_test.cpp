@@ -420,7 +420,8 @@ TEST_SUITE("field") {
     const beams::testing::cli_outcome o =
         beams::testing::run_cli({"search", "--field", dir.path("f.field.json"), "--length-range",
                                  "6:10", "--burst-us", "1:", "--gap-us", "1:", "--top", "1",
-                                 "--threads", "2", "--save", saved, "--format", "json"});
+                                 "--threads", "2", "--save", saved, "--monte-carlo", "100",
+                                 "--seed", "3", "--plot", dir.path("map.svg"), "--format", "json"});
     INFO(o.output);
     REQUIRE(o.status == 0);
     const json j = json::parse(o.out);
@@ -477,6 +478,41 @@ TEST_SUITE("field") {
     CHECK(static_cast<std::size_t>(j.at("field").at("summary").at("fix").as_double()) == brute.covered);
     CHECK(rel(j.at("field").at("summary").at("position_sigma_mm").at("worst").as_double(),
               brute.worst) < 1e-6);
+
+    // 4. One command: the map picture and the Monte Carlo of the designed layout are those of
+    // `plot field` and `field --monte-carlo` on a field file naming the saved family with the
+    // assigned ids (written here from the printed assignment).
+    std::string ids;
+    for (const json& b : j.at("field").at("beacons").items()) {
+      std::size_t id = 0;
+      for (const family_beacon& fb : found.beacons)
+        if (fb.bits == b.at("bits").as_string()) id = static_cast<std::size_t>(fb.id);
+      REQUIRE(id > 0);
+      ids += (ids.empty() ? "" : ",") + std::to_string(id);
+    }
+    std::string designed = field_text;
+    designed.replace(designed.find("placeholder.family.json"), 23, "found.family.json");
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      at = designed.find("\"id\":", at) + 5;
+      const std::size_t end = designed.find('}', at);
+      designed.replace(at, end - at, ids.substr(2 * k, 1));
+    }
+    write_file(dir.path("designed.field.json"), designed);
+    const auto field_mc = beams::testing::run_cli({"field", "--field", dir.path("designed.field.json"),
+                                                   "--monte-carlo", "100", "--seed", "3",
+                                                   "--format", "json"});
+    REQUIRE(field_mc.status == 0);
+    REQUIRE_FALSE(j.at("field").at("monte_carlo").is_null());
+    CHECK(j.at("field").at("monte_carlo").dump() ==
+          json::parse(field_mc.out).at("monte_carlo").dump());
+    const std::string svg = read_text_file(dir.path("map.svg"), 1 << 24, "map");
+    CHECK(svg.find("<svg") != std::string::npos);
+    for (const char* name : {"A (id ", "B (id ", "C (id "}) CHECK(svg.find(name) != std::string::npos);
+    // Without --field these options are refused, naming them.
+    const auto alone = beams::testing::run_cli({"search", "--ncodes", "3", "--plot", dir.path("x.svg")});
+    CHECK(alone.status == 2);
+    CHECK(alone.err.find("--plot") != std::string::npos);
   }
 }
 

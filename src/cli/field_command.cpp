@@ -43,15 +43,42 @@ loaded_field read_field(const po::variables_map& values) {
   return out;
 }
 
+void add_monte_carlo_options(po::options_description& options) {
+  options.add_options()("monte-carlo", po::value<std::string>(),
+                        "also draw N phases per beacon at every fix point and compare the "
+                        "sample covariance with Sigma")(
+      "seed", po::value<std::string>(), "Monte Carlo: generator seed 0..2^64-1 (default 1)");
+}
+
+std::optional<monte_carlo_request> read_monte_carlo(const po::variables_map& values) {
+  if (!values.count("monte-carlo")) {
+    if (values.count("seed"))
+      throw input_error("--seed needs --monte-carlo N (it seeds the Monte Carlo phases)");
+    return std::nullopt;
+  }
+  monte_carlo_request r;
+  r.draws = unsigned_option(values, "monte-carlo");
+  if (values.count("seed")) r.seed = unsigned_option(values, "seed");
+  return r;
+}
+
+field_plot_options field_plot_look(const field_file& file, const std::string& path,
+                                   const field_evaluation& map) {
+  field_plot_options look;
+  look.title = file.description.empty() ? "field map: " + path : file.description;
+  if (map.partial) look.title += " (partial: stopped before every row was evaluated)";
+  for (std::size_t b = 0; b < file.model.beacons.size(); ++b)
+    look.beacon_labels.push_back(
+        fmt::format("{} (id {})", file.model.beacons[b].name, file.beacon_ids[b]));
+  return look;
+}
+
 int run_field(arguments args) {
   po::options_description options("field options");
   add_field_options(options);
   add_long_run_options(options);
-  options.add_options()("monte-carlo", po::value<std::string>(),
-                        "also draw N phases per beacon at every fix point and compare the "
-                        "sample covariance with Sigma")(
-      "seed", po::value<std::string>(), "Monte Carlo: generator seed 0..2^64-1 (default 1)")(
-      "format", po::value<std::string>()->default_value("text"), "text|json|csv");
+  add_monte_carlo_options(options);
+  options.add_options()("format", po::value<std::string>()->default_value("text"), "text|json|csv");
   po::variables_map values;
   if (!parse("field",
              "--field FILE [--grid-mm G] [--monte-carlo N [--seed S]] [--format text|json|csv]\n\n"
@@ -65,11 +92,7 @@ int run_field(arguments args) {
   const output_format format =
       parse_format(values["format"].as<std::string>(),
                    {output_format::text, output_format::json, output_format::csv});
-  std::optional<std::size_t> draws;
-  if (values.count("monte-carlo")) draws = unsigned_option(values, "monte-carlo");
-  if (values.count("seed") && !draws)
-    throw input_error("--seed needs --monte-carlo N (it seeds the Monte Carlo phases)");
-  const std::uint64_t seed = values.count("seed") ? unsigned_option(values, "seed") : 1;
+  const std::optional<monte_carlo_request> mc_request = read_monte_carlo(values);
   loaded_field f = read_field(values);
   struct field_run {
     field_evaluation map;
@@ -80,7 +103,8 @@ int run_field(arguments args) {
     field_run r;
     r.map = evaluate_field(f.file.model, f.grid, control);
     // A Monte Carlo of a partial map would be partial too: it runs only on a complete one.
-    if (draws && !r.map.partial) r.mc = monte_carlo_field(f.file.model, r.map, *draws, seed, control);
+    if (mc_request && !r.map.partial)
+      r.mc = monte_carlo_field(f.file.model, r.map, mc_request->draws, mc_request->seed, control);
     r.partial = r.map.partial || (r.mc && r.mc->partial);
     return r;
   });

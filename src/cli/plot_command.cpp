@@ -181,13 +181,7 @@ int run_plot_field(arguments args) {
   const field_evaluation map = long_run(values, [&](const run_control& control) {
     return evaluate_field(f.file.model, f.grid, control);
   });
-  field_plot_options look;
-  look.title = f.file.description.empty() ? "field map: " + f.path : f.file.description;
-  if (map.partial) look.title += " (partial: stopped before every row was evaluated)";
-  for (std::size_t b = 0; b < f.file.model.beacons.size(); ++b)
-    look.beacon_labels.push_back(
-        fmt::format("{} (id {})", f.file.model.beacons[b].name, f.file.beacon_ids[b]));
-  write_output(values, plot_field_svg(f.file.model, map, look));
+  write_output(values, plot_field_svg(f.file.model, map, field_plot_look(f.file, f.path, map)));
   return map.partial ? 1 : 0;
 }
 

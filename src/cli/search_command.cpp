@@ -8,6 +8,7 @@
 #include "beams/error.hpp"
 #include "beams/field.hpp"
 #include "beams/field_file.hpp"
+#include "beams/field_plot.hpp"
 #include "beams/search/search.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_files.hpp"
@@ -57,6 +58,7 @@ struct field_design {
   std::optional<field_file> designed;
   std::optional<field_assignment> assignment;
   std::optional<field_evaluation> map;
+  std::optional<field_monte_carlo> monte_carlo;  ///< with --monte-carlo, on a complete map
   bool partial = false;
 };
 
@@ -79,9 +81,17 @@ int run_field_design(const po::variables_map& values, arguments args, const load
     r.assignment = assign_field_codes(designed.model, field.grid, control);
     r.designed = with_family(designed, found, r.assignment->codes);
     r.map = evaluate_field(r.designed->model, field.grid, control);
-    r.partial = r.assignment->partial || r.map->partial;
+    const std::optional<monte_carlo_request> mc = read_monte_carlo(values);
+    if (mc && !r.map->partial)
+      r.monte_carlo = monte_carlo_field(r.designed->model, *r.map, mc->draws, mc->seed, control);
+    r.partial = r.assignment->partial || r.map->partial || (r.monte_carlo && r.monte_carlo->partial);
     return r;
   });
+  if (values.count("plot") && d.map)
+    write_file_option(values["plot"].as<std::string>(),
+                      plot_field_svg(d.designed->model, *d.map,
+                                     field_plot_look(*d.designed, field.path, *d.map)),
+                      "--plot");
   if (values.count("save") && !d.search.families.ranked.empty()) {
     const family_file saved = family_from_search(
         d.search, 1,
@@ -97,7 +107,8 @@ int run_field_design(const po::variables_map& values, arguments args, const load
                                    .assignment = &*d.assignment,
                                    .baseline = "the found family's codes in order"};
     map = output::field_report{.source = field.path, .file = &*d.designed, .evaluation = &*d.map,
-                               .worst_exact = worst_point_exact(d.designed->model, *d.map)};
+                               .worst_exact = worst_point_exact(d.designed->model, *d.map),
+                               .monte_carlo = d.monte_carlo ? &*d.monte_carlo : nullptr};
   }
   const output::field_design_report report{.source = field.path, .span = span,
                                            .beacons = field.file.model.beacons.size(),
@@ -149,10 +160,15 @@ int run_search(arguments raw_args) {
                     "to the widest W_b), identification from the narrow end, its family's "
                     "timing, turret and timing model; the best family's codes are then assigned "
                     "to its beacons and the map printed");
+  add_monte_carlo_options(options);
+  options.add_options()("plot", po::value<std::string>(),
+                        "with --field: also draw the map of the designed layout (plot field) to "
+                        "this SVG file");
   po::variables_map values;
   if (!parse("search",
              "--ncodes N [--length L | --length-range A:B] [options]\n"
-             "       beams-design search --field FILE [--grid-mm G] [--ncodes N] [options]\n\nUnits: symbols and "
+             "       beams-design search --field FILE [--grid-mm G] [--ncodes N] [--plot MAP.svg]\n"
+             "                    [--monte-carlo N [--seed S]] [options]\n\nUnits: symbols and "
              "receiver limits in us (BeAMS defaults), or symbols in ticks (--t1/--t0);\nwindows "
              "in ticks, us or degrees; scores sigma^2 in ticks^2 with us^2 (deg^2 given a turret "
              "speed) beside.",
@@ -174,8 +190,15 @@ int run_search(arguments raw_args) {
       throw input_error(fmt::format("invalid --field '{}': no beacon is seen from any grid point "
                                     "(the window law gives W = 0 everywhere): no window to design for",
                                     field->path));
-  } else if (values.count("grid-mm")) {
-    throw input_error("--grid-mm needs --field FILE");
+    (void)read_monte_carlo(values);  // its errors before the work
+    if (values.count("plot")) check_output_file("--plot", values["plot"].as<std::string>());
+  } else if (values.count("grid-mm") || values.count("plot") || values.count("monte-carlo") ||
+             values.count("seed")) {
+    throw input_error(fmt::format("{} needs --field FILE",
+                                  values.count("grid-mm")  ? "--grid-mm"
+                                  : values.count("plot")   ? "--plot"
+                                  : values.count("seed")   ? "--seed"
+                                                           : "--monte-carlo"));
   } else if (!values.count("ncodes")) {
     throw input_error("missing --ncodes N (codes per family), or --field FILE");
   }
