@@ -84,7 +84,7 @@ length_range parse_length_range(std::string_view text) {
   return r;
 }
 
-timing_model search_settings::required_timing() const {
+timing_model required_timing(const timing_model& timing, const std::optional<rational>& min_margin) {
   timing_model t = timing;
   if (min_margin && *min_margin > t.tolerance) t.tolerance = *min_margin;
   return t;

@@ -226,12 +226,7 @@ verify_result verify_report(int ncodes, const run_control& control, const receiv
   // Identification under the receiver's timing model (docs/design.md section 7); the sets
   // require the tolerance raised to the margin asked for, as search does.
   r.timing = range.timing.value_or(timing_model{});
-  {
-    search_settings required;
-    required.timing = r.timing;
-    required.min_margin = range.min_margin;
-    r.required_timing = required.required_timing();
-  }
+  r.required_timing = required_timing(r.timing, range.min_margin);
   const std::vector<code> written = written_family(r);
   r.identification_window = beams::family_identification_window(written, r.timing);
   r.identify_from = range.identify_from ? range.identify_from : r.identification_window;

@@ -502,7 +502,11 @@ std::optional<field_window_span> field_window_range(const field_model& m, const 
       for (const field_beacon& b : m.beacons) {
         const beacon_view v = view_of(m, scale, grid.at(i, j), b.at);
         if (!v.seen) continue;
-        if (!span) span = field_window_span{v.window_deg, v.window_deg, v.window_key, v.window_key};
+        if (!span) {  // the exact ends are set from the keys below
+          span.emplace();
+          span->min_deg = span->max_deg = v.window_deg;
+          span->min_key = span->max_key = v.window_key;
+        }
         if (v.window_key < span->min_key) span->min_key = v.window_key, span->min_deg = v.window_deg;
         if (v.window_key > span->max_key) span->max_key = v.window_key, span->max_deg = v.window_deg;
       }
@@ -821,15 +825,19 @@ std::optional<std::array<double, 3>> least_squares_pose(const std::vector<field_
   return std::nullopt;
 }
 
-field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation& map,
-                                    std::size_t draws, std::uint64_t seed,
-                                    const run_control& control) {
+void check_monte_carlo_draws(std::size_t draws) {
   if (draws < 2)
     throw input_error(fmt::format("invalid {} '{}': needs at least 2 draws", param("monte_carlo"),
                                   draws));
   if (draws > 100'000'000)
     throw input_error(fmt::format("invalid {} '{}': at most 100000000 draws", param("monte_carlo"),
                                   draws));
+}
+
+field_monte_carlo monte_carlo_field(const field_model& m, const field_evaluation& map,
+                                    std::size_t draws, std::uint64_t seed,
+                                    const run_control& control) {
+  check_monte_carlo_draws(draws);
   validate(m);
   field_monte_carlo out;
   out.draws = draws;

@@ -477,8 +477,29 @@ std::vector<hostile_case> hostile_cases() {
         {{"search", "--field", f, "--format", "csv"}, "--format"},
         {{"search", "--field", "/nonexistent/f.json"}, "--field"},
         {{"search", "--ncodes", "3", "--grid-mm", "10"}, "--grid-mm"},
+        // search --field --plot / --monte-carlo: refused before the search, as field refuses them.
+        {{"search", "--field", f, "--monte-carlo", "1"}, "--monte-carlo"},
+        {{"search", "--field", f, "--monte-carlo", "abc"}, "--monte-carlo"},
+        {{"search", "--field", f, "--seed", "3"}, "--seed"},
+        {{"search", "--ncodes", "3", "--plot", "x.svg"}, "--plot"},
+        {{"search", "--ncodes", "3", "--monte-carlo", "5"}, "--monte-carlo"},
     };
     for (const auto& [args, name] : field_rows) cases.push_back({args, {name}, 2, "field"});
+  }
+  // The margin axis and verify under the timing model (issue 15).
+  {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> margin_rows = {
+        {{"search", "--ncodes", "3", "--front-axis", "margins"}, "--front-axis"},
+        {{"search", "--ncodes", "3", "--front-axis", ""}, "--front-axis"},
+        {{"search", "--ncodes", "3", "--front-axis", "margin"}, "--front-axis"},
+        {{"verify", "--ncodes", "3", "--min-margin-us", "-1"}, "--min-margin-us"},
+        {{"verify", "--ncodes", "3", "--no-identify", "--min-margin-us", "1"}, "--min-margin-us"},
+        {{"verify", "--ncodes", "3", "--tolerance-rel", "1"}, "--tolerance-rel"},
+        {{"verify", "--ncodes", "3", "--tolerance-us", "-2"}, "--tolerance-us"},
+        {{"verify", "--ncodes", "3", "--window-range-deg", "1:8", "--turret-rps", "12:10"},
+         "--turret-rps"},
+    };
+    for (const auto& [args, name] : margin_rows) cases.push_back({args, {name}, 2, "margin"});
   }
 
   // 7. Output files that cannot be written (exit 1: the input was fine, the system refused).
@@ -493,6 +514,12 @@ std::vector<hostile_case> hostile_cases() {
   cases.push_back({{"simulate", "--code", "1101", "--turret-period", "3", "--from", "1", "--to",
                     "2", "--plot", "/nonexistent/p.svg"},
                    {"/nonexistent/p.svg"},
+                   1,
+                   "unwritable output"});
+  cases.push_back({{"search", "--field",
+                    std::string(BEAMS_SOURCE_DIR) + "/tests/data/field/small.field.json",
+                    "--plot", "/nonexistent/dir/m.svg"},
+                   {"/nonexistent/dir/m.svg"},
                    1,
                    "unwritable output"});
   return cases;

@@ -333,6 +333,10 @@ struct field_monte_carlo {
   bool partial = false;  ///< stopped early (run_control::stop): some fix points not drawn
 };
 
+/// Throws input_error naming param("monte_carlo") unless 2 <= draws <= 10^8: what
+/// monte_carlo_field takes, checkable before the map is computed.
+void check_monte_carlo_draws(std::size_t draws);
+
 /// Per fix point of `map`, `draws` times: each usable beacon's phase uniform in [0, P) (a
 /// 53-bit rational fraction of the period, from a generator seeded by (seed, point index)),
 /// its window decoded exactly (decode(observe_window)) and the exact angle error of that

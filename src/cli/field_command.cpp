@@ -58,6 +58,7 @@ std::optional<monte_carlo_request> read_monte_carlo(const po::variables_map& val
   }
   monte_carlo_request r;
   r.draws = unsigned_option(values, "monte-carlo");
+  check_monte_carlo_draws(r.draws);  // before the map or the search, not after
   if (values.count("seed")) r.seed = unsigned_option(values, "seed");
   return r;
 }

@@ -44,6 +44,11 @@ struct operating_range {
   std::optional<rational> min_margin;  ///< ticks (search_settings::min_margin)
 };
 
+/// The model a margin requirement asks identification under: `timing` with its tolerance
+/// raised to `min_margin` (ticks), so that every family identified under it has a margin of
+/// at least min_margin, attained.
+timing_model required_timing(const timing_model& timing, const std::optional<rational>& min_margin);
+
 struct search_settings {
   receiver_limits limits;
   family_query query;
@@ -71,7 +76,7 @@ struct search_settings {
   /// margin of at least it (attained).
   std::optional<rational> min_margin;
   /// The model identification is required under: `timing` with min_margin applied.
-  timing_model required_timing() const;
+  timing_model required_timing() const { return search::required_timing(timing, min_margin); }
   /// The Pareto front's third axis (--front-axis): W_id, or the timing margin from
   /// identify_from (which it then needs).
   front_axis front = front_axis::identification_window;
