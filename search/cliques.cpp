@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <bit>
 #include <functional>
+#include <iterator>
 #include <numeric>
 #include <optional>
 
@@ -60,7 +61,7 @@ constexpr std::size_t npos = static_cast<std::size_t>(-1);
 class vertex_set {
  public:
   vertex_set() = default;
-  explicit vertex_set(std::size_t n) : words_((n + 63) / 64, 0) {}
+  explicit vertex_set(std::size_t n) : words_((n + 63) / 64, 0), size_(n) {}
   void set(std::size_t i) { words_[i / 64] |= bit(i); }
   void reset(std::size_t i) { words_[i / 64] &= ~bit(i); }
   bool test(std::size_t i) const { return (words_[i / 64] & bit(i)) != 0; }
@@ -76,6 +77,21 @@ class vertex_set {
     }
   }
   std::size_t first() const { return next(0); }
+  /// The first index at or after i, below the set's capacity, that is NOT an element; npos
+  /// when none.
+  std::size_t next_absent(std::size_t i) const {
+    std::size_t w = i / 64;
+    if (w >= words_.size()) return npos;
+    std::uint64_t word = ~words_[w] & (~std::uint64_t{0} << (i % 64));
+    while (true) {
+      if (word != 0) {
+        const std::size_t at = w * 64 + static_cast<std::size_t>(std::countr_zero(word));
+        return at < size_ ? at : npos;
+      }
+      if (++w >= words_.size()) return npos;
+      word = ~words_[w];
+    }
+  }
   /// The last element at or before i, or npos.
   std::size_t prev(std::size_t i) const {
     std::size_t w = i / 64;
@@ -115,6 +131,7 @@ class vertex_set {
   vertex_set and_above(const vertex_set& other, std::size_t after) const {
     vertex_set out;
     out.words_.assign(words_.size(), 0);
+    out.size_ = size_;
     const std::size_t from = (after + 1) / 64;
     for (std::size_t w = from; w < words_.size(); ++w) out.words_[w] = words_[w] & other.words_[w];
     if (from < words_.size()) out.words_[from] &= ~std::uint64_t{0} << ((after + 1) % 64);
@@ -124,6 +141,71 @@ class vertex_set {
  private:
   static std::uint64_t bit(std::size_t i) { return std::uint64_t{1} << (i % 64); }
   std::vector<std::uint64_t> words_;
+  std::size_t size_ = 0;  // capacity: elements are below it
+};
+
+/// The pairs of a pool refused by their conflict keys (family_query::conflicts), a row at a
+/// time: the OR of the vertices holding a key the row's code shows and of those showing a
+/// key it holds. Off (every pair asked) without keys, or when the vertex sets would take
+/// more than max_bytes.
+class conflict_screen {
+ public:
+  static constexpr std::size_t max_bytes = std::size_t{64} << 20;
+
+  conflict_screen(const ordered_pool& pool, const family_query& query) : n_(pool.codes.size()) {
+    if (!query.conflicts) return;
+    std::vector<conflict_keys> keys;
+    keys.reserve(n_);
+    std::vector<std::uint64_t> shown, held;  // every key of each side, once
+    for (const scored_code* c : pool.codes) {
+      keys.push_back(query.conflicts(*c));
+      shown.insert(shown.end(), keys.back().shown.begin(), keys.back().shown.end());
+      held.insert(held.end(), keys.back().held.begin(), keys.back().held.end());
+    }
+    for (std::vector<std::uint64_t>* v : {&shown, &held}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    // Only keys on both sides refuse anything.
+    std::vector<std::uint64_t> both;
+    std::set_intersection(shown.begin(), shown.end(), held.begin(), held.end(),
+                          std::back_inserter(both));
+    if (2 * both.size() * ((n_ + 63) / 64) * sizeof(std::uint64_t) > max_bytes) return;
+    showing_.assign(both.size(), vertex_set(n_));
+    holding_.assign(both.size(), vertex_set(n_));
+    shows_.resize(n_);
+    holds_.resize(n_);
+    auto index = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint32_t>& to,
+                     std::vector<vertex_set>& members, std::size_t v) {
+      for (std::uint64_t key : from) {
+        const auto at = std::lower_bound(both.begin(), both.end(), key);
+        if (at == both.end() || *at != key) continue;
+        const auto k = static_cast<std::uint32_t>(at - both.begin());
+        to.push_back(k);
+        members[k].set(v);
+      }
+    };
+    for (std::size_t v = 0; v < n_; ++v) {
+      index(keys[v].shown, shows_[v], showing_, v);
+      index(keys[v].held, holds_[v], holding_, v);
+    }
+    on_ = true;
+  }
+
+  /// The vertices refused with v (v itself may be among them); empty when the screen is off.
+  vertex_set refused(std::size_t v) const {
+    vertex_set out(n_);
+    if (!on_) return out;
+    for (std::uint32_t k : shows_[v]) out |= holding_[k];
+    for (std::uint32_t k : holds_[v]) out |= showing_[k];
+    return out;
+  }
+
+ private:
+  std::size_t n_;
+  bool on_ = false;
+  std::vector<std::vector<std::uint32_t>> shows_, holds_;  // per vertex: indices of its keys
+  std::vector<vertex_set> showing_, holding_;              // per key: the vertices with it
 };
 
 /// One pool's compatibility graph after peeling, vertices in candidate order.
@@ -134,6 +216,9 @@ struct pool_graph {
   std::vector<int> position;  // candidate position of each vertex
   std::vector<int> level;     // worst level of each vertex
   std::vector<vertex_set> adjacency;
+  /// The neighbours above each vertex, ascending: the colouring removes them one by one
+  /// where that is fewer operations than a row's words (a sparse graph).
+  std::vector<std::vector<std::uint32_t>> above;
   std::vector<vertex_set> at_level;  // vertices of each worst level
   std::vector<big_int> mean;         // means over a common denominator
   big_int denominator = 1;
@@ -158,10 +243,12 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
       return false;
     return !query.compatible || query.compatible(a, b);
   };
+  const conflict_screen screen(pool, query);
   auto fill = [&] {
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
       if (control.stopped()) return;  // the ranker sees the stop and keeps nothing of it
-      for (std::size_t j = i + 1; j < n; ++j)
+      const vertex_set refused = screen.refused(i);
+      for (std::size_t j = refused.next_absent(i + 1); j != npos; j = refused.next_absent(j + 1))
         if (compatible(i, j)) rows[i].set(j);
     });
   };
@@ -192,12 +279,20 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   g.n = kept.size();
   g.adjacency.assign(g.n, vertex_set(g.n));
   g.at_level.assign(pool.levels.size(), vertex_set(g.n));
+  g.above.resize(g.n);
+  std::vector<std::size_t> renamed(n, npos);  // candidate position -> vertex, when kept
+  for (std::size_t a = 0; a < g.n; ++a) renamed[kept[a]] = a;
   for (std::size_t a = 0; a < g.n; ++a) {
     g.position.push_back(static_cast<int>(kept[a]));
     g.level.push_back(pool.level_of[kept[a]]);
     g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
-    for (std::size_t b = 0; b < g.n; ++b)
-      if (rows[kept[a]].test(kept[b])) g.adjacency[a].set(b);
+    const vertex_set& row = rows[kept[a]];
+    for (std::size_t j = row.first(); j != npos; j = row.next(j + 1)) {
+      const std::size_t b = renamed[j];
+      if (b == npos) continue;
+      g.adjacency[a].set(b);
+      if (b > a) g.above[a].push_back(static_cast<std::uint32_t>(b));  // b ascending with j
+    }
   }
   for (std::size_t a = 0; a < g.n; ++a) {
     const big_int d = boost::multiprecision::denominator(pool.codes[kept[a]]->mean);
@@ -299,16 +394,22 @@ class level_search {
   std::optional<big_int> colour_bound(const vertex_set& p, int k) const {
     vertex_set rest = p;
     big_int sum = 0;
+    const std::size_t words = (g_.n + 63) / 64;
     for (int c = 0; c < k; ++c) {
       std::size_t u = rest.first();
       if (u == npos) return std::nullopt;
       sum += g_.mean[u];  // the class minimum: the first vertex left, means ascending
       vertex_set open = rest;
+      // Each vertex taken is the least of `open`, so only its neighbours above it matter.
       while (u != npos) {
         rest.reset(u);
         open.reset(u);
-        open.remove(g_.adjacency[u]);
-        u = open.first();
+        const std::vector<std::uint32_t>& up = g_.above[u];
+        if (up.size() < words)
+          for (std::uint32_t w : up) open.reset(w);
+        else
+          open.remove(g_.adjacency[u]);
+        u = open.next(u + 1);
       }
     }
     return sum;

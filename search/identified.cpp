@@ -23,12 +23,76 @@ ticks limit_of(const rational& from, const scaled_timing& timing) {
   return floor(from * scale).convert_to<ticks>();
 }
 
+/// k with k * min(t1, t0) > from, the least; 0 above 62 (keys tag k above a k-bit value).
+int factor_bits_for(const rational& from, symbol_ticks durations) {
+  const ticks shortest = std::min(durations.t1, durations.t0);
+  if (from >= rational(62 * shortest)) return 0;
+  return static_cast<int>(floor(from / shortest).convert_to<long long>()) + 1;
+}
+
 }  // namespace
 
 identification_constraint::identification_constraint(const rational& from,
                                                      symbol_ticks durations,
                                                      const timing_model& timing)
-    : from_(from), timing_(timing), limit_(limit_of(from, timing_)), durations_(durations) {}
+    : from_(from),
+      timing_(timing),
+      limit_(limit_of(from, timing_)),
+      durations_(durations),
+      factor_bits_(factor_bits_for(from, durations)) {}
+
+conflict_keys identification_constraint::conflicts(const scored_code& c) const {
+  conflict_keys keys;
+  const int k = factor_bits_, n = c.length;
+  if (k == 0) return keys;
+  auto bit = [&](long p) {  // bit p of the periodic extension, any p
+    const long at = ((p % n) + n) % n;
+    return static_cast<std::uint64_t>((c.bits >> (n - 1 - at)) & 1);
+  };
+  auto key = [](std::uint64_t value, int bits) { return (std::uint64_t{1} << bits) | value; };
+  // Held: the factors of 1..k bits from each position; shown: those of k bits.
+  for (int len = 1; len <= k; ++len) {
+    const std::uint64_t mask = (std::uint64_t{1} << len) - 1;
+    std::uint64_t window = 0;
+    for (long p = 0; p < n + len - 1; ++p) {
+      window = ((window << 1) | bit(p)) & mask;
+      if (p < len - 1) continue;
+      keys.held.push_back(key(window, len));
+      if (len == k) keys.shown.push_back(key(window, len));
+    }
+  }
+  // Shown: from each burst, the shortest run of whole bursts whose span and surrounding
+  // gaps exceed `from`, when shorter than k bits.
+  if (weight(c.bits) < n) {
+    // Whole ticks: span > from exactly when span > floor(from). Spans hold fewer than 62 + 128
+    // symbols (v and two gaps of at most 64 bits), each at most max_symbol_ticks: no overflow.
+    const ticks from_ticks = floor(from_).convert_to<ticks>();
+    for (long start = 0; start < n; ++start) {
+      if (bit(start) != 1 || bit(start - 1) != 0) continue;
+      long before = 0;
+      while (bit(start - 1 - before) == 0) ++before;
+      ticks span = 0;
+      std::uint64_t value = 0;
+      for (int len = 1; len < k; ++len) {
+        const std::uint64_t b = bit(start + len - 1);
+        value = (value << 1) | b;
+        span += b ? durations_.t1 : durations_.t0;
+        if (b != 1 || bit(start + len) != 0) continue;  // v must end with a burst's last bit
+        long after = 0;
+        while (bit(start + len + after) == 0) ++after;
+        if (span + durations_.t0 * (before + after) > from_ticks) {
+          keys.shown.push_back(key(value, len));
+          break;
+        }
+      }
+    }
+  }
+  for (std::vector<std::uint64_t>* v : {&keys.shown, &keys.held}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  return keys;
+}
 
 rational identification_constraint::resolution() const {
   return timing_.fits() ? rational(1, timing_.scale()) : rational(0);
@@ -108,6 +172,16 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
   query.compatible = [this, outer = query.compatible](const scored_code& a, const scored_code& b) {
     return compatible(a, b) && (!outer || outer(a, b));
   };
+  if (conflict_keys_on_ && factor_bits_ > 0)
+    query.conflicts = [this, outer = query.conflicts](const scored_code& c) {
+      conflict_keys keys = conflicts(c);
+      if (outer) {
+        const conflict_keys more = outer(c);
+        keys.shown.insert(keys.shown.end(), more.shown.begin(), more.shown.end());
+        keys.held.insert(keys.held.end(), more.held.begin(), more.held.end());
+      }
+      return keys;
+    };
 }
 
 namespace {

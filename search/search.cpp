@@ -90,9 +90,25 @@ timing_model required_timing(const timing_model& timing, const std::optional<rat
   return t;
 }
 
+namespace {
+
+/// The codes of `length` that `alone` admits, counted up to max_default_vertices + 1 (the
+/// enumeration stops there).
+std::uint64_t vertices_at(int length, const run_limits& runs, const candidate_filter& alone) {
+  std::uint64_t n = 0;
+  for_each_candidate(length, runs, [&](std::uint64_t bits) {
+    if (alone(bits, length)) ++n;
+    return n <= max_default_vertices;
+  });
+  return n;
+}
+
+}  // namespace
+
 length_range default_lengths(const family_query& query, const run_limits& runs,
-                             bool identified) {
+                             const candidate_filter& alone) {
   check_query(query);
+  const bool identified = static_cast<bool>(alone);
   const int report = std::min(2 * query.ncodes + 2, max_length);  // ncodes <= 5 * 10^6 (checked)
   const int upper = identified ? max_length : report;
   std::uint64_t most = 0;
@@ -102,9 +118,10 @@ length_range default_lengths(const family_query& query, const run_limits& runs,
     if (n > most) most = n, most_at = length;
     if (n < static_cast<std::uint64_t>(query.ncodes)) continue;
     if (!identified) return {length, report};
-    // Identified: on while every candidate of the next length fits the clique search.
+    // Identified: on while the codes identified alone at the next length fit the clique
+    // search.
     int to = length;
-    while (to < max_length && count_candidates(to + 1, runs) <= max_clique_vertices) ++to;
+    while (to < max_length && vertices_at(to + 1, runs, alone) <= max_default_vertices) ++to;
     return {length, to};
   }
   throw input_error(fmt::format(
@@ -116,15 +133,17 @@ length_range default_lengths(const family_query& query, const run_limits& runs,
 }
 
 std::string default_lengths_reason(const family_query& /*query*/, const run_limits& runs,
-                                   bool identified, length_range lengths) {
+                                   const candidate_filter& alone, length_range lengths) {
   if (lengths.to >= max_length) return fmt::format("{} bits is the longest code", max_length);
-  if (!identified)
+  if (!alone)
     return fmt::format("2N+2 = {} bits, the report's longest (without identification longer "
-                       "codes only lower sigma^2; give {} to search them)",
-                       lengths.to, param("length_range"));
-  return fmt::format("length {} has {} candidates, more than the {} per length the clique "
-                     "search takes",
-                     lengths.to + 1, count_candidates(lengths.to + 1, runs), max_clique_vertices);
+                       "codes only lower sigma^2; ask for longer lengths to search them)",
+                       lengths.to);
+  return fmt::format("length {} has more than {} codes identified alone (of {} candidates), "
+                     "the most the default lengths take; longer lengths are searched when asked "
+                     "for, up to {} codes identified alone per length",
+                     lengths.to + 1, max_default_vertices, count_candidates(lengths.to + 1, runs),
+                     max_clique_vertices);
 }
 
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
@@ -197,24 +216,25 @@ search_result run_search(const search_settings& settings, const run_control& con
   result.durations = to_ticks(settings.limits);
   result.runs = to_run_limits(settings.limits);
   family_query query = settings.query;
-  result.lengths = settings.lengths ? *settings.lengths
-                                    : default_lengths(query, result.runs,
-                                                      settings.identify_from.has_value());
-  result.reach_reason =
-      settings.lengths
-          ? std::string("the lengths asked for")
-          : default_lengths_reason(query, result.runs, settings.identify_from.has_value(),
-                                   result.lengths);
   check_operating_range(settings.window, settings.identify_from);
-  if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
+  const timing_model timing = settings.required_timing();
   std::optional<identification_constraint> identified;
+  candidate_filter keep;
+  if (settings.identify_from) {
+    identified.emplace(*settings.identify_from, result.durations, timing);
+    identified->use_conflict_keys(settings.edge_factor_test);
+    keep = [&c = *identified](std::uint64_t bits, int length) { return c.admits(bits, length); };
+  }
+  result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs, keep);
+  result.reach_reason = settings.lengths
+                            ? std::string("the lengths asked for")
+                            : default_lengths_reason(query, result.runs, keep, result.lengths);
+  if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
   check_margin_requirement(settings.min_margin, settings.identify_from.has_value());
   if (settings.front == front_axis::margin && !settings.identify_from)
     throw input_error(fmt::format("{} margin needs identification (the margin is about "
                                   "identifying from the narrowest window): drop --no-identify",
                                   param("front_axis")));
-  const timing_model timing = settings.required_timing();
-  if (settings.identify_from) identified.emplace(*settings.identify_from, result.durations, timing);
 
   // Limits first, from exact counts (Burnside), before anything is enumerated or scored.
   std::uint64_t total = 0;
@@ -265,9 +285,6 @@ search_result run_search(const search_settings& settings, const run_control& con
   }
 
   bool complete = true;
-  candidate_filter keep;
-  if (identified)
-    keep = [&c = *identified](std::uint64_t bits, int length) { return c.admits(bits, length); };
   std::vector<scored_pool> pools = score_pools(searched, result.runs, result.durations,
                                                settings.window, control, complete, keep);
   // Lengths with too few codes are skipped by rank_families; keep only the searched ones.

@@ -1010,7 +1010,7 @@ std::vector<exact_case> round_two_cases(const std::string& family_path) {
       {{"candidates", "--length", "64"}, "--length 64", ""},
       {{"candidates", "--length", "40", "--format", "csv"}, "--length 40", ""},
       // verify: the ceiling up front, naming --ncodes
-      {{"verify", "--ncodes", "10"}, "--ncodes 10", ""},
+      {{"verify", "--ncodes", "11"}, "--ncodes 11", ""},
       {{"verify", "--ncodes", "12", "--format", "json"}, "--ncodes 12", ""},
       // search: --save and --save-rank before the work
       {{"search", "--ncodes", "2", "--length", "8", "--save-rank", "99", "--save", "x.json"},

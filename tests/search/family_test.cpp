@@ -12,6 +12,7 @@
 
 #include "beams/error.hpp"
 #include "beams/search/search.hpp"
+#include "beams/search/identified.hpp"
 #include "output/search_output.hpp"
 #include "../../search/family_internal.hpp"  // the repeat predicate (internal)
 #include "search/search_test_util.hpp"
@@ -502,31 +503,77 @@ TEST_SUITE("family") {
     CHECK(default_lengths(q, runs).from > 8);
   }
 
-  TEST_CASE("identified, the default lengths go on while every candidate fits the clique search") {
-    // No run limits: 2^L / L necklaces, past 8000 from L = 18 on. Counted by brute force.
-    const run_limits runs{1, max_length, 1, max_length};
+  TEST_CASE("identified, the default lengths go on while the codes identified alone fit") {
+    // The report's limits and bits, identified from 1 degree at 10 rev/s (25000/9 ticks). A
+    // code alone is identified from W when its widest gap-burst-gap lasts at most W (docs/
+    // design.md section 4), computed here from the bit string; its count per length, over
+    // the enumerated candidates, must fit the clique search at the last length and not at
+    // the next.
+    const receiver_limits limits;
+    const run_limits runs = to_run_limits(limits);
+    const symbol_ticks d = to_ticks(limits);
+    const rational from(25000, 9);
+    const candidate_filter alone = [&](std::uint64_t bits, int length) {
+      const std::string s = to_bits(bits, length);
+      if (s.find('0') == std::string::npos || s.find('1') == std::string::npos) return false;
+      const std::string twice = s + s + s;
+      ticks widest = 0;
+      for (std::size_t i = s.size(); i < 2 * s.size(); ++i) {
+        if (twice[i] != '1' || twice[i - 1] != '0') continue;  // a burst starts at i
+        std::size_t b = i, g0 = i, g1;
+        while (twice[b] == '1') ++b;
+        while (twice[g0 - 1] == '0') --g0;
+        for (g1 = b; twice[g1] == '0'; ++g1) {
+        }
+        widest = std::max(widest, static_cast<ticks>(i - g0) * d.t0 +
+                                      static_cast<ticks>(b - i) * d.t1 +
+                                      static_cast<ticks>(g1 - b) * d.t0);
+      }
+      return rational(widest) <= from;
+    };
+    auto count = [&](int length) {
+      std::uint64_t n = 0;
+      for_each_candidate(length, runs, [&](std::uint64_t bits) {
+        n += alone(bits, length) ? 1 : 0;
+        return true;
+      });
+      return n;
+    };
     family_query q;
-    q.ncodes = 6;
-    const length_range r = default_lengths(q, runs, true);
+    q.ncodes = 5;
+    const length_range r = default_lengths(q, runs, alone);
     CHECK(r.from == default_lengths(q, runs).from);
-    REQUIRE(r.to < 20);
-    CHECK(beams::search::testing::brute_candidates(r.to, runs).size() <= max_clique_vertices);
-    CHECK(beams::search::testing::brute_candidates(r.to + 1, runs).size() > max_clique_vertices);
+    CHECK(count(r.to) <= max_default_vertices);
+    CHECK(count(r.to + 1) > max_default_vertices);
     CHECK(r.to > 2 * q.ncodes + 2);  // past the report's 2N+2
+    // The library's own test of a code alone gives the same lengths.
+    const identification_constraint c(from, d);
+    const length_range by_library = default_lengths(
+        q, runs, [&](std::uint64_t bits, int length) { return c.admits(bits, length); });
+    CHECK(by_library.to == r.to);
+    const std::string why = default_lengths_reason(q, runs, alone, r);
+    CHECK(why.find(fmt::format("length {} has more than {} codes identified alone (of {} "
+                               "candidates)",
+                               r.to + 1, max_default_vertices, count_candidates(r.to + 1, runs))) !=
+          std::string::npos);
   }
 
   TEST_CASE("the proof's reach names the lengths searched and why they stop") {
-    // No run limits: 2^L / L necklaces; the reason names the first length past the clique
-    // search's size, with its count by brute force.
+    // No run limits, every code kept: 2^L / L necklaces; the reason names the first length
+    // past the clique search's size, with its candidate count by brute force.
     const run_limits runs{1, max_length, 1, max_length};
     family_query q;
     q.ncodes = 6;
-    const length_range r = default_lengths(q, runs, true);
-    const std::string why = default_lengths_reason(q, runs, true, r);
-    CHECK(why.find(fmt::format("length {} has {} candidates", r.to + 1,
-                               beams::search::testing::brute_candidates(r.to + 1, runs).size())) !=
-          std::string::npos);
-    CHECK(default_lengths_reason(q, runs, false, default_lengths(q, runs))
+    const candidate_filter every = [](std::uint64_t, int) { return true; };
+    const length_range r = default_lengths(q, runs, every);
+    CHECK(beams::search::testing::brute_candidates(r.to, runs).size() <= max_default_vertices);
+    const std::size_t next = beams::search::testing::brute_candidates(r.to + 1, runs).size();
+    CHECK(next > max_default_vertices);
+    const std::string why = default_lengths_reason(q, runs, every, r);
+    CHECK(why.find(fmt::format("length {} has more than {} codes identified alone (of {} "
+                               "candidates)",
+                               r.to + 1, max_default_vertices, next)) != std::string::npos);
+    CHECK(default_lengths_reason(q, runs, {}, default_lengths(q, runs))
               .find(fmt::format("2N+2 = {} bits", 2 * q.ncodes + 2)) != std::string::npos);
     // A search states exactly the lengths it searched, in text and JSON.
     search_settings s;

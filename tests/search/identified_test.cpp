@@ -127,6 +127,125 @@ TEST_SUITE("identified") {
     CHECK(never > 0);  // and pairs no width identifies (an endless match)
   }
 
+  TEST_CASE("the conflict keys refuse only pairs never identified, under every timing model") {
+    // The conflict keys are sound: a pair they refuse is not identified from W_lo, whatever
+    // the distortion (the exact pairwise W_id, checked against brute force in the
+    // identification suite, says so on every pair refused). Two codes with a common cyclic
+    // factor of k bits (k symbols lasting longer than W_lo; found here from the bit strings
+    // themselves) are always refused, and neither is identified.
+    auto factors_of = [](const std::string& bits, std::size_t k) {
+      std::string periodic;
+      while (periodic.size() < bits.size() + k) periodic += bits;
+      std::vector<std::string> out;
+      for (std::size_t p = 0; p < bits.size(); ++p) out.push_back(periodic.substr(p, k));
+      std::sort(out.begin(), out.end());
+      return out;
+    };
+    std::vector<timing_model> models(4);
+    models[1].tolerance = rational(1, 2);
+    models[2].relative = rational(1, 10);
+    models[3].mark_excess = rational(1, 3);
+    int refused = 0, kept = 0, by_bursts = 0;
+    for (const symbol_ticks d : {symbol_ticks{1, 1}, symbol_ticks{3, 2}}) {
+      std::vector<scored_code> codes;
+      for (int length = 3; length <= 9; ++length)
+        for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
+          codes.push_back({bits, length, exact_real(rational(0)), rational(0)});
+          return true;
+        });
+      for (const long limit : {3L, 4L, 5L, 6L, 8L, 9L, 10L}) {
+        for (std::size_t m = 0; m < models.size(); ++m) {
+          const identification_constraint c(rational(limit), d, models[m]);
+          const int k = c.factor_bits();
+          // k symbols always last longer than the limit; k - 1 of the shorter may not.
+          REQUIRE(k > 0);
+          CHECK(k * std::min(d.t1, d.t0) > limit);
+          CHECK((k - 1) * std::min(d.t1, d.t0) <= limit);
+          for (std::size_t i = 0; i < codes.size(); i += 3)
+            for (std::size_t j = i + 1; j < codes.size(); j += 2) {
+              const std::string a = to_bits(codes[i].bits, codes[i].length);
+              const std::string b = to_bits(codes[j].bits, codes[j].length);
+              const auto fa = factors_of(a, static_cast<std::size_t>(k));
+              const auto fb = factors_of(b, static_cast<std::size_t>(k));
+              std::vector<std::string> common;
+              std::set_intersection(fa.begin(), fa.end(), fb.begin(), fb.end(),
+                                    std::back_inserter(common));
+              const conflict_keys ka = c.conflicts(codes[i]), kb = c.conflicts(codes[j]);
+              auto meet = [](const std::vector<std::uint64_t>& x,
+                             const std::vector<std::uint64_t>& y) {
+                std::vector<std::uint64_t> both;
+                std::set_intersection(x.begin(), x.end(), y.begin(), y.end(),
+                                      std::back_inserter(both));
+                return !both.empty();
+              };
+              const bool keyed = meet(ka.shown, kb.held) || meet(kb.shown, ka.held);
+              CAPTURE(a);
+              CAPTURE(b);
+              CAPTURE(limit);
+              CAPTURE(m);
+              // A common k-bit factor is always caught; the burst runs may catch more.
+              if (!common.empty()) CHECK(keyed);
+              if (!keyed) {
+                ++kept;
+                continue;
+              }
+              ++refused;
+              if (common.empty()) ++by_bursts;
+              const code ca = to_code(codes[i].bits, codes[i].length, d);
+              const code cb = to_code(codes[j].bits, codes[j].length, d);
+              const auto wa = pairwise_identification_window(ca, cb, models[m]);
+              const auto wb = pairwise_identification_window(cb, ca, models[m]);
+              // A conflict: one of the two is not identified from the limit.
+              CHECK_FALSE((wa && *wa <= limit && wb && *wb <= limit));
+              if (!common.empty()) {  // a common long factor: neither is
+                CHECK_FALSE((wa && *wa <= limit));
+                CHECK_FALSE((wb && *wb <= limit));
+              }
+              CHECK_FALSE(c.compatible(codes[i], codes[j]));
+            }
+        }
+      }
+    }
+    CHECK(refused > 1000);  // the test bites on many pairs, and leaves many to the exact test
+    CHECK(kept > 1000);
+    CHECK(by_bursts > 100);  // the runs of whole bursts refuse pairs with no common factor
+  }
+
+  TEST_CASE("the conflict keys change no result of a search") {
+    // With the keys, the graph asks the exact test only for pairs without a common long
+    // factor; without them (the path before), every pair. Same graph, so the same ranks,
+    // front, tie counts and nodes, under the exact receiver and a timing model.
+    for (const bool model : {false, true}) {
+      search_settings s = beams::search::testing::small_symbol_settings();
+      s.lengths = length_range{6, 11};
+      s.window = window_range{rational(18), rational(40)};
+      s.identify_from = rational(18);
+      s.query.ncodes = 3;
+      s.query.top = 8;
+      if (model) s.timing.tolerance = rational(1, 2);
+      search_settings plain = s;
+      plain.edge_factor_test = false;
+      const search_result with = run_search(s, run_control{});
+      const search_result without = run_search(plain, run_control{});
+      CAPTURE(model);
+      REQUIRE(!with.families.ranked.empty());
+      auto same = [](const std::vector<family>& x, const std::vector<family>& y) {
+        REQUIRE(x.size() == y.size());
+        for (std::size_t f = 0; f < x.size(); ++f) {
+          CHECK(x[f].worst == y[f].worst);
+          CHECK(x[f].mean == y[f].mean);
+          CHECK(x[f].ties == y[f].ties);
+          REQUIRE(x[f].codes.size() == y[f].codes.size());
+          for (std::size_t c = 0; c < x[f].codes.size(); ++c)
+            CHECK(x[f].codes[c].bits == y[f].codes[c].bits);
+        }
+      };
+      same(with.families.ranked, without.families.ranked);
+      same(with.families.pareto, without.families.pareto);
+      CHECK(with.families.nodes == without.families.nodes);
+    }
+  }
+
   TEST_CASE("identified from W_lo on a range: ranking matches brute force over all subsets") {
     int with_families = 0, cut = 0;
     for (long w_lo : {10L, 13L, 16L}) {

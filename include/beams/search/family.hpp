@@ -24,6 +24,16 @@ struct scored_pool {
   std::uint64_t filtered_out = 0;  ///< candidates a search's filter left out (not scored)
 };
 
+/// A code's conflict keys (family_query::conflicts): bit strings, each tagged with its length
+/// (the value with a 1 above its top bit). `shown`: patterns that some window of the code
+/// wider than the query's narrowest shows, and that any code holding them can be taken for;
+/// `held`: the code's cyclic factors, which it can be taken for. A pair where a shown key of
+/// one is held by the other is refused. Both sides being facts about one code each, keys
+/// from several constraints combine by concatenation.
+struct conflict_keys {
+  std::vector<std::uint64_t> shown, held;
+};
+
 /// What a family must satisfy. A family is `ncodes` distinct necklaces of one length (so no
 /// code is a rotation of another).
 struct family_query {
@@ -35,6 +45,11 @@ struct family_query {
   /// ways), an edge predicate of the compatibility graph; it must be symmetric. Combined by
   /// AND with min_distance (and constant weight). Empty: none.
   std::function<bool(const scored_code&, const scored_code&)> compatible;
+  /// Conflict keys, a fast certificate for `compatible` (conflict_keys below): two codes
+  /// where a `shown` key of one is a `held` key of the other are never compatible. The graph
+  /// refuses those pairs a row at a time with word operations and asks `compatible` only for
+  /// the rest (cliques.cpp). Empty: every pair is asked.
+  std::function<conflict_keys(const scored_code&)> conflicts;
   /// Count the families of each shown class exactly (--count-ties). Without a pairwise
   /// constraint ties are always exact (binomials); with one, the branch and bound reports
   /// only the families it saw (family::ties_exact false) unless this is set.
@@ -57,8 +72,14 @@ struct family_query {
 };
 
 /// Most candidates per pool (one length, one weight class under constant weight) the clique
-/// search takes: its graph is an n x n bit matrix. run_search checks it before scoring.
-inline constexpr std::uint64_t max_clique_vertices = 8000;
+/// search takes: its graph is an n x n bit matrix (50 MB at the most). run_search checks it
+/// before scoring.
+inline constexpr std::uint64_t max_clique_vertices = 20'000;
+
+/// Most codes per length the default lengths of an identified search take (search.hpp's
+/// default_lengths): a graph that size costs about a second. Longer lengths, up to
+/// max_clique_vertices codes each, are searched when asked for (--length-range).
+inline constexpr std::uint64_t max_default_vertices = 8000;
 
 /// One rank: a score class (worst, mean, length) and one family of it.
 /// worst = max of the codes' worst, mean = average of the codes' means, exact, ticks^2.

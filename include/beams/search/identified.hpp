@@ -41,7 +41,8 @@ class identification_constraint {
   /// after) allocates nothing. Call before the graph is built (not thread-safe).
   void prepare(std::span<const scored_pool> pools);
   /// Applies the constraint to a ranking's input: drops the codes it does not admit,
-  /// prepares the rest, and ANDs compatible() into query.compatible. The query then refers
+  /// prepares the rest, ANDs compatible() into query.compatible and adds conflicts() to
+  /// query.conflicts (unless use_conflict_keys(false)). The query then refers
   /// to this object, which must outlive its use. Once `control` is stopped the codes not
   /// checked yet are dropped (the pools keep only admitted codes: a partial, sound input).
   void restrict(std::vector<scored_pool>& pools, family_query& query,
@@ -49,6 +50,26 @@ class identification_constraint {
   /// W_id(a | {a, b}) <= from and W_id(b | {a, b}) <= from. Symmetric; thread-safe after
   /// prepare() (codes not prepared are profiled on the fly).
   bool compatible(const scored_code& a, const scored_code& b) const;
+  /// The least k such that k symbols last longer than `from` (k * min(t1, t0) > from), or 0
+  /// when k > 62 (no conflict keys).
+  int factor_bits() const { return factor_bits_; }
+  /// The code's conflict keys (family.hpp's conflict_keys), two certificates that a pair is
+  /// never identified from `from`, under any timing model (docs/design.md section 5, "Pairs
+  /// refused by their factors"):
+  /// - every cyclic factor of k = factor_bits() bits is shown and held: k symbols last longer
+  ///   than `from`, so two codes with a common one show the same durations in a window
+  ///   wider than `from` placed inside it;
+  /// - a run of whole bursts v (from a burst's first bit to a later burst's last bit, fewer
+  ///   than k bits) whose span plus the gaps around it exceeds `from` is shown: a window
+  ///   that wide starting and ending in those gaps shows exactly v's bursts and gaps, the end
+  ///   bursts as lower bounds, so any code holding v as a factor can be taken for it. Only
+  ///   the shortest such v from each burst is shown (a longer one is held by fewer codes);
+  /// - every cyclic factor of 1..k bits is held.
+  /// Empty when factor_bits() is 0.
+  conflict_keys conflicts(const scored_code& c) const;
+  /// Whether restrict() also installs conflicts() (default on; off: the exact test on every
+  /// pair, the path before the keys, kept for the benchmark's comparison and the tests).
+  void use_conflict_keys(bool on) { conflict_keys_on_ = on; }
 
  private:
   burst_profile profile_of(const scored_code& c) const;
@@ -57,6 +78,8 @@ class identification_constraint {
   scaled_timing timing_;
   ticks limit_;  ///< floor(from * scale), capped at max_period_ticks * scale (no W_id is wider)
   symbol_ticks durations_;
+  int factor_bits_ = 0;
+  bool conflict_keys_on_ = true;
   /// The prepared profile of `c` when c is an element of a prepared pool (found by its
   /// address, checked against its length and bits), else nullptr.
   const burst_profile* prepared_profile(const scored_code& c) const;

@@ -55,8 +55,8 @@ struct search_settings {
   /// Lengths to search; default: from the shortest length with ncodes candidates (in one
   /// weight class under constant weight) up to the report's 2 * ncodes + 2. Under
   /// identification longer codes stop winning (they cannot all be told apart in a narrow
-  /// window), so the default goes on to the longest length whose every candidate fits the
-  /// clique search (max_clique_vertices; 25 bits under the report's limits).
+  /// window), so the default goes on to the longest length with at most max_default_vertices
+  /// codes identified alone (26 bits under the report's limits from 1 degree).
   std::optional<length_range> lengths;
   std::optional<window_option> window;
   /// Identification required from this width on (ticks; docs/design.md section 5): every code
@@ -84,6 +84,10 @@ struct search_settings {
   /// r^k of a family at a searched length (family_query::repeat_roots_from) is skipped; the
   /// search still covers it, its root family ranks in its place (docs/design.md).
   bool include_repeats = false;
+  /// The identification edges refuse pairs with a common long factor before the exact test
+  /// (identification_constraint::conflict_keys). Off: the exact test on every pair, the
+  /// path before the keys, kept for the benchmark's comparison; results are identical.
+  bool edge_factor_test = true;
 };
 
 struct length_summary {
@@ -119,18 +123,20 @@ struct search_result {
   std::string reach_reason;
 };
 
-/// The lengths a query searches by default (see search_settings::lengths), or input_error
-/// naming how many candidates exist when no length up to the end has N of them.
-length_range default_lengths(const family_query& query, const run_limits& runs,
-                             bool identified = false);
-
-/// Why default_lengths(query, runs, identified) ends where it does, in words (e.g. that the
-/// next length has more candidates than the clique search takes).
-std::string default_lengths_reason(const family_query& query, const run_limits& runs,
-                                   bool identified, length_range lengths);
-
 /// Which candidates a search scores: all of them, or those `keep` admits.
 using candidate_filter = std::function<bool(std::uint64_t bits, int length)>;
+
+/// The lengths a query searches by default (see search_settings::lengths), or input_error
+/// naming how many candidates exist when no length up to the end has N of them. `alone`:
+/// under identification, the codes identified alone (identification_constraint::admits),
+/// the vertices of the clique search; empty: no identification.
+length_range default_lengths(const family_query& query, const run_limits& runs,
+                             const candidate_filter& alone = {});
+
+/// Why default_lengths(query, runs, alone) ends where it does, in words (e.g. that the next
+/// length has more codes identified alone than the clique search takes).
+std::string default_lengths_reason(const family_query& query, const run_limits& runs,
+                                   const candidate_filter& alone, length_range lengths);
 
 /// Enumerates and scores the candidates of each length (those `keep` admits, when given),
 /// parallel where work fans out. When control.stop rises, returns the pools scored so far
