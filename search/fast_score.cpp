@@ -6,17 +6,25 @@
 // - Worst: S3/(6P) is an upper bound, attained where X = 0. If every ON run is at least G
 //   long, X = 0 on [G, shortest ON run] (a window that wide starting in a gap ends in the ON
 //   run after it), and on its translates by kP.
-// - Mean over [A, B]: the integral of h(W - d) over [A, B] is Hc(B - d) - Hc(A - d), Hc the
-//   antiderivative of h from -g_i (0 left of the support, g_i^2 g_j^2 / 4 right of it), so
-//   summing over k needs one floor division per pair and end, and Hc only at the few
-//   arguments inside a support. Over one period this is sum g^3/(6P) - (sum g^2)^2/(8P^2).
+// - Mean over [A, B]: the integral of sum_k h_ij(W - f_ij - kP) over [A, B] is F(B) - F(A),
+//   F(x) = sum_k Hc_ij(x - f_ij - kP), Hc the antiderivative of h from -g_i. Write
+//   Hc = T_ij [y >= 0] + Hhat_ij, T_ij = g_i^2 g_j^2 / 4 its total and Hhat_ij zero outside
+//   (-g_i, g_j). With x = mP + r, 0 <= r < P, the steps sum in closed form over the periods and
+//   the pairs: sum_ij T_ij floor((x - f_ij) / P) = (sum g^2)^2 m / 4 - sum_i g_i^2/4 * (sum of
+//   g_j^2 over the gaps j with f_ij > r), one pointer walk over the sorted gap starts. Hhat is
+//   nonzero only where a window of width r starting in gap i ends in gap j: a second pointer
+//   walk finds those few pairs. Two divisions per code (m and r of each end), no loop over
+//   periods or pairs. Over one period this is sum g^3/(6P) - (sum g^2)^2/(8P^2).
 // Every value is an integer polynomial in the scaled positions (A, B over a common
 // denominator q), overflow checked; anything outside these cases returns nullopt and the
-// caller uses the curve engine.
+// caller uses the curve engine. The version before issue 19, fast_score_baseline at the end
+// of this file, is kept for the bench and the tests only.
 #include "fast_score.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -107,30 +115,6 @@ bump_integral make_bump_integral(ticks gi, ticks gj) {
   return b;
 }
 
-/// bump_integral, remembered per thread (a search meets few gap-length pairs).
-const bump_integral& cached_bump_integral(ticks gi, ticks gj) {
-  thread_local std::vector<bump_integral> cache;
-  for (const bump_integral& b : cache)
-    if (b.gi == gi && b.gj == gj) return b;
-  if (cache.size() > 64) cache.clear();
-  cache.push_back(make_bump_integral(gi, gj));
-  return cache.back();
-}
-
-/// 72 q^4 Hc(n / q), for -g_i q < n < g_j q.
-int128 scaled_hc(const bump_integral& b, int128 n, int128 q, const std::array<int128, 5>& qpow) {
-  std::size_t k = b.from.size() - 1;
-  while (k > 0 && n < int128(b.from[k]) * q) --k;
-  const poly& p = b.antider[k];
-  // q^4 p(n/q) = sum p_j n^j q^(4-j).
-  int128 at_n = 0;
-  for (int j = 4; j >= 1; --j)
-    at_n = checked_add(checked_mul(at_n, n), checked_mul(p.c[j], qpow[4 - j]));
-  at_n = checked_mul(at_n, n);
-  const int128 at_from = evaluate(p, b.from[k]);
-  return checked_add(checked_mul(checked_sub(b.base[k], at_from), qpow[4]), at_n);
-}
-
 int128 floor_div(int128 a, int128 b) {  // b > 0
   int128 r = a / b;
   return r - (a % b < 0 ? 1 : 0);
@@ -182,10 +166,363 @@ bool read_runs(std::uint64_t bits, int length, symbol_ticks d, run_structure& r)
   return true;
 }
 
+/// run_structure without clearing its arrays (only the first ngaps entries are read).
+struct code_runs {
+  ticks period = 0, longest_gap = 0, shortest_on = std::numeric_limits<ticks>::max();
+  int128 s2 = 0, s3 = 0;
+  int ngaps = 0;
+  std::array<ticks, max_length> start, length;
+};
+
+/// read_runs with word operations: the same runs, gaps and sums.
+bool read_runs_fast(std::uint64_t bits, int length, symbol_ticks d, code_runs& r) {
+  const std::uint64_t mask = length == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1;
+  bits &= mask;
+  if (bits == 0 || bits == mask) return false;
+  // Symbol k (MSB first) is bit length - 1 - k, so symbol k - 1 is the bit above, cyclically.
+  const std::uint64_t previous = (bits >> 1) | ((bits & 1) << (length - 1));
+  const std::uint64_t gap_starts = previous & ~bits & mask;
+  const int first = std::countl_zero(gap_starts) - (64 - length);
+  std::uint64_t w = first == 0 ? bits : ((bits << first) | (bits >> (length - first))) & mask;
+  w <<= 64 - length;  // symbol `first` in the top bit
+  ticks at = 0;
+  int left = length;
+  while (left > 0) {
+    const bool on = (w >> 63) != 0;
+    const int n = std::min(on ? std::countl_one(w) : std::countl_zero(w), left);
+    const ticks dur = static_cast<ticks>(n) * (on ? d.t1 : d.t0);
+    if (on) {
+      r.shortest_on = std::min(r.shortest_on, dur);
+    } else {
+      r.start[r.ngaps] = at;
+      r.length[r.ngaps] = dur;
+      ++r.ngaps;
+      r.longest_gap = std::max(r.longest_gap, dur);
+      const int128 g = dur;
+      r.s2 += g * g;
+      r.s3 += g * g * g;
+    }
+    at += dur;
+    left -= n;
+    w = n >= 64 ? 0 : w << n;
+  }
+  r.period = at;
+  return true;
+}
+
+/// Exact conversion, without the two-limb detour when the value fits 64 bits.
+big_int to_big(int128 v) {
+  if (v >= std::numeric_limits<std::int64_t>::min() &&
+      v <= std::numeric_limits<std::int64_t>::max())
+    return big_int(static_cast<std::int64_t>(v));
+  return to_big_int(v);
+}
+
+/// 72 q^4 Hhat(y / q) for one bump shape (g_i, g_j) and one scale q: the antiderivative Hc
+/// less its step T [y >= 0], zero outside (-g_i q, g_j q); on each piece an integer
+/// polynomial in y of degree 4. The coefficients in 128 bits, and in 64 when they fit.
+struct scaled_bump {
+  ticks gi = 0, gj = 0;
+  int128 q = 0;
+  int pieces = 0;
+  std::array<int128, 3> from{};                 ///< piece starts (scaled), ascending
+  std::array<std::array<int128, 5>, 3> coef{};  ///< per piece, the coefficients of y^0..y^4
+  std::array<std::int64_t, 3> from64{};
+  std::array<std::array<std::int64_t, 5>, 3> coef64{};
+  bool overflow = false;  ///< the scaling overflowed 128 bits: no closed form
+  bool fits64 = false;    ///< from64 and coef64 hold the same values
+};
+
+bool fits_int64(int128 v) {
+  return v >= std::numeric_limits<std::int64_t>::min() &&
+         v <= std::numeric_limits<std::int64_t>::max();
+}
+
+scaled_bump make_scaled_bump(ticks gi, ticks gj, int128 q) {
+  scaled_bump s;
+  s.gi = gi;
+  s.gj = gj;
+  s.q = q;
+  try {
+    const bump_integral b = make_bump_integral(gi, gj);
+    std::array<int128, 5> qpow{1, q, 0, 0, 0};
+    for (int k = 2; k < 5; ++k) qpow[k] = checked_mul(qpow[k - 1], q);
+    s.pieces = static_cast<int>(b.from.size());
+    s.fits64 = true;
+    for (int k = 0; k < s.pieces; ++k) {
+      const poly& p = b.antider[k];
+      // 72 Hc(c) = base + p(c) - p(from) on the piece; the step is b.total from 0 on.
+      const int128 c0 = checked_sub(checked_sub(b.base[k], evaluate(p, b.from[k])),
+                                    b.from[k] >= 0 ? b.total : int128(0));
+      s.coef[k][0] = checked_mul(c0, qpow[4]);
+      for (int j = 1; j < 5; ++j) s.coef[k][j] = checked_mul(p.c[j], qpow[4 - j]);
+      s.from[k] = checked_mul(int128(b.from[k]), q);
+      for (int j = 0; j < 5; ++j) {
+        s.fits64 = s.fits64 && fits_int64(s.coef[k][j]);
+        s.coef64[k][j] = static_cast<std::int64_t>(s.coef[k][j]);
+      }
+      s.fits64 = s.fits64 && fits_int64(s.from[k]);
+      s.from64[k] = static_cast<std::int64_t>(s.from[k]);
+    }
+  } catch (const overflow_error&) {
+    s.overflow = true;
+  }
+  return s;
+}
+
+/// 72 q^4 Hhat(y / q), for -g_i q < y < g_j q, in T (overflow_error when T is too narrow).
+template <class T>
+T scaled_hhat(const scaled_bump& s, T y) {
+  if (s.overflow) beams::detail::throw_overflow("bump scaling");
+  if constexpr (sizeof(T) == 16) {
+    int k = s.pieces - 1;
+    while (k > 0 && y < s.from[k]) --k;
+    const std::array<int128, 5>& c = s.coef[k];
+    int128 v = c[4];
+    for (int j = 3; j >= 0; --j) v = checked_add(checked_mul(v, y), c[j]);
+    return v;
+  } else {
+    if (!s.fits64) beams::detail::throw_overflow("bump scaling");
+    int k = s.pieces - 1;
+    while (k > 0 && y < s.from64[k]) --k;
+    const std::array<std::int64_t, 5>& c = s.coef64[k];
+    T v = c[4];
+    for (int j = 3; j >= 0; --j) v = checked_add(checked_mul(v, y), c[j]);
+    return v;
+  }
+}
+
+/// scaled_bump, remembered per thread (a pool meets few gap-length pairs). A deque, so that
+/// the references a code holds stay valid while it adds shapes; trimmed between codes only.
+std::deque<scaled_bump>& scaled_bump_cache() {
+  thread_local std::deque<scaled_bump> cache;
+  return cache;
+}
+const scaled_bump& cached_scaled_bump(ticks gi, ticks gj, int128 q) {
+  std::deque<scaled_bump>& cache = scaled_bump_cache();
+  for (const scaled_bump& s : cache)
+    if (s.gi == gi && s.gj == gj && s.q == q) return s;
+  cache.push_back(make_scaled_bump(gi, gj, q));
+  return cache.back();
+}
+
+/// The exact rational s3 / (6P), the worst over a range, remembered per thread: a pool has
+/// few distinct (s3, P), and a copy costs less than a reduction.
+const rational& cached_worst(int128 s3, int128 P) {
+  struct entry {
+    int128 s3 = -1, period = 0;
+    rational worst;
+  };
+  thread_local std::array<entry, 64> cache;
+  entry& e = cache[static_cast<std::size_t>((s3 ^ (s3 >> 17) ^ (P << 3)) & 63)];
+  if (e.s3 != s3 || e.period != P) {
+    e.worst = rational(to_big(s3), to_big(6 * P));
+    e.s3 = s3;
+    e.period = P;
+  }
+  return e.worst;
+}
+
+/// T narrowed from int128 (overflow_error when it does not fit).
+template <class T>
+T narrow(int128 v) {
+  if constexpr (sizeof(T) < 16)
+    if (!fits_int64(v)) beams::detail::throw_overflow("narrowing");
+  return static_cast<T>(v);
+}
+
+/// The ends of the range as x = m P q + r, 0 <= r < P q (scaled).
+struct range_ends {
+  int128 m_a, r_a, m_b, r_b;
+};
+
+/// 72 q^4 (F(B) - F(A)) of docs/model.md section 5 for the code `r`, in T arithmetic
+/// (overflow_error when T is too narrow): the step sums and the bumps met, by two pointer
+/// walks over the gaps lifted over two periods.
+template <class T>
+int128 scaled_bump_integral(const code_runs& r, int128 q, const range_ends& ends) {
+  const int n = r.ngaps;
+  const T Pq = narrow<T>(checked_mul(int128(r.period), q));
+  std::array<T, 2 * max_length> lifted_start, lifted_end;
+  std::array<T, 2 * max_length + 1> g2_before;
+  std::array<int, max_length> length_id;  // index of the gap's length among the code's
+  std::array<ticks, max_length> lengths;  // the code's distinct gap lengths
+  int distinct = 0;
+  g2_before[0] = 0;
+  for (int k = 0; k < 2 * n; ++k) {
+    const int j = k < n ? k : k - n;
+    const T g = r.length[j];
+    lifted_start[k] = checked_add(checked_mul(T(r.start[j]), narrow<T>(q)), k < n ? T(0) : Pq);
+    lifted_end[k] = checked_add(lifted_start[k], checked_mul(g, narrow<T>(q)));
+    g2_before[k + 1] = checked_add(g2_before[k], checked_mul(g, g));
+  }
+  for (int i = 0; i < n; ++i) {
+    int id = 0;
+    while (id < distinct && lengths[id] != r.length[i]) ++id;
+    if (id == distinct) lengths[distinct++] = r.length[i];
+    length_id[i] = id;
+  }
+  std::array<const scaled_bump*, max_length * max_length> shapes;
+  std::fill_n(shapes.begin(), distinct * distinct, nullptr);
+  auto shape = [&](int i, int j) -> const scaled_bump& {
+    const scaled_bump*& s = shapes[length_id[i] * distinct + length_id[j]];
+    if (!s) s = &cached_scaled_bump(r.length[i], r.length[j], q);
+    return *s;
+  };
+  // At one end's r: `steps` = sum_i g_i^2 (sum of g_j^2 over f_ij > r), `bumps` = the sum of
+  // 72 q^4 Hhat over the pairs whose bump holds r.
+  auto walk = [&](T rr, T& steps, T& bumps) {
+    steps = 0;
+    bumps = 0;
+    int after = 0, overlap = 0;
+    for (int i = 0; i < n; ++i) {
+      const T lo = checked_add(lifted_start[i], rr), hi = checked_add(lifted_end[i], rr);
+      // The gaps j (lifted k in [i, i + n)) with f_ij = start_k - start_i > r.
+      while (lifted_start[after] <= lo) ++after;
+      steps = checked_add(
+          steps, checked_mul(g2_before[i + 1] - g2_before[i], g2_before[i + n] - g2_before[after]));
+      // The lifted gaps k meeting (lo, hi): windows of width r from gap i ending in gap k.
+      while (lifted_end[overlap] <= lo) ++overlap;
+      for (int k = overlap; k < 2 * n && lifted_start[k] < hi; ++k)
+        bumps =
+            checked_add(bumps, scaled_hhat<T>(shape(i, k < n ? k : k - n), lo - lifted_start[k]));
+    }
+  };
+  T steps_a, bumps_a, steps_b, bumps_b;
+  walk(narrow<T>(ends.r_a), steps_a, bumps_a);
+  walk(narrow<T>(ends.r_b), steps_b, bumps_b);
+  // 18 q^4 ((m_b - m_a) s2^2 - (steps_b - steps_a)) + (bumps_b - bumps_a).
+  const int128 q4 = checked_mul(checked_mul(q, q), checked_mul(q, q));
+  const int128 steps = checked_sub(checked_mul(ends.m_b - ends.m_a, checked_mul(r.s2, r.s2)),
+                                   int128(checked_sub(steps_b, steps_a)));
+  return checked_add(checked_mul(checked_mul(int128(18), q4), steps),
+                     int128(checked_sub(bumps_b, bumps_a)));
+}
+
+/// x / d for 0 <= x, 0 < d, in 64 bits when both fit.
+int128 quotient(int128 x, int128 d) {
+  if (fits_int64(x) && fits_int64(d))
+    return static_cast<std::int64_t>(x) / static_cast<std::int64_t>(d);
+  return x / d;
+}
+
 }  // namespace
+
+closed_form_scorer::closed_form_scorer(int length, symbol_ticks durations,
+                                       const std::optional<window_range>& window)
+    : length_(length), durations_(durations), windowed_(window.has_value()) {
+  if (!window) return;
+  const rational &from = window->from, &to = window->to;
+  if (!(from < to)) return;
+  const big_int q_big = boost::multiprecision::lcm(denominator(from), denominator(to));
+  constexpr std::int64_t limit = std::int64_t{1} << 40;
+  if (q_big > limit || to > limit / 4) return;
+  const big_int a_big = numerator(from) * (q_big / denominator(from)),
+                b_big = numerator(to) * (q_big / denominator(to));
+  if (b_big > big_int(std::int64_t{1} << 62)) return;
+  q_ = static_cast<std::int64_t>(q_big);
+  a_ = static_cast<std::int64_t>(a_big);
+  b_ = static_cast<std::int64_t>(b_big);
+  usable_ = true;
+}
+
+std::optional<code_score> closed_form_scorer::operator()(std::uint64_t bits) const {
+  if (length_ < 2 || length_ > max_length) return std::nullopt;
+  code_runs r;
+  if (!read_runs_fast(bits, length_, durations_, r)) return std::nullopt;
+  // X = 0 at W = G only when every ON run is at least G (else the curve engine finds the worst).
+  if (r.shortest_on < r.longest_gap) return std::nullopt;
+  const int128 P = r.period, G = r.longest_gap;
+  try {
+    if (!windowed_) {  // one period [G, G + P]
+      return code_score{cached_worst(r.s3, P),
+                        rational(to_big(checked_sub(checked_mul(4 * P, r.s3), 3 * r.s2 * r.s2)),
+                                 to_big(24 * P * P))};
+    }
+    if (!usable_) return std::nullopt;
+    const int128 q = q_, a = a_, b = b_;
+    if (a < checked_mul(G, q)) return std::nullopt;  // the range starts below the longest gap
+    const int128 Pq = checked_mul(P, q);
+    // The curve engine's own range limit (it refuses what lies beyond it).
+    if (b - a > checked_mul(int128(max_curve_periods), Pq)) return std::nullopt;
+    range_ends ends;
+    ends.m_a = quotient(a, Pq);
+    ends.r_a = a - ends.m_a * Pq;
+    ends.m_b = quotient(b, Pq);
+    ends.r_b = b - ends.m_b * Pq;
+
+    // Worst: some W in [A, B] congruent to a point of [G, shortest ON] modulo P, i.e. an
+    // integer k with a - S q <= k P q <= b - G q; both bounds lie within a period of m P q.
+    const int128 k_lo = ends.m_a + (ends.r_a > checked_mul(int128(r.shortest_on), q) ? 1 : 0);
+    const int128 k_hi = ends.m_b - (ends.r_b < G * q ? 1 : 0);
+    if (k_lo > k_hi) return std::nullopt;
+
+    // Mean: sigma = 72 q^4 (F(B) - F(A)), in 64 bits when they suffice.
+    std::deque<scaled_bump>& cache = scaled_bump_cache();
+    if (cache.size() > 256) cache.clear();
+    int128 sigma;
+    try {
+      sigma = scaled_bump_integral<std::int64_t>(r, q, ends);
+    } catch (const overflow_error&) {
+      sigma = scaled_bump_integral<int128>(r, q, ends);
+    }
+    // mean = S3/(6P) - sigma / (144 q^3 P (b - a)).
+    const int128 span = b - a, q3 = checked_mul(checked_mul(q, q), q);
+    rational mean;
+    try {
+      mean =
+          rational(to_big(checked_sub(
+                       checked_mul(checked_mul(checked_mul(int128(24), q3), span), r.s3), sigma)),
+                   to_big(checked_mul(checked_mul(checked_mul(int128(144), q3), P), span)));
+    } catch (const overflow_error&) {  // only the quotient's parts: exact in big integers
+      const big_int big_span = to_big_int(span), big_q3 = to_big_int(q3);
+      mean = rational(24 * big_q3 * big_span * to_big_int(r.s3) - to_big_int(sigma),
+                      144 * big_q3 * to_big_int(P) * big_span);
+    }
+    return code_score{cached_worst(r.s3, P), std::move(mean)};
+  } catch (const overflow_error&) {
+    return std::nullopt;
+  }
+}
 
 std::optional<code_score> fast_score(std::uint64_t bits, int length, symbol_ticks durations,
                                      const std::optional<window_range>& window) {
+  return closed_form_scorer(length, durations, window)(bits);
+}
+
+// The closed forms before issue 19, unchanged: the baseline for the bench and the tests.
+
+namespace {
+
+/// bump_integral, remembered per thread (a search meets few gap-length pairs).
+const bump_integral& cached_bump_integral(ticks gi, ticks gj) {
+  thread_local std::vector<bump_integral> cache;
+  for (const bump_integral& b : cache)
+    if (b.gi == gi && b.gj == gj) return b;
+  if (cache.size() > 64) cache.clear();
+  cache.push_back(make_bump_integral(gi, gj));
+  return cache.back();
+}
+
+/// 72 q^4 Hc(n / q), for -g_i q < n < g_j q.
+int128 scaled_hc(const bump_integral& b, int128 n, int128 q, const std::array<int128, 5>& qpow) {
+  std::size_t k = b.from.size() - 1;
+  while (k > 0 && n < int128(b.from[k]) * q) --k;
+  const poly& p = b.antider[k];
+  // q^4 p(n/q) = sum p_j n^j q^(4-j).
+  int128 at_n = 0;
+  for (int j = 4; j >= 1; --j)
+    at_n = checked_add(checked_mul(at_n, n), checked_mul(p.c[j], qpow[4 - j]));
+  at_n = checked_mul(at_n, n);
+  const int128 at_from = evaluate(p, b.from[k]);
+  return checked_add(checked_mul(checked_sub(b.base[k], at_from), qpow[4]), at_n);
+}
+
+}  // namespace
+
+std::optional<code_score> fast_score_baseline(std::uint64_t bits, int length,
+                                              symbol_ticks durations,
+                                              const std::optional<window_range>& window) {
   if (length < 2 || length > max_length) return std::nullopt;
   run_structure r;
   if (!read_runs(bits, length, durations, r)) return std::nullopt;

@@ -31,15 +31,32 @@ code_score score_reference(std::uint64_t bits, int length, symbol_ticks duration
   return {curve.worst.value, curve.mean.value};
 }
 
+code_score score_baseline(std::uint64_t bits, int length, symbol_ticks durations,
+                          const std::optional<window_option>& window) {
+  if (std::optional<code_score> fast = fast_score_baseline(bits, length, durations, window))
+    return std::move(*fast);
+  return score_reference(bits, length, durations, window);
+}
+
 }  // namespace detail
+
+namespace {
+
+/// The closed forms of docs/model.md section 5 where they apply, else the exact curve;
+/// identical rationals either way (tests/search/scoring_test.cpp).
+code_score score_with(const detail::closed_form_scorer& closed_forms, std::uint64_t bits,
+                      int length, symbol_ticks durations,
+                      const std::optional<window_option>& window) {
+  if (std::optional<code_score> fast = closed_forms(bits)) return std::move(*fast);
+  return detail::score_reference(bits, length, durations, window);
+}
+
+}  // namespace
 
 code_score score(std::uint64_t bits, int length, symbol_ticks durations,
                  const std::optional<window_option>& window) {
-  // The closed forms of docs/model.md section 5 where they apply, else the exact curve;
-  // identical rationals either way (tests/search/scoring_test.cpp).
-  if (std::optional<code_score> fast = detail::fast_score(bits, length, durations, window))
-    return std::move(*fast);
-  return detail::score_reference(bits, length, durations, window);
+  return score_with(detail::closed_form_scorer(length, durations, window), bits, length, durations,
+                    window);
 }
 
 std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& candidates, int length,
@@ -49,10 +66,11 @@ std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& cand
                                           bool& complete) {
   std::vector<scored_code> scored(candidates.size());
   std::vector<char> done(candidates.size(), 0);
+  const detail::closed_form_scorer closed_forms(length, durations, window);  // once per pool
   auto body = [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t k = range.begin(); k != range.end(); ++k) {
       if (control.stopped()) return;
-      code_score s = score(candidates[k], length, durations, window);
+      code_score s = score_with(closed_forms, candidates[k], length, durations, window);
       scored[k] = {candidates[k], length, std::move(s.worst), std::move(s.mean)};
       done[k] = 1;
       if (meter) meter->add();

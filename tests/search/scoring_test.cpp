@@ -6,10 +6,10 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <vector>
 
 #include "../../search/fast_score.hpp"
+#include "beams/error.hpp"
 #include "beams/search/candidates.hpp"
 
 namespace {
@@ -21,25 +21,39 @@ struct tally {
   long codes = 0, closed_form = 0;
 };
 
-/// score == score_reference on every candidate of `length`; counts how many the closed forms
-/// answered (so a test can require that they are the path actually taken).
+/// On every candidate of `length`: the pool's closed forms (one closed_form_scorer, as
+/// score_candidates uses them) and score both equal score_reference, the full exact curve;
+/// the closed forms answer exactly where the version before issue 19 did. Counts how many
+/// the closed forms answered (so a test can require that they are the path actually taken).
 void compare_all(int length, const run_limits& limits, symbol_ticks d,
                  const std::optional<window_range>& window, tally& t) {
+  const search::detail::closed_form_scorer pool_scorer(length, d, window);
   for_each_candidate(length, limits, [&](std::uint64_t bits) {
     const code c = to_code(bits, length, d);
     if (window && window->from < c.longest_gap()) return true;
-    const code_score fast = score(bits, length, d, window);
     const code_score ref = search::detail::score_reference(bits, length, d, window);
     INFO("code ", to_bits(bits, length), " length ", length);
-    CHECK(fast.worst == ref.worst);
-    CHECK(fast.mean == ref.mean);
+    const std::optional<code_score> closed = pool_scorer(bits);
+    if (closed) {
+      CHECK(closed->worst == ref.worst);
+      CHECK(closed->mean == ref.mean);
+      ++t.closed_form;
+    }
+    CHECK(closed.has_value() ==
+          search::detail::fast_score_baseline(bits, length, d, window).has_value());
+    const code_score s = score(bits, length, d, window);
+    CHECK(s.worst == ref.worst);
+    CHECK(s.mean == ref.mean);
     ++t.codes;
-    if (search::detail::fast_score(bits, length, d, window)) ++t.closed_form;
     return true;
   });
 }
 
-const run_limits no_double_zero{1, max_length, 1, 1};
+const run_limits default_limits = to_run_limits(receiver_limits{});
+const symbol_ticks bits_308{308, 308};
+
+/// [1 / 3600 s, 10 / 3600 s] in 0.1 us ticks: 1..10 degrees at 10 rev/s.
+const window_range one_to_ten_degrees{rational(25000, 9), rational(250000, 9)};
 
 }  // namespace
 
@@ -47,19 +61,48 @@ TEST_SUITE("scoring") {
   TEST_CASE("one period: the closed forms equal the exact curve on every candidate, L = 16..24") {
     tally t;
     for (int length = 16; length <= 24; ++length)
-      compare_all(length, no_double_zero, {308, 308}, std::nullopt, t);
-    CHECK(t.codes > 10000);
+      compare_all(length, default_limits, bits_308, std::nullopt, t);
+    CHECK(t.codes == 12009);          // every candidate of the default limits
     CHECK(t.closed_form == t.codes);  // t1 = t0, no 00: every ON run covers the only gap length
   }
 
   TEST_CASE("1..10 degrees at 10 rev/s: the closed forms equal the exact curve, L = 16..24") {
-    // [1 / 3600 s, 10 / 3600 s] in 0.1 us ticks: [25000/9, 250000/9].
-    const window_range range{rational(25000, 9), rational(250000, 9)};
     tally t;
-    for (int length = 16; length <= 24; length += 2)
-      compare_all(length, no_double_zero, {308, 308}, range, t);
-    CHECK(t.codes > 3000);
+    for (int length = 16; length <= 24; ++length)
+      compare_all(length, default_limits, bits_308, one_to_ten_degrees, t);
+    CHECK(t.codes == 12009);
     CHECK(t.closed_form == t.codes);
+  }
+
+  TEST_CASE("t1 != t0, and ranges inside one period, from the gap, or ending in a bump") {
+    // 33 us ones and 30.8 us zeros: P depends on the weight, ON runs still cover the gaps.
+    tally t;
+    for (int length = 16; length <= 24; ++length) {
+      compare_all(length, default_limits, {330, 308}, std::nullopt, t);
+      compare_all(length, default_limits, {330, 308},
+                  window_range{rational(2000, 3), rational(25000, 3)}, t);
+      // Starting at the longest gap, ending inside the first period, a denominator of 7.
+      compare_all(length, default_limits, bits_308, window_range{rational(308), rational(9001, 7)},
+                  t);
+    }
+    CHECK(t.codes == 3 * 12009);
+    CHECK(t.closed_form == t.codes);
+    // A short range that meets no width free of gap-to-gap windows: the curve engine's worst.
+    tally short_range;
+    for (int length = 16; length <= 20; ++length)
+      compare_all(length, default_limits, bits_308,
+                  window_range{rational(1000), rational(1000) + rational(1, 3)}, short_range);
+    CHECK(short_range.codes == 142 + 210 + 327 + 491 + 763);
+    CHECK(short_range.closed_form < short_range.codes);
+  }
+
+  TEST_CASE("a range starting below the longest gap is refused by every path") {
+    const window_range below{rational(200), rational(25000)};
+    for_each_candidate(20, default_limits, [&](std::uint64_t bits) {
+      CHECK_FALSE(search::detail::fast_score(bits, 20, bits_308, below));
+      CHECK_THROWS_AS(score(bits, 20, bits_308, below), input_error);
+      return true;
+    });
   }
 
   TEST_CASE("unequal symbols, runs of zeros and short ranges: identical, or the curve engine") {
@@ -78,6 +121,11 @@ TEST_SUITE("scoring") {
       compare_all(length, zeros_to_three, {5, 5}, window_range{rational(15), rational(1001, 7)}, t);
       compare_all(length, zeros_to_three, {4, 1},
                   window_range{rational(40, 3), rational(40, 3) + rational(1, 1000)}, t);
+      // Codes like 111000, a gap as long as its ON run (the bump spans the whole period), and
+      // a denominator of 4099: the scaled bumps (about 18 g^4 q^4) exceed 64 bits, so the
+      // 128-bit arithmetic answers.
+      compare_all(length, zeros_to_three, {7, 7},
+                  window_range{rational(21), rational(500) + rational(1, 4099)}, t);
     }
     CHECK(t.closed_form > 1000);
     CHECK(t.closed_form < t.codes);  // the fallback is exercised as well
