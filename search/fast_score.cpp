@@ -1,24 +1,16 @@
 // Closed-form exact scores on the run structure (docs/model.md section 5), no curve pieces.
 //
-// Above the longest gap G every window detects, so sigma^2(W) = S3/(6P) + X(W)/(2P) with
-// S3 = sum g^3 and X(W) = -sum over gap pairs (i, j) and periods k of h_ij(W - f_ij - kP) <= 0,
-// f_ij = (start_j - start_i) mod P, h_ij the bump of curve.cpp supported on (-g_i, g_j).
-// - Worst: S3/(6P) is an upper bound, attained where X = 0. If every ON run is at least G
-//   long, X = 0 on [G, shortest ON run] (a window that wide starting in a gap ends in the ON
-//   run after it), and on its translates by kP.
-// - Mean over [A, B]: the integral of sum_k h_ij(W - f_ij - kP) over [A, B] is F(B) - F(A),
-//   F(x) = sum_k Hc_ij(x - f_ij - kP), Hc the antiderivative of h from -g_i. Write
-//   Hc = T_ij [y >= 0] + Hhat_ij, T_ij = g_i^2 g_j^2 / 4 its total and Hhat_ij zero outside
-//   (-g_i, g_j). With x = mP + r, 0 <= r < P, the steps sum in closed form over the periods and
-//   the pairs: sum_ij T_ij floor((x - f_ij) / P) = (sum g^2)^2 m / 4 - sum_i g_i^2/4 * (sum of
-//   g_j^2 over the gaps j with f_ij > r), one pointer walk over the sorted gap starts. Hhat is
-//   nonzero only where a window of width r starting in gap i ends in gap j: a second pointer
-//   walk finds those few pairs. Two divisions per code (m and r of each end), no loop over
-//   periods or pairs. Over one period this is sum g^3/(6P) - (sum g^2)^2/(8P^2).
+// Above the longest gap G, sigma^2(W) = S3/(6P) + X(W)/(2P), X a sum of bumps h_ij over the
+// gap pairs (i, j) and the periods.
+// - Worst: S3/(6P), attained on [G, shortest ON run] + kP when every ON run is at least G.
+// - Mean over [A, B]: F(B) - F(A), F the sum of the bumps' antiderivatives. Each splits into
+//   a step (summed over all periods and pairs in closed form by one pointer walk over the
+//   sorted gap starts) and a part that is zero outside the bump (evaluated only at the few
+//   pairs that a window of width A or B, modulo P, joins: a second walk).
 // Every value is an integer polynomial in the scaled positions (A, B over a common
-// denominator q), overflow checked; anything outside these cases returns nullopt and the
-// caller uses the curve engine. The version before issue 19, fast_score_baseline at the end
-// of this file, is kept for the bench and the tests only.
+// denominator q), overflow checked: 64 bits first, 128 on overflow. Anything outside these
+// cases returns nullopt and the caller uses the curve engine. The version before issue 19,
+// fast_score_baseline at the end of this file, is kept for the bench and the tests only.
 #include "fast_score.hpp"
 
 #include <algorithm>
@@ -300,8 +292,8 @@ std::deque<scaled_bump>& scaled_bump_cache() {
 }
 const scaled_bump& cached_scaled_bump(ticks gi, ticks gj, int128 q) {
   std::deque<scaled_bump>& cache = scaled_bump_cache();
-  for (const scaled_bump& s : cache)
-    if (s.gi == gi && s.gj == gj && s.q == q) return s;
+  for (auto s = cache.rbegin(); s != cache.rend(); ++s)  // the current pool's shapes come last
+    if (s->gi == gi && s->gj == gj && s->q == q) return *s;
   cache.push_back(make_scaled_bump(gi, gj, q));
   return cache.back();
 }

@@ -146,46 +146,70 @@ section search_bench() {
                         expected, t_gen, static_cast<double>(expected) / t_gen, t_all,
                         static_cast<double>(expected) / t_all, t_all / t_gen);
   }
-  // Scoring, one core: the closed forms on the runs (score) against the full exact curve
-  // (score_reference) on every candidate of 24 bits, in the same run, results compared.
+  // Scoring, one core: the closed forms on the runs as the search uses them (one
+  // closed_form_scorer per pool, the curve engine where they do not apply), the closed forms
+  // before issue 19 (score_baseline) and the full exact curve (score_reference), on every
+  // candidate of 24 bits, in the same run, results compared.
   {
     const search::symbol_ticks d = search::to_ticks(beams_limits);
     const std::vector<std::uint64_t> pool = search::list_candidates(24, limits);
     const unit_system deg_units(symbol_timing{}, turret_from_rps(10));
     const std::optional<window_range> one_period,
         degrees{window_range{deg_units.ticks_from_degrees(1), deg_units.ticks_from_degrees(10)}};
+    constexpr int passes = 10;  // passes over the pool per timed run of the two closed forms
     md += fmt::format(
         "\nScoring, one core: every one of the {} candidates of 24 bits (default limits), "
-        "worst and mean exact, by the closed forms on the runs (`score`, docs/model.md section 5) "
-        "and by the full exact curve (`score_reference`, the previous path), medians of 3 runs "
-        "in this process; every result compared.\n\n"
-        "| range | closed forms (codes/s) | exact curve (codes/s) | speed-up | results |\n"
-        "|---|---|---|---|---|\n",
-        pool.size());
+        "worst and mean exact. Closed forms: the search's path, docs/model.md section 5 (the "
+        "range read once per pool, the periods and gap pairs summed in closed form; the curve "
+        "engine where they do not apply). Before issue 19: the previous closed forms "
+        "(`score_baseline`: a floor division and a walk over the periods per gap pair and "
+        "range end). Exact curve: `score_reference`, the path before any closed form. Medians "
+        "of 7 runs of {} passes over the pool (exact curve: of 3 runs of one pass), in this "
+        "process; every result compared with the exact curve.\n\n"
+        "| range | closed forms (codes/s) | before issue 19 (codes/s) | exact curve (codes/s) | "
+        "speed-up over before | results |\n"
+        "|---|---|---|---|---|---|\n",
+        pool.size(), passes);
     for (int which = 0; which < 2; ++which) {
       const std::optional<window_range>& w = which == 0 ? one_period : degrees;
-      std::vector<code_score> fast(pool.size()), ref(pool.size());
+      std::vector<code_score> fast(pool.size()), before(pool.size()), ref(pool.size());
       const double t_fast = median_seconds(
           [&] {
-            for (std::size_t k = 0; k < pool.size(); ++k)
-              fast[k] = search::score(pool[k], 24, d, w);
+            for (int pass = 0; pass < passes; ++pass) {
+              const search::detail::closed_form_scorer closed_forms(24, d, w);
+              for (std::size_t k = 0; k < pool.size(); ++k) {
+                std::optional<code_score> s = closed_forms(pool[k]);
+                fast[k] = s ? std::move(*s) : search::detail::score_reference(pool[k], 24, d, w);
+              }
+            }
           },
-          3);
+          7);
+      const double t_before = median_seconds(
+          [&] {
+            for (int pass = 0; pass < passes; ++pass)
+              for (std::size_t k = 0; k < pool.size(); ++k)
+                before[k] = search::detail::score_baseline(pool[k], 24, d, w);
+          },
+          7);
       const double t_ref = median_seconds(
           [&] {
             for (std::size_t k = 0; k < pool.size(); ++k)
               ref[k] = search::detail::score_reference(pool[k], 24, d, w);
           },
           3);
-      std::size_t same = 0;
-      for (std::size_t k = 0; k < pool.size(); ++k)
-        same += fast[k].worst == ref[k].worst && fast[k].mean == ref[k].mean;
+      std::size_t fast_differ = 0, before_differ = 0;
+      for (std::size_t k = 0; k < pool.size(); ++k) {
+        fast_differ += !(fast[k].worst == ref[k].worst && fast[k].mean == ref[k].mean);
+        before_differ += !(before[k].worst == ref[k].worst && before[k].mean == ref[k].mean);
+      }
       const double n = static_cast<double>(pool.size());
       md += fmt::format(
-          "| {} | {:.3g} | {:.3g} | {:.0f}x | {} |\n",
-          which == 0 ? "one period above the longest gap" : "1..10 deg at 10 rev/s", n / t_fast,
-          n / t_ref, t_ref / t_fast,
-          same == pool.size() ? "identical" : fmt::format("MISMATCH on {}", pool.size() - same));
+          "| {} | {:.3g} | {:.3g} | {:.3g} | {:.1f}x | {} |\n",
+          which == 0 ? "one period above the longest gap" : "1..10 deg at 10 rev/s",
+          n * passes / t_fast, n * passes / t_before, n / t_ref, t_before / t_fast,
+          fast_differ == 0 && before_differ == 0
+              ? "identical"
+              : fmt::format("MISMATCH on {} (before issue 19: {})", fast_differ, before_differ));
     }
   }
   md +=
