@@ -330,9 +330,10 @@ struct range_ends {
 
 /// 72 q^4 (F(B) - F(A)) of docs/model.md section 5 for the code `r`, in T arithmetic
 /// (overflow_error when T is too narrow): the step sums and the bumps met, by two pointer
-/// walks over the gaps lifted over two periods.
+/// walks over the gaps lifted over two periods. steps_factor = 18 q^4.
 template <class T>
-int128 scaled_bump_integral(const code_runs& r, int128 q, const range_ends& ends) {
+int128 scaled_bump_integral(const code_runs& r, int128 q, int128 steps_factor,
+                            const range_ends& ends) {
   const int n = r.ngaps;
   const T Pq = narrow<T>(checked_mul(int128(r.period), q));
   std::array<T, 2 * max_length> lifted_start, lifted_end;
@@ -383,12 +384,10 @@ int128 scaled_bump_integral(const code_runs& r, int128 q, const range_ends& ends
   T steps_a, bumps_a, steps_b, bumps_b;
   walk(narrow<T>(ends.r_a), steps_a, bumps_a);
   walk(narrow<T>(ends.r_b), steps_b, bumps_b);
-  // 18 q^4 ((m_b - m_a) s2^2 - (steps_b - steps_a)) + (bumps_b - bumps_a).
-  const int128 q4 = checked_mul(checked_mul(q, q), checked_mul(q, q));
+  // steps_factor ((m_b - m_a) s2^2 - (steps_b - steps_a)) + (bumps_b - bumps_a).
   const int128 steps = checked_sub(checked_mul(ends.m_b - ends.m_a, checked_mul(r.s2, r.s2)),
                                    int128(checked_sub(steps_b, steps_a)));
-  return checked_add(checked_mul(checked_mul(int128(18), q4), steps),
-                     int128(checked_sub(bumps_b, bumps_a)));
+  return checked_add(checked_mul(steps_factor, steps), int128(checked_sub(bumps_b, bumps_a)));
 }
 
 /// x / d for 0 <= x, 0 < d, in 64 bits when both fit.
@@ -416,6 +415,13 @@ closed_form_scorer::closed_form_scorer(int length, symbol_ticks durations,
   a_ = static_cast<std::int64_t>(a_big);
   b_ = static_cast<std::int64_t>(b_big);
   usable_ = true;
+  try {
+    const int128 q3 = checked_mul(checked_mul(q_, q_), q_);
+    steps_factor_ = checked_mul(int128(18), checked_mul(q3, q_));
+    mean_num_ = checked_mul(checked_mul(int128(24), q3), b_ - a_);
+    mean_den_ = checked_mul(checked_mul(int128(144), q3), b_ - a_);
+  } catch (const overflow_error&) {  // a code's closed forms overflow as well, or need big_int
+  }
 }
 
 std::optional<code_score> closed_form_scorer::operator()(std::uint64_t bits) const {
@@ -450,24 +456,24 @@ std::optional<code_score> closed_form_scorer::operator()(std::uint64_t bits) con
     if (k_lo > k_hi) return std::nullopt;
 
     // Mean: sigma = 72 q^4 (F(B) - F(A)), in 64 bits when they suffice.
+    if (!steps_factor_) return std::nullopt;  // 18 q^4 overflows 128 bits
     std::deque<scaled_bump>& cache = scaled_bump_cache();
     if (cache.size() > 256) cache.clear();
     int128 sigma;
     try {
-      sigma = scaled_bump_integral<std::int64_t>(r, q, ends);
+      sigma = scaled_bump_integral<std::int64_t>(r, q, *steps_factor_, ends);
     } catch (const overflow_error&) {
-      sigma = scaled_bump_integral<int128>(r, q, ends);
+      sigma = scaled_bump_integral<int128>(r, q, *steps_factor_, ends);
     }
     // mean = S3/(6P) - sigma / (144 q^3 P (b - a)).
-    const int128 span = b - a, q3 = checked_mul(checked_mul(q, q), q);
     rational mean;
     try {
-      mean =
-          rational(to_big(checked_sub(
-                       checked_mul(checked_mul(checked_mul(int128(24), q3), span), r.s3), sigma)),
-                   to_big(checked_mul(checked_mul(checked_mul(int128(144), q3), P), span)));
+      if (!mean_num_ || !mean_den_) beams::detail::throw_overflow("mean");
+      mean = rational(to_big(checked_sub(checked_mul(*mean_num_, r.s3), sigma)),
+                      to_big(checked_mul(*mean_den_, P)));
     } catch (const overflow_error&) {  // only the quotient's parts: exact in big integers
-      const big_int big_span = to_big_int(span), big_q3 = to_big_int(q3);
+      const big_int big_span = to_big_int(b - a), big_q = to_big_int(q),
+                    big_q3 = big_q * big_q * big_q;
       mean = rational(24 * big_q3 * big_span * to_big_int(r.s3) - to_big_int(sigma),
                       144 * big_q3 * to_big_int(P) * big_span);
     }

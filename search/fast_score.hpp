@@ -32,6 +32,9 @@ class closed_form_scorer {
   bool windowed_ = false;         ///< a common range, not each code's own period
   bool usable_ = false;           ///< the range fits the closed forms' integer arithmetic
   int128 q_ = 1, a_ = 0, b_ = 0;  ///< the range is [a_ / q_, b_ / q_]
+  // Per-pool factors of the mean (docs/model.md section 5), when they fit 128 bits:
+  std::optional<int128> steps_factor_;         ///< 18 q^4
+  std::optional<int128> mean_num_, mean_den_;  ///< 24 q^3 (b - a), 144 q^3 (b - a)
 };
 
 /// closed_form_scorer(length, durations, window)(bits), for one code.
