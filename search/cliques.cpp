@@ -152,42 +152,36 @@ class conflict_screen {
  public:
   static constexpr std::size_t max_bytes = std::size_t{64} << 20;
 
+  /// Computes the keys of every code in parallel (in the caller's task arena).
   conflict_screen(const ordered_pool& pool, const family_query& query) : n_(pool.codes.size()) {
     if (!query.conflicts) return;
-    std::vector<conflict_keys> keys;
-    keys.reserve(n_);
-    std::vector<std::uint64_t> shown, held;  // every key of each side, once
-    for (const scored_code* c : pool.codes) {
-      keys.push_back(query.conflicts(*c));
-      shown.insert(shown.end(), keys.back().shown.begin(), keys.back().shown.end());
-      held.insert(held.end(), keys.back().held.begin(), keys.back().held.end());
-    }
-    for (std::vector<std::uint64_t>* v : {&shown, &held}) {
-      std::sort(v->begin(), v->end());
-      v->erase(std::unique(v->begin(), v->end()), v->end());
-    }
-    // Only keys on both sides refuse anything.
-    std::vector<std::uint64_t> both;
-    std::set_intersection(shown.begin(), shown.end(), held.begin(), held.end(),
-                          std::back_inserter(both));
-    if (2 * both.size() * ((n_ + 63) / 64) * sizeof(std::uint64_t) > max_bytes) return;
-    showing_.assign(both.size(), vertex_set(n_));
-    holding_.assign(both.size(), vertex_set(n_));
+    std::vector<conflict_keys> keys(n_);
+    tbb::parallel_for(std::size_t{0}, n_,
+                      [&](std::size_t v) { keys[v] = query.conflicts(*pool.codes[v]); });
+    // The keys some code shows, once: only they refuse anything.
+    std::vector<std::uint64_t> shown;
+    for (const conflict_keys& k : keys) shown.insert(shown.end(), k.shown.begin(), k.shown.end());
+    std::sort(shown.begin(), shown.end());
+    shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
+    if (2 * shown.size() * ((n_ + 63) / 64) * sizeof(std::uint64_t) > max_bytes) return;
     shows_.resize(n_);
     holds_.resize(n_);
-    auto index = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint32_t>& to,
-                     std::vector<vertex_set>& members, std::size_t v) {
+    auto index = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint32_t>& to) {
       for (std::uint64_t key : from) {
-        const auto at = std::lower_bound(both.begin(), both.end(), key);
-        if (at == both.end() || *at != key) continue;
-        const auto k = static_cast<std::uint32_t>(at - both.begin());
-        to.push_back(k);
-        members[k].set(v);
+        const auto at = std::lower_bound(shown.begin(), shown.end(), key);
+        if (at != shown.end() && *at == key)
+          to.push_back(static_cast<std::uint32_t>(at - shown.begin()));
       }
     };
+    tbb::parallel_for(std::size_t{0}, n_, [&](std::size_t v) {
+      index(keys[v].shown, shows_[v]);
+      index(keys[v].held, holds_[v]);
+    });
+    showing_.assign(shown.size(), vertex_set(n_));
+    holding_.assign(shown.size(), vertex_set(n_));
     for (std::size_t v = 0; v < n_; ++v) {
-      index(keys[v].shown, shows_[v], showing_, v);
-      index(keys[v].held, holds_[v], holding_, v);
+      for (std::uint32_t k : shows_[v]) showing_[k].set(v);
+      for (std::uint32_t k : holds_[v]) holding_[k].set(v);
     }
     on_ = true;
   }
@@ -243,11 +237,12 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
       return false;
     return !query.compatible || query.compatible(a, b);
   };
-  const conflict_screen screen(pool, query);
+  std::optional<conflict_screen> screen;
   auto fill = [&] {
+    screen.emplace(pool, query);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
       if (control.stopped()) return;  // the ranker sees the stop and keeps nothing of it
-      const vertex_set refused = screen.refused(i);
+      const vertex_set refused = screen->refused(i);
       for (std::size_t j = refused.next_absent(i + 1); j != npos; j = refused.next_absent(j + 1))
         if (compatible(i, j)) rows[i].set(j);
     });
