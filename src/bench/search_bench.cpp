@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <climits>
@@ -63,6 +64,56 @@ struct measured {
   long peak_kb = 0;
   bool spawned = false;
 };
+
+/// The same identified search with the conflict keys and without them (the exact test on
+/// every pair), in this process, alternately: medians, and whether the results agree.
+struct edge_comparison {
+  double keys = 0, exact = 0;
+  bool same = true;
+};
+
+/// The ranks and front of a search as text (its families' scores and codes), or the message
+/// of the input_error an infeasible search ends in.
+std::string outcome(const search::search_settings& settings) {
+  try {
+    const search::search_result r = search::run_search(settings, run_control{});
+    std::string text;
+    for (const auto* families : {&r.families.ranked, &r.families.pareto})
+      for (const search::family& f : *families) {
+        text += fmt::format("{} {} {}:", f.worst.to_double(), to_string(f.mean), f.length);
+        for (const search::scored_code& c : f.codes) text += fmt::format(" {}", c.bits);
+        text += "\n";
+      }
+    return text;
+  } catch (const input_error& e) {
+    return e.what();
+  }
+}
+
+edge_comparison compare_edge_paths(const search::search_settings& settings, int repeats) {
+  search::search_settings before = settings;
+  before.edge_factor_test = false;
+  std::vector<double> with, without;
+  edge_comparison e;
+  std::string first;  // the outcome with the keys, this round
+  for (int r = 0; r < repeats; ++r)
+    for (const bool keys : {true, false}) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::string text = outcome(keys ? settings : before);
+      (keys ? with : without)
+          .push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                         .count());
+      if (keys)
+        first = text;
+      else
+        e.same = e.same && text == first;
+    }
+  std::sort(with.begin(), with.end());
+  std::sort(without.begin(), without.end());
+  e.keys = with[with.size() / 2];
+  e.exact = without[without.size() / 2];
+  return e;
+}
 
 /// Median wall time and peak resident memory of `beams-design <args>`: run as a child process
 /// (found beside this executable) so that wait4 reports its own peak; in process otherwise.
@@ -220,12 +271,21 @@ section search_bench() {
       "distance searches below 10 s and 2 s, 8 codes identified from 11 bits over 8..24 below "
       "5 s, 32 codes at distance 2 over 2..10 degrees proven or with its gap within 60 s; issue "
       "19's: 5 and 7 codes over 1..10 degrees below 1 s each, 8 codes there proven impossible "
-      "below 10 s, the 32-code search below 10 s, 8 codes from 11 bits over 8..24 below 1 s. Under "
-      "a window range the default lengths run to the longest the clique search takes (25 bits "
-      "here). The "
+      "below 10 s, the 32-code search below 10 s, 8 codes from 11 bits over 8..24 below 1 s, "
+      "with lengths to 32 proven. Under a window range the default lengths run to the last "
+      "length with at most 8000 codes identified alone (26 bits from 1 degree, 25 from 2); "
+      "`--length-range 8:28` goes as far as the clique search takes (20,000 per length). The "
       "times include the (worst, mean, W_id) front's threshold passes, capped at 10^6 pairs and "
       "5 x 10^6 nodes.\n\n"
-      "| command | wall (s) | peak memory (MB) |\n|---|---|---|\n";
+      "For the identified searches the same settings also run in this process twice, "
+      "alternately, medians of the same number of runs: as the search is now (*keys*: pairs "
+      "refused by their conflict keys before the exact test, docs/design.md section 5) and "
+      "with `edge_factor_test` off (*every pair exact*: the exact test on every pair, the path "
+      "before issue 19's keys). Both have the new scoring and colouring, so the ratio is the "
+      "keys' alone; the scoring's own gain is in the table above. Results are identical "
+      "(checked here: the same ranks and front).\n\n"
+      "| command | wall (s) | peak memory (MB) | in process: keys (s) | every pair exact (s) | "
+      "speed-up |\n|---|---|---|---|---|---|\n";
   struct run {
     std::vector<std::string> args;
     search::search_settings settings;
@@ -284,14 +344,30 @@ section search_bench() {
   runs[8].args = {"search", "--ncodes", "8", "--window-range-deg", "1:10", "--turret-rps", "10"};
   runs[8].settings.query.ncodes = 8;
   runs[8].repeats = 3;
+  // The reach: as far as the clique search takes from 1 degree (28 bits: 19,016 codes).
+  for (int ncodes : {5, 8}) {
+    run longest = runs[6];
+    longest.args = {"search", "--ncodes", std::to_string(ncodes), "--window-range-deg", "1:10",
+                    "--turret-rps", "10", "--length-range", "8:28"};
+    longest.settings.query.ncodes = ncodes;
+    longest.settings.lengths = search::length_range{8, 28};
+    longest.repeats = 1;
+    runs.push_back(longest);
+  }
   for (const run& r : runs) {
     const measured m = time_search(r.args, r.settings, r.repeats);
     std::string cmd = "beams-design";
     for (const std::string& a : r.args) cmd += " " + a;
-    md += fmt::format("| `{}` | {:.3f}{} | {:.1f}{} |\n", cmd, m.seconds,
+    std::string compared = "- | - | -";
+    if (r.settings.identify_from) {
+      const edge_comparison e = compare_edge_paths(r.settings, r.repeats);
+      compared = fmt::format("{:.3f} | {:.3f} | {:.1f}x{}", e.keys, e.exact, e.exact / e.keys,
+                             e.same ? "" : " (RESULTS DIFFER)");
+    }
+    md += fmt::format("| `{}` | {:.3f}{} | {:.1f}{} | {} |\n", cmd, m.seconds,
                       r.repeats == 1 ? " (1 run)" : fmt::format(" (median of {})", r.repeats),
                       static_cast<double>(m.peak_kb) / 1024.0,
-                      m.spawned ? "" : " (in process: peak of the whole bench)");
+                      m.spawned ? "" : " (in process: peak of the whole bench)", compared);
   }
   return {"Code-family search", md};
 }

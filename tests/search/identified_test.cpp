@@ -295,28 +295,39 @@ TEST_SUITE("identified") {
   }
 
   TEST_CASE("an identified search gives the same result for any thread count") {
+    // 1, 2 and 3 threads: the graph rows, the conflict keys and the scores are computed in
+    // parallel; ranks, front, tie counts and nodes must not depend on it.
     search_settings s;
     s.query.ncodes = 5;
-    s.lengths = length_range{8, 14};
+    s.lengths = length_range{8, 16};
     s.window = window_range{rational(2772), rational(27720)};
     s.identify_from = rational(2772);
     s.query.min_distance = 2;
-    run_control one, two;
+    run_control one;
     one.threads = 1;
-    two.threads = 2;
-    const search_result a = run_search(s, one), b = run_search(s, two);
+    const search_result a = run_search(s, one);
     REQUIRE_FALSE(a.families.ranked.empty());
-    REQUIRE(a.families.ranked.size() == b.families.ranked.size());
-    for (std::size_t k = 0; k < a.families.ranked.size(); ++k) {
-      CHECK(a.families.ranked[k].worst == b.families.ranked[k].worst);
-      CHECK(a.families.ranked[k].mean == b.families.ranked[k].mean);
-      CHECK(a.families.ranked[k].codes.size() == b.families.ranked[k].codes.size());
-      for (std::size_t c = 0; c < a.families.ranked[k].codes.size(); ++c)
-        CHECK(a.families.ranked[k].codes[c].bits == b.families.ranked[k].codes[c].bits);
+    for (const int threads : {2, 3}) {
+      CAPTURE(threads);
+      run_control more;
+      more.threads = threads;
+      const search_result b = run_search(s, more);
+      CHECK(a.families.nodes == b.families.nodes);
+      auto same = [](const std::vector<family>& x, const std::vector<family>& y) {
+        REQUIRE(x.size() == y.size());
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          CHECK(x[k].worst == y[k].worst);
+          CHECK(x[k].mean == y[k].mean);
+          CHECK(x[k].ties == y[k].ties);
+          CHECK(x[k].identification_window == y[k].identification_window);
+          REQUIRE(x[k].codes.size() == y[k].codes.size());
+          for (std::size_t c = 0; c < x[k].codes.size(); ++c)
+            CHECK(x[k].codes[c].bits == y[k].codes[c].bits);
+        }
+      };
+      same(a.families.ranked, b.families.ranked);
+      same(a.families.pareto, b.families.pareto);
     }
-    REQUIRE(a.families.pareto.size() == b.families.pareto.size());
-    for (std::size_t k = 0; k < a.families.pareto.size(); ++k)
-      CHECK(a.families.pareto[k].identification_window == b.families.pareto[k].identification_window);
   }
 
   TEST_CASE("identify_from above the range start is refused, naming both") {
