@@ -150,7 +150,7 @@ class vertex_set {
 /// more than max_bytes.
 class conflict_screen {
  public:
-  static constexpr std::size_t max_bytes = std::size_t{64} << 20;
+  static constexpr std::size_t max_bytes = std::size_t{16} << 20;
 
   /// Computes the keys of every code in parallel (in the caller's task arena).
   conflict_screen(const ordered_pool& pool, const family_query& query) : n_(pool.codes.size()) {
@@ -210,9 +210,11 @@ struct pool_graph {
   std::vector<int> position;  // candidate position of each vertex
   std::vector<int> level;     // worst level of each vertex
   std::vector<vertex_set> adjacency;
-  /// The neighbours above each vertex, ascending: the colouring removes them one by one
-  /// where that is fewer operations than a row's words (a sparse graph).
+  /// The neighbours above each vertex, ascending, where they are fewer than a row's words
+  /// (`listed`; a sparse graph): the colouring removes those one by one, the others' rows
+  /// word by word.
   std::vector<std::vector<std::uint32_t>> above;
+  std::vector<bool> listed;
   std::vector<vertex_set> at_level;  // vertices of each worst level
   std::vector<big_int> mean;         // means over a common denominator
   big_int denominator = 1;
@@ -275,6 +277,8 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   g.adjacency.assign(g.n, vertex_set(g.n));
   g.at_level.assign(pool.levels.size(), vertex_set(g.n));
   g.above.resize(g.n);
+  g.listed.assign(g.n, true);
+  const std::size_t words = (g.n + 63) / 64;
   std::vector<std::size_t> renamed(n, npos);  // candidate position -> vertex, when kept
   for (std::size_t a = 0; a < g.n; ++a) renamed[kept[a]] = a;
   for (std::size_t a = 0; a < g.n; ++a) {
@@ -282,11 +286,17 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
     g.level.push_back(pool.level_of[kept[a]]);
     g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
     const vertex_set& row = rows[kept[a]];
+    std::vector<std::uint32_t>& up = g.above[a];
     for (std::size_t j = row.first(); j != npos; j = row.next(j + 1)) {
       const std::size_t b = renamed[j];
       if (b == npos) continue;
       g.adjacency[a].set(b);
-      if (b > a) g.above[a].push_back(static_cast<std::uint32_t>(b));  // b ascending with j
+      if (b <= a || !g.listed[a]) continue;
+      up.push_back(static_cast<std::uint32_t>(b));  // b ascending with j
+      if (up.size() >= words) {  // as many as the row's words: the row is the faster way
+        g.listed[a] = false;
+        std::vector<std::uint32_t>().swap(up);
+      }
     }
   }
   for (std::size_t a = 0; a < g.n; ++a) {
@@ -389,7 +399,6 @@ class level_search {
   std::optional<big_int> colour_bound(const vertex_set& p, int k) const {
     vertex_set rest = p;
     big_int sum = 0;
-    const std::size_t words = (g_.n + 63) / 64;
     for (int c = 0; c < k; ++c) {
       std::size_t u = rest.first();
       if (u == npos) return std::nullopt;
@@ -399,9 +408,8 @@ class level_search {
       while (u != npos) {
         rest.reset(u);
         open.reset(u);
-        const std::vector<std::uint32_t>& up = g_.above[u];
-        if (up.size() < words)
-          for (std::uint32_t w : up) open.reset(w);
+        if (g_.listed[u])
+          for (std::uint32_t w : g_.above[u]) open.reset(w);
         else
           open.remove(g_.adjacency[u]);
         u = open.next(u + 1);

@@ -122,6 +122,23 @@ struct run_structure {
   std::array<ticks, max_length> start{}, length{};
 };
 
+/// Adds one run of `duration` ticks starting at `at` to a run structure (run_structure or
+/// code_runs): an ON run's length, or a gap's start, length and powers.
+template <class Runs>
+void add_run(Runs& r, bool on, ticks duration, ticks at) {
+  if (on) {
+    r.shortest_on = std::min(r.shortest_on, duration);
+    return;
+  }
+  r.start[r.ngaps] = at;
+  r.length[r.ngaps] = duration;
+  ++r.ngaps;
+  r.longest_gap = std::max(r.longest_gap, duration);
+  const int128 g = duration;
+  r.s2 += g * g;
+  r.s3 += g * g * g;
+}
+
 /// The runs of `bits` (MSB first, cyclic), rotated to start at a gap. False without both symbols.
 bool read_runs(std::uint64_t bits, int length, symbol_ticks d, run_structure& r) {
   auto symbol = [&](int k) {
@@ -141,17 +158,7 @@ bool read_runs(std::uint64_t bits, int length, symbol_ticks d, run_structure& r)
     int n = 0;
     while (k < length && symbol(first + k) == level) ++k, ++n;
     const ticks dur = static_cast<ticks>(n) * (level ? d.t1 : d.t0);
-    if (level) {
-      r.shortest_on = std::min(r.shortest_on, dur);
-    } else {
-      r.start[r.ngaps] = at;
-      r.length[r.ngaps] = dur;
-      ++r.ngaps;
-      r.longest_gap = std::max(r.longest_gap, dur);
-      const int128 g = dur;
-      r.s2 += g * g;
-      r.s3 += g * g * g;
-    }
+    add_run(r, level != 0, dur, at);
     at += dur;
   }
   r.period = at;
@@ -183,17 +190,7 @@ bool read_runs_fast(std::uint64_t bits, int length, symbol_ticks d, code_runs& r
     const bool on = (w >> 63) != 0;
     const int n = std::min(on ? std::countl_one(w) : std::countl_zero(w), left);
     const ticks dur = static_cast<ticks>(n) * (on ? d.t1 : d.t0);
-    if (on) {
-      r.shortest_on = std::min(r.shortest_on, dur);
-    } else {
-      r.start[r.ngaps] = at;
-      r.length[r.ngaps] = dur;
-      ++r.ngaps;
-      r.longest_gap = std::max(r.longest_gap, dur);
-      const int128 g = dur;
-      r.s2 += g * g;
-      r.s3 += g * g * g;
-    }
+    add_run(r, on, dur, at);
     at += dur;
     left -= n;
     w = n >= 64 ? 0 : w << n;

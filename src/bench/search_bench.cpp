@@ -354,8 +354,13 @@ section search_bench() {
     longest.repeats = 1;
     runs.push_back(longest);
   }
-  for (const run& r : runs) {
-    const measured m = time_search(r.args, r.settings, r.repeats);
+  // Every command first, so that the in-process comparisons below do not raise the
+  // high-water mark the children's peak memory is read against.
+  std::vector<measured> times;
+  for (const run& r : runs) times.push_back(time_search(r.args, r.settings, r.repeats));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const run& r = runs[i];
+    const measured& m = times[i];
     std::string cmd = "beams-design";
     for (const std::string& a : r.args) cmd += " " + a;
     std::string compared = "- | - | -";

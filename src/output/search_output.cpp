@@ -274,11 +274,12 @@ std::vector<std::pair<std::string, std::string>> search_parameters(const search_
   p.emplace_back(
       "lengths",
       fmt::format("{}..{}{}", r.lengths.from, r.lengths.to,
-                  s.lengths ? ""
+                  s.lengths ? std::string()
                   : s.identify_from
-                      ? " (default: shortest length with ncodes candidates to the longest whose "
-                        "candidates all fit the clique search)"
-                      : " (default: shortest length with ncodes candidates to 2N+2)"));
+                      ? fmt::format(" (default: shortest length with ncodes candidates to the "
+                                    "last with at most {} codes identified alone)",
+                                    search::max_default_vertices)
+                      : std::string(" (default: shortest length with ncodes candidates to 2N+2)")));
   p.emplace_back("t1_us", decimal_text(l.t1_us));
   p.emplace_back("t0_us", decimal_text(l.t0_us));
   p.emplace_back("tick_us", decimal_text(l.tick_us));

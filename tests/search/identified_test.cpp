@@ -74,6 +74,20 @@ std::vector<key> brute_keys(const search_settings& s, int ncodes, int min_distan
   return out;
 }
 
+/// Two searches' families are the same: scores, tie counts, W_id and codes, in order.
+void check_same_families(const std::vector<family>& x, const std::vector<family>& y) {
+  REQUIRE(x.size() == y.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    CHECK(x[k].worst == y[k].worst);
+    CHECK(x[k].mean == y[k].mean);
+    CHECK(x[k].ties == y[k].ties);
+    CHECK(x[k].identification_window == y[k].identification_window);
+    REQUIRE(x[k].codes.size() == y[k].codes.size());
+    for (std::size_t c = 0; c < x[k].codes.size(); ++c)
+      CHECK(x[k].codes[c].bits == y[k].codes[c].bits);
+  }
+}
+
 }  // namespace
 
 TEST_SUITE("identified") {
@@ -229,19 +243,8 @@ TEST_SUITE("identified") {
       const search_result without = run_search(plain, run_control{});
       CAPTURE(model);
       REQUIRE(!with.families.ranked.empty());
-      auto same = [](const std::vector<family>& x, const std::vector<family>& y) {
-        REQUIRE(x.size() == y.size());
-        for (std::size_t f = 0; f < x.size(); ++f) {
-          CHECK(x[f].worst == y[f].worst);
-          CHECK(x[f].mean == y[f].mean);
-          CHECK(x[f].ties == y[f].ties);
-          REQUIRE(x[f].codes.size() == y[f].codes.size());
-          for (std::size_t c = 0; c < x[f].codes.size(); ++c)
-            CHECK(x[f].codes[c].bits == y[f].codes[c].bits);
-        }
-      };
-      same(with.families.ranked, without.families.ranked);
-      same(with.families.pareto, without.families.pareto);
+      check_same_families(with.families.ranked, without.families.ranked);
+      check_same_families(with.families.pareto, without.families.pareto);
       CHECK(with.families.nodes == without.families.nodes);
     }
   }
@@ -313,20 +316,8 @@ TEST_SUITE("identified") {
       more.threads = threads;
       const search_result b = run_search(s, more);
       CHECK(a.families.nodes == b.families.nodes);
-      auto same = [](const std::vector<family>& x, const std::vector<family>& y) {
-        REQUIRE(x.size() == y.size());
-        for (std::size_t k = 0; k < x.size(); ++k) {
-          CHECK(x[k].worst == y[k].worst);
-          CHECK(x[k].mean == y[k].mean);
-          CHECK(x[k].ties == y[k].ties);
-          CHECK(x[k].identification_window == y[k].identification_window);
-          REQUIRE(x[k].codes.size() == y[k].codes.size());
-          for (std::size_t c = 0; c < x[k].codes.size(); ++c)
-            CHECK(x[k].codes[c].bits == y[k].codes[c].bits);
-        }
-      };
-      same(a.families.ranked, b.families.ranked);
-      same(a.families.pareto, b.families.pareto);
+      check_same_families(a.families.ranked, b.families.ranked);
+      check_same_families(a.families.pareto, b.families.pareto);
     }
   }
 
