@@ -2,7 +2,7 @@
  * command: beams-design search --ncodes 8 --length-range 6:19 --t1-us 30.8 --t0-us 30.8 --tick-us 0.1 --burst-us 22:500 --gap-us 26: --max-zero-run 2 --window-range 25000/9:250000/9 --identify-from 25000/9 --turret-period-us 100000 --top 10
  * parameters:
  *   ncodes: 8
- *   lengths: 6..19 (default: shortest length with ncodes candidates to the longest whose candidates all fit the clique search)
+ *   lengths: 6..19 (default: shortest length with ncodes candidates to the last with at most 8000 codes identified alone)
  *   t1_us: 30.8
  *   t0_us: 30.8
  *   tick_us: 0.1

@@ -2,7 +2,7 @@
  * command: beams-design search --ncodes 8 --length-range 9:25 --t1-us 25 --t0-us 35 --tick-us 0.1 --burst-us 22:500 --gap-us 26: --max-zero-run 1 --window-range 125000/27:625000/27 --identify-from 125000/27 --turret-period-us 250000/3 --top 10
  * parameters:
  *   ncodes: 8
- *   lengths: 9..25 (default: shortest length with ncodes candidates to the longest whose candidates all fit the clique search)
+ *   lengths: 9..25 (default: shortest length with ncodes candidates to the last with at most 8000 codes identified alone)
  *   t1_us: 25
  *   t0_us: 35
  *   tick_us: 0.1

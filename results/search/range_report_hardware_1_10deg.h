@@ -1,8 +1,8 @@
 /* Code families from beams-design search (generated; do not edit).
- * command: beams-design search --ncodes 5 --length-range 8:25 --t1-us 30.8 --t0-us 30.8 --tick-us 0.1 --burst-us 22:500 --gap-us 26: --max-zero-run 1 --window-range 8320/3:83200/3 --identify-from 8320/3 --turret-period-us 99840 --top 10
+ * command: beams-design search --ncodes 5 --length-range 8:26 --t1-us 30.8 --t0-us 30.8 --tick-us 0.1 --burst-us 22:500 --gap-us 26: --max-zero-run 1 --window-range 8320/3:83200/3 --identify-from 8320/3 --turret-period-us 99840 --top 10
  * parameters:
  *   ncodes: 5
- *   lengths: 8..25 (default: shortest length with ncodes candidates to the longest whose candidates all fit the clique search)
+ *   lengths: 8..26 (default: shortest length with ncodes candidates to the last with at most 8000 codes identified alone)
  *   t1_us: 30.8
  *   t0_us: 30.8
  *   tick_us: 0.1

@@ -2,7 +2,7 @@
  * command: beams-design search --ncodes 5 --length-range 8:25 --t1-us 30.8 --t0-us 30.8 --tick-us 0.1 --burst-us 22:500 --gap-us 26: --max-zero-run 1 --window-range 31250/9:200000/9 --identify-from 31250/9 --turret-period-us 250000/3:100000 --tolerance-us 3 --tolerance-rel 0 --mark-excess-us 20 --top 10
  * parameters:
  *   ncodes: 5
- *   lengths: 8..25 (default: shortest length with ncodes candidates to the longest whose candidates all fit the clique search)
+ *   lengths: 8..25 (default: shortest length with ncodes candidates to the last with at most 8000 codes identified alone)
  *   t1_us: 30.8
  *   t0_us: 30.8
  *   tick_us: 0.1
