@@ -118,8 +118,8 @@ length_range default_lengths(const family_query& query, const run_limits& runs,
     if (n > most) most = n, most_at = length;
     if (n < static_cast<std::uint64_t>(query.ncodes)) continue;
     if (!identified) return {length, report};
-    // Identified: on while the codes identified alone at the next length fit the clique
-    // search.
+    // Identified: on while the next length has at most max_default_vertices codes identified
+    // alone (the vertices of its graph).
     int to = length;
     while (to < max_length && vertices_at(to + 1, runs, alone) <= max_default_vertices) ++to;
     return {length, to};
@@ -222,7 +222,7 @@ search_result run_search(const search_settings& settings, const run_control& con
   candidate_filter keep;
   if (settings.identify_from) {
     identified.emplace(*settings.identify_from, result.durations, timing);
-    identified->use_conflict_keys(settings.edge_factor_test);
+    identified->use_conflict_keys(settings.use_conflict_keys);
     keep = [&c = *identified](std::uint64_t bits, int length) { return c.admits(bits, length); };
   }
   result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs, keep);

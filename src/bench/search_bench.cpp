@@ -92,7 +92,7 @@ std::string outcome(const search::search_settings& settings) {
 
 edge_comparison compare_edge_paths(const search::search_settings& settings, int repeats) {
   search::search_settings before = settings;
-  before.edge_factor_test = false;
+  before.use_conflict_keys = false;
   std::vector<double> with, without;
   edge_comparison e;
   std::string first;  // the outcome with the keys, this round
@@ -280,7 +280,7 @@ section search_bench() {
       "For the identified searches the same settings also run in this process twice, "
       "alternately, medians of the same number of runs: as the search is now (*keys*: pairs "
       "refused by their conflict keys before the exact test, docs/design.md section 5) and "
-      "with `edge_factor_test` off (*every pair exact*: the exact test on every pair, the path "
+      "with `use_conflict_keys` off (*every pair exact*: the exact test on every pair, the path "
       "before issue 19's keys). Both have the new scoring and colouring, so the ratio is the "
       "keys' alone; the scoring's own gain is in the table above. Results are identical "
       "(checked here: the same ranks and front).\n\n"

@@ -238,7 +238,7 @@ TEST_SUITE("identified") {
       s.query.top = 8;
       if (model) s.timing.tolerance = rational(1, 2);
       search_settings plain = s;
-      plain.edge_factor_test = false;
+      plain.use_conflict_keys = false;
       const search_result with = run_search(s, run_control{});
       const search_result without = run_search(plain, run_control{});
       CAPTURE(model);

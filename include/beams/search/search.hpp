@@ -87,7 +87,7 @@ struct search_settings {
   /// The identification edges refuse pairs with a common long factor before the exact test
   /// (identification_constraint::conflict_keys). Off: the exact test on every pair, the
   /// path before the keys, kept for the benchmark's comparison; results are identical.
-  bool edge_factor_test = true;
+  bool use_conflict_keys = true;
 };
 
 struct length_summary {
