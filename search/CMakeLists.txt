@@ -18,3 +18,5 @@ target_include_directories(beams_search PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
 # The search headers need only the core library; oneTBB, fmt and Boost.Graph stay inside the
 # implementation.
 target_link_libraries(beams_search PUBLIC beams::beams PRIVATE TBB::tbb fmt::fmt Boost::graph)
+# The core library's internal headers (src/parallel.hpp), not installed.
+target_include_directories(beams_search PRIVATE ${PROJECT_SOURCE_DIR}/src)

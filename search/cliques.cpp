@@ -29,7 +29,6 @@
 // Everything is sequential after the graph is built, so results never depend on threads.
 #include <fmt/format.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <bit>
@@ -40,6 +39,7 @@
 
 #include "beams/error.hpp"
 #include "family_internal.hpp"
+#include "parallel.hpp"
 
 namespace beams::search::detail {
 
@@ -249,10 +249,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
         if (compatible(i, j)) rows[i].set(j);
     });
   };
-  if (control.threads > 0)
-    tbb::task_arena(control.arena_threads()).execute(fill);
-  else
-    fill();
+  beams::detail::with_worker_limit(control, fill);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = rows[i].next(i + 1); j != npos; j = rows[i].next(j + 1)) rows[j].set(i);
   // Peel to the (N-1)-core: a vertex of an N-clique has N - 1 neighbours in it.

@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
 
 #include "beams/error.hpp"
 #include "fast_score.hpp"
+#include "parallel.hpp"
 
 namespace beams::search {
 
@@ -77,12 +77,7 @@ std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& cand
     }
   };
   const tbb::blocked_range<std::size_t> all(0, candidates.size(), 16);
-  if (control.threads > 0) {
-    tbb::task_arena arena(control.arena_threads());
-    arena.execute([&] { tbb::parallel_for(all, body); });
-  } else {
-    tbb::parallel_for(all, body);
-  }
+  beams::detail::with_worker_limit(control, [&] { tbb::parallel_for(all, body); });
   std::vector<scored_code> out;
   out.reserve(scored.size());
   for (std::size_t k = 0; k < scored.size(); ++k)

@@ -14,7 +14,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -25,6 +24,7 @@
 #include <utility>
 
 #include "beams/error.hpp"
+#include "parallel.hpp"
 
 namespace beams {
 
@@ -103,12 +103,7 @@ void for_each_row(std::size_t rows, const run_control& control, const Body& body
                         for (std::size_t j = r.begin(); j < r.end(); ++j) body(j);
                       });
   };
-  if (control.threads > 0) {
-    tbb::task_arena arena(control.arena_threads());
-    arena.execute(loop);
-  } else {
-    loop();
-  }
+  detail::with_worker_limit(control, loop);
 }
 
 }  // namespace

@@ -18,7 +18,6 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -31,6 +30,7 @@
 #include "beams/analysis.hpp"
 #include "beams/checked.hpp"
 #include "beams/error.hpp"
+#include "parallel.hpp"
 
 namespace beams {
 
@@ -495,10 +495,7 @@ turret_ranking rank_turret_periods(const turret_options& options, const run_cont
       ranking.classes[k].code_index = ci;
     });
   };
-  if (control.threads > 0)
-    tbb::task_arena(control.threads).execute(compute);
-  else
-    compute();
+  detail::with_worker_limit(control, compute);
   if (control.stopped()) {
     ranking.partial = true;
     ranking.partial_reason = fmt::format(

@@ -1,0 +1,21 @@
+// Parallel work under a run_control's worker limit. oneTBB is an implementation detail of
+// the libraries: this header is not installed.
+#pragma once
+
+#include <tbb/task_arena.h>
+
+#include "beams/run_control.hpp"
+
+namespace beams::detail {
+
+/// Runs `work` (which may start oneTBB parallel loops) in a task arena of control.threads
+/// workers, or in oneTBB's default arena (every core) when that is 0.
+template <class Work>
+void with_worker_limit(const run_control& control, Work&& work) {
+  if (control.threads > 0)
+    tbb::task_arena(control.arena_threads()).execute(work);
+  else
+    work();
+}
+
+}  // namespace beams::detail
