@@ -43,14 +43,17 @@
 
 namespace beams::search::detail {
 
-int cyclic_distance(std::uint64_t a, std::uint64_t b, int length) {
+bool cyclic_distance_below(std::uint64_t a, std::uint64_t b, int length, int d) {
+  if (d <= 0) return false;
   const std::uint64_t mask = length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1;
-  int best = length;
   for (int r = 0; r < length; ++r) {
-    const std::uint64_t rotated = r == 0 ? b : ((b << r) | (b >> (length - r))) & mask;
-    best = std::min(best, std::popcount((a ^ rotated) & mask));
+    std::uint64_t x = (a ^ (r == 0 ? b : ((b << r) | (b >> (length - r))))) & mask;
+    // Fewer than d bits differ when d - 1 removals of the lowest set bit leave none (no
+    // population count: without -mpopcnt that is a library call, d is small).
+    for (int k = 1; k < d && x != 0; ++k) x &= x - 1;
+    if (x == 0) return true;
   }
-  return best;
+  return false;
 }
 
 namespace {
@@ -235,7 +238,8 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   auto compatible = [&](std::size_t i, std::size_t j) {
     const scored_code& a = *pool.codes[i];
     const scored_code& b = *pool.codes[j];
-    if (query.min_distance > 1 && cyclic_distance(a.bits, b.bits, pool.length) < query.min_distance)
+    if (query.min_distance > 1 &&
+        cyclic_distance_below(a.bits, b.bits, pool.length, query.min_distance))
       return false;
     return !query.compatible || query.compatible(a, b);
   };

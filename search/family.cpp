@@ -93,8 +93,8 @@ bool is_repeat_family(const std::vector<const scored_code*>& codes, int length,
       const std::uint64_t mask = (std::uint64_t{1} << root) - 1;  // root <= 32
       for (std::size_t i = 0; i < codes.size(); ++i)
         for (std::size_t j = i + 1; j < codes.size(); ++j)
-          if (cyclic_distance(codes[i]->bits & mask, codes[j]->bits & mask, root) <
-              query.min_distance)
+          if (cyclic_distance_below(codes[i]->bits & mask, codes[j]->bits & mask, root,
+                                    query.min_distance))
             return false;
     }
     return true;

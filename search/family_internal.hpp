@@ -64,7 +64,8 @@ bool is_repeat_family(const std::vector<const scored_code*>& codes, int length,
 /// the repeat factors that can make a family of this length a repeat. Empty when repeats rank.
 std::vector<int> repeat_primes(int length, const family_query& query);
 
-/// min over rotations r of popcount(a ^ rot(b, r)), both of `length` bits.
-int cyclic_distance(std::uint64_t a, std::uint64_t b, int length);
+/// Whether the cyclic Hamming distance of a and b (both of `length` bits), the least over
+/// rotations r of popcount(a ^ rot(b, r)), is below d.
+bool cyclic_distance_below(std::uint64_t a, std::uint64_t b, int length, int d);
 
 }  // namespace beams::search::detail

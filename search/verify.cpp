@@ -14,10 +14,6 @@ namespace beams::search {
 
 namespace {
 
-int detail_cyclic_distance(std::uint64_t a, std::uint64_t b, int length) {
-  return detail::cyclic_distance(a, b, length);
-}
-
 std::string us_text(const rational& value) {
   return fmt::format("{:g}", to_double(value));
 }
@@ -108,8 +104,9 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   for (std::size_t a = 0; a < report.codes.size(); ++a)
     for (std::size_t b = a + 1; b < report.codes.size(); ++b)
       far_apart = far_apart &&
-                  detail_cyclic_distance(report.codes[a].scores.bits, report.codes[b].scores.bits,
-                                         report.length) >= min_distance;
+                  !detail::cyclic_distance_below(report.codes[a].scores.bits,
+                                                 report.codes[b].scores.bits, report.length,
+                                                 min_distance);
   // Identified from the requirement: always so from its own W_id, not always from a range's.
   const auto& w_id = report.identification_window;
   if (!report.within_limits)

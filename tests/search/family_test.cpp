@@ -280,6 +280,40 @@ scored_code synthetic(const char* bits, exact_real worst, rational mean) {
 }  // namespace
 
 TEST_SUITE("family") {
+  TEST_CASE("the distance test agrees with the cyclic distance of the bit strings") {
+    // Against string rotations and character counts (search_test_util.hpp), on random codes
+    // of 1..64 bits (the 64-bit mask and rotation included) and every threshold up to 6.
+    std::mt19937_64 rng(20261218);
+    int below = 0, tried = 0;
+    for (int length = 1; length <= 64; ++length)
+      for (int t = 0; t < 40; ++t) {
+        const std::uint64_t mask =
+            length == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1;
+        const std::uint64_t a = rng() & mask;
+        // Half the pairs close: a with a few bits flipped and rotated.
+        std::uint64_t b = rng() & mask;
+        if (t % 2 == 0) {
+          b = a;
+          for (int f = static_cast<int>(rng() % 4); f > 0; --f)
+            b ^= std::uint64_t{1} << (rng() % static_cast<std::uint64_t>(length));
+          const int r = static_cast<int>(rng() % static_cast<std::uint64_t>(length));
+          if (r > 0) b = ((b << r) | (b >> (length - r))) & mask;
+        }
+        const int d = string_distance(to_bits(a, length), to_bits(b, length));
+        for (int threshold = 0; threshold <= 6; ++threshold) {
+          CAPTURE(to_bits(a, length));
+          CAPTURE(to_bits(b, length));
+          CAPTURE(threshold);
+          const bool is_below = beams::search::detail::cyclic_distance_below(a, b, length, threshold);
+          CHECK(is_below == (d < threshold));
+          below += is_below;
+          ++tried;
+        }
+      }
+    CHECK(below > tried / 5);
+    CHECK(below < tried * 4 / 5);
+  }
+
   TEST_CASE("the best family by (worst, mean) is not the first N codes in (worst, mean) order") {
     // A has the lowest worst but a high mean: {B, C} has the same worst as {A, B} and a lower mean.
     scored_pool pool{
