@@ -2,13 +2,16 @@
 #include "beams/search/identified.hpp"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <iterator>
 
 #include "beams/error.hpp"
 #include "beams/identification.hpp"
+#include "parallel.hpp"
 
 namespace beams::search {
 
@@ -22,6 +25,10 @@ ticks limit_of(const rational& from, const scaled_timing& timing) {
   if (from >= rational(max_period_ticks)) return max_period_ticks * scale;
   return floor(from * scale).convert_to<ticks>();
 }
+
+/// The clearing keys' marks (docs/design.md section 5) are built for a pool only when they
+/// number at most this many per pair of its codes: more, and they clear few pairs.
+constexpr double max_clearing_marks_per_pair = 4.0;
 
 /// k with k * min(t1, t0) > from, the least; 0 above 62 (keys tag k above a k-bit value).
 int factor_bits_for(const rational& from, symbol_ticks durations) {
@@ -94,6 +101,68 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
   return keys;
 }
 
+std::optional<std::vector<std::uint64_t>> identification_constraint::clearing_keys(
+    const scored_code& c) const {
+  if (!timing_.ideal()) return std::nullopt;
+  const int n = c.length;
+  auto bit = [&](long p) {  // bit p of the periodic extension, any p >= 0
+    return static_cast<int>((c.bits >> (n - 1 - p % n)) & 1);
+  };
+  // The bursts in cyclic order, burst u followed by gap u, in symbols.
+  std::vector<long> ones, zeros;
+  for (long start = 0; start < n; ++start) {
+    if (bit(start) != 1 || bit(start + n - 1) != 0) continue;
+    long p = start, b = 0, g = 0;
+    while (bit(p) == 1) ++b, ++p;
+    while (bit(p) == 0) ++g, ++p;
+    ones.push_back(b);
+    zeros.push_back(g);
+  }
+  const std::size_t m = ones.size();
+  if (m == 0) return std::nullopt;  // no gap: never identified
+  const ticks t1 = durations_.t1, t0 = durations_.t0;
+  auto burst = [&](std::size_t u) { return ones[u % m] * t1; };
+  auto gap = [&](std::size_t u) { return zeros[u % m] * t0; };
+  std::vector<std::uint64_t> keys;
+  for (std::size_t s = 0; s < m; ++s) {
+    const ticks before = gap(s + m - 1);
+    if (before + burst(s) + gap(s) > limit_) return std::nullopt;  // the self term
+    // The factor: `lead` ones, then gaps s, s + 1, ... with the bursts between them, until
+    // `threshold` allows a failure, then a 1 (the gap is whole). With t + 1 gaps in it,
+    // reach_next is R(s, t + 2). A factor of more than 62 bits is no key.
+    auto factor = [&](long lead, ticks threshold) -> std::optional<std::uint64_t> {
+      std::uint64_t value = 0;
+      int bits = 0;
+      auto put = [&](long count, int b) {
+        for (long q = 0; q < count; ++q) value = (value << 1) | static_cast<std::uint64_t>(b);
+        bits += static_cast<int>(count);
+        return bits <= 62;
+      };
+      if (!put(lead, 1)) return std::nullopt;
+      ticks reach_next = burst(s) + gap(s);  // R(s, 1)
+      for (std::size_t t = 0;; ++t) {        // the factor holds gaps s..s+t
+        if (t > 0 && !put(ones[(s + t) % m], 1)) return std::nullopt;
+        if (!put(zeros[(s + t) % m], 0)) return std::nullopt;
+        reach_next += burst(s + t + 1) + gap(s + t + 1);  // R(s, t + 2)
+        if (reach_next > threshold) break;                // M >= t + 1 gaps may fail
+      }
+      if (!put(1, 1)) return std::nullopt;
+      return (std::uint64_t{1} << bits) | value;
+    };
+    // A: alignments whose burst of the other code is at least burst s (entry -before):
+    // one fails only if its match M has before + R(s, M + 1) > limit. B: the others (entry
+    // >= t1): only if R(s, M + 1) - t1 > limit.
+    const auto a = factor(ones[s], limit_ - before);
+    const auto b = factor(1, limit_ + t1);
+    if (!a || !b) return std::nullopt;
+    keys.push_back(*a);
+    keys.push_back(*b);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
 rational identification_constraint::resolution() const {
   return timing_.fits() ? rational(1, timing_.scale()) : rational(0);
 }
@@ -107,13 +176,13 @@ bool identification_constraint::admits(std::uint64_t bits, int length) const {
 void identification_constraint::prepare(std::span<const scored_pool> pools) {
   for (const scored_pool& pool : pools) {
     if (pool.codes.empty()) continue;
-    ranges_.push_back({pool.codes.data(), pool.codes.size(), profiles_.size()});
+    ranges_.push_back({pool.codes.data(), pool.codes.size(), profiles_.size(), {}});
     for (const scored_code& c : pool.codes) {
       profiles_.push_back(profile_of(c));
       keys_.emplace_back(c.length, c.bits);
     }
   }
-  // By address, for the binary search of prepared_profile (the graph asks n^2 times).
+  // By address, for the binary search of place_of (the graph asks n^2 times).
   std::sort(ranges_.begin(), ranges_.end(), [](const prepared_range& a, const prepared_range& b) {
     return reinterpret_cast<std::uintptr_t>(a.first) < reinterpret_cast<std::uintptr_t>(b.first);
   });
@@ -123,7 +192,8 @@ burst_profile identification_constraint::profile_of(const scored_code& c) const 
   return burst_profile(to_code(c.bits, c.length, durations_));
 }
 
-const burst_profile* identification_constraint::prepared_profile(const scored_code& c) const {
+std::optional<identification_constraint::prepared_place> identification_constraint::place_of(
+    const scored_code& c) const {
   const auto at = reinterpret_cast<std::uintptr_t>(&c);
   // The last range starting at or before the code (a stale range of a freed pool that
   // overlaps a live one costs at most a fresh profile: the key check below).
@@ -131,19 +201,125 @@ const burst_profile* identification_constraint::prepared_profile(const scored_co
                                 [](std::uintptr_t a, const prepared_range& r) {
                                   return a < reinterpret_cast<std::uintptr_t>(r.first);
                                 });
-  if (after == ranges_.begin()) return nullptr;
+  if (after == ranges_.begin()) return std::nullopt;
   const prepared_range& r = *std::prev(after);
   const auto first = reinterpret_cast<std::uintptr_t>(r.first);
-  if (at >= first + r.size * sizeof(scored_code)) return nullptr;
-  const std::size_t k = r.offset + (at - first) / sizeof(scored_code);
+  if (at >= first + r.size * sizeof(scored_code)) return std::nullopt;
+  const std::size_t index = (at - first) / sizeof(scored_code);
   // A pool moved or freed since prepare() fails this check: then it is profiled anew.
-  if (keys_[k].first == c.length && keys_[k].second == c.bits) return &profiles_[k];
-  return nullptr;
+  const auto& key = keys_[r.offset + index];
+  if (key.first != c.length || key.second != c.bits) return std::nullopt;
+  return prepared_place{&r, index};
+}
+
+bool identification_constraint::cleared_at(const std::optional<prepared_place>& a,
+                                           const std::optional<prepared_place>& b) {
+  if (!a || !b || a->range != b->range || a->range->risky.empty()) return false;
+  const std::size_t words = (a->range->size + 63) / 64;
+  const std::uint64_t w = a->range->risky[a->index * words + b->index / 64];
+  return ((w >> (b->index % 64)) & 1) == 0;
+}
+
+bool identification_constraint::cleared(const scored_code& a, const scored_code& b) const {
+  return cleared_at(place_of(a), place_of(b));
+}
+
+void identification_constraint::build_clearing(const run_control& control) {
+  for (prepared_range& r : ranges_) {
+    const std::size_t n = r.size;
+    if (n < 2 || n > max_clique_vertices) continue;
+    const double budget = max_clearing_marks_per_pair * static_cast<double>(n) *
+                          static_cast<double>(n);
+    // Each code's clearing keys; a code without keys has every pair of its own tested.
+    std::vector<std::optional<std::vector<std::uint64_t>>> keys(n);
+    tbb::parallel_for(std::size_t{0}, n,
+                      [&](std::size_t x) { keys[x] = clearing_keys(r.first[x]); });
+    // The distinct keys (sorted), each code's keys as indices into them, each key's owners.
+    std::vector<std::uint64_t> all;
+    for (const auto& k : keys)
+      if (k) all.insert(all.end(), k->begin(), k->end());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    auto index_of = [&](std::uint64_t key) {
+      return static_cast<std::uint32_t>(std::lower_bound(all.begin(), all.end(), key) -
+                                        all.begin());
+    };
+    std::vector<std::vector<std::uint32_t>> owned(n), owners(all.size()), holders(all.size());
+    std::vector<std::uint32_t> uncleared;
+    for (std::size_t x = 0; x < n; ++x) {
+      if (!keys[x]) {
+        uncleared.push_back(static_cast<std::uint32_t>(x));
+        continue;
+      }
+      for (std::uint64_t key : *keys[x]) {
+        owned[x].push_back(index_of(key));
+        owners[owned[x].back()].push_back(static_cast<std::uint32_t>(x));
+      }
+    }
+    // The marks below set one bit per (owner, holder) of each key, both ways. Where that is
+    // more than a few per pair the keys clear few pairs and cost more than they save; a
+    // code holds its own keys, so the owners alone bound the count from below.
+    auto marks = [&](const std::vector<std::vector<std::uint32_t>>& held_by) {
+      double m = 2.0 * static_cast<double>(uncleared.size()) * static_cast<double>(n);
+      for (std::size_t k = 0; k < all.size(); ++k)
+        m += 2.0 * static_cast<double>(owners[k].size()) * static_cast<double>(held_by[k].size());
+      return m;
+    };
+    if (marks(owners) > budget) continue;
+    // Which keys are cyclic factors of each code: every factor of each key length, looked up.
+    std::vector<int> lengths;
+    for (std::uint64_t key : all)
+      if (const int len = 63 - std::countl_zero(key); lengths.empty() || lengths.back() != len)
+        lengths.push_back(len);
+    std::vector<std::vector<std::uint32_t>> contained(n);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t y) {
+      if (control.stopped()) return;
+      const scored_code& c = r.first[y];
+      for (const int f : lengths) {
+        const std::uint64_t mask = (std::uint64_t{1} << f) - 1, tag = std::uint64_t{1} << f;
+        std::uint64_t window = 0;
+        for (long p = 0; p < c.length + f - 1; ++p) {
+          window = ((window << 1) | ((c.bits >> (c.length - 1 - p % c.length)) & 1)) & mask;
+          if (p < f - 1) continue;
+          const std::uint32_t k = index_of(tag | window);
+          if (k < all.size() && all[k] == (tag | window)) contained[y].push_back(k);
+        }
+      }
+      std::sort(contained[y].begin(), contained[y].end());
+      contained[y].erase(std::unique(contained[y].begin(), contained[y].end()),
+                         contained[y].end());
+    });
+    if (control.stopped()) return;  // no certificate: every pair is tested
+    for (std::size_t y = 0; y < n; ++y)
+      for (const std::uint32_t k : contained[y]) holders[k].push_back(static_cast<std::uint32_t>(y));
+    if (marks(holders) > budget) continue;
+    // Row x: the codes that hold a key of x, own a key x holds, or have no keys.
+    const std::size_t words = (n + 63) / 64;
+    r.risky.assign(n * words, 0);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t x) {
+      std::uint64_t* row = r.risky.data() + x * words;
+      auto mark = [&](std::size_t y) { row[y / 64] |= std::uint64_t{1} << (y % 64); };
+      if (!keys[x]) {
+        for (std::size_t y = 0; y < n; ++y) mark(y);
+        return;
+      }
+      for (const std::uint32_t y : uncleared) mark(y);
+      for (const std::uint32_t k : owned[x])
+        for (const std::uint32_t y : holders[k]) mark(y);
+      for (const std::uint32_t k : contained[x])
+        for (const std::uint32_t y : owners[k]) mark(y);
+    });
+  }
 }
 
 bool identification_constraint::compatible(const scored_code& a, const scored_code& b) const {
-  const burst_profile* pa = prepared_profile(a);
-  const burst_profile* pb = prepared_profile(b);
+  const std::optional<prepared_place> at_a = place_of(a), at_b = place_of(b);
+  if (cleared_at(at_a, at_b)) return true;
+  auto profile = [&](const std::optional<prepared_place>& at) -> const burst_profile* {
+    return at ? &profiles_[at->range->offset + at->index] : nullptr;
+  };
+  const burst_profile* pa = profile(at_a);
+  const burst_profile* pb = profile(at_b);
   std::optional<burst_profile> own_a, own_b;
   const burst_profile& fa = pa ? *pa : own_a.emplace(profile_of(a));
   const burst_profile& fb = pb ? *pb : own_b.emplace(profile_of(b));
@@ -169,6 +345,8 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
       return control.stopped() || !admits(c.bits, c.length);
     });
   prepare(pools);
+  if (conflict_keys_on_ && timing_.ideal())
+    beams::detail::with_worker_limit(control, [&] { build_clearing(control); });
   query.compatible = [this, outer = query.compatible](const scored_code& a, const scored_code& b) {
     return compatible(a, b) && (!outer || outer(a, b));
   };

@@ -225,6 +225,66 @@ TEST_SUITE("identified") {
     CHECK(by_bursts > 100);  // the runs of whole bursts refuse pairs with no common factor
   }
 
+  TEST_CASE("the clearing keys clear only pairs identified, and most identified pairs") {
+    // A pair the clearing keys clear skips the exact test, so each must be identified both
+    // ways from W_lo (the exact pairwise W_id, checked against brute force in the
+    // identification suite). Every pair of each pool is checked, over short codes, symbol
+    // durations and limits from narrow (keys that clear little, or are not built) to wide.
+    int cleared = 0, identified = 0, pools_built = 0;
+    for (const symbol_ticks d : {symbol_ticks{1, 1}, symbol_ticks{3, 2}, symbol_ticks{2, 3}}) {
+      for (const long limit : {4L, 6L, 9L, 12L, 16L, 24L}) {
+        identification_constraint c(rational(limit), d);
+        std::vector<scored_pool> pools;
+        for (int length = 4; length <= 12; ++length) {
+          scored_pool pool{length, {}, 0};
+          for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
+            pool.codes.push_back({bits, length, exact_real(rational(0)), rational(0)});
+            return true;
+          });
+          pools.push_back(std::move(pool));
+        }
+        family_query q;
+        c.restrict(pools, q);
+        for (const scored_pool& pool : pools) {
+          bool any = false;
+          for (std::size_t i = 0; i < pool.codes.size(); ++i)
+            for (std::size_t j = i + 1; j < pool.codes.size(); ++j) {
+              const scored_code& a = pool.codes[i];
+              const scored_code& b = pool.codes[j];
+              const code ca = to_code(a.bits, a.length, d), cb = to_code(b.bits, b.length, d);
+              const auto wa = pairwise_identification_window(ca, cb);
+              const auto wb = pairwise_identification_window(cb, ca);
+              const bool both = wa && *wa <= limit && wb && *wb <= limit;
+              identified += both;
+              if (!c.cleared(a, b)) continue;
+              any = true;
+              ++cleared;
+              CAPTURE(to_bits(a.bits, a.length));
+              CAPTURE(to_bits(b.bits, b.length));
+              CAPTURE(limit);
+              CAPTURE(d.t1);
+              CAPTURE(d.t0);
+              CHECK(both);
+              CHECK(c.compatible(a, b));
+            }
+          pools_built += any;
+        }
+      }
+    }
+    MESSAGE(cleared, " pairs cleared of ", identified, " identified, in ", pools_built, " pools");
+    CHECK(pools_built > 20);
+    CHECK(10 * cleared > 3 * identified);  // they clear a good part of the identified pairs
+    // A code not identified alone has none: 11100 shows no gap in windows of 4 of 7 ticks.
+    const identification_constraint narrow(rational(4), symbol_ticks{1, 1});
+    CHECK_FALSE(narrow.clearing_keys({0b11100, 5, exact_real(rational(0)), rational(0)}));
+    CHECK(narrow.clearing_keys({0b10110, 5, exact_real(rational(0)), rational(0)}));
+    // Under a timing model that is not ideal the keys are not derived.
+    timing_model loose;
+    loose.tolerance = rational(1, 2);
+    const identification_constraint c(rational(9), symbol_ticks{1, 1}, loose);
+    CHECK_FALSE(c.clearing_keys({0b110110111, 9, exact_real(rational(0)), rational(0)}));
+  }
+
   TEST_CASE("the conflict keys change no result of a search") {
     // With the keys, the graph asks the exact test only for pairs without a common long
     // factor; without them (the path before), every pair. Same graph, so the same ranks,

@@ -67,8 +67,20 @@ class identification_constraint {
   /// - every cyclic factor of 1..k bits is held.
   /// Empty when factor_bits() is 0.
   conflict_keys conflicts(const scored_code& c) const;
-  /// Whether restrict() also installs conflicts() (default on; off: the exact test on every
-  /// pair, the path before the keys, kept for the benchmark's comparison and the tests).
+  /// The code's clearing keys under the ideal timing model (docs/design.md section 5, "Pairs
+  /// cleared by their factors"): from each burst s of the code, two bit strings (tagged by
+  /// length as conflict keys are) such that, when no clearing key of either code is a cyclic
+  /// factor of the other, the pair is identified from `from` without the exact test.
+  /// nullopt when a key would exceed 62 bits, when the code alone is not identified from
+  /// `from`, or under a timing model that is not ideal: such a code's pairs are all tested.
+  std::optional<std::vector<std::uint64_t>> clearing_keys(const scored_code& c) const;
+  /// Whether the clearing keys of the pool restrict() prepared show (a, b) identified: then
+  /// compatible(a, b) holds without the exact test. False when a or b is not an element of
+  /// one such pool, or that pool's keys were not worth building (they clear few pairs).
+  bool cleared(const scored_code& a, const scored_code& b) const;
+  /// Whether restrict() also installs conflicts() and builds the clearing keys (default on;
+  /// off: the exact test on every pair, the path before the keys, kept for the benchmark's
+  /// comparison and the tests).
   void use_conflict_keys(bool on) { conflict_keys_on_ = on; }
 
  private:
@@ -80,17 +92,30 @@ class identification_constraint {
   symbol_ticks durations_;
   int factor_bits_ = 0;
   bool conflict_keys_on_ = true;
-  /// The prepared profile of `c` when c is an element of a prepared pool (found by its
-  /// address, checked against its length and bits), else nullptr.
-  const burst_profile* prepared_profile(const scored_code& c) const;
-
   /// Prepared profiles, indexed by position in the pools prepare() saw: a code's profile is
   /// found from its address, with no hashing (the graph asks for it n^2 times).
   struct prepared_range {
     const scored_code* first = nullptr;
     std::size_t size = 0;
     std::size_t offset = 0;  ///< index of first's profile in profiles_
+    /// Pairs the clearing keys leave to the exact test: `size` rows of (size + 63) / 64
+    /// words, bit j of row i set when i and j may not be identified; empty when not built.
+    std::vector<std::uint64_t> risky;
   };
+  /// Where a code of a prepared pool is: its range and its index in that range.
+  struct prepared_place {
+    const prepared_range* range = nullptr;
+    std::size_t index = 0;
+  };
+  /// The place of `c` when c is an element of a prepared pool (found by its address, checked
+  /// against its length and bits), else nullopt.
+  std::optional<prepared_place> place_of(const scored_code& c) const;
+  /// cleared() on two places.
+  static bool cleared_at(const std::optional<prepared_place>& a,
+                         const std::optional<prepared_place>& b);
+  /// Builds each prepared range's `risky` rows from the clearing keys (in parallel).
+  void build_clearing(const run_control& control);
+
   std::vector<prepared_range> ranges_;
   std::vector<burst_profile> profiles_;
   std::vector<std::pair<int, std::uint64_t>> keys_;  ///< (length, bits) of each profile
