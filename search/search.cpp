@@ -2,6 +2,7 @@
 #include "beams/search/search.hpp"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <charconv>
 #include <map>
@@ -10,6 +11,7 @@
 #include "beams/range.hpp"
 #include "beams/search/identified.hpp"
 #include "finishing_control.hpp"
+#include "parallel.hpp"
 
 namespace beams::search {
 
@@ -319,11 +321,20 @@ search_result run_search(const search_settings& settings, const run_control& con
         s.scored = p.codes.size() + p.filtered_out;
         s.identified = p.codes.size();
       }
-  for (family& f : result.families.ranked) {
+  // Each family's W_id and margin on its own, in parallel (a 32-code family has 992 pairs).
+  auto for_each_family = [&](std::vector<family>& families, const auto& set) {
+    beams::detail::with_worker_limit(ranking_control, [&] {
+      tbb::parallel_for(std::size_t{0}, families.size(),
+                        [&](std::size_t k) { set(families[k]); });
+    });
+  };
+  auto set_margin = [&](family& f) {
+    f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
+  };
+  for_each_family(result.families.ranked, [&](family& f) {
     f.identification_window = family_identification_window(f, result.durations, timing);
-    if (settings.identify_from)
-      f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
-  }
+    if (settings.identify_from) set_margin(f);
+  });
   family_query front_query = settings.query;
   front_query.repeat_roots_from = query.repeat_roots_from;
   if (settings.front == front_axis::margin) {
@@ -337,10 +348,7 @@ search_result run_search(const search_settings& settings, const run_control& con
     result.families.pareto = identification_front(pools, front_query, result.durations, timing,
                                                   result.families, ranking_control,
                                                   result.front_complete, result.front_explored_to);
-    if (settings.identify_from)
-      for (family& f : result.families.pareto)
-        f.margin =
-            family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
+    if (settings.identify_from) for_each_family(result.families.pareto, set_margin);
   }
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(fmt::format(
