@@ -36,8 +36,16 @@ if(BEAMS_FUZZ)
 endif()
 
 if(BEAMS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -O1, as the sanitizers' documentation advises, and executables linked without PIE: a PIE
+  # of this build carries 2.3 million relative relocations, and applying them took a third
+  # of every process start (the CLI tests start about a thousand). With -O0 and PIE the
+  # checked suites took 1397 s on 2 cores, now 271 s. Asserts stay on (no NDEBUG).
+  # GCC 12 at -O1 warns "may be used uninitialized" inside libstdc++'s <regex>, a known false
+  # positive of its headers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1 -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined
+                   $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 
 include(GNUInstallDirs)
