@@ -173,13 +173,19 @@ bool identification_constraint::admits(std::uint64_t bits, int length) const {
   return w && rational(*w) <= from_;
 }
 
-void identification_constraint::prepare(std::span<const scored_pool> pools) {
+void identification_constraint::prepare(std::span<const scored_pool> pools,
+                                        const run_control& control) {
   for (const scored_pool& pool : pools) {
     if (pool.codes.empty()) continue;
     ranges_.push_back({pool.codes.data(), pool.codes.size(), profiles_.size(), {}});
-    for (const scored_code& c : pool.codes) {
-      profiles_.push_back(profile_of(c));
-      keys_.emplace_back(c.length, c.bits);
+    std::vector<std::optional<burst_profile>> profiled(pool.codes.size());
+    beams::detail::with_worker_limit(control, [&] {
+      tbb::parallel_for(std::size_t{0}, pool.codes.size(),
+                        [&](std::size_t k) { profiled[k].emplace(profile_of(pool.codes[k])); });
+    });
+    for (std::size_t k = 0; k < pool.codes.size(); ++k) {
+      profiles_.push_back(std::move(*profiled[k]));
+      keys_.emplace_back(pool.codes[k].length, pool.codes[k].bits);
     }
   }
   // By address, for the binary search of place_of (the graph asks n^2 times).
@@ -340,11 +346,19 @@ bool identification_constraint::compatible(const scored_code& a, const scored_co
 void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query,
                                          const run_control& control) {
   // Stopped part way, a code not yet checked is dropped: what is kept stays admitted.
-  for (scored_pool& p : pools)
-    std::erase_if(p.codes, [&](const scored_code& c) {
-      return control.stopped() || !admits(c.bits, c.length);
+  for (scored_pool& p : pools) {
+    std::vector<char> admitted(p.codes.size(), 0);
+    beams::detail::with_worker_limit(control, [&] {
+      tbb::parallel_for(std::size_t{0}, p.codes.size(), [&](std::size_t k) {
+        admitted[k] = !control.stopped() && admits(p.codes[k].bits, p.codes[k].length);
+      });
     });
-  prepare(pools);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < p.codes.size(); ++k)
+      if (admitted[k]) p.codes[kept++] = std::move(p.codes[k]);
+    p.codes.resize(kept);
+  }
+  prepare(pools, control);
   if (conflict_keys_on_ && timing_.ideal())
     beams::detail::with_worker_limit(control, [&] { build_clearing(control); });
   query.compatible = [this, outer = query.compatible](const scored_code& a, const scored_code& b) {

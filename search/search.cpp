@@ -94,21 +94,37 @@ timing_model required_timing(const timing_model& timing, const std::optional<rat
 
 namespace {
 
-/// The codes of `length` that `alone` admits, counted up to max_default_vertices + 1 (the
-/// enumeration stops there).
-std::uint64_t vertices_at(int length, const run_limits& runs, const candidate_filter& alone) {
-  std::uint64_t n = 0;
+/// The candidates of `length` that `keep` admits (all of them without a filter), in
+/// enumeration order, the filter called in parallel under control's worker limit; `skipped`
+/// counts the others. Once control stops, what is not yet checked is dropped.
+std::vector<std::uint64_t> kept_candidates(int length, const run_limits& runs,
+                                           const candidate_filter& keep,
+                                           const run_control& control, std::uint64_t& skipped) {
+  std::vector<std::uint64_t> all;
   for_each_candidate(length, runs, [&](std::uint64_t bits) {
-    if (alone(bits, length)) ++n;
-    return n <= max_default_vertices;
+    all.push_back(bits);
+    return !control.stopped();
   });
-  return n;
+  skipped = 0;
+  if (!keep) return all;
+  std::vector<char> kept(all.size(), 0);
+  beams::detail::with_worker_limit(control, [&] {
+    tbb::parallel_for(std::size_t{0}, all.size(), [&](std::size_t k) {
+      kept[k] = !control.stopped() && keep(all[k], length);
+    });
+  });
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (kept[k]) all[n++] = all[k];
+  skipped = all.size() - n;
+  all.resize(n);
+  return all;
 }
 
 }  // namespace
 
 length_range default_lengths(const family_query& query, const run_limits& runs,
-                             const candidate_filter& alone) {
+                             const candidate_filter& alone, const run_control& control) {
   check_query(query);
   const bool identified = static_cast<bool>(alone);
   const int report = std::min(2 * query.ncodes + 2, max_length);  // ncodes <= 5 * 10^6 (checked)
@@ -123,7 +139,10 @@ length_range default_lengths(const family_query& query, const run_limits& runs,
     // Identified: on while the next length has at most max_default_vertices codes identified
     // alone (the vertices of its graph).
     int to = length;
-    while (to < max_length && vertices_at(to + 1, runs, alone) <= max_default_vertices) ++to;
+    std::uint64_t skipped = 0;
+    while (to < max_length &&
+           kept_candidates(to + 1, runs, alone, control, skipped).size() <= max_default_vertices)
+      ++to;
     return {length, to};
   }
   throw input_error(fmt::format(
@@ -161,15 +180,9 @@ std::vector<scored_pool> score_pools(length_range lengths, const run_limits& run
   std::vector<scored_pool> pools;
   complete = true;
   for (int length = lengths.from; length <= lengths.to && complete; ++length) {
-    std::vector<std::uint64_t> candidates;
     std::uint64_t skipped = 0;
-    for_each_candidate(length, runs, [&](std::uint64_t bits) {
-      if (!keep || keep(bits, length))
-        candidates.push_back(bits);
-      else
-        ++skipped;
-      return !control.stopped();
-    });
+    const std::vector<std::uint64_t> candidates =
+        kept_candidates(length, runs, keep, control, skipped);
     if (control.stopped()) {
       complete = false;
       break;
@@ -227,7 +240,8 @@ search_result run_search(const search_settings& settings, const run_control& con
     identified->use_conflict_keys(settings.use_conflict_keys);
     keep = [&c = *identified](std::uint64_t bits, int length) { return c.admits(bits, length); };
   }
-  result.lengths = settings.lengths ? *settings.lengths : default_lengths(query, result.runs, keep);
+  result.lengths =
+      settings.lengths ? *settings.lengths : default_lengths(query, result.runs, keep, control);
   result.reach_reason = settings.lengths
                             ? std::string("the lengths asked for")
                             : default_lengths_reason(query, result.runs, keep, result.lengths);

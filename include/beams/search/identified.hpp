@@ -38,8 +38,9 @@ class identification_constraint {
   bool admits(std::uint64_t bits, int length) const;
   /// Builds the burst profiles of every code of `pools` once, so that compatible() on
   /// them (those very elements, found by address: the pools must not move or change
-  /// after) allocates nothing. Call before the graph is built (not thread-safe).
-  void prepare(std::span<const scored_pool> pools);
+  /// after) allocates nothing. Call before the graph is built (not thread-safe; the
+  /// profiles are built in parallel under control's worker limit).
+  void prepare(std::span<const scored_pool> pools, const run_control& control = {});
   /// Applies the constraint to a ranking's input: drops the codes it does not admit,
   /// prepares the rest, ANDs compatible() into query.compatible and adds conflicts() to
   /// query.conflicts (unless use_conflict_keys(false)). The query then refers

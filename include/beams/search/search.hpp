@@ -129,17 +129,18 @@ using candidate_filter = std::function<bool(std::uint64_t bits, int length)>;
 /// The lengths a query searches by default (see search_settings::lengths), or input_error
 /// naming how many candidates exist when no length up to the end has N of them. `alone`:
 /// under identification, the codes identified alone (identification_constraint::admits),
-/// the vertices of the clique search; empty: no identification.
+/// the vertices of the clique search; empty: no identification. `alone` is called in
+/// parallel under control's worker limit (it must be thread-safe).
 length_range default_lengths(const family_query& query, const run_limits& runs,
-                             const candidate_filter& alone = {});
+                             const candidate_filter& alone = {}, const run_control& control = {});
 
 /// Why default_lengths(query, runs, alone) ends where it does, in words (e.g. that the next
 /// length has more codes identified alone than the clique search takes).
 std::string default_lengths_reason(const family_query& query, const run_limits& runs,
                                    const candidate_filter& alone, length_range lengths);
 
-/// Enumerates and scores the candidates of each length (those `keep` admits, when given),
-/// parallel where work fans out. When control.stop rises, returns the pools scored so far
+/// Enumerates and scores the candidates of each length (those `keep` admits, when given;
+/// it is called in parallel and must be thread-safe), parallel where work fans out. When control.stop rises, returns the pools scored so far
 /// and sets `complete` to false.
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,
                                      symbol_ticks durations,
