@@ -37,6 +37,18 @@ int factor_bits_for(const rational& from, symbol_ticks durations) {
   return static_cast<int>(floor(from / shortest).convert_to<long long>()) + 1;
 }
 
+/// Calls visit(key) for the cyclic factor of `bits` bits (1..62) at each position of the
+/// code, the key tagged by its length as conflict keys are ((1 << bits) | value).
+template <class Visit>
+void for_each_cyclic_factor(const scored_code& c, int bits, const Visit& visit) {
+  const std::uint64_t mask = (std::uint64_t{1} << bits) - 1, tag = std::uint64_t{1} << bits;
+  std::uint64_t window = 0;
+  for (long p = 0; p < c.length + bits - 1; ++p) {
+    window = ((window << 1) | ((c.bits >> (c.length - 1 - p % c.length)) & 1)) & mask;
+    if (p >= bits - 1) visit(tag | window);
+  }
+}
+
 }  // namespace
 
 identification_constraint::identification_constraint(const rational& from,
@@ -58,16 +70,11 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
   };
   auto key = [](std::uint64_t value, int bits) { return (std::uint64_t{1} << bits) | value; };
   // Held: the factors of 1..k bits from each position; shown: those of k bits.
-  for (int len = 1; len <= k; ++len) {
-    const std::uint64_t mask = (std::uint64_t{1} << len) - 1;
-    std::uint64_t window = 0;
-    for (long p = 0; p < n + len - 1; ++p) {
-      window = ((window << 1) | bit(p)) & mask;
-      if (p < len - 1) continue;
-      keys.held.push_back(key(window, len));
-      if (len == k) keys.shown.push_back(key(window, len));
-    }
-  }
+  for (int len = 1; len <= k; ++len)
+    for_each_cyclic_factor(c, len, [&](std::uint64_t factor) {
+      keys.held.push_back(factor);
+      if (len == k) keys.shown.push_back(factor);
+    });
   // Shown: from each burst, the shortest run of whole bursts whose span and surrounding
   // gaps exceed `from`, when shorter than k bits.
   if (weight(c.bits) < n) {
@@ -280,17 +287,11 @@ void identification_constraint::build_clearing(const run_control& control) {
     std::vector<std::vector<std::uint32_t>> contained(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t y) {
       if (control.stopped()) return;
-      const scored_code& c = r.first[y];
-      for (const int f : lengths) {
-        const std::uint64_t mask = (std::uint64_t{1} << f) - 1, tag = std::uint64_t{1} << f;
-        std::uint64_t window = 0;
-        for (long p = 0; p < c.length + f - 1; ++p) {
-          window = ((window << 1) | ((c.bits >> (c.length - 1 - p % c.length)) & 1)) & mask;
-          if (p < f - 1) continue;
-          const std::uint32_t k = index_of(tag | window);
-          if (k < all.size() && all[k] == (tag | window)) contained[y].push_back(k);
-        }
-      }
+      for (const int f : lengths)
+        for_each_cyclic_factor(r.first[y], f, [&](std::uint64_t factor) {
+          const std::uint32_t k = index_of(factor);
+          if (k < all.size() && all[k] == factor) contained[y].push_back(k);
+        });
       std::sort(contained[y].begin(), contained[y].end());
       contained[y].erase(std::unique(contained[y].begin(), contained[y].end()),
                          contained[y].end());
