@@ -138,10 +138,14 @@ length_range default_lengths(const family_query& query, const run_limits& runs,
     if (!identified) return {length, report};
     // Identified: on while the next length has at most max_default_vertices codes identified
     // alone (the vertices of its graph).
+    // Only the worker limit: the lengths are the search's definition, and a count cut short
+    // by a stop would take them on past lengths it did not finish counting.
+    run_control workers;
+    workers.threads = control.threads;
     int to = length;
     std::uint64_t skipped = 0;
     while (to < max_length &&
-           kept_candidates(to + 1, runs, alone, control, skipped).size() <= max_default_vertices)
+           kept_candidates(to + 1, runs, alone, workers, skipped).size() <= max_default_vertices)
       ++to;
     return {length, to};
   }

@@ -585,6 +585,16 @@ TEST_SUITE("family") {
     const length_range by_library = default_lengths(
         q, runs, [&](std::uint64_t bits, int length) { return c.admits(bits, length); });
     CHECK(by_library.to == r.to);
+    // A stop already raised does not cut the count short: the same lengths (a count that
+    // stopped took them on to 64 bits, and the search then refused them as too many).
+    const std::atomic<bool> stopped{true};
+    run_control stopping;
+    stopping.stop = &stopped;
+    const length_range despite_stop = default_lengths(
+        q, runs, [&](std::uint64_t bits, int length) { return c.admits(bits, length); },
+        stopping);
+    CHECK(despite_stop.from == r.from);
+    CHECK(despite_stop.to == r.to);
     const std::string why = default_lengths_reason(q, runs, alone, r);
     CHECK(why.find(fmt::format("length {} has more than {} codes identified alone (of {} "
                                "candidates)",

@@ -130,7 +130,8 @@ using candidate_filter = std::function<bool(std::uint64_t bits, int length)>;
 /// naming how many candidates exist when no length up to the end has N of them. `alone`:
 /// under identification, the codes identified alone (identification_constraint::admits),
 /// the vertices of the clique search; empty: no identification. `alone` is called in
-/// parallel under control's worker limit (it must be thread-safe).
+/// parallel under control's worker limit (it must be thread-safe); a stop does not cut the
+/// count short (the lengths would otherwise run on past what was counted).
 length_range default_lengths(const family_query& query, const run_limits& runs,
                              const candidate_filter& alone = {}, const run_control& control = {});
 
