@@ -29,6 +29,7 @@
 // Everything is sequential after the graph is built, so results never depend on threads.
 #include <fmt/format.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <bit>
@@ -162,10 +163,9 @@ class conflict_screen {
     tbb::parallel_for(std::size_t{0}, n_,
                       [&](std::size_t v) { keys[v] = query.conflicts(*pool.codes[v]); });
     // The keys some code shows, once: only they refuse anything.
-    std::vector<std::uint64_t> shown;
-    for (const conflict_keys& k : keys) shown.insert(shown.end(), k.shown.begin(), k.shown.end());
-    std::sort(shown.begin(), shown.end());
-    shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
+    std::vector<std::uint64_t> every;
+    for (const conflict_keys& k : keys) every.insert(every.end(), k.shown.begin(), k.shown.end());
+    const std::vector<std::uint64_t> shown = beams::detail::sorted_distinct(std::move(every));
     if (2 * shown.size() * ((n_ + 63) / 64) * sizeof(std::uint64_t) > max_bytes) return;
     shows_.resize(n_);
     holds_.resize(n_);
@@ -300,13 +300,29 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
       }
     }
   }
-  for (std::size_t a = 0; a < g.n; ++a) {
-    const big_int d = boost::multiprecision::denominator(pool.codes[kept[a]]->mean);
-    g.denominator = g.denominator / boost::multiprecision::gcd(g.denominator, d) * d;
-  }
-  for (std::size_t a = 0; a < g.n; ++a)
-    g.mean.push_back(
-        boost::multiprecision::numerator(rational(pool.codes[kept[a]]->mean * g.denominator)));
+  // The means over their least common denominator, in parallel: arbitrary-precision gcds
+  // and divisions, one per vertex, were a tenth of a 5-code search when sequential.
+  auto lcm = [](const big_int& a, const big_int& b) {
+    return a / boost::multiprecision::gcd(a, b) * b;
+  };
+  beams::detail::with_worker_limit(control, [&] {
+    g.denominator = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, g.n), big_int(1),
+        [&](const tbb::blocked_range<std::size_t>& r, big_int d) {
+          for (std::size_t a = r.begin(); a != r.end(); ++a)
+            if (const big_int& q = boost::multiprecision::denominator(pool.codes[kept[a]]->mean);
+                d % q != 0)
+              d = lcm(d, q);
+          return d;
+        },
+        lcm);
+    g.mean.assign(g.n, 0);
+    tbb::parallel_for(std::size_t{0}, g.n, [&](std::size_t a) {
+      const rational& m = pool.codes[kept[a]]->mean;  // exact: its denominator divides D
+      g.mean[a] = boost::multiprecision::numerator(m) *
+                  (g.denominator / boost::multiprecision::denominator(m));
+    });
+  });
   const std::size_t width = need + 1;
   g.suffix.assign((g.n + 1) * width, 0);
   std::vector<big_int> smallest;

@@ -248,11 +248,10 @@ void identification_constraint::build_clearing(const run_control& control) {
     tbb::parallel_for(std::size_t{0}, n,
                       [&](std::size_t x) { keys[x] = clearing_keys(r.first[x]); });
     // The distinct keys (sorted), each code's keys as indices into them, each key's owners.
-    std::vector<std::uint64_t> all;
+    std::vector<std::uint64_t> every;
     for (const auto& k : keys)
-      if (k) all.insert(all.end(), k->begin(), k->end());
-    std::sort(all.begin(), all.end());
-    all.erase(std::unique(all.begin(), all.end()), all.end());
+      if (k) every.insert(every.end(), k->begin(), k->end());
+    const std::vector<std::uint64_t> all = beams::detail::sorted_distinct(std::move(every));
     auto index_of = [&](std::uint64_t key) {
       return static_cast<std::uint32_t>(std::lower_bound(all.begin(), all.end(), key) -
                                         all.begin());
@@ -392,10 +391,48 @@ std::optional<rational> family_identification_window(const family& f, symbol_tic
   return beams::family_identification_window(codes_of(f, durations), timing);
 }
 
-std::optional<timing_margin> family_timing_margin(const family& f, symbol_ticks durations,
-                                                  const rational& from,
-                                                  const timing_model& timing) {
-  return family_margin(codes_of(f, durations), from, timing);
+void set_timing_margins(const std::vector<family*>& families, symbol_ticks durations,
+                        const rational& from, const timing_model& timing,
+                        const run_control& control) {
+  using code_key = std::pair<int, std::uint64_t>;  // (length, bits)
+  std::vector<code_key> distinct;
+  for (const family* f : families)
+    for (const scored_code& c : f->codes) distinct.emplace_back(c.length, c.bits);
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  auto index_of = [&](const scored_code& c) {
+    return static_cast<std::uint32_t>(
+        std::lower_bound(distinct.begin(), distinct.end(), code_key(c.length, c.bits)) -
+        distinct.begin());
+  };
+  std::vector<std::vector<std::uint32_t>> members(families.size());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // ordered, distinct
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    for (const scored_code& c : families[f]->codes) members[f].push_back(index_of(c));
+    for (std::uint32_t a : members[f])
+      for (std::uint32_t b : members[f])
+        if (a != b) pairs.emplace_back(a, b);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<burst_profile> profiles;
+  for (const auto& [length, bits] : distinct)
+    profiles.emplace_back(to_code(bits, length, durations));
+  std::vector<std::optional<timing_margin>> margins(pairs.size());
+  beams::detail::with_worker_limit(control, [&] {
+    tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
+      margins[k] = pairwise_margin(profiles[pairs[k].first], profiles[pairs[k].second], from,
+                                   timing);
+    });
+  });
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    const std::vector<std::uint32_t>& m = members[f];
+    families[f]->margin =
+        least_margin(codes_of(*families[f], durations), from, [&](std::size_t i, std::size_t j) {
+          const auto at = std::lower_bound(pairs.begin(), pairs.end(), std::pair(m[i], m[j]));
+          return margins[static_cast<std::size_t>(at - pairs.begin())];
+        });
+  }
 }
 
 namespace {
@@ -520,10 +557,14 @@ std::vector<family> margin_front(std::span<const scored_pool> pools, const famil
   std::vector<family> points;
   auto take = [&](const family_ranking& pass) {  // the least margin on the pass's front
     std::optional<timing_margin> least;
-    for (const family& f : pass.pareto) {
-      family g = f;
+    std::vector<family> taken = pass.pareto;
+    std::vector<family*> pointers;
+    for (family& g : taken) {
       g.identification_window = family_identification_window(g, durations, timing);
-      g.margin = family_timing_margin(g, durations, from, timing);
+      pointers.push_back(&g);
+    }
+    set_timing_margins(pointers, durations, from, timing, control);
+    for (family& g : taken) {
       if (g.margin && (!least || margin_below(*g.margin, *least))) least = g.margin;
       points.push_back(std::move(g));
     }

@@ -339,19 +339,13 @@ search_result run_search(const search_settings& settings, const run_control& con
         s.scored = p.codes.size() + p.filtered_out;
         s.identified = p.codes.size();
       }
-  // Each family's W_id and margin on its own, in parallel (a 32-code family has 992 pairs).
-  auto for_each_family = [&](std::vector<family>& families, const auto& set) {
-    beams::detail::with_worker_limit(ranking_control, [&] {
-      tbb::parallel_for(std::size_t{0}, families.size(),
-                        [&](std::size_t k) { set(families[k]); });
+  // Each ranked family's W_id on its own, in parallel (a 32-code family has 992 pairs).
+  std::vector<family>& ranked = result.families.ranked;
+  beams::detail::with_worker_limit(ranking_control, [&] {
+    tbb::parallel_for(std::size_t{0}, ranked.size(), [&](std::size_t k) {
+      ranked[k].identification_window =
+          family_identification_window(ranked[k], result.durations, timing);
     });
-  };
-  auto set_margin = [&](family& f) {
-    f.margin = family_timing_margin(f, result.durations, *settings.identify_from, settings.timing);
-  };
-  for_each_family(result.families.ranked, [&](family& f) {
-    f.identification_window = family_identification_window(f, result.durations, timing);
-    if (settings.identify_from) set_margin(f);
   });
   family_query front_query = settings.query;
   front_query.repeat_roots_from = query.repeat_roots_from;
@@ -366,7 +360,14 @@ search_result run_search(const search_settings& settings, const run_control& con
     result.families.pareto = identification_front(pools, front_query, result.durations, timing,
                                                   result.families, ranking_control,
                                                   result.front_complete, result.front_explored_to);
-    if (settings.identify_from) for_each_family(result.families.pareto, set_margin);
+  }
+  if (settings.identify_from) {  // the ranked families' and the front's, which has its own
+    std::vector<family*> families;
+    for (family& f : result.families.ranked) families.push_back(&f);
+    if (settings.front != front_axis::margin)
+      for (family& f : result.families.pareto) families.push_back(&f);
+    set_timing_margins(families, result.durations, *settings.identify_from, settings.timing,
+                       ranking_control);
   }
   if (result.families.ranked.empty() && !result.partial)
     throw input_error(fmt::format(

@@ -1097,14 +1097,22 @@ std::optional<timing_margin> pairwise_margin(const burst_profile& i, const burst
 
 std::optional<timing_margin> family_margin(const std::vector<code>& family, const rational& from,
                                            const timing_model& timing) {
-  std::vector<burst_profile> profiles = sequences_of(family);
+  const std::vector<burst_profile> profiles = sequences_of(family);
+  return least_margin(family, from, [&](std::size_t i, std::size_t j) {
+    return margin_of(profiles[i], profiles[j], from, timing);
+  });
+}
+
+std::optional<timing_margin> least_margin(
+    const std::vector<code>& family, const rational& from,
+    const std::function<std::optional<timing_margin>(std::size_t, std::size_t)>& pair) {
   timing_margin best;  // unbounded until a pair bounds it
   for (std::size_t i = 0; i < family.size(); ++i) {
     const auto alone = self_identification_window(family[i]);
     if (!alone || rational(*alone) > from) return std::nullopt;
     for (std::size_t j = 0; j < family.size(); ++j) {
       if (j == i) continue;
-      auto m = margin_of(profiles[i], profiles[j], from, timing);
+      auto m = pair(i, j);
       if (!m) return std::nullopt;
       m->code = i;
       m->against = j;

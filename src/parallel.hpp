@@ -2,7 +2,12 @@
 // the libraries: this header is not installed.
 #pragma once
 
+#include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
 
 #include "beams/run_control.hpp"
 
@@ -16,6 +21,14 @@ void with_worker_limit(const run_control& control, Work&& work) {
     tbb::task_arena(control.arena_threads()).execute(work);
   else
     work();
+}
+
+/// The distinct values of `values`, ascending (sorted in parallel, in the caller's arena: the
+/// union of every code's keys is a few hundred thousand values).
+inline std::vector<std::uint64_t> sorted_distinct(std::vector<std::uint64_t> values) {
+  tbb::parallel_sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
 }
 
 }  // namespace beams::detail

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -225,5 +226,14 @@ std::optional<timing_margin> pairwise_margin(const burst_profile& i, const burst
 /// some code is not identified from `from` even at tolerance 0.
 std::optional<timing_margin> family_margin(const std::vector<code>& family, const rational& from,
                                            const timing_model& timing = {});
+
+/// family_margin's fold, from its ordered pairs' margins given by `pair(i, j)` (i != j, the
+/// pairwise_margin of family[i] against family[j], computed or looked up by the caller): the
+/// least of them, the pair that sets it in `code` and `against`; nullopt when a code alone or
+/// a pair is not identified from `from`. The pairs are asked in family_margin's order, and
+/// not past the first that is not identified.
+std::optional<timing_margin> least_margin(
+    const std::vector<code>& family, const rational& from,
+    const std::function<std::optional<timing_margin>(std::size_t, std::size_t)>& pair);
 
 }  // namespace beams

@@ -551,6 +551,48 @@ TEST_SUITE("identified") {
     }
     CHECK(fronts_with_several_margins >= 2);  // the axis is exercised, not a single pass
   }
+  TEST_CASE("the batched margins are each family's own family_margin") {
+    // Families drawn from one length's codes, so that they share codes and pairs (the batch
+    // computes each ordered pair once); some not identified (nullopt).
+    const search_settings s = beams::search::testing::small_symbol_settings();
+    const symbol_ticks durations = to_ticks(s.limits);
+    const rational from(20);
+    std::vector<scored_code> codes;
+    for_each_candidate(9, to_run_limits(s.limits), [&](std::uint64_t bits) {
+      codes.push_back({bits, 9, exact_real(0), 0});
+      return codes.size() < 14;
+    });
+    REQUIRE(codes.size() == 14);
+    std::mt19937 random(7);
+    for (const timing_model& timing :
+         {timing_model{}, timing_model{rational(1, 4), rational(1, 10), rational(1, 2)}}) {
+      std::vector<family> families(40);
+      for (family& f : families) {
+        std::vector<scored_code> pool = codes;
+        std::shuffle(pool.begin(), pool.end(), random);
+        f.codes.assign(pool.begin(), pool.begin() + 2 + static_cast<long>(random() % 3));
+      }
+      std::vector<family*> pointers;
+      for (family& f : families) pointers.push_back(&f);
+      set_timing_margins(pointers, durations, from, timing, run_control{});
+      int identified = 0;
+      for (const family& f : families) {
+        std::vector<code> members;
+        for (const scored_code& c : f.codes) members.push_back(to_code(c.bits, c.length, durations));
+        const auto expected = family_margin(members, from, timing);
+        REQUIRE(f.margin.has_value() == expected.has_value());
+        if (!expected) continue;
+        ++identified;
+        CHECK(f.margin->tolerance == expected->tolerance);
+        CHECK(f.margin->attained == expected->attained);
+        CHECK(f.margin->code == expected->code);
+        CHECK(f.margin->against == expected->against);
+      }
+      CHECK(identified >= 5);
+      CHECK(identified < 40);
+    }
+  }
+
   TEST_CASE("check and search agree on random constraint sets") {
     // Rank 1 of a search, checked under the same constraints, is rank 1 with the same scores
     // and margin: one set of design constraints from search to check (docs/design.md).

@@ -128,11 +128,13 @@ class identification_constraint {
 std::optional<rational> family_identification_window(const family& f, symbol_ticks durations,
                                                      const timing_model& timing = {});
 
-/// The family's timing margin from `from` (identification.hpp's family_margin) with the
+/// Sets each family's timing margin from `from` (identification.hpp's family_margin) with the
 /// relative tolerance and mark excess of `timing`; nullopt when not identified from `from`.
-std::optional<timing_margin> family_timing_margin(const family& f, symbol_ticks durations,
-                                                  const rational& from,
-                                                  const timing_model& timing = {});
+/// Each distinct ordered pair of codes is computed once, the pairs in parallel under
+/// control's worker limit: the families ranked and on the front share most of their codes.
+void set_timing_margins(const std::vector<family*>& families, symbol_ticks durations,
+                        const rational& from, const timing_model& timing,
+                        const run_control& control);
 
 /// Pairwise identification windows the (worst, mean, W_id) front may evaluate beyond the
 /// search itself, summed over its threshold passes (n^2 / 2 per pool and pass).
