@@ -1012,8 +1012,18 @@ std::optional<std::vector<rational>> terms_at(const burst_profile& si, const bur
 
 std::optional<timing_margin> margin_of(const burst_profile& si, const burst_profile& sj,
                                        const rational& from, const timing_model& timing) {
+  // Each bisection step asks only "W_id <= W_lo?": in integers where the tolerance's scale
+  // holds them, stopped at the first term over the limit (identified_within); a term is an
+  // integer there, so it is at most W_lo exactly when it is at most floor(W_lo * scale).
   auto identified = [&](const rational& d) {
-    auto w = pairwise_window(si, sj, rational_terms{with_tolerance(timing, d)});
+    const timing_model at = with_tolerance(timing, d);
+    const scaled_timing scaled(at);
+    if (scaled.fits()) {
+      const big_int limit = floor(from * scaled.scale());
+      if (limit < big_int(max_period_ticks) * scaled.scale())
+        return identified_within(si, sj, limit.convert_to<ticks>(), scaled);
+    }
+    auto w = pairwise_window(si, sj, rational_terms{at});
     return w && *w <= from;
   };
   if (!identified(0)) return std::nullopt;
