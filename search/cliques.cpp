@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <deque>
 #include <functional>
 #include <iterator>
 #include <numeric>
@@ -228,11 +229,8 @@ struct pool_graph {
 pool_graph build_graph(const ordered_pool& pool, int index, const family_query& query,
                        const run_control& control) {
   const std::size_t n = pool.codes.size();
-  if (n > max_clique_vertices)
-    throw input_error(fmt::format(
-        "pairwise constraints: length {} has {} candidates, the clique search takes at most {} "
-        "per length (and weight class); narrow the constraints",
-        pool.length, n, max_clique_vertices));
+  if (n > max_pruned_vertices)  // the ranker refuses a whole pool over full_graph_vertices
+    throw std::logic_error("build_graph: a pool over max_pruned_vertices");
   const std::size_t need = static_cast<std::size_t>(query.ncodes);
   std::vector<vertex_set> rows(n, vertex_set(n));
   auto compatible = [&](std::size_t i, std::size_t j) {
@@ -275,31 +273,39 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   std::vector<std::size_t> kept;
   for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) kept.push_back(i);
   g.n = kept.size();
-  g.adjacency.assign(g.n, vertex_set(g.n));
   g.at_level.assign(pool.levels.size(), vertex_set(g.n));
   g.above.resize(g.n);
   g.listed.assign(g.n, true);
   const std::size_t words = (g.n + 63) / 64;
   std::vector<std::size_t> renamed(n, npos);  // candidate position -> vertex, when kept
   for (std::size_t a = 0; a < g.n; ++a) renamed[kept[a]] = a;
+  // The kept rows renamed in place, in increasing order: row a is written after row
+  // kept[a] >= a is read, and every row it overwrites was read before (or peeled), so one
+  // matrix is alive at a time (a pruned pool's may take a gigabyte).
   for (std::size_t a = 0; a < g.n; ++a) {
     g.position.push_back(static_cast<int>(kept[a]));
     g.level.push_back(pool.level_of[kept[a]]);
     g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
-    const vertex_set& row = rows[kept[a]];
+    vertex_set adjacent(g.n);
     std::vector<std::uint32_t>& up = g.above[a];
-    for (std::size_t j = row.first(); j != npos; j = row.next(j + 1)) {
-      const std::size_t b = renamed[j];
-      if (b == npos) continue;
-      g.adjacency[a].set(b);
-      if (b <= a || !g.listed[a]) continue;
-      up.push_back(static_cast<std::uint32_t>(b));  // b ascending with j
-      if (up.size() >= words) {  // as many as the row's words: the row is the faster way
-        g.listed[a] = false;
-        std::vector<std::uint32_t>().swap(up);
+    {
+      const vertex_set row = std::move(rows[kept[a]]);
+      for (std::size_t j = row.first(); j != npos; j = row.next(j + 1)) {
+        const std::size_t b = renamed[j];
+        if (b == npos) continue;
+        adjacent.set(b);
+        if (b <= a || !g.listed[a]) continue;
+        up.push_back(static_cast<std::uint32_t>(b));  // b ascending with j
+        if (up.size() >= words) {  // as many as the row's words: the row is the faster way
+          g.listed[a] = false;
+          std::vector<std::uint32_t>().swap(up);
+        }
       }
     }
+    rows[a] = std::move(adjacent);
   }
+  rows.resize(g.n);
+  g.adjacency = std::move(rows);
   // The means over their least common denominator, in parallel: arbitrary-precision gcds
   // and divisions, one per vertex, were a tenth of a 5-code search when sequential.
   auto lcm = [](const big_int& a, const big_int& b) {
@@ -570,9 +576,20 @@ class clique_ranker {
  public:
   clique_ranker(const std::vector<ordered_pool>& pools, const family_query& query,
                 const run_control& control)
-      : query_(query), state_(query, control) {
-    for (std::size_t p = 0; p < pools.size(); ++p)
+      : query_(query), control_(control), state_(query, control) {
+    // A pool over full_graph_vertices waits for the others' ranks, which prune it
+    // (build_deferred).
+    for (std::size_t p = 0; p < pools.size(); ++p) {
+      if (pools[p].codes.size() > query.full_graph_vertices) {
+        pool_graph waiting;
+        waiting.pool = &pools[p];
+        waiting.index = static_cast<int>(p);
+        graphs_.push_back(std::move(waiting));  // first_level -1: nothing to search yet
+        deferred_.push_back(p);
+        continue;
+      }
       graphs_.push_back(build_graph(pools[p], static_cast<int>(p), query, control));
+    }
     state_.note = [this] { return note(); };
     if (control.stopped()) {  // a graph may lack edges: search none of them
       state_.stopped = true;
@@ -581,11 +598,74 @@ class clique_ranker {
   }
 
   void rank() {
-    const std::size_t top = static_cast<std::size_t>(query_.top);
-    // Every (pool, level) in increasing worst, so that the best classes come first and the
-    // first level past the top-th class ends the whole ranking.
-    std::vector<std::pair<std::size_t, int>> order;
+    std::vector<std::size_t> whole;
     for (std::size_t p = 0; p < graphs_.size(); ++p)
+      if (std::find(deferred_.begin(), deferred_.end(), p) == deferred_.end()) whole.push_back(p);
+    rank_levels(whole);
+    if (!deferred_.empty() && !state_.stopped) {
+      build_deferred();
+      if (!state_.stopped) rank_levels(deferred_);
+    }
+    if (!state_.stopped) ranks_proven_ = true;
+  }
+
+  /// Builds the graphs of the pools over full_graph_vertices, once the others have ranked.
+  /// With `top` classes ranked, only from the codes that can still enter a rank: worst at
+  /// most the top-th class's (a family's worst is its codes' largest, so a code above it
+  /// makes families that rank after `top` classes already found). Refuses a graph of more
+  /// than max_pruned_vertices.
+  void build_deferred() {
+    const std::size_t top = static_cast<std::size_t>(query_.top);
+    std::optional<exact_real> cap;
+    if (ranked_.size() == top) cap = ranked_.back().f.worst;
+    for (std::size_t p : deferred_) {
+      const ordered_pool& pool = *graphs_[p].pool;
+      std::vector<const scored_code*> kept;
+      for (std::size_t k = 0; k < pool.codes.size(); ++k)
+        if (!cap || compare(pool.levels[static_cast<std::size_t>(pool.level_of[k])], *cap) <= 0)
+          kept.push_back(pool.codes[k]);
+      if (kept.size() > max_pruned_vertices)
+        throw input_error(
+            cap ? fmt::format("pairwise constraints: length {} has {} candidates with worst at "
+                              "most {:.6g} (rank {}'s over the other lengths), more than the {} "
+                              "the clique search takes of a length (and weight class) pruned to "
+                              "the ranks; narrow the constraints or {}",
+                              pool.length, kept.size(), cap->to_double(), top,
+                              max_pruned_vertices, param("length_range"))
+                : fmt::format("pairwise constraints: length {} has {} candidates, more than the "
+                              "{} the clique search takes per length (and weight class), and the "
+                              "other lengths rank fewer than {} classes ({}) to prune it by; "
+                              "narrow the constraints or {}",
+                              pool.length, kept.size(), max_pruned_vertices, top, param("top"),
+                              param("length_range")));
+      if (kept.size() < pool.codes.size()) {
+        front_pruned_.above = cap;
+        if (front_pruned_.lengths.empty() || front_pruned_.lengths.back() != pool.length)
+          front_pruned_.lengths.push_back(pool.length);
+      }
+      stage_ = fmt::format("compatibility graph of length {} ({} of {} codes)", pool.length,
+                           kept.size(), pool.codes.size());
+      // Candidate order is kept, so families and ties read as from the whole pool.
+      const ordered_pool& shrunk = shrunk_.emplace_back(order_pool(pool.length, std::move(kept)));
+      graphs_[p] = build_graph(shrunk, static_cast<int>(p), query_, control_);
+      if (control_.stopped()) {  // this graph may lack edges: search none of the deferred
+        for (std::size_t q : deferred_) graphs_[q].first_level = -1;
+        state_.stopped = true;
+        state_.reason = fmt::format(
+            "interrupted while building the compatibility graph of length {}: the families "
+            "shown are the best found, not proven optimal",
+            pool.length);
+        return;
+      }
+    }
+  }
+
+  /// Ranks the levels of the pools `which`, every (pool, level) in increasing worst, so that
+  /// the best classes come first and the first level past the top-th class ends the pass.
+  void rank_levels(const std::vector<std::size_t>& which) {
+    const std::size_t top = static_cast<std::size_t>(query_.top);
+    std::vector<std::pair<std::size_t, int>> order;
+    for (std::size_t p : which)
       if (graphs_[p].first_level >= 0)
         for (int l = graphs_[p].first_level; l < static_cast<int>(graphs_[p].pool->levels.size());
              ++l)
@@ -642,7 +722,6 @@ class clique_ranker {
         }
       }
     }
-    if (!state_.stopped) ranks_proven_ = true;
   }
 
   void front() {
@@ -738,6 +817,7 @@ class clique_ranker {
     if (!ranks_proven_) out.worst_bound = worst_bound_;
     out.reason = state_.reason;
     out.nodes = state_.nodes;
+    out.front_pruned = front_pruned_;
     return out;
   }
 
@@ -775,8 +855,12 @@ class clique_ranker {
   }
 
   const family_query& query_;
+  const run_control& control_;
   search_state state_;
   std::vector<pool_graph> graphs_;
+  std::vector<std::size_t> deferred_;  // pools over full_graph_vertices, in pool order
+  std::deque<ordered_pool> shrunk_;    // their codes that can enter a rank
+  family_ranking::pruned_pools front_pruned_;
   std::vector<found_class> ranked_, front_;
   std::string stage_;
   bool ranks_proven_ = false;

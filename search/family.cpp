@@ -564,6 +564,7 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
     result.nodes = r.nodes;
     result.ranks_proven = r.ranks_proven;
     result.worst_bound = r.worst_bound;
+    result.front_pruned = std::move(r.front_pruned);
   } else {
     for (const ordered_pool& pool : all) {
       if (control.stopped()) {

@@ -43,6 +43,7 @@ struct clique_ranking {
   std::optional<exact_real> worst_bound;   ///< when not: every unranked family has worst >= it
   std::string reason;
   std::uint64_t nodes = 0;
+  family_ranking::pruned_pools front_pruned;
 };
 
 /// Ranks the cliques of the compatibility graphs of `pools` (taken in order; lengths

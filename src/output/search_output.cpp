@@ -416,6 +416,21 @@ std::string front_incomplete_text(const search_result& r) {
              : "incomplete: the search stopped early";
 }
 
+/// What the front leaves out at the lengths pruned to the ranks (family_query::
+/// full_graph_vertices), in words; empty when none was.
+std::string front_pruned_text(const search_result& r) {
+  const family_ranking::pruned_pools& p = r.families.front_pruned;
+  if (p.lengths.empty() || !p.above) return {};
+  std::vector<std::string> lengths;
+  for (int l : p.lengths) lengths.push_back(std::to_string(l));
+  return fmt::format(
+      "it leaves out the families of length{} {} with worst above {:.6g} ticks^2 (rank {}'s over the other lengths): "
+      "those lengths have more than {} codes, and their graphs hold only the codes that can "
+      "enter a rank",
+      lengths.size() > 1 ? "s" : "", join(lengths, ", "), approx(*p.above),
+      r.families.ranked.size(), max_clique_vertices);
+}
+
 std::string search_text(const search_result& r, const text_style& style) {
   const search_settings& s = r.settings;
   const score_units units = units_of(s.limits, s.turret, s.turret_fast);
@@ -520,6 +535,8 @@ std::string search_text(const search_result& r, const text_style& style) {
   out += fmt::format("\nPareto front over (worst, mean, {}), length a column (ties not counted):\n",
                      front_axis_text(s.front));
   if (!r.front_complete) out += fmt::format("({})\n", front_incomplete_text(r));
+  if (const std::string pruned = front_pruned_text(r); !pruned.empty())
+    out += fmt::format("(pruned: {})\n", pruned);
   out += family_table(r.families.pareto, false, units, style);
   return out;
 }
@@ -554,6 +571,14 @@ json search_json(const search_result& r) {
     out.set(margin_axis ? "pareto_margin_exact_to_ticks" : "pareto_w_id_explored_to",
             exact(r.front_explored_to))
         .set("pareto_incomplete_reason", front_incomplete_text(r));
+  if (const family_ranking::pruned_pools& p = r.families.front_pruned;
+      !p.lengths.empty() && p.above) {
+    json lengths = json::make_array();
+    for (int l : p.lengths) lengths.push(l);
+    out.set("pareto_pruned_lengths", std::move(lengths))
+        .set("pareto_pruned_above", exact(*p.above))
+        .set("pareto_pruned_reason", front_pruned_text(r));
+  }
   out.set("partial", r.partial);
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", r.ranks_proven());
@@ -617,9 +642,10 @@ std::string search_markdown(const search_result& r) {
     out += md_row(f, fmt::format("{} | ", ++rank), units);
   out +=
       fmt::format("\nTies: {}.\n\n## Pareto front over (worst, mean, {})\n\nLength is a column; "
-                  "ties on the front are not counted.{}\n\n",
+                  "ties on the front are not counted.{}{}\n\n",
                   tie_break_rule, front_axis_text(r.settings.front),
-                  r.front_complete ? "" : fmt::format(" {}.", front_incomplete_text(r)));
+                  r.front_complete ? "" : fmt::format(" {}.", front_incomplete_text(r)),
+                  front_pruned_text(r).empty() ? "" : fmt::format(" The front {}.", front_pruned_text(r)));
   out += md_header("", units);
   for (const family& f : r.families.pareto) out += md_row(f, "", units);
   return out;

@@ -357,19 +357,108 @@ TEST_SUITE("identified") {
     CHECK(cut >= 3);
   }
 
+  TEST_CASE("lengths pruned to the ranks rank as brute force over all subsets does") {
+    // The longer lengths' pools exceed full_graph_vertices, so their graphs hold only the
+    // codes with worst at most the top-th class's over the shorter lengths. The ranks, with
+    // exact tie counts, must be brute force's; the front names the lengths it leaves out.
+    // Repeats rank (brute force lists them): a length-10 repeat of a length-5 class has its
+    // worst, so classes at the cap itself come from a pruned length.
+    int pruned_runs = 0, searched_whole = 0, capped_ties = 0;
+    for (long w_lo : {13L, 16L, 19L}) {
+      for (int ncodes : {2, 3}) {
+        for (std::uint64_t full : {std::uint64_t{3}, std::uint64_t{6}, std::uint64_t{12}}) {
+         for (int top : {1, 3, 4}) {
+          if (ncodes == 3 && w_lo == 19) continue;  // brute force's slowest, adding nothing
+          CAPTURE(w_lo);
+          CAPTURE(ncodes);
+          CAPTURE(full);
+          CAPTURE(top);
+          search_settings s = beams::search::testing::small_symbol_settings();
+          s.lengths = length_range{5, ncodes == 2 ? 10 : 9};
+          s.window = window_range{rational(w_lo), rational(w_lo + 12)};
+          s.identify_from = rational(w_lo);
+          s.query.ncodes = ncodes;
+          s.query.top = top;
+          s.query.count_ties = true;
+          s.query.full_graph_vertices = full;
+          s.include_repeats = true;
+          // Brute force's classes with their multiplicities (ties), in key order.
+          std::vector<key> keys = brute_keys(s, ncodes, 0, w_lo);
+          search_settings whole = s;
+          whole.query.full_graph_vertices = max_clique_vertices;
+          whole.query.top = 1'000'000;
+          search_result all;
+          try {
+            all = run_search(whole, run_control{});
+          } catch (const input_error&) {
+            CHECK(keys.empty());
+            continue;
+          }
+          REQUIRE(all.families.ranked.size() == keys.size());
+          const search_result r = run_search(s, run_control{});
+          std::vector<int> over;  // the lengths whose pools exceed full_graph_vertices
+          for (const length_summary& l : r.per_length)
+            if (l.identified > full) over.push_back(l.length);
+          const std::vector<int>& pruned = r.families.front_pruned.lengths;
+          for (int l : pruned) CHECK(std::find(over.begin(), over.end(), l) != over.end());
+          if (over.empty()) continue;
+          // The cap: the worst of the top-th class over the lengths kept whole; with fewer
+          // classes there, the longer lengths are searched whole.
+          std::vector<const family*> kept_whole;
+          for (const family& f : all.families.ranked)
+            if (std::find(over.begin(), over.end(), f.length) == over.end())
+              kept_whole.push_back(&f);
+          if (kept_whole.size() < static_cast<std::size_t>(top)) {
+            CHECK(pruned.empty());
+            ++searched_whole;
+          } else if (!pruned.empty()) {
+            ++pruned_runs;
+            REQUIRE(r.families.front_pruned.above);
+            CHECK(compare(*r.families.front_pruned.above,
+                          kept_whole[static_cast<std::size_t>(top) - 1]->worst) == 0);
+          }
+          REQUIRE(r.families.ranked.size() ==
+                  std::min(static_cast<std::size_t>(top), keys.size()));
+          for (std::size_t k = 0; k < r.families.ranked.size(); ++k) {
+            const family& f = r.families.ranked[k];
+            CHECK(key{f.worst, f.mean, f.length} == keys[k]);
+            // Ties: every family of the class, by the whole search's exhaustive listing.
+            const family& same = all.families.ranked[k];
+            CHECK(f.ties == same.ties);
+            CHECK(f.ties_exact);
+            std::vector<std::string> bits;
+            for (const scored_code& c : f.codes) bits.push_back(to_bits(c.bits, c.length));
+            CHECK(brute_identified(bits, r.durations, w_lo));
+            if (r.families.front_pruned.above &&
+                std::find(pruned.begin(), pruned.end(), f.length) != pruned.end() &&
+                compare(f.worst, *r.families.front_pruned.above) == 0)
+              ++capped_ties;  // a class at the cap itself, from a pruned length
+          }
+         }
+        }
+      }
+    }
+    CHECK(pruned_runs >= 6);
+    CHECK(searched_whole >= 1);
+    CHECK(capped_ties >= 1);
+  }
+
   TEST_CASE("an identified search gives the same result for any thread count") {
     // 1, 2 and 3 threads: the graph rows, the conflict keys and the scores are computed in
-    // parallel; ranks, front, tie counts and nodes must not depend on it.
+    // parallel; ranks, front, tie counts and nodes must not depend on it. Length 17 (176
+    // codes) is pruned to the ranks, as 29 to 32 bits are in a real search.
     search_settings s;
     s.query.ncodes = 5;
-    s.lengths = length_range{8, 16};
+    s.lengths = length_range{8, 17};
     s.window = window_range{rational(2772), rational(27720)};
     s.identify_from = rational(2772);
     s.query.min_distance = 2;
+    s.query.full_graph_vertices = 130;
     run_control one;
     one.threads = 1;
     const search_result a = run_search(s, one);
     REQUIRE_FALSE(a.families.ranked.empty());
+    CHECK(a.families.front_pruned.lengths == std::vector<int>{17});
     for (const int threads : {2, 3}) {
       CAPTURE(threads);
       run_control more;

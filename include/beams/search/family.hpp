@@ -34,6 +34,17 @@ struct conflict_keys {
   std::vector<std::uint64_t> shown, held;
 };
 
+/// Most candidates per pool (one length, one weight class under constant weight) whose
+/// compatibility graph the clique search builds before ranking: an n x n bit matrix (50 MB at
+/// the most). Larger pools wait for the others' ranks to prune them
+/// (family_query::full_graph_vertices). run_search refuses them before scoring in a search
+/// without identification, where no pool is pruned.
+inline constexpr std::uint64_t max_clique_vertices = 20'000;
+
+/// Most vertices of the graph of a pool searched after the others (pruned to the ranks, or
+/// whole when they rank fewer than `top` classes): a bit matrix of 1.25 GB at the most.
+inline constexpr std::uint64_t max_pruned_vertices = 100'000;
+
 /// What a family must satisfy. A family is `ncodes` distinct necklaces of one length (so no
 /// code is a rotation of another).
 struct family_query {
@@ -67,14 +78,16 @@ struct family_query {
   /// result (the best families found, not proven optimal); the pairwise-free search never
   /// needs it.
   std::uint64_t clique_budget = 2'000'000'000;
+  /// A pool with more codes is searched after the others: once they rank `top` classes, its
+  /// graph holds just its codes whose worst is at most the top-th class's (no other can
+  /// enter a rank), and the front leaves out its families above that worst
+  /// (family_ranking::front_pruned); otherwise all its codes. At most max_pruned_vertices
+  /// either way, else the ranking refuses it. Tests lower it to prune small pools.
+  std::uint64_t full_graph_vertices = max_clique_vertices;
   /// Whether some pairwise constraint is on (min_distance > 1 or `compatible`).
   bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
 
-/// Most candidates per pool (one length, one weight class under constant weight) the clique
-/// search takes: its graph is an n x n bit matrix (50 MB at the most). run_search checks it
-/// before scoring.
-inline constexpr std::uint64_t max_clique_vertices = 20'000;
 
 /// Most codes per length the default lengths of an identified search take (search.hpp's
 /// default_lengths): a graph that size costs about a second. Longer lengths, up to
@@ -120,6 +133,13 @@ struct family_ranking {
   /// being searched; all levels below it are exhausted): the gap to the incumbent.
   bool ranks_proven = true;
   std::optional<exact_real> worst_bound;
+  /// Pools pruned to the ranks (family_query::full_graph_vertices): their lengths
+  /// (ascending, once each) and the worst above which their families were not searched, so
+  /// the front is exact only up to it at those lengths. Empty when no pool was pruned.
+  struct pruned_pools {
+    std::vector<int> lengths;
+    std::optional<exact_real> above;
+  } front_pruned;
 };
 
 /// The tie-break rule in words, for outputs.
