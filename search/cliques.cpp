@@ -640,6 +640,7 @@ class clique_ranker {
                               param("length_range")));
       if (kept.size() < pool.codes.size()) {
         front_pruned_.above = cap;
+        front_pruned_.codes_over = query_.full_graph_vertices;
         if (front_pruned_.lengths.empty() || front_pruned_.lengths.back() != pool.length)
           front_pruned_.lengths.push_back(pool.length);
       }

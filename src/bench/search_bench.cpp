@@ -274,7 +274,9 @@ section search_bench() {
       "below 10 s, the 32-code search below 10 s, 8 codes from 11 bits over 8..24 below 1 s, "
       "with lengths to 32 proven. Under a window range the default lengths run to the last "
       "length with at most 8000 codes identified alone (26 bits from 1 degree, 25 from 2); "
-      "`--length-range 8:28` goes as far as the clique search takes (20,000 per length). The "
+      "`--length-range 8:32` reaches 32 bits: a length past 20,000 codes waits for the other "
+      "lengths' ranks, which prune it to its codes that can still enter a rank (up to 120,000 "
+      "per length; docs/design.md section 5). The "
       "times include the (worst, mean, W_id) front's threshold passes, capped at 10^6 pairs and "
       "5 x 10^6 nodes.\n\n"
       "For the identified searches the same settings also run in this process twice, "
@@ -291,6 +293,7 @@ section search_bench() {
     std::vector<std::string> args;
     search::search_settings settings;
     int repeats = 5;
+    bool compare = true;  // identified: also the in-process comparison of the edge paths
   };
   std::vector<run> runs(9);
   runs[0].args = {"search", "--ncodes", "6"};
@@ -345,14 +348,17 @@ section search_bench() {
   runs[8].args = {"search", "--ncodes", "8", "--window-range-deg", "1:10", "--turret-rps", "10"};
   runs[8].settings.query.ncodes = 8;
   runs[8].repeats = 3;
-  // The reach: as far as the clique search takes from 1 degree (28 bits: 19,016 codes).
+  // The reach: to 32 bits from 1 degree (109,304 codes identified alone at 32; the lengths
+  // past 28 are pruned to the ranks for 5 codes, searched whole for 8, which rank none).
+  // One run each, and no in-process comparison: every pair exact would take many minutes.
   for (int ncodes : {5, 8}) {
     run longest = runs[6];
     longest.args = {"search", "--ncodes", std::to_string(ncodes), "--window-range-deg", "1:10",
-                    "--turret-rps", "10", "--length-range", "8:28"};
+                    "--turret-rps", "10", "--length-range", "8:32"};
     longest.settings.query.ncodes = ncodes;
-    longest.settings.lengths = search::length_range{8, 28};
+    longest.settings.lengths = search::length_range{8, 32};
     longest.repeats = 1;
+    longest.compare = false;
     runs.push_back(longest);
   }
   // Every command first, so that the in-process comparisons below do not raise the
@@ -365,7 +371,7 @@ section search_bench() {
     std::string cmd = "beams-design";
     for (const std::string& a : r.args) cmd += " " + a;
     std::string compared = "- | - | -";
-    if (r.settings.identify_from) {
+    if (r.settings.identify_from && r.compare) {
       const edge_comparison e = compare_edge_paths(r.settings, r.repeats);
       compared = fmt::format("{:.3f} | {:.3f} | {:.1f}x{}", e.keys, e.exact, e.exact / e.keys,
                              e.same ? "" : " (RESULTS DIFFER)");

@@ -428,7 +428,7 @@ std::string front_pruned_text(const search_result& r) {
       "those lengths have more than {} codes, and their graphs hold only the codes that can "
       "enter a rank",
       lengths.size() > 1 ? "s" : "", join(lengths, ", "), approx(*p.above),
-      r.families.ranked.size(), max_clique_vertices);
+      r.families.ranked.size(), p.codes_over);
 }
 
 std::string search_text(const search_result& r, const text_style& style) {

@@ -15,6 +15,7 @@
 #include "beams/identification.hpp"
 #include "beams/search/check.hpp"
 #include "beams/search/search.hpp"
+#include "output/search_output.hpp"
 #include "reference/identification_brute.hpp"
 #include "search/search_test_util.hpp"
 
@@ -22,6 +23,9 @@ namespace {
 
 using namespace beams;
 using namespace beams::search;
+using beams::output::exact;
+using beams::output::search_json;
+using beams::output::search_text;
 using beams::search::testing::for_each_subset;
 using beams::search::testing::string_distance;
 namespace ref = beams_test::reference;
@@ -459,6 +463,13 @@ TEST_SUITE("identified") {
     const search_result a = run_search(s, one);
     REQUIRE_FALSE(a.families.ranked.empty());
     CHECK(a.families.front_pruned.lengths == std::vector<int>{17});
+    // Said in the text and the JSON, with the worst above which the front left them out.
+    CHECK(search_text(a).find("(pruned: it leaves out the families of length 17 with worst "
+                              "above") != std::string::npos);
+    const json j = search_json(a);
+    CHECK(j.at("pareto_pruned_lengths").at(0).number_text() == "17");
+    REQUIRE(a.families.front_pruned.above);
+    CHECK(j.at("pareto_pruned_above").as_string() == exact(*a.families.front_pruned.above));
     for (const int threads : {2, 3}) {
       CAPTURE(threads);
       run_control more;

@@ -42,8 +42,8 @@ struct conflict_keys {
 inline constexpr std::uint64_t max_clique_vertices = 20'000;
 
 /// Most vertices of the graph of a pool searched after the others (pruned to the ranks, or
-/// whole when they rank fewer than `top` classes): a bit matrix of 1.25 GB at the most.
-inline constexpr std::uint64_t max_pruned_vertices = 100'000;
+/// whole when they rank fewer than `top` classes): a bit matrix of 1.8 GB at the most.
+inline constexpr std::uint64_t max_pruned_vertices = 120'000;
 
 /// What a family must satisfy. A family is `ncodes` distinct necklaces of one length (so no
 /// code is a rotation of another).
@@ -139,6 +139,7 @@ struct family_ranking {
   struct pruned_pools {
     std::vector<int> lengths;
     std::optional<exact_real> above;
+    std::uint64_t codes_over = 0;  ///< their pools had more codes than this
   } front_pruned;
 };
 
