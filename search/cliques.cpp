@@ -586,6 +586,9 @@ class clique_ranker {
         waiting.index = static_cast<int>(p);
         graphs_.push_back(std::move(waiting));  // first_level -1: nothing to search yet
         deferred_.push_back(p);
+        if (const exact_real& least = pools[p].levels.front();
+            !deferred_floor_ || compare(least, *deferred_floor_) < 0)
+          deferred_floor_ = least;
         continue;
       }
       graphs_.push_back(build_graph(pools[p], static_cast<int>(p), query, control));
@@ -604,7 +607,13 @@ class clique_ranker {
     rank_levels(whole);
     if (!deferred_.empty() && !state_.stopped) {
       build_deferred();
-      if (!state_.stopped) rank_levels(deferred_);
+      if (state_.stopped) {  // the gap: the deferred pools hold families down to their floor
+        if (!worst_bound_ || compare(*deferred_floor_, *worst_bound_) < 0)
+          worst_bound_ = deferred_floor_;
+        return;
+      }
+      deferred_floor_.reset();  // ranked from here, in increasing worst
+      rank_levels(deferred_);
     }
     if (!state_.stopped) ranks_proven_ = true;
   }
@@ -687,8 +696,10 @@ class clique_ranker {
         if (state_.stopped) return;
         const exact_real& w = g.pool->levels[static_cast<std::size_t>(level)];
         if (ranked_.size() == top && compare(ranked_.back().f.worst, w) < 0) break;
-        // Every level below w is exhausted: a family not ranked yet has worst >= w.
-        worst_bound_ = w;
+        // Every level below w is exhausted: a family not ranked yet has worst >= w, or, in a
+        // pool still deferred, at least its least code's.
+        worst_bound_ =
+            deferred_floor_ && compare(*deferred_floor_, w) < 0 ? *deferred_floor_ : w;
         stage_ = fmt::format("rank: length {}, worst level {} of {}", g.pool->length, level + 1,
                              g.pool->levels.size());
         auto limit = [&]() -> std::optional<big_int> {
@@ -861,6 +872,9 @@ class clique_ranker {
   std::vector<pool_graph> graphs_;
   std::vector<std::size_t> deferred_;  // pools over full_graph_vertices, in pool order
   std::deque<ordered_pool> shrunk_;    // their codes that can enter a rank
+  /// Until the deferred pools rank: the least worst of their codes, below which the gap
+  /// (worst_bound_) never claims anything.
+  std::optional<exact_real> deferred_floor_;
   family_ranking::pruned_pools front_pruned_;
   std::vector<found_class> ranked_, front_;
   std::string stage_;

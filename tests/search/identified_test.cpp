@@ -367,7 +367,7 @@ TEST_SUITE("identified") {
     // exact tie counts, must be brute force's; the front names the lengths it leaves out.
     // Repeats rank (brute force lists them): a length-10 repeat of a length-5 class has its
     // worst, so classes at the cap itself come from a pruned length.
-    int pruned_runs = 0, searched_whole = 0, capped_ties = 0;
+    int pruned_runs = 0, searched_whole = 0, capped_ties = 0, bounded = 0;
     for (long w_lo : {13L, 16L, 19L}) {
       for (int ncodes : {2, 3}) {
         for (std::uint64_t full : {std::uint64_t{3}, std::uint64_t{6}, std::uint64_t{12}}) {
@@ -399,6 +399,23 @@ TEST_SUITE("identified") {
             continue;
           }
           REQUIRE(all.families.ranked.size() == keys.size());
+          // Stopped early by a budget of a few nodes, the gap's bound never exceeds the worst
+          // of a class not ranked, in a deferred length as anywhere.
+          for (std::uint64_t budget : {1, 4, 16, 64}) {
+            search_settings cut = s;
+            cut.query.clique_budget = budget;
+            const search_result c = run_search(cut, run_control{});
+            if (c.families.ranks_proven || !c.families.worst_bound) continue;
+            for (const key& k : keys) {
+              const bool ranked = std::any_of(
+                  c.families.ranked.begin(), c.families.ranked.end(),
+                  [&](const family& f) { return key{f.worst, f.mean, f.length} == k; });
+              if (ranked) continue;
+              CHECK(compare(*c.families.worst_bound, std::get<0>(k)) <= 0);
+              ++bounded;
+              break;  // keys ascend: the first class not ranked has the least worst
+            }
+          }
           const search_result r = run_search(s, run_control{});
           std::vector<int> over;  // the lengths whose pools exceed full_graph_vertices
           for (const length_summary& l : r.per_length)
@@ -445,6 +462,7 @@ TEST_SUITE("identified") {
     CHECK(pruned_runs >= 6);
     CHECK(searched_whole >= 1);
     CHECK(capped_ties >= 1);
+    CHECK(bounded >= 10);
   }
 
   TEST_CASE("an identified search gives the same result for any thread count") {
