@@ -229,8 +229,8 @@ struct pool_graph {
 pool_graph build_graph(const ordered_pool& pool, int index, const family_query& query,
                        const run_control& control) {
   const std::size_t n = pool.codes.size();
-  if (n > max_pruned_vertices)  // the ranker refuses a whole pool over full_graph_vertices
-    throw std::logic_error("build_graph: a pool over max_pruned_vertices");
+  if (n > std::max(query.full_graph_vertices, query.pruned_graph_vertices))
+    throw std::logic_error("build_graph: a pool over the ranker's limits");
   const std::size_t need = static_cast<std::size_t>(query.ncodes);
   std::vector<vertex_set> rows(n, vertex_set(n));
   auto compatible = [&](std::size_t i, std::size_t j) {
@@ -633,20 +633,20 @@ class clique_ranker {
       for (std::size_t k = 0; k < pool.codes.size(); ++k)
         if (!cap || compare(pool.levels[static_cast<std::size_t>(pool.level_of[k])], *cap) <= 0)
           kept.push_back(pool.codes[k]);
-      if (kept.size() > max_pruned_vertices)
+      if (kept.size() > query_.pruned_graph_vertices)
         throw input_error(
             cap ? fmt::format("pairwise constraints: length {} has {} candidates with worst at "
                               "most {:.6g} (rank {}'s over the other lengths), more than the {} "
                               "the clique search takes of a length (and weight class) pruned to "
                               "the ranks; narrow the constraints or {}",
                               pool.length, kept.size(), cap->to_double(), top,
-                              max_pruned_vertices, param("length_range"))
+                              query_.pruned_graph_vertices, param("length_range"))
                 : fmt::format("pairwise constraints: length {} has {} candidates, more than the "
                               "{} the clique search takes per length (and weight class), and the "
                               "other lengths rank fewer than {} classes ({}) to prune it by; "
                               "narrow the constraints or {}",
-                              pool.length, kept.size(), max_pruned_vertices, top, param("top"),
-                              param("length_range")));
+                              pool.length, kept.size(), query_.pruned_graph_vertices, top,
+                              param("top"), param("length_range")));
       if (kept.size() < pool.codes.size()) {
         front_pruned_.above = cap;
         front_pruned_.codes_over = query_.full_graph_vertices;

@@ -465,6 +465,27 @@ TEST_SUITE("identified") {
     CHECK(bounded >= 10);
   }
 
+  TEST_CASE("a deferred length over the pruned graph's limit is refused, naming the lengths") {
+    // Lengths 8..17 from 1 degree at distance 2: 17 bits (156 codes) waits for the others'
+    // ranks, and more of its codes stay than the graph may take.
+    search_settings s;
+    s.query.ncodes = 5;
+    s.lengths = length_range{8, 17};
+    s.window = window_range{rational(2772), rational(27720)};
+    s.identify_from = rational(2772);
+    s.query.min_distance = 2;
+    s.query.full_graph_vertices = 130;
+    s.query.pruned_graph_vertices = 10;
+    try {
+      (void)run_search(s, run_control{});
+      FAIL("expected an input_error");
+    } catch (const input_error& e) {
+      CHECK(std::string(e.what()).find("length 17 has") != std::string::npos);
+      const auto& p = e.parameters();
+      CHECK(std::find(p.begin(), p.end(), "length_range") != p.end());
+    }
+  }
+
   TEST_CASE("an identified search gives the same result for any thread count") {
     // 1, 2 and 3 threads: the graph rows, the conflict keys and the scores are computed in
     // parallel; ranks, front, tie counts and nodes must not depend on it. Length 17 (176

@@ -84,6 +84,8 @@ struct family_query {
   /// (family_ranking::front_pruned); otherwise all its codes. At most max_pruned_vertices
   /// either way, else the ranking refuses it. Tests lower it to prune small pools.
   std::uint64_t full_graph_vertices = max_clique_vertices;
+  /// The most vertices of such a pool's graph (max_pruned_vertices); tests lower it.
+  std::uint64_t pruned_graph_vertices = max_pruned_vertices;
   /// Whether some pairwise constraint is on (min_distance > 1 or `compatible`).
   bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
