@@ -831,6 +831,14 @@ namespace {
 /// identified_within's loop in the units of `terms`: pairwise_window's terms, each
 /// alignment's match followed only while it can still fit in `limit`: no match table, and the
 /// first term over the limit decides.
+///
+/// Most alignments end at their first gap or at the burst after it (M <= 1), and their term
+/// then reads only bursts s, s + 1 of i and k, k + 1 of j: those are settled from values held
+/// per s, without the match loop. The loop's own early exits (reach - entry >= limit at
+/// reach R(s, 1), or a match past m_i m_j gaps) decide nothing more there: the death lies past
+/// R(s, M), so death - entry > limit already, and M <= 1 < m_i m_j. Where even the largest
+/// such term (a start in the gap before s, an end at burst s + 2) fits, only the alignments
+/// with M >= 2 are looked at.
 template <class Terms>
 bool within(const burst_profile& si, const burst_profile& sj, ticks limit, const Terms& terms) {
   if (!si.has_gap()) return false;
@@ -843,25 +851,54 @@ bool within(const burst_profile& si, const burst_profile& sj, ticks limit, const
   const std::size_t mj = sj.size();
   // A match of more than m_i m_j gaps repeats a state (s, k): it is infinite.
   const std::size_t endless = mi * mj;
+  // The match from (s, k), past its first burst pair: a, b are bursts s + t and k + t,
+  // reach = R(s, t). The death is past R(s, M) >= R(s, t), so reach - entry >= limit already
+  // settles it.
+  auto fits = [&](std::size_t s, std::size_t k, ticks entry) {
+    std::size_t a = s, b = k, matched = 0;
+    ticks reach = 0;
+    while (true) {
+      if (reach - entry >= limit || matched > endless) return false;
+      if (!terms.same(sj.gap[b], si.gap[a])) break;
+      reach += terms.unit(si.burst[a] + si.gap[a]);
+      a = after(a, mi);
+      b = after(b, mj);
+      ++matched;
+      if (!terms.same(sj.burst[b], si.burst[a])) break;
+    }
+    const ticks death = death_of(terms.unit(si.burst[a]), terms.limit(sj.burst[b]), reach,
+                                 reach + terms.unit(si.burst[a] + si.gap[a]));
+    return death - entry <= limit;
+  };
   for (std::size_t s = 0; s < mi; ++s) {
+    const std::size_t s1 = after(s, mi);
     const ticks before = terms.unit(si.gap[s == 0 ? mi - 1 : s - 1]);
+    const ticks burst = terms.unit(si.burst[s]), next_burst = terms.unit(si.burst[s1]);
+    const ticks reach1 = terms.unit(si.burst[s] + si.gap[s]);             // R(s, 1)
+    const ticks reach2 = reach1 + terms.unit(si.burst[s1] + si.gap[s1]);  // R(s, 2)
+    if (reach2 + before <= limit) {
+      // Every term with M <= 1 is at most reach2 + before (entry >= -before, death <=
+      // reach2): only the longer matches can exceed the limit.
+      for (std::size_t k = 0; k < mj; ++k)
+        if (terms.same(sj.gap[k], si.gap[s]) && terms.same(sj.burst[after(k, mj)], si.burst[s1]) &&
+            !fits(s, k, entry_of(burst, terms.limit(sj.burst[k]), before)))
+          return false;
+      continue;
+    }
     for (std::size_t k = 0; k < mj; ++k) {
-      const ticks entry = entry_of(terms.unit(si.burst[s]), terms.limit(sj.burst[k]), before);
-      // The match from (s, k): a, b are bursts s + t and k + t, reach = R(s, t). The death
-      // is past R(s, M) >= R(s, t), so reach - entry >= limit already settles it.
-      std::size_t a = s, b = k, matched = 0;
-      ticks reach = 0;
-      while (true) {
-        if (reach - entry >= limit || matched > endless) return false;
-        if (!terms.same(sj.gap[b], si.gap[a])) break;
-        reach += terms.unit(si.burst[a] + si.gap[a]);
-        a = after(a, mi);
-        b = after(b, mj);
-        ++matched;
-        if (!terms.same(sj.burst[b], si.burst[a])) break;
+      const ticks limit_k = terms.limit(sj.burst[k]);
+      const ticks entry = entry_of(burst, limit_k, before);
+      ticks death;
+      if (!terms.same(sj.gap[k], si.gap[s])) {  // M = 0
+        death = death_of(burst, limit_k, ticks{0}, reach1);
+      } else {
+        const std::size_t k1 = after(k, mj);
+        if (terms.same(sj.burst[k1], si.burst[s1])) {  // M >= 2: follow the match
+          if (!fits(s, k, entry)) return false;
+          continue;
+        }
+        death = death_of(next_burst, terms.limit(sj.burst[k1]), reach1, reach2);  // M = 1
       }
-      const ticks death = death_of(terms.unit(si.burst[a]), terms.limit(sj.burst[b]), reach,
-                                   reach + terms.unit(si.burst[a] + si.gap[a]));
       if (death - entry > limit) return false;
     }
   }
