@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <iterator>
@@ -29,6 +30,9 @@ ticks limit_of(const rational& from, const scaled_timing& timing) {
 /// The clearing keys' marks (docs/design.md section 5) are built for a pool only when they
 /// number at most this many per pair of its codes: more, and they clear few pairs.
 constexpr double max_clearing_marks_per_pair = 4.0;
+
+/// Factors up to this many bits are told apart in a bit set (512 bytes), not by sorting.
+constexpr int max_marked_factor_bits = 12;
 
 /// k with k * min(t1, t0) > from, the least; 0 above 62 (keys tag k above a k-bit value).
 int factor_bits_for(const rational& from, symbol_ticks durations) {
@@ -69,12 +73,28 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
     return static_cast<std::uint64_t>((c.bits >> (n - 1 - at)) & 1);
   };
   auto key = [](std::uint64_t value, int bits) { return (std::uint64_t{1} << bits) | value; };
-  // Held: the factors of 1..k bits from each position; shown: those of k bits.
-  for (int len = 1; len <= k; ++len)
-    for_each_cyclic_factor(c, len, [&](std::uint64_t factor) {
-      keys.held.push_back(factor);
-      if (len == k) keys.shown.push_back(factor);
-    });
+  // Held: the factors of 1..k bits from each position; shown: those of k bits. Each
+  // length's distinct factors ascending, lengths ascending: sorted, since the tag bit orders
+  // the lengths.
+  for (int len = 1; len <= k; ++len) {
+    const auto first = static_cast<std::ptrdiff_t>(keys.held.size());
+    if (len <= max_marked_factor_bits) {  // marked in a bit set of 2^len, read in order
+      std::array<std::uint64_t, (std::size_t{1} << max_marked_factor_bits) / 64> seen{};
+      for_each_cyclic_factor(c, len, [&](std::uint64_t factor) {
+        const std::uint64_t value = factor & ((std::uint64_t{1} << len) - 1);
+        seen[value / 64] |= std::uint64_t{1} << (value % 64);
+      });
+      const std::uint64_t tag = std::uint64_t{1} << len;
+      for (std::size_t w = 0; w < (std::size_t{1} << len) / 64 + (len < 6); ++w)
+        for (std::uint64_t m = seen[w]; m != 0; m &= m - 1)
+          keys.held.push_back(tag | (w * 64 + static_cast<std::uint64_t>(std::countr_zero(m))));
+    } else {
+      for_each_cyclic_factor(c, len, [&](std::uint64_t factor) { keys.held.push_back(factor); });
+      std::sort(keys.held.begin() + first, keys.held.end());
+      keys.held.erase(std::unique(keys.held.begin() + first, keys.held.end()), keys.held.end());
+    }
+    if (len == k) keys.shown.assign(keys.held.begin() + first, keys.held.end());
+  }
   // Shown: from each burst, the shortest run of whole bursts whose span and surrounding
   // gaps exceed `from`, when shorter than k bits.
   if (weight(c.bits) < n) {
@@ -101,10 +121,8 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
       }
     }
   }
-  for (std::vector<std::uint64_t>* v : {&keys.shown, &keys.held}) {
-    std::sort(v->begin(), v->end());
-    v->erase(std::unique(v->begin(), v->end()), v->end());
-  }
+  std::sort(keys.shown.begin(), keys.shown.end());
+  keys.shown.erase(std::unique(keys.shown.begin(), keys.shown.end()), keys.shown.end());
   return keys;
 }
 
