@@ -132,6 +132,18 @@ class vertex_set {
   void remove(const vertex_set& o) {
     for (std::size_t w = 0; w < words_.size(); ++w) words_[w] &= ~o.words_[w];
   }
+  std::size_t word_count() const { return words_.size(); }
+  std::uint64_t word(std::size_t w) const { return words_[w]; }
+  /// Removes the elements above `after`; those at or below it may stay.
+  void clear_above(std::size_t after) {
+    std::fill(
+        words_.begin() + static_cast<std::ptrdiff_t>(std::min((after + 1) / 64, words_.size())),
+        words_.end(), 0);
+  }
+  /// Adds other's elements above `after` (and possibly some at or below it in after's word).
+  void unite_above(const vertex_set& other, std::size_t after) {
+    for (std::size_t w = (after + 1) / 64; w < words_.size(); ++w) words_[w] |= other.words_[w];
+  }
   /// this & other, keeping only elements above `after`.
   vertex_set and_above(const vertex_set& other, std::size_t after) const {
     vertex_set out;
@@ -190,13 +202,14 @@ class conflict_screen {
     on_ = true;
   }
 
-  /// The vertices refused with v (v itself may be among them); empty when the screen is off.
-  vertex_set refused(std::size_t v) const {
-    vertex_set out(n_);
-    if (!on_) return out;
-    for (std::uint32_t k : shows_[v]) out |= holding_[k];
-    for (std::uint32_t k : holds_[v]) out |= showing_[k];
-    return out;
+  /// Sets `out` (of the pool's size) to the vertices above v refused with v; none when the
+  /// screen is off. Only the words from v + 1's on are touched: a row needs no more, and the
+  /// rows' ORs are the graph's largest cost.
+  void refused_above(std::size_t v, vertex_set& out) const {
+    out.clear_above(v);
+    if (!on_) return;
+    for (std::uint32_t k : shows_[v]) out.unite_above(holding_[k], v);
+    for (std::uint32_t k : holds_[v]) out.unite_above(showing_[k], v);
   }
 
  private:
@@ -244,11 +257,14 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   std::optional<conflict_screen> screen;
   auto fill = [&] {
     screen.emplace(pool, query);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-      if (control.stopped()) return;  // the ranker sees the stop and keeps nothing of it
-      const vertex_set refused = screen->refused(i);
-      for (std::size_t j = refused.next_absent(i + 1); j != npos; j = refused.next_absent(j + 1))
-        if (compatible(i, j)) rows[i].set(j);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
+      vertex_set refused(n);  // one per chunk of rows
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        if (control.stopped()) return;  // the ranker sees the stop and keeps nothing of it
+        screen->refused_above(i, refused);
+        for (std::size_t j = refused.next_absent(i + 1); j != npos; j = refused.next_absent(j + 1))
+          if (compatible(i, j)) rows[i].set(j);
+      }
     });
   };
   beams::detail::with_worker_limit(control, fill);
@@ -420,22 +436,50 @@ class level_search {
   /// The least possible sum of k vertices of a clique inside P, by greedy colouring in
   /// vertex (mean) order; nullopt when fewer than k colours cover P (no k-clique).
   std::optional<big_int> colour_bound(const vertex_set& p, int k) const {
-    vertex_set rest = p;
+    // On the words from P's first element to its last only: P is most often a small set
+    // above its branching vertex.
+    std::size_t lo = 0, hi = p.word_count();
+    while (lo < hi && p.word(lo) == 0) ++lo;
+    while (hi > lo && p.word(hi - 1) == 0) --hi;
+    std::vector<std::uint64_t> rest(hi - lo), open(hi - lo);
+    for (std::size_t w = lo; w < hi; ++w) rest[w - lo] = p.word(w);
+    const std::size_t end = hi * 64;
+    // The first element of `set` at or after vertex u, or npos.
+    auto next = [&](const std::vector<std::uint64_t>& set, std::size_t u) {
+      std::size_t w = u / 64;
+      if (u >= end) return npos;
+      std::uint64_t word = set[w - lo] & (~std::uint64_t{0} << (u % 64));
+      while (true) {
+        if (word != 0) return w * 64 + static_cast<std::size_t>(std::countr_zero(word));
+        if (++w >= hi) return npos;
+        word = set[w - lo];
+      }
+    };
+    auto reset = [&](std::vector<std::uint64_t>& set, std::size_t u) {
+      set[u / 64 - lo] &= ~(std::uint64_t{1} << (u % 64));
+    };
     big_int sum = 0;
+    std::size_t first = lo * 64;
     for (int c = 0; c < k; ++c) {
-      std::size_t u = rest.first();
+      std::size_t u = next(rest, first);
       if (u == npos) return std::nullopt;
+      first = u;
       sum += g_.mean[u];  // the class minimum: the first vertex left, means ascending
-      vertex_set open = rest;
+      open = rest;
       // Each vertex taken is the least of `open`, so only its neighbours above it matter.
       while (u != npos) {
-        rest.reset(u);
-        open.reset(u);
-        if (g_.listed[u])
-          for (std::uint32_t w : g_.above[u]) open.reset(w);
-        else
-          open.remove(g_.adjacency[u]);
-        u = open.next(u + 1);
+        reset(rest, u);
+        reset(open, u);
+        if (g_.listed[u]) {
+          for (std::uint32_t w : g_.above[u]) {
+            if (w >= end) break;
+            reset(open, w);
+          }
+        } else {
+          const vertex_set& adjacent = g_.adjacency[u];
+          for (std::size_t w = u / 64; w < hi; ++w) open[w - lo] &= ~adjacent.word(w);
+        }
+        u = next(open, u + 1);
       }
     }
     return sum;
