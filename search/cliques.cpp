@@ -772,6 +772,7 @@ class clique_ranker {
             return cap;
           });
           if (floor && seen > 1) tie_seen(g.index, level, *floor, seen);
+          if (!best && !floor && !cap && !state_.stopped) empty_.emplace_back(p, level);
           if (!best) break;
           floor = best->sum;
           record_ranked(std::move(*best));
@@ -781,11 +782,14 @@ class clique_ranker {
   }
 
   void front() {
-    for (const pool_graph& g : graphs_) {
+    for (std::size_t p = 0; p < graphs_.size(); ++p) {
+      const pool_graph& g = graphs_[p];
       if (g.first_level < 0) continue;
       std::optional<big_int> own;
       for (int level = g.first_level; level < static_cast<int>(g.pool->levels.size()); ++level) {
         if (state_.stopped) return;
+        // Ranked without a limit and no clique found: the front's search would find none.
+        if (std::find(empty_.begin(), empty_.end(), std::pair(p, level)) != empty_.end()) continue;
         const exact_real& w = g.pool->levels[static_cast<std::size_t>(level)];
         stage_ = fmt::format("Pareto front: length {}, worst level {} of {}", g.pool->length,
                              level + 1, g.pool->levels.size());
@@ -921,6 +925,8 @@ class clique_ranker {
   std::optional<exact_real> deferred_floor_;
   family_ranking::pruned_pools front_pruned_;
   std::vector<found_class> ranked_, front_;
+  /// (pool, level) searched by the ranking without a limit and holding no clique.
+  std::vector<std::pair<std::size_t, int>> empty_;
   std::string stage_;
   bool ranks_proven_ = false;
   std::optional<exact_real> worst_bound_;
