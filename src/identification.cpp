@@ -1009,10 +1009,19 @@ std::vector<rational> margin_events(const burst_profile& si, const burst_profile
     if (r < rational(1, 2)) kinks.push_back(r * b / (1 - 2 * r));
     return kinks;
   };
-  for (const auto* p : {&si, &sj}) {
-    for (ticks b : p->burst) slack_kinks(b);
-    for (ticks g : p->gap) slack_kinks(g);
-  }
+  // Each event depends on durations only, and codes repeat few of them: each distinct
+  // duration (pair) once.
+  auto distinct = [](std::vector<ticks> v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return v;
+  };
+  const std::vector<ticks> bursts_i = distinct(si.burst), bursts_j = distinct(sj.burst);
+  const std::vector<ticks> gaps_i = distinct(si.gap), gaps_j = distinct(sj.gap);
+  std::vector<ticks> every = bursts_i;
+  for (const std::vector<ticks>* more : {&bursts_j, &gaps_i, &gaps_j})
+    every.insert(every.end(), more->begin(), more->end());
+  for (ticks a : distinct(std::move(every))) slack_kinks(a);
   auto confusable_from = [&](ticks a, ticks b) {
     auto sum = [&](const rational& d) {
       const timing_model t = with_tolerance(timing, d);
@@ -1021,15 +1030,15 @@ std::vector<rational> margin_events(const burst_profile& si, const burst_profile
     auto d = least_reaching(sum, {r * a, r * b}, rational(a < b ? b - a : a - b));
     if (d) events.push_back(*d);
   };
-  for (ticks a : si.gap)
-    for (ticks b : sj.gap) confusable_from(a, b);
-  for (ticks a : si.burst)
-    for (ticks b : sj.burst) confusable_from(a, b);
-  for (ticks b : sj.burst) {
+  for (ticks a : gaps_i)
+    for (ticks b : gaps_j) confusable_from(a, b);
+  for (ticks a : bursts_i)
+    for (ticks b : bursts_j) confusable_from(a, b);
+  for (ticks b : bursts_j) {
     const std::vector<rational> kinks = limit_kinks(b);
     events.insert(events.end(), kinks.begin(), kinks.end());
     auto limit = [&](const rational& d) { return with_tolerance(timing, d).end_limit(b); };
-    for (ticks a : si.burst)
+    for (ticks a : bursts_i)
       if (auto d = least_reaching(limit, kinks, rational(a))) events.push_back(*d);
   }
   std::erase_if(events, [](const rational& e) { return e <= 0; });
