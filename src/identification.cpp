@@ -834,9 +834,9 @@ namespace {
 ///
 /// Most alignments end at their first gap or at the burst after it (M <= 1), and their term
 /// then reads only bursts s, s + 1 of i and k, k + 1 of j: those are settled from values held
-/// per s, without the match loop. The loop's own early exits (reach - entry >= limit at
-/// reach R(s, 1), or a match past m_i m_j gaps) decide nothing more there: the death lies past
-/// R(s, M), so death - entry > limit already, and M <= 1 < m_i m_j. Where even the largest
+/// per s, without the match loop. The loop's own early exits decide nothing more there: with
+/// M <= 1 it checks reach - entry >= limit only at reach 0, where -entry <= G < limit (the self
+/// term above), and a match past m_i m_j gaps needs M > 1. Where even the largest
 /// such term (a start in the gap before s, an end at burst s + 2) fits, only the alignments
 /// with M >= 2 are looked at.
 template <class Terms>
