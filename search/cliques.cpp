@@ -62,6 +62,19 @@ namespace {
 
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
+/// The first set bit at or after bit i among words [lo, hi) of a bit string whose word lo is
+/// words[0] (i at or past bit 64 lo), or npos.
+std::size_t next_bit(const std::uint64_t* words, std::size_t lo, std::size_t hi, std::size_t i) {
+  std::size_t w = i / 64;
+  if (w >= hi) return npos;
+  std::uint64_t word = words[w - lo] & (~std::uint64_t{0} << (i % 64));
+  while (true) {
+    if (word != 0) return w * 64 + static_cast<std::size_t>(std::countr_zero(word));
+    if (++w >= hi) return npos;
+    word = words[w - lo];
+  }
+}
+
 /// A fixed-size set of vertices.
 class vertex_set {
  public:
@@ -71,16 +84,7 @@ class vertex_set {
   void reset(std::size_t i) { words_[i / 64] &= ~bit(i); }
   bool test(std::size_t i) const { return (words_[i / 64] & bit(i)) != 0; }
   /// The first element at or after i, or npos.
-  std::size_t next(std::size_t i) const {
-    std::size_t w = i / 64;
-    if (w >= words_.size()) return npos;
-    std::uint64_t word = words_[w] & (~std::uint64_t{0} << (i % 64));
-    while (true) {
-      if (word != 0) return w * 64 + static_cast<std::size_t>(std::countr_zero(word));
-      if (++w >= words_.size()) return npos;
-      word = words_[w];
-    }
-  }
+  std::size_t next(std::size_t i) const { return next_bit(words_.data(), 0, words_.size(), i); }
   std::size_t first() const { return next(0); }
   /// The first index at or after i, below the set's capacity, that is NOT an element; npos
   /// when none.
@@ -444,16 +448,8 @@ class level_search {
     std::vector<std::uint64_t> rest(hi - lo), open(hi - lo);
     for (std::size_t w = lo; w < hi; ++w) rest[w - lo] = p.word(w);
     const std::size_t end = hi * 64;
-    // The first element of `set` at or after vertex u, or npos.
     auto next = [&](const std::vector<std::uint64_t>& set, std::size_t u) {
-      std::size_t w = u / 64;
-      if (u >= end) return npos;
-      std::uint64_t word = set[w - lo] & (~std::uint64_t{0} << (u % 64));
-      while (true) {
-        if (word != 0) return w * 64 + static_cast<std::size_t>(std::countr_zero(word));
-        if (++w >= hi) return npos;
-        word = set[w - lo];
-      }
+      return next_bit(set.data(), lo, hi, u);
     };
     auto reset = [&](std::vector<std::uint64_t>& set, std::size_t u) {
       set[u / 64 - lo] &= ~(std::uint64_t{1} << (u % 64));
