@@ -1,4 +1,4 @@
-// How much work an identification analysis is, known before it runs (DESIGN.md section 6).
+// How much work an identification analysis is, known before it runs (docs/design.md section 6).
 #pragma once
 
 #include <cstddef>
