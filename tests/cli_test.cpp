@@ -87,8 +87,9 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("search --time-limit stops like Ctrl-C: a partial result, said so") {
+    // 0.7 s in a release build (0.37 s over 16:20 failed once under ASan by finishing first).
     const outcome o = run({"search", "--ncodes", "12", "--min-distance", "3", "--length-range",
-                           "16:20", "--time-limit", "0.01", "--top", "1"});
+                           "16:24", "--time-limit", "0.01", "--top", "1"});
     CHECK(o.status == 1);
     CHECK(o.err.find("time limit of 0.01 s reached") != std::string::npos);
     CHECK(o.out.find("optimality:") != std::string::npos);
