@@ -32,10 +32,14 @@
 #include <oneapi/tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <bit>
 #include <deque>
 #include <functional>
 #include <iterator>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 
@@ -61,6 +65,15 @@ bool cyclic_distance_below(std::uint64_t a, std::uint64_t b, int length, int d) 
 namespace {
 
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+/// The set bits of a word, inline: std::popcount is a library call without -mpopcnt (the
+/// build targets plain x86-64), and the key-count proof counts masks in its inner loop.
+constexpr std::size_t bit_count(std::uint64_t x) {
+  x -= (x >> 1) & 0x5555555555555555u;
+  x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+  return static_cast<std::size_t>((x * 0x0101010101010101u) >> 56);
+}
 
 /// The first set bit at or after bit i among words [lo, hi) of a bit string whose word lo is
 /// words[0] (i at or past bit 64 lo), or npos.
@@ -192,6 +205,9 @@ class conflict_screen {
         if (at != shown.end() && *at == key)
           to.push_back(static_cast<std::uint32_t>(at - shown.begin()));
       }
+      // Ascending and distinct, whatever the order keys combined from constraints come in.
+      std::sort(to.begin(), to.end());
+      to.erase(std::unique(to.begin(), to.end()), to.end());
     };
     tbb::parallel_for(std::size_t{0}, n_, [&](std::size_t v) {
       index(keys[v].shown, shows_[v]);
@@ -204,7 +220,23 @@ class conflict_screen {
       for (std::uint32_t k : holds_[v]) holding_[k].set(v);
     }
     on_ = true;
+    disjoint_shown_ = true;
+    for (std::size_t v = 0; v < n_ && disjoint_shown_; ++v)
+      disjoint_shown_ = std::includes(holds_[v].begin(), holds_[v].end(), shows_[v].begin(),
+                                      shows_[v].end());
   }
+
+  std::size_t size() const { return n_; }
+  /// Whether the screen is on and every code holds each key it shows. Then the codes of a
+  /// clique show pairwise disjoint keys: a key two of them showed would be shown by one and
+  /// held by the other.
+  bool shown_disjoint_in_cliques() const { return on_ && disjoint_shown_; }
+  /// With the screen on: the keys some code shows (indices 0..keys() - 1, every shown key
+  /// among them), how many v shows, and the indices of those v shows and of those v holds.
+  std::size_t keys() const { return showing_.size(); }
+  std::size_t shown_by(std::size_t v) const { return shows_[v].size(); }
+  const std::vector<std::uint32_t>& shown_keys(std::size_t v) const { return shows_[v]; }
+  const std::vector<std::uint32_t>& held_keys(std::size_t v) const { return holds_[v]; }
 
   /// Sets `out` (of the pool's size) to the vertices above v refused with v; none when the
   /// screen is off. Only the words from v + 1's on are touched: a row needs no more, and the
@@ -219,9 +251,212 @@ class conflict_screen {
  private:
   std::size_t n_;
   bool on_ = false;
+  bool disjoint_shown_ = false;
   std::vector<std::vector<std::uint32_t>> shows_, holds_;  // per vertex: indices of its keys
   std::vector<vertex_set> showing_, holding_;              // per key: the vertices with it
 };
+
+/// Proves, without building a pool's graph, that it holds no N-clique, where the conflict
+/// keys make that cheap (docs/design.md section 5, "Lengths proven empty by counting keys").
+/// It searches the cliques of the screen's graph, the pairs no conflict key refuses: a
+/// supergraph of the compatibility graph, so when that holds no N-clique neither does the
+/// graph. When every code holds what it shows, the codes of such a clique show pairwise
+/// disjoint keys, and none shows a key another holds. With K the keys shown in the pool and
+/// the codes in order of (count x of keys shown, vertex), a clique's first code has
+/// x <= K / N (a root), and once some codes are taken, the k still to come show at least k
+/// times the least count among them, all within the keys no code taken holds. Those bounds
+/// cut the search from every root. A code's row (its later neighbours in the screen's graph)
+/// is computed when the search first takes the code, by one OR per key as the graph's rows.
+/// The proof is worth trying where the roots are at most a root_share of the pool (few
+/// codes show few keys: many beacons in a narrow window); it gives up (proves nothing)
+/// when it meets a clique, when more rows are asked for than half the pool (or min_rows),
+/// or when stopped. Each root's search depends on the pool alone, so whether the rows stay
+/// within that limit, and the verdict, do not depend on the threads.
+class key_count_proof {
+ public:
+  static constexpr std::size_t root_share = 8;
+  static constexpr std::size_t max_key_words = 4;
+  /// Rows the proof may ask for: half the pool, or this many (small pools cost little).
+  static constexpr std::size_t min_rows = 4096;
+
+  /// Whether the keys count: every code holds what it shows, and there are at most
+  /// 64 max_key_words keys.
+  static bool counts(const conflict_screen& screen, std::size_t need) {
+    return screen.shown_disjoint_in_cliques() && need >= 2 && screen.size() >= need &&
+           screen.keys() <= 64 * max_key_words;
+  }
+
+  /// Whether the keys count and the roots are few enough for the proof to cost less than
+  /// the graph.
+  static bool worth_trying(const conflict_screen& screen, std::size_t need) {
+    if (!counts(screen, need)) return false;
+    std::size_t roots = 0;
+    for (std::size_t v = 0; v < screen.size(); ++v)
+      roots += screen.shown_by(v) * need <= screen.keys() ? 1 : 0;
+    return roots * root_share <= screen.size();
+  }
+
+  /// Whether the screen's graph provably holds no clique of `need` codes (the keys must
+  /// count).
+  static bool clique_free(const conflict_screen& screen, std::size_t need,
+                          const run_control& control) {
+    const std::size_t n = screen.size();
+    key_count_proof proof(screen, n);
+    std::size_t roots = 0;
+    while (roots < n && proof.count_[roots] * need <= proof.keys_) ++roots;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, roots), [&](const auto& range) {
+      for (std::size_t r = range.begin(); r != range.end(); ++r) {
+        if (proof.open_ || control.stopped()) return;
+        if (proof.grows_from(r, need)) proof.open_ = true;
+      }
+    });
+    return !proof.open_ && !control.stopped();
+  }
+
+ private:
+  /// A set of key indices.
+  struct key_mask {
+    std::array<std::uint64_t, max_key_words> words{};
+    void set(std::uint32_t k) { words[k / 64] |= std::uint64_t{1} << (k % 64); }
+    key_mask operator|(const key_mask& o) const {
+      key_mask m;
+      for (std::size_t i = 0; i < max_key_words; ++i) m.words[i] = words[i] | o.words[i];
+      return m;
+    }
+    std::size_t count() const {
+      std::size_t c = 0;
+      for (std::uint64_t w : words) c += bit_count(w);
+      return c;
+    }
+  };
+
+  /// The codes renamed by rank: a clique is taken in rank order.
+  key_count_proof(const conflict_screen& screen, std::size_t n)
+      : keys_(screen.keys()), n_(n), rows_(n), once_(n) {
+    std::vector<std::uint32_t> vertex(n);
+    std::iota(vertex.begin(), vertex.end(), 0);
+    std::stable_sort(vertex.begin(), vertex.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return screen.shown_by(a) < screen.shown_by(b);
+    });
+    count_.resize(n);
+    shows_.resize(n);
+    holds_.resize(n);
+    held_.resize(n);
+    showing_.assign(keys_, vertex_set(n));
+    holding_.assign(keys_, vertex_set(n));
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::size_t v = vertex[r];
+      count_[r] = screen.shown_by(v);
+      shows_[r] = screen.shown_keys(v);
+      holds_[r] = screen.held_keys(v);
+      for (std::uint32_t k : shows_[r]) showing_[k].set(r);
+      for (std::uint32_t k : holds_[r]) holding_[k].set(r), held_[r].set(k);
+    }
+  }
+
+  /// Whether some clique has root r as its first code, or the rows ran out.
+  bool grows_from(std::size_t r, std::size_t need) {
+    const vertex_set* row = later_neighbours(r);
+    if (row == nullptr) return true;
+    const std::vector<std::uint32_t> candidates = joining(*row, r, held_[r], need - 1);
+    if (candidates.size() <= row->word_count())
+      return grows(candidates, nullptr, held_[r], need - 1);
+    // More candidates than a row has words (a root that shows few keys clashes with few
+    // codes): each code taken first meets them in a word-wise AND with its row.
+    vertex_set dense(n_);
+    for (std::uint32_t j : candidates) dense.set(j);
+    return grows(candidates, &dense, held_[r], need - 1);
+  }
+
+  /// Whether k more codes of `candidates` (ascending rank, each a neighbour of the codes
+  /// taken; also held in `dense` when not null) can complete a clique, or the rows ran out.
+  /// `blocked` masks the keys the codes taken hold: a candidate shows none of them (it would
+  /// be refused), and the k codes show pairwise disjoint keys, so their counts sum to at
+  /// most the keys left.
+  bool grows(const std::vector<std::uint32_t>& candidates, const vertex_set* dense,
+             const key_mask& blocked, std::size_t k) {
+    const std::size_t left = keys_ - blocked.count();
+    for (std::size_t at = 0; at + k <= candidates.size(); ++at) {
+      const std::uint32_t i = candidates[at];
+      // i and the k - 1 codes after it each show at least count_[i] keys.
+      if (k * count_[i] > left) return false;
+      if (k == 1) return true;
+      const key_mask now = blocked | held_[i];
+      // The k - 1 codes after i show at least count_[i] keys each, none held by i.
+      const std::size_t after_i = keys_ - now.count();
+      if ((k - 1) * count_[i] > after_i) continue;
+      const vertex_set* row = later_neighbours(i);
+      if (row == nullptr || open_) return true;
+      std::vector<std::uint32_t> next;
+      if (dense != nullptr) {
+        next = joining(dense->and_above(*row, i), i, now, k - 1);
+      } else {
+        for (std::size_t b = at + 1; b < candidates.size(); ++b)
+          if (row->test(candidates[b]) && may_join(i, now, candidates[b], k - 1))
+            next.push_back(candidates[b]);
+      }
+      // The k - 1 least counts of next are those of its first k - 1 codes.
+      if (next.size() + 1 < k) continue;
+      std::size_t least = 0;
+      for (std::size_t b = 0; b + 1 < k; ++b) least += count_[next[b]];
+      if (least <= after_i && grows(next, nullptr, now, k - 1)) return true;
+    }
+    return false;
+  }
+
+  /// The codes of `from` after i that may join it (may_join), ascending.
+  std::vector<std::uint32_t> joining(const vertex_set& from, std::size_t i, const key_mask& now,
+                                     std::size_t k) const {
+    std::vector<std::uint32_t> out;
+    for (std::size_t j = from.next(i + 1); j != npos; j = from.next(j + 1))
+      if (may_join(i, now, j, k)) out.push_back(static_cast<std::uint32_t>(j));
+    return out;
+  }
+
+  /// Whether j, after code i, can be one of the k codes still to come, with the keys `now`
+  /// blocked: the k - 1 others each show at least count_[i] keys, none blocked or held by j.
+  bool may_join(std::size_t i, const key_mask& now, std::size_t j, std::size_t k) const {
+    return k < 2 || (k - 1) * count_[i] <= keys_ - (now | held_[j]).count();
+  }
+
+  /// Rank r's neighbours of higher rank in the screen's graph, computed once (by whichever
+  /// thread asks first); null once more rows were asked for than half the pool (or
+  /// min_rows).
+  const vertex_set* later_neighbours(std::size_t r) {
+    std::call_once(once_[r], [&] {
+      if (rows_asked_++ > std::max(n_ / 2, min_rows)) return;
+      vertex_set refused(n_);
+      for (std::uint32_t k : shows_[r]) refused.unite_above(holding_[k], r);
+      for (std::uint32_t k : holds_[r]) refused.unite_above(showing_[k], r);
+      auto row = std::make_unique<vertex_set>(n_);
+      for (std::size_t j = refused.next_absent(r + 1); j != npos; j = refused.next_absent(j + 1))
+        row->set(j);
+      rows_[r] = std::move(row);
+    });
+    return rows_[r].get();
+  }
+
+  std::size_t keys_, n_;
+  std::vector<std::size_t> count_;                          // per rank: keys shown
+  std::vector<std::vector<std::uint32_t>> shows_, holds_;   // per rank: key indices
+  std::vector<key_mask> held_;                              // per rank: keys held
+  std::vector<vertex_set> showing_, holding_;               // per key: ranks
+  std::vector<std::unique_ptr<vertex_set>> rows_;           // per rank, once asked
+  std::vector<std::once_flag> once_;
+  std::atomic<std::size_t> rows_asked_{0};
+  std::atomic<bool> open_{false};  // a clique met or the rows ran out: nothing proven
+};
+
+}  // namespace
+
+bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& query,
+                                  std::size_t need) {
+  const conflict_screen screen(pool, query);
+  return key_count_proof::counts(screen, need) &&
+         key_count_proof::clique_free(screen, need, run_control{});
+}
+
+namespace {
 
 /// One pool's compatibility graph after peeling, vertices in candidate order.
 struct pool_graph {
@@ -249,7 +484,6 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   if (n > std::max(query.full_graph_vertices, query.pruned_graph_vertices))
     throw std::logic_error("build_graph: a pool over the ranker's limits");
   const std::size_t need = static_cast<std::size_t>(query.ncodes);
-  std::vector<vertex_set> rows(n, vertex_set(n));
   auto compatible = [&](std::size_t i, std::size_t j) {
     const scored_code& a = *pool.codes[i];
     const scored_code& b = *pool.codes[j];
@@ -258,9 +492,16 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
       return false;
     return !query.compatible || query.compatible(a, b);
   };
+  std::vector<vertex_set> rows;
   std::optional<conflict_screen> screen;
   auto fill = [&] {
     screen.emplace(pool, query);
+    // A pool whose keys prove it holds no N-clique needs no graph: every vertex is peeled.
+    const bool clique_free = query.key_count_proof &&
+                             key_count_proof::worth_trying(*screen, need) &&
+                             key_count_proof::clique_free(*screen, need, control);
+    rows.assign(n, clique_free ? vertex_set() : vertex_set(n));
+    if (clique_free) return;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
       vertex_set refused(n);  // one per chunk of rows
       for (std::size_t i = range.begin(); i != range.end(); ++i) {

@@ -65,6 +65,13 @@ bool is_repeat_family(const std::vector<const scored_code*>& codes, int length,
 /// the repeat factors that can make a family of this length a repeat. Empty when repeats rank.
 std::vector<int> repeat_primes(int length, const family_query& query);
 
+/// The key-count proof (cliques.cpp) on `pool`, run however many roots it has: whether it
+/// shows that no `need` codes of the pool are pairwise unrefused by query.conflicts (so that
+/// its compatibility graph holds no such clique). False when it proves nothing: the keys do
+/// not count, or it met such a set of codes, or it asked for too many rows (cliques.cpp).
+bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& query,
+                                  std::size_t need);
+
 /// Whether the cyclic Hamming distance of a and b (both of `length` bits), the least over
 /// rotations r of popcount(a ^ rot(b, r)), is below d.
 bool cyclic_distance_below(std::uint64_t a, std::uint64_t b, int length, int d);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -497,6 +498,103 @@ TEST_SUITE("family") {
       q.min_distance = 2;
       check_against_brute_force(pools, q);
     }
+  }
+
+  TEST_CASE("the key-count proof finds no clique only where brute force finds none") {
+    // Synthetic pools of codes that each show a few of K keys and hold them and some more;
+    // two codes clash when one shows a key the other holds. A third of the pools have a
+    // planted clique as tight as the proof's bounds allow: its codes show disjoint blocks
+    // that fill the keys, except c keys that they all hold and a filler code shows.
+    using key_sets = std::vector<std::set<int>>;
+    auto proves = [](const key_sets& shown, const key_sets& held, std::size_t need) {
+      std::vector<scored_code> codes(shown.size());
+      std::vector<const scored_code*> members;
+      for (std::size_t v = 0; v < codes.size(); ++v) {
+        codes[v] = {v + 1, 16, exact_real(rational(0)), rational(0)};
+        members.push_back(&codes[v]);
+      }
+      family_query q;
+      q.ncodes = static_cast<int>(need);
+      q.conflicts = [&](const scored_code& c) {
+        conflict_keys out;
+        for (int k : shown[c.bits - 1]) out.shown.push_back(static_cast<std::uint64_t>(k) + 1);
+        for (int k : held[c.bits - 1]) out.held.push_back(static_cast<std::uint64_t>(k) + 1);
+        return out;
+      };
+      return beams::search::detail::key_count_proves_clique_free(
+          beams::search::detail::order_pool(16, members), q, need);
+    };
+    // The tightest case alone: N codes that show K / N keys each and hold only those.
+    for (std::size_t need = 2; need <= 6; ++need) {
+      key_sets alone(need);
+      for (std::size_t m = 0; m < need; ++m)
+        for (int k = 0; k < 3; ++k) alone[m].insert(static_cast<int>(3 * m) + k);
+      CHECK_FALSE(proves(alone, alone, need));
+    }
+    std::mt19937 rng(20261224);
+    int proven = 0, empty = 0, planted = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+      const int keys = 10 + trial % 15;
+      const std::size_t need = 2 + static_cast<std::size_t>(trial % 5);
+      const int n = 16 + trial % 70;
+      key_sets shown(static_cast<std::size_t>(n)), held(shown.size());
+      for (std::size_t v = 0; v < shown.size(); ++v) {
+        const int count = 2 + static_cast<int>(rng() % 4);
+        while (static_cast<int>(shown[v].size()) < count)
+          shown[v].insert(static_cast<int>(rng() % static_cast<unsigned>(keys)));
+        held[v] = shown[v];
+        for (int k = 0; k < keys; ++k)
+          if (rng() % 3 == 0) held[v].insert(k);
+      }
+      const int common = trial % 4;
+      const bool plant = trial % 3 == 0 && keys - common >= static_cast<int>(need) &&
+                         static_cast<std::size_t>(n) > need;
+      if (plant) {
+        ++planted;
+        for (std::size_t m = 0; m <= need; ++m) shown[m].clear(), held[m].clear();
+        for (int k = 0; k < common; ++k) shown[need].insert(k), held[need].insert(k);
+        for (int k = common; k < keys; ++k) {
+          const std::size_t m = static_cast<std::size_t>(k - common) % need;
+          shown[m].insert(k), held[m].insert(k);
+        }
+        for (std::size_t m = 0; m < need; ++m)
+          for (int k = 0; k < common; ++k) held[m].insert(k);
+      }
+      auto clash = [&](std::size_t a, std::size_t b) {
+        for (int k : shown[a])
+          if (held[b].count(k)) return true;
+        for (int k : shown[b])
+          if (held[a].count(k)) return true;
+        return false;
+      };
+      // Brute force: is there a set of `need` codes, no two clashing?
+      std::function<bool(std::vector<std::size_t>&, std::size_t)> extend =
+          [&](std::vector<std::size_t>& taken, std::size_t from) {
+            if (taken.size() == need) return true;
+            for (std::size_t v = from; v < shown.size(); ++v) {
+              if (std::any_of(taken.begin(), taken.end(),
+                              [&](std::size_t t) { return clash(t, v); }))
+                continue;
+              taken.push_back(v);
+              if (extend(taken, v + 1)) return true;
+              taken.pop_back();
+            }
+            return false;
+          };
+      std::vector<std::size_t> taken;
+      const bool clique = extend(taken, 0);
+      const bool proof = proves(shown, held, need);
+      CAPTURE(trial);
+      CAPTURE(keys);
+      CAPTURE(need);
+      if (plant) CHECK(clique);
+      if (proof) CHECK_FALSE(clique);
+      empty += clique ? 0 : 1;
+      proven += proof ? 1 : 0;
+    }
+    CHECK(planted > 100);
+    CHECK(empty > 100);
+    CHECK(proven * 10 >= empty * 9);  // it proves nearly every empty pool, not just some
   }
 
   TEST_CASE("the default BeAMS pools: ranking and front match brute force") {

@@ -17,6 +17,7 @@
 #include "beams/search/search.hpp"
 #include "output/search_output.hpp"
 #include "reference/identification_brute.hpp"
+#include "../../search/family_internal.hpp"  // the key-count proof (internal)
 #include "search/search_test_util.hpp"
 
 namespace {
@@ -309,7 +310,6 @@ TEST_SUITE("identified") {
       REQUIRE(!with.families.ranked.empty());
       check_same_families(with.families.ranked, without.families.ranked);
       check_same_families(with.families.pareto, without.families.pareto);
-      CHECK(with.families.nodes == without.families.nodes);
     }
   }
 
@@ -518,6 +518,92 @@ TEST_SUITE("identified") {
       check_same_families(a.families.ranked, b.families.ranked);
       check_same_families(a.families.pareto, b.families.pareto);
     }
+  }
+
+  TEST_CASE("lengths the key count proves empty change no result of a search") {
+    // 4 codes identified from 2500 ticks over 6..18 bits, the report's limits: the front's
+    // narrower passes meet pools where few codes show few keys, which the key-count proof
+    // settles without their graphs (the next test checks it on such pools). Ranks, front
+    // and tie counts are those of the search without it, for 1, 2 and 3 threads.
+    search_settings s;
+    s.query.ncodes = 4;
+    s.lengths = length_range{6, 18};
+    s.identify_from = rational(2500);
+    search_settings plain = s;
+    plain.query.key_count_proof = false;
+    const search_result without = run_search(plain, run_control{});
+    REQUIRE_FALSE(without.families.ranked.empty());
+    REQUIRE(without.families.pareto.size() > 1);
+    for (const int threads : {1, 2, 3}) {
+      CAPTURE(threads);
+      run_control control;
+      control.threads = threads;
+      const search_result with = run_search(s, control);
+      CHECK(with.families.complete);
+      check_same_families(with.families.ranked, without.families.ranked);
+      check_same_families(with.families.pareto, without.families.pareto);
+    }
+  }
+
+  TEST_CASE("the key-count proof settles real pools as brute force over their keys does") {
+    // The report's limits, identified from 2500 ticks and from 1 degree at 10 rev/s: each
+    // length's codes identified alone, with their conflict keys. Whether some `need` codes
+    // are pairwise unrefused by the keys (a clique of the screen's graph, a supergraph of
+    // the compatibility graph) is brute-forced here from the keys; the proof must find none
+    // exactly where there is none.
+    const receiver_limits limits;
+    int proven = 0, open = 0;
+    for (const rational& from : {rational(2500), rational(25000, 9)}) {
+      bool complete = false;
+      std::vector<scored_pool> pools = score_pools(
+          {8, 16}, to_run_limits(limits), to_ticks(limits), std::nullopt, run_control{}, complete);
+      REQUIRE(complete);
+      identification_constraint constraint(from, to_ticks(limits));
+      family_query query;
+      constraint.restrict(pools, query);
+      REQUIRE(query.conflicts);
+      for (const scored_pool& pool : pools) {
+        std::vector<const scored_code*> members;
+        std::vector<conflict_keys> keys;
+        for (const scored_code& c : pool.codes)
+          members.push_back(&c), keys.push_back(query.conflicts(c));
+        auto meets = [](const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+          return std::any_of(a.begin(), a.end(), [&](std::uint64_t k) {
+            return std::find(b.begin(), b.end(), k) != b.end();
+          });
+        };
+        const std::size_t n = members.size();
+        std::vector<std::vector<bool>> joined(n, std::vector<bool>(n));
+        for (std::size_t a = 0; a < n; ++a)
+          for (std::size_t b = 0; b < n; ++b)
+            joined[a][b] = a != b && !meets(keys[a].shown, keys[b].held) &&
+                           !meets(keys[b].shown, keys[a].held);
+        for (std::size_t need = 3; need <= std::min<std::size_t>(8, n); ++need) {
+          std::vector<std::size_t> taken;
+          std::function<bool(std::size_t)> extend = [&](std::size_t from_vertex) {
+            if (taken.size() == need) return true;
+            for (std::size_t v = from_vertex; v < n; ++v) {
+              if (!std::all_of(taken.begin(), taken.end(),
+                               [&](std::size_t t) { return joined[t][v]; }))
+                continue;
+              taken.push_back(v);
+              if (extend(v + 1)) return true;
+              taken.pop_back();
+            }
+            return false;
+          };
+          const bool clique = extend(0);
+          const bool proof = beams::search::detail::key_count_proves_clique_free(
+              beams::search::detail::order_pool(pool.length, members), query, need);
+          CAPTURE(pool.length);
+          CAPTURE(need);
+          CHECK(proof == !clique);
+          (proof ? proven : open) += 1;
+        }
+      }
+    }
+    CHECK(proven >= 20);
+    CHECK(open >= 20);
   }
 
   TEST_CASE("identify_from above the range start is refused, naming both") {

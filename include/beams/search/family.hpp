@@ -86,6 +86,10 @@ struct family_query {
   std::uint64_t full_graph_vertices = max_clique_vertices;
   /// The most vertices of such a pool's graph (max_pruned_vertices); tests lower it.
   std::uint64_t pruned_graph_vertices = max_pruned_vertices;
+  /// Prove a pool free of N-cliques from its conflict keys' counts, without its graph, where
+  /// that is cheap (cliques.cpp; docs/design.md section 5, "Lengths proven empty by counting
+  /// keys"). The results are the same either way; the bench turns it off for comparison.
+  bool key_count_proof = true;
   /// Whether some pairwise constraint is on (min_distance > 1 or `compatible`).
   bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
