@@ -65,10 +65,10 @@ struct measured {
   bool spawned = false;
 };
 
-/// The same identified search with the conflict keys and without them (the exact test on
-/// every pair), in this process, alternately: medians, and whether the results agree.
-struct edge_comparison {
-  double keys = 0, exact = 0;
+/// The same search two ways in this process, alternately (as it is, and with one of its
+/// methods off): medians, and whether the results agree.
+struct path_comparison {
+  double now = 0, before = 0;
   bool same = true;
 };
 
@@ -90,29 +90,36 @@ std::string outcome(const search::search_settings& settings) {
   }
 }
 
-edge_comparison compare_edge_paths(const search::search_settings& settings, int repeats) {
-  search::search_settings before = settings;
-  before.use_conflict_keys = false;
+path_comparison compare_paths(const search::search_settings& settings,
+                              const search::search_settings& before, int repeats) {
   std::vector<double> with, without;
-  edge_comparison e;
-  std::string first;  // the outcome with the keys, this round
+  path_comparison e;
+  std::string first;  // the outcome as the search is, this round
   for (int r = 0; r < repeats; ++r)
-    for (const bool keys : {true, false}) {
+    for (const bool now : {true, false}) {
       const auto start = std::chrono::steady_clock::now();
-      const std::string text = outcome(keys ? settings : before);
-      (keys ? with : without)
+      const std::string text = outcome(now ? settings : before);
+      (now ? with : without)
           .push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                          .count());
-      if (keys)
+      if (now)
         first = text;
       else
         e.same = e.same && text == first;
     }
   std::sort(with.begin(), with.end());
   std::sort(without.begin(), without.end());
-  e.keys = with[with.size() / 2];
-  e.exact = without[without.size() / 2];
+  e.now = with[with.size() / 2];
+  e.before = without[without.size() / 2];
   return e;
+}
+
+/// The identified search with the conflict keys and without them (the exact test on every
+/// pair, the path before issue 19's keys).
+path_comparison compare_edge_paths(const search::search_settings& settings, int repeats) {
+  search::search_settings before = settings;
+  before.use_conflict_keys = false;
+  return compare_paths(settings, before, repeats);
 }
 
 /// Median wall time and peak resident memory of `beams-design <args>`: run as a child process
@@ -372,14 +379,31 @@ section search_bench() {
     for (const std::string& a : r.args) cmd += " " + a;
     std::string compared = "- | - | -";
     if (r.settings.identify_from && r.compare) {
-      const edge_comparison e = compare_edge_paths(r.settings, r.repeats);
-      compared = fmt::format("{:.3f} | {:.3f} | {:.1f}x{}", e.keys, e.exact, e.exact / e.keys,
+      const path_comparison e = compare_edge_paths(r.settings, r.repeats);
+      compared = fmt::format("{:.3f} | {:.3f} | {:.1f}x{}", e.now, e.before, e.before / e.now,
                              e.same ? "" : " (RESULTS DIFFER)");
     }
     md += fmt::format("| `{}` | {:.3f}{} | {:.1f}{} | {} |\n", cmd, m.seconds,
                       r.repeats == 1 ? " (1 run)" : fmt::format(" (median of {})", r.repeats),
                       static_cast<double>(m.peak_kb) / 1024.0,
                       m.spawned ? "" : " (in process: peak of the whole bench)", compared);
+  }
+  // The key-count proof (docs/design.md section 5, "Lengths proven empty by counting
+  // keys") against the same searches building every graph, in this process.
+  md +=
+      "\nLengths proven empty by counting keys (docs/design.md section 5): the same searches "
+      "in this process, alternately, as they are and with `family_query::key_count_proof` off "
+      "(every length's graph built, the path before it); medians. The results are identical "
+      "(checked here).\n\n"
+      "| search | with the proof (s) | every graph built (s) | speed-up |\n|---|---|---|---|\n";
+  for (const std::size_t i : {std::size_t{8}, runs.size() - 1}) {
+    search::search_settings before = runs[i].settings;
+    before.query.key_count_proof = false;
+    const path_comparison e = compare_paths(runs[i].settings, before, runs[i].repeats);
+    std::string cmd = "beams-design";
+    for (const std::string& a : runs[i].args) cmd += " " + a;
+    md += fmt::format("| `{}` | {:.3f} | {:.3f} | {:.1f}x{} |\n", cmd, e.now, e.before,
+                      e.before / e.now, e.same ? "" : " (RESULTS DIFFER)");
   }
   return {"Code-family search", md};
 }
