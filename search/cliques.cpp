@@ -301,12 +301,12 @@ class key_count_proof {
   static bool clique_free(const conflict_screen& screen, std::size_t need,
                           const run_control& control) {
     const std::size_t n = screen.size();
-    key_count_proof proof(screen, n);
+    key_count_proof proof(screen, n, control);
     std::size_t roots = 0;
     while (roots < n && proof.count_[roots] * need <= proof.keys_) ++roots;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, roots), [&](const auto& range) {
       for (std::size_t r = range.begin(); r != range.end(); ++r) {
-        if (proof.open_ || control.stopped()) return;
+        if (proof.open_) return;
         if (proof.grows_from(r, need)) proof.open_ = true;
       }
     });
@@ -331,8 +331,8 @@ class key_count_proof {
   };
 
   /// The codes renamed by rank: a clique is taken in rank order.
-  key_count_proof(const conflict_screen& screen, std::size_t n)
-      : keys_(screen.keys()), n_(n), rows_(n), once_(n) {
+  key_count_proof(const conflict_screen& screen, std::size_t n, const run_control& control)
+      : control_(control), keys_(screen.keys()), n_(n), rows_(n), once_(n) {
     std::vector<std::uint32_t> vertex(n);
     std::iota(vertex.begin(), vertex.end(), 0);
     std::stable_sort(vertex.begin(), vertex.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -354,10 +354,10 @@ class key_count_proof {
     }
   }
 
-  /// Whether some clique has root r as its first code, or the rows ran out.
+  /// Whether some clique has root r as its first code, or the rows ran out, or stopped.
   bool grows_from(std::size_t r, std::size_t need) {
     const vertex_set* row = later_neighbours(r);
-    if (row == nullptr) return true;
+    if (row == nullptr || control_.stopped()) return true;
     const std::vector<std::uint32_t> candidates = joining(*row, r, held_[r], need - 1);
     if (candidates.size() <= row->word_count())
       return grows(candidates, nullptr, held_[r], need - 1);
@@ -369,7 +369,8 @@ class key_count_proof {
   }
 
   /// Whether k more codes of `candidates` (ascending rank, each a neighbour of the codes
-  /// taken; also held in `dense` when not null) can complete a clique, or the rows ran out.
+  /// taken; also held in `dense` when not null) can complete a clique, or the rows ran out,
+  /// or the run was stopped.
   /// `blocked` masks the keys the codes taken hold: a candidate shows none of them (it would
   /// be refused), and the k codes show pairwise disjoint keys, so their counts sum to at
   /// most the keys left.
@@ -386,7 +387,7 @@ class key_count_proof {
       const std::size_t after_i = keys_ - now.count();
       if ((k - 1) * count_[i] > after_i) continue;
       const vertex_set* row = later_neighbours(i);
-      if (row == nullptr || open_) return true;
+      if (row == nullptr || open_ || control_.stopped()) return true;
       std::vector<std::uint32_t> next;
       if (dense != nullptr) {
         next = joining(dense->and_above(*row, i), i, now, k - 1);
@@ -436,6 +437,7 @@ class key_count_proof {
     return rows_[r].get();
   }
 
+  const run_control& control_;
   std::size_t keys_, n_;
   std::vector<std::size_t> count_;                          // per rank: keys shown
   std::vector<std::vector<std::uint32_t>> shows_, holds_;   // per rank: key indices
