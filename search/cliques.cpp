@@ -269,15 +269,19 @@ class conflict_screen {
 /// is computed when the search first takes the code, by one OR per key as the graph's rows.
 /// The proof is worth trying where the roots are at most a root_share of the pool (few
 /// codes show few keys: many beacons in a narrow window); it gives up (proves nothing)
-/// when it meets a clique, when more rows are asked for than half the pool (or min_rows),
-/// or when stopped. Each root's search depends on the pool alone, so whether the rows stay
-/// within that limit, and the verdict, do not depend on the threads.
+/// when it meets a clique, when it asks for more rows than half the pool (or min_rows) or
+/// takes more codes than nodes_per_code per code of the pool (or min_nodes), or when
+/// stopped. Each root's search depends on the pool alone, so whether the rows and nodes
+/// stay within those limits, and the verdict, do not depend on the threads.
 class key_count_proof {
  public:
   static constexpr std::size_t root_share = 8;
   static constexpr std::size_t max_key_words = 4;
   /// Rows the proof may ask for: half the pool, or this many (small pools cost little).
   static constexpr std::size_t min_rows = 4096;
+  /// Codes it may take (search nodes): this many per code of the pool, or min_nodes. Pools
+  /// whose counts prune nothing could otherwise keep it listing cliques of N - 1 codes.
+  static constexpr std::uint64_t nodes_per_code = 256, min_nodes = std::uint64_t{1} << 20;
 
   /// Whether the keys count: every code holds what it shows, and there are at most
   /// 64 max_key_words keys.
@@ -332,7 +336,12 @@ class key_count_proof {
 
   /// The codes renamed by rank: a clique is taken in rank order.
   key_count_proof(const conflict_screen& screen, std::size_t n, const run_control& control)
-      : control_(control), keys_(screen.keys()), n_(n), rows_(n), once_(n) {
+      : control_(control),
+        keys_(screen.keys()),
+        n_(n),
+        max_nodes_(std::max(nodes_per_code * n, min_nodes)),
+        rows_(n),
+        once_(n) {
     std::vector<std::uint32_t> vertex(n);
     std::iota(vertex.begin(), vertex.end(), 0);
     std::stable_sort(vertex.begin(), vertex.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -354,7 +363,8 @@ class key_count_proof {
     }
   }
 
-  /// Whether some clique has root r as its first code, or the rows ran out, or stopped.
+  /// Whether some clique has root r as its first code, or the rows or nodes ran out, or
+  /// the run was stopped.
   bool grows_from(std::size_t r, std::size_t need) {
     const vertex_set* row = later_neighbours(r);
     if (row == nullptr || control_.stopped()) return true;
@@ -369,8 +379,8 @@ class key_count_proof {
   }
 
   /// Whether k more codes of `candidates` (ascending rank, each a neighbour of the codes
-  /// taken; also held in `dense` when not null) can complete a clique, or the rows ran out,
-  /// or the run was stopped.
+  /// taken; also held in `dense` when not null) can complete a clique, or the rows or nodes
+  /// ran out, or the run was stopped.
   /// `blocked` masks the keys the codes taken hold: a candidate shows none of them (it would
   /// be refused), and the k codes show pairwise disjoint keys, so their counts sum to at
   /// most the keys left.
@@ -387,7 +397,7 @@ class key_count_proof {
       const std::size_t after_i = keys_ - now.count();
       if ((k - 1) * count_[i] > after_i) continue;
       const vertex_set* row = later_neighbours(i);
-      if (row == nullptr || open_ || control_.stopped()) return true;
+      if (row == nullptr || open_ || control_.stopped() || ++nodes_ > max_nodes_) return true;
       std::vector<std::uint32_t> next;
       if (dense != nullptr) {
         next = joining(dense->and_above(*row, i), i, now, k - 1);
@@ -425,7 +435,7 @@ class key_count_proof {
   /// min_rows).
   const vertex_set* later_neighbours(std::size_t r) {
     std::call_once(once_[r], [&] {
-      if (rows_asked_++ > std::max(n_ / 2, min_rows)) return;
+      if (++rows_asked_ > std::max(n_ / 2, min_rows)) return;
       vertex_set refused(n_);
       for (std::uint32_t k : shows_[r]) refused.unite_above(holding_[k], r);
       for (std::uint32_t k : holds_[r]) refused.unite_above(showing_[k], r);
@@ -439,6 +449,7 @@ class key_count_proof {
 
   const run_control& control_;
   std::size_t keys_, n_;
+  std::uint64_t max_nodes_;
   std::vector<std::size_t> count_;                          // per rank: keys shown
   std::vector<std::vector<std::uint32_t>> shows_, holds_;   // per rank: key indices
   std::vector<key_mask> held_;                              // per rank: keys held
@@ -446,7 +457,8 @@ class key_count_proof {
   std::vector<std::unique_ptr<vertex_set>> rows_;           // per rank, once asked
   std::vector<std::once_flag> once_;
   std::atomic<std::size_t> rows_asked_{0};
-  std::atomic<bool> open_{false};  // a clique met or the rows ran out: nothing proven
+  std::atomic<std::uint64_t> nodes_{0};
+  std::atomic<bool> open_{false};  // a clique met, or rows or nodes ran out: nothing proven
 };
 
 }  // namespace
@@ -478,6 +490,7 @@ struct pool_graph {
   big_int denominator = 1;
   std::vector<big_int> suffix;  // suffix[v * (N + 1) + k]: k smallest means among v..n-1
   int first_level = -1;         // the first level with N vertices at or below it
+  bool settled_by_keys = false;  // the key-count proof showed it holds no N-clique
 };
 
 pool_graph build_graph(const ordered_pool& pool, int index, const family_query& query,
@@ -496,6 +509,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   };
   std::vector<vertex_set> rows;
   std::optional<conflict_screen> screen;
+  bool settled = false;
   auto fill = [&] {
     screen.emplace(pool, query);
     // A pool whose keys prove it holds no N-clique needs no graph: every vertex is peeled.
@@ -503,6 +517,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
                              key_count_proof::worth_trying(*screen, need) &&
                              key_count_proof::clique_free(*screen, need, control);
     rows.assign(n, clique_free ? vertex_set() : vertex_set(n));
+    settled = clique_free;
     if (clique_free) return;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
       vertex_set refused(n);  // one per chunk of rows
@@ -533,6 +548,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   pool_graph g;
   g.pool = &pool;
   g.index = index;
+  g.settled_by_keys = settled;
   std::vector<std::size_t> kept;
   for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) kept.push_back(i);
   g.n = kept.size();
@@ -1117,6 +1133,7 @@ class clique_ranker {
     out.reason = state_.reason;
     out.nodes = state_.nodes;
     out.front_pruned = front_pruned_;
+    for (const pool_graph& g : graphs_) out.settled_by_keys += g.settled_by_keys ? 1 : 0;
     return out;
   }
 

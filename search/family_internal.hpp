@@ -43,6 +43,7 @@ struct clique_ranking {
   std::optional<exact_real> worst_bound;   ///< when not: every unranked family has worst >= it
   std::string reason;
   std::uint64_t nodes = 0;
+  std::uint64_t settled_by_keys = 0;  ///< pools the key-count proof settled without a graph
   family_ranking::pruned_pools front_pruned;
 };
 

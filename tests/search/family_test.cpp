@@ -531,8 +531,20 @@ TEST_SUITE("family") {
         for (int k = 0; k < 3; ++k) alone[m].insert(static_cast<int>(3 * m) + k);
       CHECK_FALSE(proves(alone, alone, need));
     }
+    // A pool whose counts prune nothing: 140 codes showing one of 7 keys each (a complete
+    // 7-partite graph, 20^7 cliques of 7 codes, none of 8) and 980 codes that clash with
+    // everything. The proof gives up at its node limit instead of listing them all.
+    {
+      key_sets shown, held;
+      for (int r = 0; r < 140; ++r) shown.push_back({r % 7}), held.push_back({r % 7});
+      std::set<int> all, heavy;
+      for (int k = 0; k < 47; ++k) all.insert(k);
+      for (int k = 7; k < 47; ++k) heavy.insert(k);
+      for (int h = 0; h < 980; ++h) shown.push_back(heavy), held.push_back(all);
+      CHECK_FALSE(proves(shown, held, 8));
+    }
     std::mt19937 rng(20261224);
-    int proven = 0, empty = 0, planted = 0;
+    int empty = 0, planted = 0;
     for (int trial = 0; trial < 400; ++trial) {
       const int keys = 10 + trial % 15;
       const std::size_t need = 2 + static_cast<std::size_t>(trial % 5);
@@ -588,13 +600,12 @@ TEST_SUITE("family") {
       CAPTURE(keys);
       CAPTURE(need);
       if (plant) CHECK(clique);
-      if (proof) CHECK_FALSE(clique);
+      // These pools are below the proof's row and node limits: it settles each one.
+      CHECK(proof == !clique);
       empty += clique ? 0 : 1;
-      proven += proof ? 1 : 0;
     }
     CHECK(planted > 100);
     CHECK(empty > 100);
-    CHECK(proven * 10 >= empty * 9);  // it proves nearly every empty pool, not just some
   }
 
   TEST_CASE("the default BeAMS pools: ranking and front match brute force") {

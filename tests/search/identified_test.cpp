@@ -310,6 +310,7 @@ TEST_SUITE("identified") {
       REQUIRE(!with.families.ranked.empty());
       check_same_families(with.families.ranked, without.families.ranked);
       check_same_families(with.families.pareto, without.families.pareto);
+      CHECK(with.families.nodes == without.families.nodes);
     }
   }
 
@@ -543,6 +544,29 @@ TEST_SUITE("identified") {
       check_same_families(with.families.ranked, without.families.ranked);
       check_same_families(with.families.pareto, without.families.pareto);
     }
+    // Six codes from 2300 ticks over 6..20 bits: no family, and most lengths are settled by
+    // the proof in the ranking itself, without their graphs; the same verdict with every
+    // graph built.
+    const receiver_limits limits;
+    bool complete = false;
+    std::vector<scored_pool> pools = score_pools(
+        {6, 20}, to_run_limits(limits), to_ticks(limits), std::nullopt, run_control{}, complete);
+    REQUIRE(complete);
+    identification_constraint constraint(rational(2300), to_ticks(limits));
+    family_query query;
+    query.ncodes = 6;
+    constraint.restrict(pools, query);
+    family_query every_graph = query;
+    every_graph.key_count_proof = false;
+    const family_ranking settled = rank_families(pools, query, run_control{});
+    const family_ranking built = rank_families(pools, every_graph, run_control{});
+    CHECK(settled.complete);
+    CHECK(built.complete);
+    CHECK(settled.ranked.empty());
+    CHECK(built.ranked.empty());
+    CHECK(settled.pools_settled_by_keys >= 4);
+    CHECK(built.pools_settled_by_keys == 0);
+    CHECK(settled.nodes <= built.nodes);
   }
 
   TEST_CASE("the key-count proof settles real pools as brute force over their keys does") {

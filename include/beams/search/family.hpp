@@ -134,6 +134,9 @@ struct family_ranking {
   std::string incomplete_reason;
   /// Nodes of the clique branch and bound (0 without a pairwise constraint).
   std::uint64_t nodes = 0;
+  /// Pools the key-count proof (family_query::key_count_proof) showed to hold no family,
+  /// without building their graphs; not in any output, a count for tests and profiling.
+  std::uint64_t pools_settled_by_keys = 0;
   /// When stopped early: whether the ranks were already proven (only the front stopped),
   /// and if not, a lower bound on the worst of every family not ranked (the worst level
   /// being searched; all levels below it are exhausted): the gap to the incumbent.
