@@ -351,12 +351,15 @@ section search_bench() {
   runs[7].repeats = 3;
   // Issue 19: eight beacons are impossible at 1..10 degrees; the proof's time (the command
   // exits 2, saying so).
-  runs[8] = runs[6];
-  runs[8].args = {"search", "--ncodes", "8", "--window-range-deg", "1:10", "--turret-rps", "10"};
-  runs[8].settings.query.ncodes = 8;
-  runs[8].repeats = 3;
+  const std::size_t eight_codes = 8;
+  runs[eight_codes] = runs[6];
+  runs[eight_codes].args = {"search", "--ncodes",     "8", "--window-range-deg",
+                            "1:10",   "--turret-rps", "10"};
+  runs[eight_codes].settings.query.ncodes = 8;
+  runs[eight_codes].repeats = 3;
   // The reach: to 32 bits from 1 degree (109,304 codes identified alone at 32; the lengths
-  // past 28 are pruned to the ranks for 5 codes, searched whole for 8, which rank none).
+  // past 28 are pruned to the ranks for 5 codes; for 8, which rank none, the key-count
+  // proof settles them without their graphs).
   // One run each, and no in-process comparison: every pair exact would take many minutes.
   for (int ncodes : {5, 8}) {
     run longest = runs[6];
@@ -396,7 +399,7 @@ section search_bench() {
       "(every length's graph built, the path before it); medians. The results are identical "
       "(checked here).\n\n"
       "| search | with the proof (s) | every graph built (s) | speed-up |\n|---|---|---|---|\n";
-  for (const std::size_t i : {std::size_t{8}, runs.size() - 1}) {
+  for (const std::size_t i : {eight_codes, runs.size() - 1}) {
     search::search_settings before = runs[i].settings;
     before.query.key_count_proof = false;
     const path_comparison e = compare_paths(runs[i].settings, before, runs[i].repeats);
