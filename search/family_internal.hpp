@@ -69,7 +69,7 @@ std::vector<int> repeat_primes(int length, const family_query& query);
 /// The key-count proof (cliques.cpp) on `pool`, run however many roots it has: whether it
 /// shows that no `need` codes of the pool are pairwise unrefused by query.conflicts (so that
 /// its compatibility graph holds no such clique). False when it proves nothing: the keys do
-/// not count, or it met such a set of codes, or it asked for too many rows (cliques.cpp).
+/// not count, or it met such a set of codes, or it ran past its row or node limit (cliques.cpp).
 bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& query,
                                   std::size_t need);
 
