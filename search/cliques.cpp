@@ -213,17 +213,18 @@ class conflict_screen {
       index(keys[v].shown, shows_[v]);
       index(keys[v].held, holds_[v]);
     });
-    showing_.assign(shown.size(), vertex_set(n_));
-    holding_.assign(shown.size(), vertex_set(n_));
-    for (std::size_t v = 0; v < n_; ++v) {
-      for (std::uint32_t k : shows_[v]) showing_[k].set(v);
-      for (std::uint32_t k : holds_[v]) holding_[k].set(v);
-    }
+    index_vertices(shown.size());
     on_ = true;
     disjoint_shown_ = true;
     for (std::size_t v = 0; v < n_ && disjoint_shown_; ++v)
       disjoint_shown_ = std::includes(holds_[v].begin(), holds_[v].end(), shows_[v].begin(),
                                       shows_[v].end());
+  }
+
+  /// The same screen over the vertices renamed: vertex r of the result is vertex order[r]
+  /// here. REQUIRES: order is a permutation of 0..size() - 1.
+  conflict_screen renamed(const std::vector<std::uint32_t>& order) const {
+    return conflict_screen(*this, order);
   }
 
   std::size_t size() const { return n_; }
@@ -249,6 +250,28 @@ class conflict_screen {
   }
 
  private:
+  conflict_screen(const conflict_screen& from, const std::vector<std::uint32_t>& order)
+      : n_(from.n_), on_(from.on_), disjoint_shown_(from.disjoint_shown_) {
+    if (!on_) return;
+    shows_.resize(n_);
+    holds_.resize(n_);
+    for (std::size_t r = 0; r < n_; ++r) {
+      shows_[r] = from.shows_[order[r]];
+      holds_[r] = from.holds_[order[r]];
+    }
+    index_vertices(from.keys());
+  }
+
+  /// Each key's vertices, from the vertices' keys.
+  void index_vertices(std::size_t keys) {
+    showing_.assign(keys, vertex_set(n_));
+    holding_.assign(keys, vertex_set(n_));
+    for (std::size_t v = 0; v < n_; ++v) {
+      for (std::uint32_t k : shows_[v]) showing_[k].set(v);
+      for (std::uint32_t k : holds_[v]) holding_[k].set(v);
+    }
+  }
+
   std::size_t n_;
   bool on_ = false;
   bool disjoint_shown_ = false;
@@ -305,9 +328,9 @@ class key_count_proof {
   static bool clique_free(const conflict_screen& screen, std::size_t need,
                           const run_control& control) {
     const std::size_t n = screen.size();
-    key_count_proof proof(screen, n, control);
+    key_count_proof proof(screen, control);
     std::size_t roots = 0;
-    while (roots < n && proof.count_[roots] * need <= proof.keys_) ++roots;
+    while (roots < n && proof.count(roots) * need <= proof.keys_) ++roots;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, roots), [&](const auto& range) {
       for (std::size_t r = range.begin(); r != range.end(); ++r) {
         if (proof.open_) return;
@@ -335,33 +358,31 @@ class key_count_proof {
   };
 
   /// The codes renamed by rank: a clique is taken in rank order.
-  key_count_proof(const conflict_screen& screen, std::size_t n, const run_control& control)
+  key_count_proof(const conflict_screen& screen, const run_control& control)
       : control_(control),
+        ranked_(screen.renamed(by_rank(screen))),
         keys_(screen.keys()),
-        n_(n),
-        max_nodes_(std::max(nodes_per_code * n, min_nodes)),
-        rows_(n),
-        once_(n) {
-    std::vector<std::uint32_t> vertex(n);
+        n_(screen.size()),
+        max_nodes_(std::max(nodes_per_code * n_, min_nodes)),
+        held_(n_),
+        rows_(n_),
+        once_(n_) {
+    for (std::size_t r = 0; r < n_; ++r)
+      for (std::uint32_t k : ranked_.held_keys(r)) held_[r].set(k);
+  }
+
+  /// The vertices in order of (keys shown, vertex).
+  static std::vector<std::uint32_t> by_rank(const conflict_screen& screen) {
+    std::vector<std::uint32_t> vertex(screen.size());
     std::iota(vertex.begin(), vertex.end(), 0);
     std::stable_sort(vertex.begin(), vertex.end(), [&](std::uint32_t a, std::uint32_t b) {
       return screen.shown_by(a) < screen.shown_by(b);
     });
-    count_.resize(n);
-    shows_.resize(n);
-    holds_.resize(n);
-    held_.resize(n);
-    showing_.assign(keys_, vertex_set(n));
-    holding_.assign(keys_, vertex_set(n));
-    for (std::size_t r = 0; r < n; ++r) {
-      const std::size_t v = vertex[r];
-      count_[r] = screen.shown_by(v);
-      shows_[r] = screen.shown_keys(v);
-      holds_[r] = screen.held_keys(v);
-      for (std::uint32_t k : shows_[r]) showing_[k].set(r);
-      for (std::uint32_t k : holds_[r]) holding_[k].set(r), held_[r].set(k);
-    }
+    return vertex;
   }
+
+  /// Keys shown by rank r.
+  std::size_t count(std::size_t r) const { return ranked_.shown_by(r); }
 
   /// Whether some clique has root r as its first code, or the rows or nodes ran out, or
   /// the run was stopped.
@@ -389,13 +410,13 @@ class key_count_proof {
     const std::size_t left = keys_ - blocked.count();
     for (std::size_t at = 0; at + k <= candidates.size(); ++at) {
       const std::uint32_t i = candidates[at];
-      // i and the k - 1 codes after it each show at least count_[i] keys.
-      if (k * count_[i] > left) return false;
+      // i and the k - 1 codes after it each show at least count(i) keys.
+      if (k * count(i) > left) return false;
       if (k == 1) return true;
       const key_mask now = blocked | held_[i];
-      // The k - 1 codes after i show at least count_[i] keys each, none held by i.
+      // The k - 1 codes after i show at least count(i) keys each, none held by i.
       const std::size_t after_i = keys_ - now.count();
-      if ((k - 1) * count_[i] > after_i) continue;
+      if ((k - 1) * count(i) > after_i) continue;
       const vertex_set* row = later_neighbours(i);
       if (row == nullptr || open_ || control_.stopped() || ++nodes_ > max_nodes_) return true;
       std::vector<std::uint32_t> next;
@@ -409,7 +430,7 @@ class key_count_proof {
       // The k - 1 least counts of next are those of its first k - 1 codes.
       if (next.size() + 1 < k) continue;
       std::size_t least = 0;
-      for (std::size_t b = 0; b + 1 < k; ++b) least += count_[next[b]];
+      for (std::size_t b = 0; b + 1 < k; ++b) least += count(next[b]);
       if (least <= after_i && grows(next, nullptr, now, k - 1)) return true;
     }
     return false;
@@ -425,9 +446,9 @@ class key_count_proof {
   }
 
   /// Whether j, after code i, can be one of the k codes still to come, with the keys `now`
-  /// blocked: the k - 1 others each show at least count_[i] keys, none blocked or held by j.
+  /// blocked: the k - 1 others each show at least count(i) keys, none blocked or held by j.
   bool may_join(std::size_t i, const key_mask& now, std::size_t j, std::size_t k) const {
-    return k < 2 || (k - 1) * count_[i] <= keys_ - (now | held_[j]).count();
+    return k < 2 || (k - 1) * count(i) <= keys_ - (now | held_[j]).count();
   }
 
   /// Rank r's neighbours of higher rank in the screen's graph, computed once (by whichever
@@ -437,8 +458,7 @@ class key_count_proof {
     std::call_once(once_[r], [&] {
       if (++rows_asked_ > std::max(n_ / 2, min_rows)) return;
       vertex_set refused(n_);
-      for (std::uint32_t k : shows_[r]) refused.unite_above(holding_[k], r);
-      for (std::uint32_t k : holds_[r]) refused.unite_above(showing_[k], r);
+      ranked_.refused_above(r, refused);
       auto row = std::make_unique<vertex_set>(n_);
       for (std::size_t j = refused.next_absent(r + 1); j != npos; j = refused.next_absent(j + 1))
         row->set(j);
@@ -448,13 +468,11 @@ class key_count_proof {
   }
 
   const run_control& control_;
+  conflict_screen ranked_;  // vertex r: rank r
   std::size_t keys_, n_;
   std::uint64_t max_nodes_;
-  std::vector<std::size_t> count_;                          // per rank: keys shown
-  std::vector<std::vector<std::uint32_t>> shows_, holds_;   // per rank: key indices
-  std::vector<key_mask> held_;                              // per rank: keys held
-  std::vector<vertex_set> showing_, holding_;               // per key: ranks
-  std::vector<std::unique_ptr<vertex_set>> rows_;           // per rank, once asked
+  std::vector<key_mask> held_;                     // per rank: keys held
+  std::vector<std::unique_ptr<vertex_set>> rows_;  // per rank, once asked
   std::vector<std::once_flag> once_;
   std::atomic<std::size_t> rows_asked_{0};
   std::atomic<std::uint64_t> nodes_{0};
