@@ -67,7 +67,8 @@ namespace {
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
 /// The set bits of a word, inline: std::popcount is a library call without -mpopcnt (the
-/// build targets plain x86-64), and the key-count proof counts masks in its inner loop.
+/// build targets plain x86-64), and vertex sets and the key-count proof's masks are counted
+/// in inner loops (the core's degrees, the proof's bounds).
 constexpr std::size_t bit_count(std::uint64_t x) {
   x -= (x >> 1) & 0x5555555555555555u;
   x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
@@ -137,7 +138,7 @@ class vertex_set {
   }
   std::size_t count() const {
     std::size_t c = 0;
-    for (std::uint64_t w : words_) c += static_cast<std::size_t>(std::popcount(w));
+    for (std::uint64_t w : words_) c += bit_count(w);
     return c;
   }
   void operator&=(const vertex_set& o) {
