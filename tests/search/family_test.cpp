@@ -580,21 +580,8 @@ TEST_SUITE("family") {
         return false;
       };
       // Brute force: is there a set of `need` codes, no two clashing?
-      std::function<bool(std::vector<std::size_t>&, std::size_t)> extend =
-          [&](std::vector<std::size_t>& taken, std::size_t from) {
-            if (taken.size() == need) return true;
-            for (std::size_t v = from; v < shown.size(); ++v) {
-              if (std::any_of(taken.begin(), taken.end(),
-                              [&](std::size_t t) { return clash(t, v); }))
-                continue;
-              taken.push_back(v);
-              if (extend(taken, v + 1)) return true;
-              taken.pop_back();
-            }
-            return false;
-          };
-      std::vector<std::size_t> taken;
-      const bool clique = extend(taken, 0);
+      const bool clique = beams::search::testing::has_clique(
+          shown.size(), need, [&](std::size_t a, std::size_t b) { return !clash(a, b); });
       const bool proof = proves(shown, held, need);
       CAPTURE(trial);
       CAPTURE(keys);

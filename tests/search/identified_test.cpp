@@ -603,20 +603,8 @@ TEST_SUITE("identified") {
             joined[a][b] = a != b && !meets(keys[a].shown, keys[b].held) &&
                            !meets(keys[b].shown, keys[a].held);
         for (std::size_t need = 3; need <= std::min<std::size_t>(8, n); ++need) {
-          std::vector<std::size_t> taken;
-          std::function<bool(std::size_t)> extend = [&](std::size_t from_vertex) {
-            if (taken.size() == need) return true;
-            for (std::size_t v = from_vertex; v < n; ++v) {
-              if (!std::all_of(taken.begin(), taken.end(),
-                               [&](std::size_t t) { return joined[t][v]; }))
-                continue;
-              taken.push_back(v);
-              if (extend(v + 1)) return true;
-              taken.pop_back();
-            }
-            return false;
-          };
-          const bool clique = extend(0);
+          const bool clique = beams::search::testing::has_clique(
+              n, need, [&](std::size_t a, std::size_t b) { return joined[a][b]; });
           const bool proof = beams::search::detail::key_count_proves_clique_free(
               beams::search::detail::order_pool(pool.length, members), query, need);
           CAPTURE(pool.length);

@@ -52,6 +52,25 @@ inline void for_each_subset(std::size_t n, std::size_t k,
   choose(0, 0);
 }
 
+/// Whether some `need` of the vertices 0..n-1 are pairwise joined (joined(a, b) asked with
+/// a < b): brute force, every extension tried in order, nothing pruned.
+inline bool has_clique(std::size_t n, std::size_t need,
+                       const std::function<bool(std::size_t, std::size_t)>& joined) {
+  std::vector<std::size_t> taken;
+  std::function<bool(std::size_t)> extend = [&](std::size_t from) {
+    if (taken.size() == need) return true;
+    for (std::size_t v = from; v < n; ++v) {
+      if (!std::all_of(taken.begin(), taken.end(), [&](std::size_t t) { return joined(t, v); }))
+        continue;
+      taken.push_back(v);
+      if (extend(v + 1)) return true;
+      taken.pop_back();
+    }
+    return false;
+  };
+  return extend(0);
+}
+
 /// Minimum Hamming distance between a and any rotation of b, on strings (independent of
 /// the library's bit tricks).
 inline int string_distance(const std::string& a, const std::string& b) {
