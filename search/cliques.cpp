@@ -67,8 +67,8 @@ namespace {
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
 /// The set bits of a word, inline: std::popcount is a library call without -mpopcnt (the
-/// build targets plain x86-64), and vertex sets and the key-count proof's masks are counted
-/// in inner loops (the core's degrees, the proof's bounds).
+/// build targets plain x86-64): one count for vertex sets (the core's degrees) and the
+/// key-count proof's masks (in its inner loop).
 constexpr std::size_t bit_count(std::uint64_t x) {
   x -= (x >> 1) & 0x5555555555555555u;
   x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
@@ -234,10 +234,9 @@ class conflict_screen {
   /// held by the other.
   bool shown_disjoint_in_cliques() const { return on_ && disjoint_shown_; }
   /// With the screen on: the keys some code shows (indices 0..keys() - 1, every shown key
-  /// among them), how many v shows, and the indices of those v shows and of those v holds.
+  /// among them), how many v shows, and the indices of those v holds.
   std::size_t keys() const { return showing_.size(); }
   std::size_t shown_by(std::size_t v) const { return shows_[v].size(); }
-  const std::vector<std::uint32_t>& shown_keys(std::size_t v) const { return shows_[v]; }
   const std::vector<std::uint32_t>& held_keys(std::size_t v) const { return holds_[v]; }
 
   /// Sets `out` (of the pool's size) to the vertices above v refused with v; none when the
@@ -290,7 +289,8 @@ class conflict_screen {
 /// x <= K / N (a root), and once some codes are taken, the k still to come show at least k
 /// times the least count among them, all within the keys no code taken holds. Those bounds
 /// cut the search from every root. A code's row (its later neighbours in the screen's graph)
-/// is computed when the search first takes the code, by one OR per key as the graph's rows.
+/// is computed when the search first takes the code, by the screen's refused_above as the
+/// graph's rows are.
 /// The proof is worth trying where the roots are at most a root_share of the pool (few
 /// codes show few keys: many beacons in a narrow window); it gives up (proves nothing)
 /// when it meets a clique, when it asks for more rows than half the pool (or min_rows) or
@@ -362,7 +362,7 @@ class key_count_proof {
   key_count_proof(const conflict_screen& screen, const run_control& control)
       : control_(control),
         ranked_(screen.renamed(by_rank(screen))),
-        keys_(screen.keys()),
+        keys_(ranked_.keys()),
         n_(screen.size()),
         max_nodes_(std::max(nodes_per_code * n_, min_nodes)),
         held_(n_),
