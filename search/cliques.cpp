@@ -4,9 +4,11 @@
 // Method. Two codes are compatible when every pairwise constraint holds: cyclic Hamming
 // distance >= D (the least Hamming distance over all rotations), and the query's own edge
 // predicate (e.g. identification); constant weight splits the pools instead. A family is an
-// N-clique of that graph. The graph is a bit matrix over the candidates in candidate order
-// (mean, worst, bits), rows computed in parallel (deterministically); vertices of core
-// number below N - 1 are peeled off (they lie in no N-clique).
+// N-clique of that graph, over the candidates in candidate order (mean, worst, bits). Each
+// vertex's neighbours are a list while they are few (a sparse graph, such as long identified
+// codes', costs its edges), else a bit row; rows are computed in parallel (deterministically);
+// vertices of core number below N - 1 are peeled off (they lie in no N-clique), and the
+// search keeps each vertex's neighbours above it.
 //
 // Ranking by (worst, mean, length) goes level by level: the worst levels (distinct code
 // worsts) ascending, and at level w the cliques of G[worst <= w] that hold a level-w vertex,
@@ -162,6 +164,13 @@ class vertex_set {
   void unite_above(const vertex_set& other, std::size_t after) {
     for (std::size_t w = (after + 1) / 64; w < words_.size(); ++w) words_[w] |= other.words_[w];
   }
+  /// this & the elements of `list`.
+  vertex_set and_list(const std::vector<std::uint32_t>& list) const {
+    vertex_set out(size_);
+    for (std::uint32_t j : list)
+      if (test(j)) out.set(j);
+    return out;
+  }
   /// this & other, keeping only elements above `after`.
   vertex_set and_above(const vertex_set& other, std::size_t after) const {
     vertex_set out;
@@ -177,6 +186,59 @@ class vertex_set {
   static std::uint64_t bit(std::size_t i) { return std::uint64_t{1} << (i % 64); }
   std::vector<std::uint64_t> words_;
   std::size_t size_ = 0;  // capacity: elements are below it
+};
+
+/// A vertex's neighbours while its pool's graph is built and peeled: a list while that is
+/// smaller than a bit set over the pool (at most n / 32 entries), else the bit set. A sparse
+/// graph (long identified codes: tens of neighbours among tens of thousands) then costs its
+/// edges, and a dense one no more than a bit matrix.
+class neighbour_row {
+ public:
+  std::size_t size() const { return size_; }
+  /// Prepares for `most` neighbours in all: the bit set at once where a list would outgrow
+  /// it (no list grown and copied), else room for the list.
+  void reserve(std::size_t most, std::size_t n) {
+    if (dense_) return;
+    if (most <= n / 32) return list_.reserve(most);
+    bits_ = vertex_set(n);
+    for (std::uint32_t x : list_) bits_.set(x);
+    std::vector<std::uint32_t>().swap(list_);
+    dense_ = true;
+  }
+  void add(std::size_t j, std::size_t n) {
+    ++size_;
+    if (dense_) return bits_.set(j);
+    list_.push_back(static_cast<std::uint32_t>(j));
+    if (list_.size() > n / 32) reserve(list_.size(), n);
+  }
+  /// Calls f(j) for every neighbour j.
+  template <class F>
+  void for_each(F&& f) const {
+    if (!dense_) {
+      for (std::uint32_t j : list_) f(static_cast<std::size_t>(j));
+      return;
+    }
+    for (std::size_t j = bits_.first(); j != npos; j = bits_.next(j + 1)) f(j);
+  }
+  /// Calls f(j) for every neighbour j above i, ascending, where those were added first and
+  /// ascending (as the graph adds a row's neighbours above it before those below).
+  template <class F>
+  void for_each_above(std::size_t i, F&& f) const {
+    if (!dense_) {
+      for (std::uint32_t j : list_) {
+        if (j <= i) return;
+        f(static_cast<std::size_t>(j));
+      }
+      return;
+    }
+    for (std::size_t j = bits_.next(i + 1); j != npos; j = bits_.next(j + 1)) f(j);
+  }
+
+ private:
+  std::vector<std::uint32_t> list_;
+  vertex_set bits_;
+  std::size_t size_ = 0;
+  bool dense_ = false;
 };
 
 /// The pairs of a pool refused by their conflict keys (family_query::conflicts), a row at a
@@ -498,10 +560,11 @@ struct pool_graph {
   std::size_t n = 0;
   std::vector<int> position;  // candidate position of each vertex
   std::vector<int> level;     // worst level of each vertex
-  std::vector<vertex_set> adjacency;
-  /// The neighbours above each vertex, ascending, where they are fewer than a row's words
-  /// (`listed`; a sparse graph): the colouring removes those one by one, the others' rows
+  /// The neighbours above each vertex: ascending in `above` where they are fewer than a
+  /// row's words (`listed`; a sparse graph), else as a bit row in `adjacency` (empty where
+  /// listed). The search meets a listed vertex's neighbours one by one, the others' rows
   /// word by word.
+  std::vector<vertex_set> adjacency;
   std::vector<std::vector<std::uint32_t>> above;
   std::vector<bool> listed;
   std::vector<vertex_set> at_level;  // vertices of each worst level
@@ -526,43 +589,48 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
       return false;
     return !query.compatible || query.compatible(a, b);
   };
-  std::vector<vertex_set> rows;
+  std::vector<neighbour_row> rows(n);
   std::optional<conflict_screen> screen;
   bool settled = false;
   auto fill = [&] {
     screen.emplace(pool, query);
     // A pool whose keys prove it holds no N-clique needs no graph: every vertex is peeled.
-    const bool clique_free = query.key_count_proof &&
-                             key_count_proof::worth_trying(*screen, need) &&
-                             key_count_proof::clique_free(*screen, need, control);
-    rows.assign(n, clique_free ? vertex_set() : vertex_set(n));
-    settled = clique_free;
-    if (clique_free) return;
+    settled = query.key_count_proof && key_count_proof::worth_trying(*screen, need) &&
+              key_count_proof::clique_free(*screen, need, control);
+    if (settled) return;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
       vertex_set refused(n);  // one per chunk of rows
+      std::vector<std::uint32_t> asked;
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         if (control.stopped()) return;  // the ranker sees the stop and keeps nothing of it
         screen->refused_above(i, refused);
+        asked.clear();
         for (std::size_t j = refused.next_absent(i + 1); j != npos; j = refused.next_absent(j + 1))
-          if (compatible(i, j)) rows[i].set(j);
+          asked.push_back(static_cast<std::uint32_t>(j));
+        rows[i].reserve(asked.size(), n);
+        for (std::uint32_t j : asked)
+          if (compatible(i, j)) rows[i].add(j, n);
       }
     });
   };
   beams::detail::with_worker_limit(control, fill);
+  // Each row holds its neighbours above it, ascending; those below it follow.
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = rows[i].next(i + 1); j != npos; j = rows[i].next(j + 1)) rows[j].set(i);
+    rows[i].for_each_above(i, [&](std::size_t j) { rows[j].add(i, n); });
   // Peel to the (N-1)-core: a vertex of an N-clique has N - 1 neighbours in it.
   std::vector<std::size_t> degree(n);
   vertex_set alive(n);
-  for (std::size_t i = 0; i < n; ++i) degree[i] = rows[i].count(), alive.set(i);
+  for (std::size_t i = 0; i < n; ++i) degree[i] = rows[i].size(), alive.set(i);
   std::vector<std::size_t> doomed;
   for (std::size_t i = 0; i < n; ++i)
     if (degree[i] + 1 < need) doomed.push_back(i), alive.reset(i);
   while (!doomed.empty()) {
     const std::size_t v = doomed.back();
     doomed.pop_back();
-    for (std::size_t u = rows[v].next(0); u != npos; u = rows[v].next(u + 1))
+    rows[v].for_each([&](std::size_t u) {
       if (alive.test(u) && degree[u]-- + 1 == need) doomed.push_back(u), alive.reset(u);
+    });
+    rows[v] = neighbour_row();
   }
   pool_graph g;
   g.pool = &pool;
@@ -574,36 +642,34 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   g.at_level.assign(pool.levels.size(), vertex_set(g.n));
   g.above.resize(g.n);
   g.listed.assign(g.n, true);
+  g.adjacency.reserve(g.n);
   const std::size_t words = (g.n + 63) / 64;
   std::vector<std::size_t> renamed(n, npos);  // candidate position -> vertex, when kept
   for (std::size_t a = 0; a < g.n; ++a) renamed[kept[a]] = a;
-  // The kept rows renamed in place, in increasing order: row a is written after row
-  // kept[a] >= a is read, and every row it overwrites was read before (or peeled), so one
-  // matrix is alive at a time (a pruned pool's may take a gigabyte).
+  // Each kept vertex's neighbours above it renamed, listed or as a bit row, each row it is
+  // made from released once read: a sparse pool's graph costs its edges, a dense one's bit
+  // rows grow as the rows they are made from go (a pruned pool's may take a gigabyte).
   for (std::size_t a = 0; a < g.n; ++a) {
     g.position.push_back(static_cast<int>(kept[a]));
     g.level.push_back(pool.level_of[kept[a]]);
     g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
-    vertex_set adjacent(g.n);
+    vertex_set adjacent;
     std::vector<std::uint32_t>& up = g.above[a];
-    {
-      const vertex_set row = std::move(rows[kept[a]]);
-      for (std::size_t j = row.first(); j != npos; j = row.next(j + 1)) {
-        const std::size_t b = renamed[j];
-        if (b == npos) continue;
-        adjacent.set(b);
-        if (b <= a || !g.listed[a]) continue;
-        up.push_back(static_cast<std::uint32_t>(b));  // b ascending with j
-        if (up.size() >= words) {  // as many as the row's words: the row is the faster way
-          g.listed[a] = false;
-          std::vector<std::uint32_t>().swap(up);
-        }
-      }
-    }
-    rows[a] = std::move(adjacent);
+    rows[kept[a]].for_each_above(kept[a], [&](std::size_t j) {
+      const std::size_t b = renamed[j];  // above a
+      if (b == npos) return;
+      if (!g.listed[a]) return adjacent.set(b);
+      up.push_back(static_cast<std::uint32_t>(b));  // b ascending with j
+      if (up.size() < words) return;
+      // As many as the row's words: the row is the faster way.
+      g.listed[a] = false;
+      adjacent = vertex_set(g.n);
+      for (std::uint32_t x : up) adjacent.set(x);
+      std::vector<std::uint32_t>().swap(up);
+    });
+    rows[kept[a]] = neighbour_row();
+    g.adjacency.push_back(std::move(adjacent));
   }
-  rows.resize(g.n);
-  g.adjacency = std::move(rows);
   // The means over their least common denominator, in parallel: arbitrary-precision gcds
   // and divisions, one per vertex, were a tenth of a 5-code search when sequential.
   auto lcm = [](const big_int& a, const big_int& b) {
@@ -646,6 +712,30 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
     if ((cumulative += per_level[l]) >= need) g.first_level = static_cast<int>(l);
   return g;
 }
+
+}  // namespace
+
+std::vector<std::pair<int, std::vector<int>>> compatibility_core(const ordered_pool& pool,
+                                                                 const family_query& query,
+                                                                 std::size_t need) {
+  family_query q = query;
+  q.ncodes = static_cast<int>(need);
+  const pool_graph g = build_graph(pool, 0, q, run_control{});
+  std::vector<std::pair<int, std::vector<int>>> out;
+  for (std::size_t a = 0; a < g.n; ++a) {
+    std::vector<int> after;
+    auto add = [&](std::size_t b) { after.push_back(g.position[b]); };
+    if (g.listed[a])
+      std::for_each(g.above[a].begin(), g.above[a].end(), add);
+    else
+      for (std::size_t b = g.adjacency[a].next(a + 1); b != npos; b = g.adjacency[a].next(b + 1))
+        add(b);
+    out.emplace_back(g.position[a], std::move(after));
+  }
+  return out;
+}
+
+namespace {
 
 /// Node counts, the budget and the stop flag, shared by every search of one ranking.
 struct search_state {
@@ -796,7 +886,8 @@ class level_search {
           limit_ = (*on_leaf_)(sum, chosen_);
         }
       } else {
-        const vertex_set next = p.and_above(g_.adjacency[v], v);
+        const vertex_set next =
+            g_.listed[v] ? p.and_list(g_.above[v]) : p.and_above(g_.adjacency[v], v);
         const std::optional<big_int> rest =
             below_floor(sum, next, left - 1) ? std::nullopt : colour_bound(next, left - 1);
         if (rest && !over(sum + *rest)) {

@@ -73,6 +73,13 @@ std::vector<int> repeat_primes(int length, const family_query& query);
 bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& query,
                                   std::size_t need);
 
+/// The compatibility graph of `pool` as the clique search receives it (cliques.cpp), for
+/// tests: after peeling to the (need - 1)-core, each kept code's candidate position
+/// (ascending) with the positions of its kept neighbours after it, ascending.
+std::vector<std::pair<int, std::vector<int>>> compatibility_core(const ordered_pool& pool,
+                                                                 const family_query& query,
+                                                                 std::size_t need);
+
 /// Whether the cyclic Hamming distance of a and b (both of `length` bits), the least over
 /// rotations r of popcount(a ^ rot(b, r)), is below d.
 bool cyclic_distance_below(std::uint64_t a, std::uint64_t b, int length, int d);

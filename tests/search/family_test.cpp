@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <array>
 #include <atomic>
 #include <map>
 #include <random>
@@ -593,6 +594,109 @@ TEST_SUITE("family") {
     }
     CHECK(planted > 100);
     CHECK(empty > 100);
+  }
+
+  TEST_CASE("the graph's core and rows match a brute-force core, sparse rows and dense") {
+    // 3000 codes (n / 32 = 93: rows of fewer neighbours are lists, the others bit rows).
+    // Conflict keys, when on, refuse most pairs (a sparse screen: lists); the edge predicate
+    // keeps a pseudo-random share of what is left: larger for hubs and for the last codes
+    // (which gain most of their neighbours from below), most among the last codes (a
+    // cluster), nearly none for every 13th code (the peeling's); the last 100 codes form a
+    // clique alone (their rows start as lists and become bit rows as the lower codes join
+    // them). Against every pair asked here and the core peeled here.
+    const std::size_t n = 3000;
+    std::vector<scored_code> codes(n);
+    std::vector<const scored_code*> members;
+    for (std::size_t v = 0; v < n; ++v) {
+      codes[v] = {v + 1, 16, exact_real(rational(0)), rational(0)};
+      members.push_back(&codes[v]);
+    }
+    auto mix = [](std::uint64_t x) {
+      x += 0x9e3779b97f4a7c15u;
+      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+      x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+      return x ^ (x >> 31);
+    };
+    auto edge = [&](std::uint64_t a, std::uint64_t b, std::uint64_t share) {
+      const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
+      return mix(lo * 8192 + hi) % 1000 < share;
+    };
+    // The clique's codes show a key of their own and hold no other.
+    auto key_of = [](std::uint64_t id) { return id > 2900 ? id : id % 61; };
+    auto holds = [](std::uint64_t id, std::uint64_t key) {
+      return id > 2900 ? key == id : key < 61 && (id + key) % 61 > 8;
+    };
+    auto clash = [&](std::uint64_t a, std::uint64_t b) {
+      return key_of(a) == key_of(b) || holds(b, key_of(a)) || holds(a, key_of(b));
+    };
+    for (const bool screened : {true, false}) {
+      // The last need: the clique of the last 100 codes (degree 99) is its core, and only
+      // with every row's count exact, both halves.
+      for (const std::size_t need : std::initializer_list<std::size_t>{3, 5, 8, 100}) {
+        const std::uint64_t share = screened ? 100 : 30;  // per mille of the pairs left
+        family_query q;
+        q.ncodes = static_cast<int>(need);
+        q.key_count_proof = false;
+        q.compatible = [&](const scored_code& a, const scored_code& b) {
+          if (std::max(a.bits, b.bits) > 2900) return std::min(a.bits, b.bits) > 2900;  // clique
+          if (a.bits % 13 == 0 || b.bits % 13 == 0) return edge(a.bits, b.bits, 1);  // peeled
+          if (std::min(a.bits, b.bits) > 2700) return edge(a.bits, b.bits, 600);    // cluster
+          const bool hub = a.bits % 97 == 0 || b.bits % 97 == 0 || std::max(a.bits, b.bits) > 2700;
+          return edge(a.bits, b.bits, hub ? 6 * share : share);
+        };
+        if (screened)
+          q.conflicts = [&](const scored_code& c) {
+            conflict_keys k;
+            k.shown.push_back(key_of(c.bits) + 1);
+            k.held.push_back(key_of(c.bits) + 1);
+            for (std::uint64_t key = 0; key < 61; ++key)
+              if (key != key_of(c.bits) && holds(c.bits, key)) k.held.push_back(key + 1);
+            return k;
+          };
+        const auto pool = beams::search::detail::order_pool(16, members);
+        // Brute force: every pair, then the core.
+        std::vector<std::vector<std::size_t>> adjacent(n);
+        std::size_t edges = 0;
+        for (std::size_t a = 0; a < n; ++a)
+          for (std::size_t b = a + 1; b < n; ++b) {
+            const scored_code& x = *pool.codes[a];
+            const scored_code& y = *pool.codes[b];
+            if ((screened && clash(x.bits, y.bits)) || !q.compatible(x, y)) continue;
+            adjacent[a].push_back(b), adjacent[b].push_back(a);
+            ++edges;
+          }
+        std::vector<bool> alive(n, true);
+        for (bool changed = true; changed;) {
+          changed = false;
+          for (std::size_t v = 0; v < n; ++v) {
+            if (!alive[v]) continue;
+            const auto live = std::count_if(adjacent[v].begin(), adjacent[v].end(),
+                                            [&](std::size_t u) { return alive[u]; });
+            if (static_cast<std::size_t>(live) + 1 < need) alive[v] = false, changed = true;
+          }
+        }
+        std::vector<std::pair<int, std::vector<int>>> expected;
+        std::size_t short_rows = 0, long_rows = 0;
+        for (std::size_t v = 0; v < n; ++v) {
+          (adjacent[v].size() <= n / 32 ? short_rows : long_rows) += 1;
+          if (!alive[v]) continue;
+          std::vector<int> after;
+          for (std::size_t u : adjacent[v])
+            if (u > v && alive[u]) after.push_back(static_cast<int>(u));
+          std::sort(after.begin(), after.end());
+          expected.emplace_back(static_cast<int>(v), std::move(after));
+        }
+        CAPTURE(screened);
+        CAPTURE(need);
+        CAPTURE(edges);
+        // Both kinds of row, and a core that peeling shrank but did not empty.
+        CHECK(short_rows > 100);
+        CHECK(long_rows > 100);
+        CHECK(expected.size() > 20);
+        CHECK(expected.size() < n);
+        CHECK(beams::search::detail::compatibility_core(pool, q, need) == expected);
+      }
+    }
   }
 
   TEST_CASE("the default BeAMS pools: ranking and front match brute force") {

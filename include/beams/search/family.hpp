@@ -35,14 +35,14 @@ struct conflict_keys {
 };
 
 /// Most candidates per pool (one length, one weight class under constant weight) whose
-/// compatibility graph the clique search builds before ranking: an n x n bit matrix (50 MB at
-/// the most). Larger pools wait for the others' ranks to prune them
-/// (family_query::full_graph_vertices). run_search refuses them before scoring in a search
-/// without identification, where no pool is pruned.
+/// compatibility graph the clique search builds before ranking: at most an n x n bit matrix
+/// (50 MB; a sparse graph takes its edges). Larger pools wait for the others' ranks to prune
+/// them (family_query::full_graph_vertices). run_search refuses them before scoring in a
+/// search without identification, where no pool is pruned.
 inline constexpr std::uint64_t max_clique_vertices = 20'000;
 
 /// Most vertices of the graph of a pool searched after the others (pruned to the ranks, or
-/// whole when they rank fewer than `top` classes): a bit matrix of 1.8 GB at the most.
+/// whole when they rank fewer than `top` classes): at most a bit matrix of 1.8 GB.
 inline constexpr std::uint64_t max_pruned_vertices = 120'000;
 
 /// What a family must satisfy. A family is `ncodes` distinct necklaces of one length (so no
