@@ -5,8 +5,9 @@
 // distance >= D (the least Hamming distance over all rotations), and the query's own edge
 // predicate (e.g. identification); constant weight splits the pools instead. A family is an
 // N-clique of that graph, over the candidates in candidate order (mean, worst, bits). Each
-// vertex's neighbours are a list while they are few (a sparse graph, such as long identified
-// codes', costs its edges), else a bit row; rows are computed in parallel (deterministically);
+// vertex's neighbours are a list while they and its screened candidates are few (a sparse
+// graph, such as long identified codes', costs its edges), else a bit row, so no pool takes
+// more than a bit matrix; rows are computed in parallel (deterministically);
 // vertices of core number below N - 1 are peeled off (they lie in no N-clique), and the
 // search keeps each vertex's neighbours above it.
 //
@@ -189,9 +190,11 @@ class vertex_set {
 };
 
 /// A vertex's neighbours while its pool's graph is built and peeled: a list while that is
-/// smaller than a bit set over the pool (at most n / 32 entries), else the bit set. A sparse
-/// graph (long identified codes: tens of neighbours among tens of thousands) then costs its
-/// edges, and a dense one no more than a bit matrix.
+/// smaller than a bit set over the pool (at most n / 32 entries, its capacity included),
+/// else the bit set. A sparse graph (long identified codes: tens of neighbours among tens of
+/// thousands) then costs its edges, and a dense one no more than a bit matrix. A row whose
+/// screened candidates exceed n / 32 starts as the bit set, so without a conflict screen
+/// the rows are bits, as a bit matrix's.
 class neighbour_row {
  public:
   std::size_t size() const { return size_; }
@@ -207,9 +210,11 @@ class neighbour_row {
   }
   void add(std::size_t j, std::size_t n) {
     ++size_;
+    if (!dense_ && list_.size() == n / 32) reserve(n / 32 + 1, n);  // one more: the bit set
     if (dense_) return bits_.set(j);
+    // Grown by doubling, but never past n / 32 entries: a list stays within a bit set.
+    if (list_.size() == list_.capacity()) list_.reserve(std::min(2 * list_.size() + 4, n / 32));
     list_.push_back(static_cast<std::uint32_t>(j));
-    if (list_.size() > n / 32) reserve(list_.size(), n);
   }
   /// Calls f(j) for every neighbour j.
   template <class F>

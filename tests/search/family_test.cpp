@@ -4,7 +4,6 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
-#include <array>
 #include <atomic>
 #include <map>
 #include <random>
@@ -621,10 +620,11 @@ TEST_SUITE("family") {
       const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
       return mix(lo * 8192 + hi) % 1000 < share;
     };
-    // The clique's codes show a key of their own and hold no other.
+    // The clique's codes show a key of their own and hold it and every other code's: the
+    // screen refuses them with every code outside the clique, whose rows then start as lists.
     auto key_of = [](std::uint64_t id) { return id > 2900 ? id : id % 61; };
     auto holds = [](std::uint64_t id, std::uint64_t key) {
-      return id > 2900 ? key == id : key < 61 && (id + key) % 61 > 8;
+      return id > 2900 ? key == id || key < 61 : key < 61 && (id + key) % 61 > 8;
     };
     auto clash = [&](std::uint64_t a, std::uint64_t b) {
       return key_of(a) == key_of(b) || holds(b, key_of(a)) || holds(a, key_of(b));
@@ -638,6 +638,7 @@ TEST_SUITE("family") {
         q.ncodes = static_cast<int>(need);
         q.key_count_proof = false;
         q.compatible = [&](const scored_code& a, const scored_code& b) {
+          if (screened && clash(a.bits, b.bits)) return false;  // the keys are a certificate
           if (std::max(a.bits, b.bits) > 2900) return std::min(a.bits, b.bits) > 2900;  // clique
           if (a.bits % 13 == 0 || b.bits % 13 == 0) return edge(a.bits, b.bits, 1);  // peeled
           if (std::min(a.bits, b.bits) > 2700) return edge(a.bits, b.bits, 600);    // cluster
@@ -661,7 +662,7 @@ TEST_SUITE("family") {
           for (std::size_t b = a + 1; b < n; ++b) {
             const scored_code& x = *pool.codes[a];
             const scored_code& y = *pool.codes[b];
-            if ((screened && clash(x.bits, y.bits)) || !q.compatible(x, y)) continue;
+            if (!q.compatible(x, y)) continue;
             adjacent[a].push_back(b), adjacent[b].push_back(a);
             ++edges;
           }
@@ -689,7 +690,8 @@ TEST_SUITE("family") {
         CAPTURE(screened);
         CAPTURE(need);
         CAPTURE(edges);
-        // Both kinds of row, and a core that peeling shrank but did not empty.
+        // Vertices of both kinds (at most n / 32 neighbours: a list unless its screened
+        // candidates were more), and a core that peeling shrank but did not empty.
         CHECK(short_rows > 100);
         CHECK(long_rows > 100);
         CHECK(expected.size() > 20);
