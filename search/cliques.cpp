@@ -189,31 +189,38 @@ class vertex_set {
   std::size_t size_ = 0;  // capacity: elements are below it
 };
 
-/// A vertex's neighbours while its pool's graph is built and peeled: a list while that is
-/// smaller than a bit set over the pool (at most n / 32 entries, its capacity included),
-/// else the bit set. A sparse graph (long identified codes: tens of neighbours among tens of
-/// thousands) then costs its edges, and a dense one no more than a bit matrix. A row whose
-/// screened candidates exceed n / 32 starts as the bit set, so without a conflict screen
-/// the rows are bits, as a bit matrix's.
+/// A vertex's neighbours among `universe` vertices: a list while they are at most `limit`
+/// (its capacity included), else a bit set over the universe. While a pool's graph is built
+/// and peeled the limit is n / 32, where a list stops being smaller than a bit set: a sparse
+/// graph (long identified codes: tens of neighbours among tens of thousands) then costs its
+/// edges, and a dense one no more than a bit matrix; a row whose screened candidates exceed
+/// it starts as the bit set, so without a conflict screen the rows are bits, as a bit
+/// matrix's. The search's rows (its neighbours above each vertex) are listed while they are
+/// fewer than a row's words, where the list is the faster way.
 class neighbour_row {
  public:
+  neighbour_row() = default;
+  neighbour_row(std::size_t universe, std::size_t limit) : universe_(universe), limit_(limit) {}
   std::size_t size() const { return size_; }
+  bool listed() const { return !dense_; }
+  const std::vector<std::uint32_t>& list() const { return list_; }  // REQUIRES: listed()
+  const vertex_set& bits() const { return bits_; }                   // REQUIRES: !listed()
   /// Prepares for `most` neighbours in all: the bit set at once where a list would outgrow
-  /// it (no list grown and copied), else room for the list.
-  void reserve(std::size_t most, std::size_t n) {
+  /// the limit (no list grown and copied), else room for the list.
+  void reserve(std::size_t most) {
     if (dense_) return;
-    if (most <= n / 32) return list_.reserve(most);
-    bits_ = vertex_set(n);
+    if (most <= limit_) return list_.reserve(most);
+    bits_ = vertex_set(universe_);
     for (std::uint32_t x : list_) bits_.set(x);
     std::vector<std::uint32_t>().swap(list_);
     dense_ = true;
   }
-  void add(std::size_t j, std::size_t n) {
+  void add(std::size_t j) {
     ++size_;
-    if (!dense_ && list_.size() == n / 32) reserve(n / 32 + 1, n);  // one more: the bit set
+    if (!dense_ && list_.size() == limit_) reserve(limit_ + 1);  // one more: the bit set
     if (dense_) return bits_.set(j);
-    // Grown by doubling, but never past n / 32 entries: a list stays within a bit set.
-    if (list_.size() == list_.capacity()) list_.reserve(std::min(2 * list_.size() + 4, n / 32));
+    // Grown by doubling, but never past the limit.
+    if (list_.size() == list_.capacity()) list_.reserve(std::min(2 * list_.size() + 4, limit_));
     list_.push_back(static_cast<std::uint32_t>(j));
   }
   /// Calls f(j) for every neighbour j.
@@ -240,6 +247,7 @@ class neighbour_row {
   }
 
  private:
+  std::size_t universe_ = 0, limit_ = 0;
   std::vector<std::uint32_t> list_;
   vertex_set bits_;
   std::size_t size_ = 0;
@@ -565,13 +573,10 @@ struct pool_graph {
   std::size_t n = 0;
   std::vector<int> position;  // candidate position of each vertex
   std::vector<int> level;     // worst level of each vertex
-  /// The neighbours above each vertex: ascending in `above` where they are fewer than a
-  /// row's words (`listed`; a sparse graph), else as a bit row in `adjacency` (empty where
-  /// listed). The search meets a listed vertex's neighbours one by one, the others' rows
-  /// word by word.
-  std::vector<vertex_set> adjacency;
-  std::vector<std::vector<std::uint32_t>> above;
-  std::vector<bool> listed;
+  /// The neighbours above each vertex, listed (ascending) while fewer than a row's words (a
+  /// sparse graph), else a bit row: the search meets a listed vertex's neighbours one by
+  /// one, the others' word by word.
+  std::vector<neighbour_row> above;
   std::vector<vertex_set> at_level;  // vertices of each worst level
   std::vector<big_int> mean;         // means over a common denominator
   big_int denominator = 1;
@@ -594,7 +599,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
       return false;
     return !query.compatible || query.compatible(a, b);
   };
-  std::vector<neighbour_row> rows(n);
+  std::vector<neighbour_row> rows(n, neighbour_row(n, n / 32));
   std::optional<conflict_screen> screen;
   bool settled = false;
   auto fill = [&] {
@@ -612,16 +617,16 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
         asked.clear();
         for (std::size_t j = refused.next_absent(i + 1); j != npos; j = refused.next_absent(j + 1))
           asked.push_back(static_cast<std::uint32_t>(j));
-        rows[i].reserve(asked.size(), n);
+        rows[i].reserve(asked.size());
         for (std::uint32_t j : asked)
-          if (compatible(i, j)) rows[i].add(j, n);
+          if (compatible(i, j)) rows[i].add(j);
       }
     });
   };
   beams::detail::with_worker_limit(control, fill);
   // Each row holds its neighbours above it, ascending; those below it follow.
   for (std::size_t i = 0; i < n; ++i)
-    rows[i].for_each_above(i, [&](std::size_t j) { rows[j].add(i, n); });
+    rows[i].for_each_above(i, [&](std::size_t j) { rows[j].add(i); });
   // Peel to the (N-1)-core: a vertex of an N-clique has N - 1 neighbours in it.
   std::vector<std::size_t> degree(n);
   vertex_set alive(n);
@@ -645,35 +650,21 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) kept.push_back(i);
   g.n = kept.size();
   g.at_level.assign(pool.levels.size(), vertex_set(g.n));
-  g.above.resize(g.n);
-  g.listed.assign(g.n, true);
-  g.adjacency.reserve(g.n);
   const std::size_t words = (g.n + 63) / 64;
+  g.above.assign(g.n, neighbour_row(g.n, words == 0 ? 0 : words - 1));
   std::vector<std::size_t> renamed(n, npos);  // candidate position -> vertex, when kept
   for (std::size_t a = 0; a < g.n; ++a) renamed[kept[a]] = a;
-  // Each kept vertex's neighbours above it renamed, listed or as a bit row, each row it is
-  // made from released once read: a sparse pool's graph costs its edges, a dense one's bit
-  // rows grow as the rows they are made from go (a pruned pool's may take a gigabyte).
+  // Each kept vertex's neighbours above it renamed (ascending), each row they come from
+  // released once read: a sparse pool's graph costs its edges, a dense one's bit rows grow
+  // as the rows they are made from go (a pruned pool's may take a gigabyte).
   for (std::size_t a = 0; a < g.n; ++a) {
     g.position.push_back(static_cast<int>(kept[a]));
     g.level.push_back(pool.level_of[kept[a]]);
     g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
-    vertex_set adjacent;
-    std::vector<std::uint32_t>& up = g.above[a];
     rows[kept[a]].for_each_above(kept[a], [&](std::size_t j) {
-      const std::size_t b = renamed[j];  // above a
-      if (b == npos) return;
-      if (!g.listed[a]) return adjacent.set(b);
-      up.push_back(static_cast<std::uint32_t>(b));  // b ascending with j
-      if (up.size() < words) return;
-      // As many as the row's words: the row is the faster way.
-      g.listed[a] = false;
-      adjacent = vertex_set(g.n);
-      for (std::uint32_t x : up) adjacent.set(x);
-      std::vector<std::uint32_t>().swap(up);
+      if (const std::size_t b = renamed[j]; b != npos) g.above[a].add(b);
     });
     rows[kept[a]] = neighbour_row();
-    g.adjacency.push_back(std::move(adjacent));
   }
   // The means over their least common denominator, in parallel: arbitrary-precision gcds
   // and divisions, one per vertex, were a tenth of a 5-code search when sequential.
@@ -729,12 +720,7 @@ std::vector<std::pair<int, std::vector<int>>> compatibility_core(const ordered_p
   std::vector<std::pair<int, std::vector<int>>> out;
   for (std::size_t a = 0; a < g.n; ++a) {
     std::vector<int> after;
-    auto add = [&](std::size_t b) { after.push_back(g.position[b]); };
-    if (g.listed[a])
-      std::for_each(g.above[a].begin(), g.above[a].end(), add);
-    else
-      for (std::size_t b = g.adjacency[a].next(a + 1); b != npos; b = g.adjacency[a].next(b + 1))
-        add(b);
+    g.above[a].for_each([&](std::size_t b) { after.push_back(g.position[b]); });
     out.emplace_back(g.position[a], std::move(after));
   }
   return out;
@@ -839,13 +825,13 @@ class level_search {
       while (u != npos) {
         reset(rest, u);
         reset(open, u);
-        if (g_.listed[u]) {
-          for (std::uint32_t w : g_.above[u]) {
+        if (const neighbour_row& row = g_.above[u]; row.listed()) {
+          for (std::uint32_t w : row.list()) {
             if (w >= end) break;
             reset(open, w);
           }
         } else {
-          const vertex_set& adjacent = g_.adjacency[u];
+          const vertex_set& adjacent = row.bits();
           for (std::size_t w = u / 64; w < hi; ++w) open[w - lo] &= ~adjacent.word(w);
         }
         u = next(open, u + 1);
@@ -891,8 +877,8 @@ class level_search {
           limit_ = (*on_leaf_)(sum, chosen_);
         }
       } else {
-        const vertex_set next =
-            g_.listed[v] ? p.and_list(g_.above[v]) : p.and_above(g_.adjacency[v], v);
+        const neighbour_row& row = g_.above[v];
+        const vertex_set next = row.listed() ? p.and_list(row.list()) : p.and_above(row.bits(), v);
         const std::optional<big_int> rest =
             below_floor(sum, next, left - 1) ? std::nullopt : colour_bound(next, left - 1);
         if (rest && !over(sum + *rest)) {
