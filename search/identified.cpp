@@ -95,26 +95,34 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
     }
     if (len == k) keys.shown.assign(keys.held.begin() + first, keys.held.end());
   }
-  // Shown: from each burst, the shortest run of whole bursts whose span and surrounding
-  // gaps exceed `from`, when shorter than k bits.
+  // Shown: from each 1 of the code, the shortest factor shorter than k bits that ends with
+  // a 1 and that a window wider than `from` can show (docs/design.md section 5): its span,
+  // and the gap before (after) it when it starts (ends) a burst there, the burst then seen
+  // whole. Under the ideal receiver these and the k-bit factors refuse every pair that is
+  // not identified (section 5, "The keys decide").
   if (weight(c.bits) < n) {
-    // Whole ticks: span > from exactly when span > floor(from). Spans hold fewer than 62 + 128
-    // symbols (v and two gaps of at most 64 bits), each at most max_symbol_ticks: no overflow.
+    // Whole ticks: width > from exactly when width > floor(from). Widths hold fewer than
+    // 62 + 128 symbols (the factor and two gaps of at most 64 bits), each at most
+    // max_symbol_ticks: no overflow.
     const ticks from_ticks = floor(from_).convert_to<ticks>();
+    auto gap_ticks = [&](long p, long step) {  // the gap from p on, in direction step
+      long zeros = 0;
+      while (bit(p + step * zeros) == 0) ++zeros;
+      return durations_.t0 * zeros;
+    };
     for (long start = 0; start < n; ++start) {
-      if (bit(start) != 1 || bit(start - 1) != 0) continue;
-      long before = 0;
-      while (bit(start - 1 - before) == 0) ++before;
+      if (bit(start) != 1) continue;
+      const ticks lead = bit(start - 1) == 0 ? gap_ticks(start - 1, -1) : 0;
       ticks span = 0;
       std::uint64_t value = 0;
       for (int len = 1; len < k; ++len) {
-        const std::uint64_t b = bit(start + len - 1);
+        const long last = start + len - 1;
+        const std::uint64_t b = bit(last);
         value = (value << 1) | b;
         span += b ? durations_.t1 : durations_.t0;
-        if (b != 1 || bit(start + len) != 0) continue;  // v must end with a burst's last bit
-        long after = 0;
-        while (bit(start + len + after) == 0) ++after;
-        if (span + durations_.t0 * (before + after) > from_ticks) {
+        if (b != 1) continue;  // the window ends in this burst, or in the gap after it
+        const ticks trail = bit(last + 1) == 0 ? gap_ticks(last + 1, 1) : 0;
+        if (span + lead + trail > from_ticks) {
           keys.shown.push_back(key(value, len));
           break;
         }

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <bit>
 #include <random>
 #include <string>
 #include <tuple>
@@ -227,6 +228,62 @@ TEST_SUITE("identified") {
     CHECK(refused > 1000);  // the test bites on many pairs, and leaves many to the exact test
     CHECK(kept > 1000);
     CHECK(by_bursts > 100);  // the runs of whole bursts refuse pairs with no common factor
+  }
+
+  TEST_CASE("under the ideal receiver the conflict keys decide identification") {
+    // Complete as well as sound: for two codes each identified alone from W_lo, no key of one
+    // held by the other exactly when both are identified from W_lo (the exact pairwise W_id,
+    // checked against brute force in the identification suite). Every pair of short codes,
+    // equal and unequal symbol durations, OFF runs of any length, limits from narrow to
+    // wide.
+    auto meet = [](const std::vector<std::uint64_t>& x, const std::vector<std::uint64_t>& y) {
+      std::vector<std::uint64_t> both;
+      std::set_intersection(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(both));
+      return !both.empty();
+    };
+    int refused = 0, identified = 0, short_keys = 0;
+    for (const symbol_ticks d : {symbol_ticks{1, 1}, symbol_ticks{3, 2}, symbol_ticks{2, 3},
+                                 symbol_ticks{5, 3}}) {
+      std::vector<scored_code> all;
+      for (int length = 3; length <= 9; ++length)
+        for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
+          all.push_back({bits, length, exact_real(rational(0)), rational(0)});
+          return true;
+        });
+      for (const long limit : {4L, 5L, 7L, 9L, 11L, 14L, 18L}) {
+        const identification_constraint c(rational(limit), d);
+        REQUIRE(c.factor_bits() > 0);
+        std::vector<scored_code> codes;
+        std::vector<conflict_keys> keys;
+        for (const scored_code& x : all)
+          if (c.admits(x.bits, x.length)) codes.push_back(x), keys.push_back(c.conflicts(x));
+        for (std::size_t i = 0; i < codes.size(); ++i)
+          for (std::size_t j = i + 1; j < codes.size(); ++j) {
+            const code ca = to_code(codes[i].bits, codes[i].length, d);
+            const code cb = to_code(codes[j].bits, codes[j].length, d);
+            const auto wa = pairwise_identification_window(ca, cb);
+            const auto wb = pairwise_identification_window(cb, ca);
+            const bool both = wa && *wa <= limit && wb && *wb <= limit;
+            const bool keyed =
+                meet(keys[i].shown, keys[j].held) || meet(keys[j].shown, keys[i].held);
+            CAPTURE(to_bits(codes[i].bits, codes[i].length));
+            CAPTURE(to_bits(codes[j].bits, codes[j].length));
+            CAPTURE(limit);
+            CAPTURE(d.t1);
+            CAPTURE(d.t0);
+            CHECK(keyed == !both);
+            (both ? identified : refused) += 1;
+          }
+        // Keys shorter than k bits are shown (the k-bit factors alone would not decide).
+        for (const conflict_keys& k : keys)
+          for (std::uint64_t key : k.shown)
+            short_keys += 63 - std::countl_zero(key) < c.factor_bits();
+      }
+    }
+    MESSAGE(refused, " pairs refused, ", identified, " identified");
+    CHECK(refused > 10000);  // both verdicts well represented
+    CHECK(identified > 10000);
+    CHECK(short_keys > 1000);
   }
 
   TEST_CASE("the clearing keys clear only pairs identified, and most identified pairs") {

@@ -60,12 +60,16 @@ class identification_constraint {
   /// - every cyclic factor of k = factor_bits() bits is shown and held: k symbols last longer
   ///   than `from`, so two codes with a common one show the same durations in a window
   ///   wider than `from` placed inside it;
-  /// - a run of whole bursts v (from a burst's first bit to a later burst's last bit, fewer
-  ///   than k bits) whose span plus the gaps around it exceeds `from` is shown: a window
-  ///   that wide starting and ending in those gaps shows exactly v's bursts and gaps, the end
-  ///   bursts as lower bounds, so any code holding v as a factor can be taken for it. Only
-  ///   the shortest such v from each burst is shown (a longer one is held by fewer codes);
+  /// - from each 1 of the code, the shortest factor u of fewer than k bits that ends with a
+  ///   1 and that a window wider than `from` can show is shown: u's span, plus the gap
+  ///   before it when u starts a burst and the gap after it when u ends one (the burst then
+  ///   seen whole). Such a window shows u's bursts and gaps, the end bursts as lower bounds,
+  ///   so any code holding u as a factor can be taken for it. A longer u from the same 1
+  ///   holds the shortest, so the shortest refuses every pair a longer one does;
   /// - every cyclic factor of 1..k bits is held.
+  /// Under the ideal receiver the keys are also complete: for two codes identified alone
+  /// from `from`, no key of one held by the other means the pair is identified
+  /// (docs/design.md section 5, "The keys decide").
   /// Empty when factor_bits() is 0.
   conflict_keys conflicts(const scored_code& c) const;
   /// The code's clearing keys under the ideal timing model (docs/design.md section 5, "Pairs
