@@ -304,6 +304,8 @@ class conflict_screen {
   }
 
   std::size_t size() const { return n_; }
+  /// Whether the screen is on: the keys are indexed and refuse pairs.
+  bool on() const { return on_; }
   /// Whether the screen is on and every code holds each key it shows. Then the codes of a
   /// clique show pairwise disjoint keys: a key two of them showed would be shown by one and
   /// held by the other.
@@ -591,12 +593,14 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   if (n > std::max(query.full_graph_vertices, query.pruned_graph_vertices))
     throw std::logic_error("build_graph: a pool over the ranker's limits");
   const std::size_t need = static_cast<std::size_t>(query.ncodes);
-  auto compatible = [&](std::size_t i, std::size_t j) {
+  // `screened`: the pair's keys refuse it not (compatible_unrefused is then enough).
+  auto compatible = [&](std::size_t i, std::size_t j, bool screened) {
     const scored_code& a = *pool.codes[i];
     const scored_code& b = *pool.codes[j];
     if (query.min_distance > 1 &&
         cyclic_distance_below(a.bits, b.bits, pool.length, query.min_distance))
       return false;
+    if (screened && query.compatible_unrefused) return query.compatible_unrefused(a, b);
     return !query.compatible || query.compatible(a, b);
   };
   std::vector<neighbour_row> rows(n, neighbour_row(n, n / 32));
@@ -619,7 +623,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
           asked.push_back(static_cast<std::uint32_t>(j));
         rows[i].reserve(asked.size());
         for (std::uint32_t j : asked)
-          if (compatible(i, j)) rows[i].add(j);
+          if (compatible(i, j, screen->on())) rows[i].add(j);
       }
     });
   };

@@ -387,6 +387,16 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
   prepare(pools, control);
   if (conflict_keys_on_ && timing_.ideal())
     beams::detail::with_worker_limit(control, [&] { build_clearing(control); });
+  // Under the ideal receiver the keys decide identification: a pair they leave needs only
+  // the outer constraint (its own rest where its keys decide part of it).
+  const bool keys_decide = conflict_keys_on_ && factor_bits_ > 0 && timing_.ideal();
+  auto outer_rest = query.compatible_unrefused ? query.compatible_unrefused : query.compatible;
+  query.compatible_unrefused = nullptr;
+  if (keys_decide)
+    query.compatible_unrefused = [outer = std::move(outer_rest)](const scored_code& a,
+                                                                  const scored_code& b) {
+      return !outer || outer(a, b);
+    };
   query.compatible = [this, outer = query.compatible](const scored_code& a, const scored_code& b) {
     return compatible(a, b) && (!outer || outer(a, b));
   };
@@ -635,6 +645,7 @@ std::vector<family> margin_front(std::span<const scored_pool> pools, const famil
     q.top = 1;
     q.count_ties = false;
     q.clique_budget = max_front_nodes - nodes;
+    q.compatible_unrefused = nullptr;  // the keys certify refusals only: ask every margin
     q.compatible = [&, K = *least](const scored_code& a, const scored_code& b) {
       if (!at.compatible(a, b)) return false;
       if (!K.attained || beyond.compatible(a, b)) return true;

@@ -73,9 +73,10 @@ TEST_SUITE("cli_stop") {
   }
 
   TEST_CASE("a stopped identified search returns promptly, marked partial") {
+    // About 8 s unstopped on 2 cores (the lengths past the default's 26 bits).
     const timed_outcome t = run_timed({"search", "--ncodes", "6", "--window-range", "4000:8000",
-                                       "--time-limit", "1", "--threads", "2", "--format",
-                                       "json"});
+                                       "--length-range", "8:30", "--time-limit", "1",
+                                       "--threads", "2", "--format", "json"});
     MESSAGE("identified search --time-limit 1 returned after ", t.seconds, " s");
     CHECK(t.seconds < 1 + stop_bound_seconds);
     CHECK(t.result.status == 1);

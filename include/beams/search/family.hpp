@@ -61,6 +61,12 @@ struct family_query {
   /// refuses those pairs a row at a time with word operations and asks `compatible` only for
   /// the rest (cliques.cpp). Empty: every pair is asked.
   std::function<conflict_keys(const scored_code&)> conflicts;
+  /// Where the conflict keys decide part of `compatible` (identification under the ideal
+  /// receiver: a pair no key refuses is identified, docs/design.md section 5, "The keys
+  /// decide"), the rest of it, asked in its place for the pairs a screen of the keys leaves;
+  /// a pool the keys do not screen still asks `compatible`. Empty: `compatible` everywhere.
+  /// Whoever replaces `compatible` replaces this too.
+  std::function<bool(const scored_code&, const scored_code&)> compatible_unrefused;
   /// Count the families of each shown class exactly (--count-ties). Without a pairwise
   /// constraint ties are always exact (binomials); with one, the branch and bound reports
   /// only the families it saw (family::ties_exact false) unless this is set.

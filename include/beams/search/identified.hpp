@@ -43,7 +43,8 @@ class identification_constraint {
   void prepare(std::span<const scored_pool> pools, const run_control& control = {});
   /// Applies the constraint to a ranking's input: drops the codes it does not admit,
   /// prepares the rest, ANDs compatible() into query.compatible and adds conflicts() to
-  /// query.conflicts (unless use_conflict_keys(false)). The query then refers
+  /// query.conflicts (unless use_conflict_keys(false)); under the ideal receiver, with the
+  /// keys, query.compatible_unrefused is the outer constraint alone. The query then refers
   /// to this object, which must outlive its use. Once `control` is stopped the codes not
   /// checked yet are dropped (the pools keep only admitted codes: a partial, sound input).
   void restrict(std::vector<scored_pool>& pools, family_query& query,
@@ -69,7 +70,8 @@ class identification_constraint {
   /// - every cyclic factor of 1..k bits is held.
   /// Under the ideal receiver the keys are also complete: for two codes identified alone
   /// from `from`, no key of one held by the other means the pair is identified
-  /// (docs/design.md section 5, "The keys decide").
+  /// (docs/design.md section 5, "The keys decide"), and restrict() then leaves the exact test
+  /// to the pairs no screen of the keys reaches (family_query::compatible_unrefused).
   /// Empty when factor_bits() is 0.
   conflict_keys conflicts(const scored_code& c) const;
   /// The code's clearing keys under the ideal timing model (docs/design.md section 5, "Pairs
