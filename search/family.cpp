@@ -15,6 +15,7 @@
 // those whose worst is at most the N-th smallest worst; taking the first N codes in
 // (worst, mean) order would be wrong whenever a low-worst code has a high mean.
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,7 @@
 
 #include "beams/error.hpp"
 #include "family_internal.hpp"
+#include "parallel.hpp"
 
 namespace beams::search {
 
@@ -488,18 +490,26 @@ void rank_groups(const ordered_pool& pool, const family_query& query, std::vecto
   }
 }
 
-/// The pools to rank: each length, split by weight under --constant-weight.
+/// The pools to rank: each length, split by weight under --constant-weight; sorted side by
+/// side under control's worker limit (exact comparisons of many tied worsts: a tenth of a
+/// search to 32 bits when sequential).
 std::vector<ordered_pool> ordered_pools(std::span<const scored_pool> pools,
-                                        const family_query& query) {
-  std::vector<ordered_pool> out;
+                                        const family_query& query, const run_control& control) {
+  std::vector<std::pair<int, std::vector<const scored_code*>>> classes;  // (length, codes)
   for (const scored_pool& p : pools) {
-    std::map<int, std::vector<const scored_code*>> classes;
+    std::map<int, std::vector<const scored_code*>> by_weight;
     for (const scored_code& c : p.codes)
-      classes[query.constant_weight ? c.weight() : 0].push_back(&c);
-    for (auto& [weight, codes] : classes)
+      by_weight[query.constant_weight ? c.weight() : 0].push_back(&c);
+    for (auto& [weight, codes] : by_weight)
       if (static_cast<int>(codes.size()) >= query.ncodes)
-        out.push_back(detail::order_pool(p.length, std::move(codes)));
+        classes.emplace_back(p.length, std::move(codes));
   }
+  std::vector<ordered_pool> out(classes.size());
+  beams::detail::with_worker_limit(control, [&] {
+    tbb::parallel_for(std::size_t{0}, classes.size(), [&](std::size_t k) {
+      out[k] = detail::order_pool(classes[k].first, std::move(classes[k].second));
+    });
+  });
   return out;
 }
 
@@ -554,7 +564,7 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
     throw input_error(fmt::format("invalid {} {}: at least 1 rank", param("top"), query.top));
   family_ranking result;
   std::vector<family> ranked, pareto;
-  const std::vector<ordered_pool> all = ordered_pools(pools, query);
+  const std::vector<ordered_pool> all = ordered_pools(pools, query, control);
   if (query.pairwise()) {
     detail::clique_ranking r = detail::rank_cliques(all, query, control);
     ranked = std::move(r.ranked);
@@ -590,7 +600,7 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
 big_int families_with_worst(std::span<const scored_pool> pools, const family_query& query,
                             const exact_real& worst) {
   big_int total = 0;
-  for (const ordered_pool& pool : ordered_pools(pools, query)) {
+  for (const ordered_pool& pool : ordered_pools(pools, query, run_control{})) {
     const auto at = std::lower_bound(pool.levels.begin(), pool.levels.end(), worst);
     const int level = static_cast<int>(at - pool.levels.begin());
     const bool present = at != pool.levels.end() && *at == worst;
@@ -606,7 +616,7 @@ big_int families_with_worst(std::span<const scored_pool> pools, const family_que
 
 mean_optimum best_mean(std::span<const scored_pool> pools, const family_query& query) {
   std::optional<mean_optimum> best;
-  for (const ordered_pool& pool : ordered_pools(pools, query)) {
+  for (const ordered_pool& pool : ordered_pools(pools, query, run_control{})) {
     const std::size_t n = static_cast<std::size_t>(query.ncodes);
     rational sum;
     for (std::size_t k = 0; k < n; ++k) sum += pool.codes[k]->mean;
