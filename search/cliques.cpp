@@ -396,9 +396,16 @@ class key_count_proof {
   static bool worth_trying(const conflict_screen& screen, std::size_t need) {
     if (!counts(screen, need)) return false;
     std::size_t roots = 0;
-    for (std::size_t v = 0; v < screen.size(); ++v)
-      roots += screen.shown_by(v) * need <= screen.keys() ? 1 : 0;
+    for (std::size_t v = 0; v < screen.size(); ++v) roots += may_root(screen, v, need) ? 1 : 0;
     return roots * root_share <= screen.size();
+  }
+
+  /// Whether v may be the first code of a clique of `need` (in order of keys shown): the
+  /// others show at least as many keys each, pairwise disjoint and none held by v (each
+  /// would be refused with v), so need - 1 times v's count fits in the keys v does not
+  /// hold. Implies need times v's count is at most the keys (v holds what it shows).
+  static bool may_root(const conflict_screen& screen, std::size_t v, std::size_t need) {
+    return (need - 1) * screen.shown_by(v) + screen.held_keys(v).size() <= screen.keys();
   }
 
   /// Whether the screen's graph provably holds no clique of `need` codes (the keys must
@@ -465,6 +472,7 @@ class key_count_proof {
   /// Whether some clique has root r as its first code, or the rows or nodes ran out, or
   /// the run was stopped.
   bool grows_from(std::size_t r, std::size_t need) {
+    if (!may_root(ranked_, r, need)) return false;  // before its row: grows() would refuse it
     const vertex_set* row = later_neighbours(r);
     if (row == nullptr || control_.stopped()) return true;
     const std::vector<std::uint32_t> candidates = joining(*row, r, held_[r], need - 1);
