@@ -673,6 +673,11 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
     g.position.push_back(static_cast<int>(kept[a]));
     g.level.push_back(pool.level_of[kept[a]]);
     g.at_level[static_cast<std::size_t>(g.level.back())].set(a);
+    // Counted first, so each list is allocated once at its size, in vertex order: the
+    // search walks the lists of ascending vertices, and they lie in ascending memory.
+    std::size_t count = 0;
+    rows[kept[a]].for_each_above(kept[a], [&](std::size_t j) { count += renamed[j] != npos; });
+    g.above[a].reserve(count);
     rows[kept[a]].for_each_above(kept[a], [&](std::size_t j) {
       if (const std::size_t b = renamed[j]; b != npos) g.above[a].add(b);
     });
