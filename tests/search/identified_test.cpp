@@ -31,6 +31,22 @@ using beams::search::testing::for_each_subset;
 using beams::search::testing::string_distance;
 namespace ref = beams_test::reference;
 
+/// A code without scores: the pair tests read only its bits.
+scored_code unscored(std::uint64_t bits, int length) {
+  return {bits, length, exact_real(rational(0)), rational(0)};
+}
+
+/// Every candidate of lengths from..to without receiver limits, unscored, by length.
+std::vector<scored_code> candidates_of(int from, int to) {
+  std::vector<scored_code> codes;
+  for (int length = from; length <= to; ++length)
+    for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
+      codes.push_back(unscored(bits, length));
+      return true;
+    });
+  return codes;
+}
+
 /// Whether every code of the family is identified at width w (whole ticks) from every
 /// phase, by the tick-string reference on the whole family.
 bool brute_identified(const std::vector<std::string>& bits, symbol_ticks d, long w) {
@@ -109,7 +125,7 @@ TEST_SUITE("identified") {
         const int length = length_of(rng);
         const std::uint64_t bits =
             std::uniform_int_distribution<std::uint64_t>(1, (1ULL << length) - 2)(rng);
-        return scored_code{bits, length, exact_real(rational(0)), rational(0)};
+        return unscored(bits, length);
       };
       const scored_code a = draw(), b = draw();
       const code ca = to_code(a.bits, a.length, d), cb = to_code(b.bits, b.length, d);
@@ -166,12 +182,7 @@ TEST_SUITE("identified") {
     models[3].mark_excess = rational(1, 3);
     int refused = 0, kept = 0, by_bursts = 0;
     for (const symbol_ticks d : {symbol_ticks{1, 1}, symbol_ticks{3, 2}}) {
-      std::vector<scored_code> codes;
-      for (int length = 3; length <= 9; ++length)
-        for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
-          codes.push_back({bits, length, exact_real(rational(0)), rational(0)});
-          return true;
-        });
+      const std::vector<scored_code> codes = candidates_of(3, 9);
       for (const long limit : {3L, 4L, 5L, 6L, 8L, 9L, 10L}) {
         for (std::size_t m = 0; m < models.size(); ++m) {
           const identification_constraint c(rational(limit), d, models[m]);
@@ -244,12 +255,7 @@ TEST_SUITE("identified") {
     int refused = 0, identified = 0, short_keys = 0;
     for (const symbol_ticks d : {symbol_ticks{1, 1}, symbol_ticks{3, 2}, symbol_ticks{2, 3},
                                  symbol_ticks{5, 3}}) {
-      std::vector<scored_code> all;
-      for (int length = 3; length <= 9; ++length)
-        for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
-          all.push_back({bits, length, exact_real(rational(0)), rational(0)});
-          return true;
-        });
+      const std::vector<scored_code> all = candidates_of(3, 9);
       for (const long limit : {4L, 5L, 7L, 9L, 11L, 14L, 18L}) {
         const identification_constraint c(rational(limit), d);
         REQUIRE(c.factor_bits() > 0);
@@ -297,12 +303,7 @@ TEST_SUITE("identified") {
         identification_constraint c(rational(limit), d);
         std::vector<scored_pool> pools;
         for (int length = 4; length <= 12; ++length) {
-          scored_pool pool{length, {}, 0};
-          for_each_candidate(length, run_limits{}, [&](std::uint64_t bits) {
-            pool.codes.push_back({bits, length, exact_real(rational(0)), rational(0)});
-            return true;
-          });
-          pools.push_back(std::move(pool));
+          pools.push_back({length, candidates_of(length, length), 0});
         }
         family_query q;
         c.restrict(pools, q);
@@ -337,13 +338,13 @@ TEST_SUITE("identified") {
     CHECK(10 * cleared > 3 * identified);  // they clear a good part of the identified pairs
     // A code not identified alone has none: 11100 shows no gap in windows of 4 of 7 ticks.
     const identification_constraint narrow(rational(4), symbol_ticks{1, 1});
-    CHECK_FALSE(narrow.clearing_keys({0b11100, 5, exact_real(rational(0)), rational(0)}));
-    CHECK(narrow.clearing_keys({0b10110, 5, exact_real(rational(0)), rational(0)}));
+    CHECK_FALSE(narrow.clearing_keys(unscored(0b11100, 5)));
+    CHECK(narrow.clearing_keys(unscored(0b10110, 5)));
     // Under a timing model that is not ideal the keys are not derived.
     timing_model loose;
     loose.tolerance = rational(1, 2);
     const identification_constraint c(rational(9), symbol_ticks{1, 1}, loose);
-    CHECK_FALSE(c.clearing_keys({0b110110111, 9, exact_real(rational(0)), rational(0)}));
+    CHECK_FALSE(c.clearing_keys(unscored(0b110110111, 9)));
   }
 
   TEST_CASE("the conflict keys change no result of a search") {
