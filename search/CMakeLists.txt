@@ -20,3 +20,8 @@ target_include_directories(beams_search PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
 target_link_libraries(beams_search PUBLIC beams::beams PRIVATE TBB::tbb fmt::fmt Boost::graph)
 # The core library's internal headers (src/parallel.hpp), not installed.
 target_include_directories(beams_search PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# GCC's -O2 vectorizes only loops without a scalar remainder (its very cheap cost model);
+# the graph's vertex-set loops (a row's words ORed, ANDed and scanned) need the dynamic one.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(beams_search PRIVATE -fvect-cost-model=dynamic)
+endif()
