@@ -68,24 +68,22 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
   conflict_keys keys;
   const int k = factor_bits_, n = c.length;
   if (k == 0) return keys;
-  auto bit = [&](long p) {  // bit p of the periodic extension, any p
-    const long at = ((p % n) + n) % n;
-    return static_cast<std::uint64_t>((c.bits >> (n - 1 - at)) & 1);
-  };
   auto key = [](std::uint64_t value, int bits) { return (std::uint64_t{1} << bits) | value; };
   // Held: the factors of 1..k bits from each position; shown: those of k bits. Each
   // length's distinct factors ascending, lengths ascending: sorted, since the tag bit orders
   // the lengths.
+  std::array<std::uint64_t, (std::size_t{1} << max_marked_factor_bits) / 64> seen;
   for (int len = 1; len <= k; ++len) {
     const auto first = static_cast<std::ptrdiff_t>(keys.held.size());
     if (len <= max_marked_factor_bits) {  // marked in a bit set of 2^len, read in order
-      std::array<std::uint64_t, (std::size_t{1} << max_marked_factor_bits) / 64> seen{};
+      const std::size_t words = (std::size_t{1} << len) / 64 + (len < 6);
+      std::fill_n(seen.begin(), words, 0);
       for_each_cyclic_factor(c, len, [&](std::uint64_t factor) {
         const std::uint64_t value = factor & ((std::uint64_t{1} << len) - 1);
         seen[value / 64] |= std::uint64_t{1} << (value % 64);
       });
       const std::uint64_t tag = std::uint64_t{1} << len;
-      for (std::size_t w = 0; w < (std::size_t{1} << len) / 64 + (len < 6); ++w)
+      for (std::size_t w = 0; w < words; ++w)
         for (std::uint64_t m = seen[w]; m != 0; m &= m - 1)
           keys.held.push_back(tag | (w * 64 + static_cast<std::uint64_t>(std::countr_zero(m))));
     } else {
@@ -100,29 +98,34 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
   // and the gap before (after) it when it starts (ends) a burst there, the burst then seen
   // whole. Under the ideal receiver these and the k-bit factors refuse every pair that is
   // not identified (section 5, "The keys decide").
-  if (weight(c.bits) < n) {
+  const int ones = weight(c.bits);
+  if (ones > 0 && ones < n) {
+    // The bits, cyclically: bit p, the zeros from p on and up to p (0 at a 1).
+    std::array<std::uint8_t, max_length> bit{};
+    std::array<long, max_length> zeros_from{}, zeros_to{};
+    int a_one = 0;
+    for (int p = 0; p < n; ++p)
+      if ((bit[p] = static_cast<std::uint8_t>((c.bits >> (n - 1 - p)) & 1)) != 0) a_one = p;
+    auto after = [n](int p) { return p + 1 == n ? 0 : p + 1; };
+    auto before = [n](int p) { return p == 0 ? n - 1 : p - 1; };
+    for (int q = 0, p = before(a_one); q < n; ++q, p = before(p))
+      zeros_from[p] = bit[p] ? 0 : 1 + zeros_from[after(p)];
+    for (int q = 0, p = after(a_one); q < n; ++q, p = after(p))
+      zeros_to[p] = bit[p] ? 0 : 1 + zeros_to[before(p)];
     // Whole ticks: width > from exactly when width > floor(from). Widths hold fewer than
     // 62 + 128 symbols (the factor and two gaps of at most 64 bits), each at most
     // max_symbol_ticks: no overflow.
     const ticks from_ticks = floor(from_).convert_to<ticks>();
-    auto gap_ticks = [&](long p, long step) {  // the gap from p on, in direction step
-      long zeros = 0;
-      while (bit(p + step * zeros) == 0) ++zeros;
-      return durations_.t0 * zeros;
-    };
-    for (long start = 0; start < n; ++start) {
-      if (bit(start) != 1) continue;
-      const ticks lead = bit(start - 1) == 0 ? gap_ticks(start - 1, -1) : 0;
+    for (int start = 0; start < n; ++start) {
+      if (bit[start] == 0) continue;
+      const ticks lead = durations_.t0 * zeros_to[before(start)];
       ticks span = 0;
       std::uint64_t value = 0;
-      for (int len = 1; len < k; ++len) {
-        const long last = start + len - 1;
-        const std::uint64_t b = bit(last);
-        value = (value << 1) | b;
-        span += b ? durations_.t1 : durations_.t0;
-        if (b != 1) continue;  // the window ends in this burst, or in the gap after it
-        const ticks trail = bit(last + 1) == 0 ? gap_ticks(last + 1, 1) : 0;
-        if (span + lead + trail > from_ticks) {
+      for (int len = 1, p = start; len < k; ++len, p = after(p)) {
+        value = (value << 1) | bit[p];
+        span += bit[p] ? durations_.t1 : durations_.t0;
+        if (bit[p] == 0) continue;  // the window ends in this burst, or in the gap after it
+        if (span + lead + durations_.t0 * zeros_from[after(p)] > from_ticks) {
           keys.shown.push_back(key(value, len));
           break;
         }
