@@ -3,11 +3,13 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <iterator>
 
 #include "beams/error.hpp"
@@ -52,6 +54,27 @@ void for_each_cyclic_factor(const scored_code& c, int bits, const Visit& visit) 
     if (p >= bits - 1) visit(tag | window);
   }
 }
+
+/// A code's bits read cyclically: bit p, and at each p the zeros from p on and the zeros up
+/// to p (0 at a 1). REQUIRES: the code has a 1.
+struct cyclic_bits {
+  int n;
+  std::array<std::uint8_t, max_length> bit{};
+  std::array<long, max_length> zeros_from{}, zeros_to{};
+
+  cyclic_bits(std::uint64_t bits, int length) : n(length) {
+    int a_one = 0;
+    for (int p = 0; p < n; ++p)
+      if ((bit[p] = static_cast<std::uint8_t>((bits >> (n - 1 - p)) & 1)) != 0) a_one = p;
+    // Each run of zeros is counted from the 1 after (before) it.
+    for (int q = 0, p = before(a_one); q < n; ++q, p = before(p))
+      zeros_from[p] = bit[p] ? 0 : 1 + zeros_from[after(p)];
+    for (int q = 0, p = after(a_one); q < n; ++q, p = after(p))
+      zeros_to[p] = bit[p] ? 0 : 1 + zeros_to[before(p)];
+  }
+  int after(int p) const { return p + 1 == n ? 0 : p + 1; }
+  int before(int p) const { return p == 0 ? n - 1 : p - 1; }
+};
 
 }  // namespace
 
@@ -100,32 +123,21 @@ conflict_keys identification_constraint::conflicts(const scored_code& c) const {
   // not identified (section 5, "The keys decide").
   const int ones = weight(c.bits);
   if (ones > 0 && ones < n) {
-    // The bits, cyclically: bit p, the zeros from p on and up to p (0 at a 1).
-    std::array<std::uint8_t, max_length> bit{};
-    std::array<long, max_length> zeros_from{}, zeros_to{};
-    int a_one = 0;
-    for (int p = 0; p < n; ++p)
-      if ((bit[p] = static_cast<std::uint8_t>((c.bits >> (n - 1 - p)) & 1)) != 0) a_one = p;
-    auto after = [n](int p) { return p + 1 == n ? 0 : p + 1; };
-    auto before = [n](int p) { return p == 0 ? n - 1 : p - 1; };
-    for (int q = 0, p = before(a_one); q < n; ++q, p = before(p))
-      zeros_from[p] = bit[p] ? 0 : 1 + zeros_from[after(p)];
-    for (int q = 0, p = after(a_one); q < n; ++q, p = after(p))
-      zeros_to[p] = bit[p] ? 0 : 1 + zeros_to[before(p)];
+    const cyclic_bits b(c.bits, n);
     // Whole ticks: width > from exactly when width > floor(from). Widths hold fewer than
     // 62 + 128 symbols (the factor and two gaps of at most 64 bits), each at most
     // max_symbol_ticks: no overflow.
     const ticks from_ticks = floor(from_).convert_to<ticks>();
     for (int start = 0; start < n; ++start) {
-      if (bit[start] == 0) continue;
-      const ticks lead = durations_.t0 * zeros_to[before(start)];
+      if (b.bit[start] == 0) continue;
+      const ticks lead = durations_.t0 * b.zeros_to[b.before(start)];
       ticks span = 0;
       std::uint64_t value = 0;
-      for (int len = 1, p = start; len < k; ++len, p = after(p)) {
-        value = (value << 1) | bit[p];
-        span += bit[p] ? durations_.t1 : durations_.t0;
-        if (bit[p] == 0) continue;  // the window ends in this burst, or in the gap after it
-        if (span + lead + durations_.t0 * zeros_from[after(p)] > from_ticks) {
+      for (int len = 1, p = start; len < k; ++len, p = b.after(p)) {
+        value = (value << 1) | b.bit[p];
+        span += b.bit[p] ? durations_.t1 : durations_.t0;
+        if (b.bit[p] == 0) continue;  // the window ends in this burst, or in the gap after it
+        if (span + lead + durations_.t0 * b.zeros_from[b.after(p)] > from_ticks) {
           keys.shown.push_back(key(value, len));
           break;
         }
@@ -204,9 +216,23 @@ rational identification_constraint::resolution() const {
 }
 
 bool identification_constraint::admits(std::uint64_t bits, int length) const {
-  // A code alone shows a gap in every window or not, whatever the timing.
-  const std::optional<ticks> w = self_identification_window(to_code(bits, length, durations_));
-  return w && rational(*w) <= from_;
+  // A code alone shows a gap in every window or not, whatever the timing: W_id(i | {i}) is
+  // the widest gap, burst and gap in a row (identification.hpp's
+  // self_identification_window), read here from the bits.
+  const int ones = weight(bits);
+  if (ones == 0 || ones == length) return false;  // no gap (or no burst): never identified
+  const cyclic_bits b(bits, length);
+  ticks widest = 0;
+  for (int start = 0; start < length; ++start) {
+    if (b.bit[start] == 0 || b.bit[b.before(start)] == 1) continue;  // a burst's first bit
+    long burst = 0;
+    int p = start;
+    while (b.bit[p] == 1) ++burst, p = b.after(p);
+    // Below 3 runs of at most 64 symbols of max_symbol_ticks each: no overflow.
+    widest = std::max(widest, durations_.t0 * (b.zeros_to[b.before(start)] + b.zeros_from[p]) +
+                                  durations_.t1 * burst);
+  }
+  return rational(widest) <= from_;
 }
 
 void identification_constraint::prepare(std::span<const scored_pool> pools,
@@ -370,6 +396,22 @@ bool identification_constraint::compatible(const scored_code& a, const scored_co
     return w && *w <= from_;
   };
   return within(fa, fb, a, b) && within(fb, fa, b, a);
+}
+
+std::uint64_t identification_constraint::admitted(const scored_pool& pool,
+                                                  const run_control& control) const {
+  std::uint64_t count = 0;
+  beams::detail::with_worker_limit(control, [&] {
+    count = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, pool.codes.size()), std::uint64_t{0},
+        [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t c) {
+          for (std::size_t k = r.begin(); k != r.end() && !control.stopped(); ++k)
+            c += admits(pool.codes[k].bits, pool.codes[k].length) ? 1 : 0;
+          return c;
+        },
+        std::plus<>());
+  });
+  return count;
 }
 
 void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query,
@@ -555,6 +597,25 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     const rational threshold = widest ? rational(*widest - step) : rational(max_period_ticks);
     if (threshold < 0) break;
     identification_constraint constraint(threshold, durations, timing);
+    // The pass's pairs, from the codes it admits, before any pool is copied or prepared: a
+    // pass over the budget costs only the count.
+    std::uint64_t pass_pairs = 0;
+    for (const scored_pool& p : pools) {
+      const std::uint64_t n = constraint.admitted(p, control);
+      if (n >= static_cast<std::uint64_t>(query.ncodes)) pass_pairs += n * (n - 1) / 2;
+    }
+    if (control.stopped()) {  // a count may lack codes it did not check
+      complete = false;
+      explored_to = threshold + step;
+      break;
+    }
+    if (pass_pairs == 0) break;  // no family has W_id <= threshold: the front is complete
+    if (pairs + pass_pairs > max_front_pairs || nodes >= max_front_nodes) {
+      complete = false;
+      explored_to = threshold + step;
+      break;
+    }
+    pairs += pass_pairs;
     std::vector<scored_pool> kept(pools.begin(), pools.end());
     family_query q = query;
     q.top = 1;
@@ -563,21 +624,9 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     constraint.restrict(kept, q, control);
     if (control.stopped()) {  // the pools may lack codes it did not check
       complete = false;
-      explored_to = threshold + 1;
-      break;
-    }
-    std::uint64_t pass_pairs = 0;
-    for (const scored_pool& p : kept) {
-      const std::uint64_t n = p.codes.size();
-      if (n >= static_cast<std::uint64_t>(query.ncodes)) pass_pairs += n * (n - 1) / 2;
-    }
-    if (pass_pairs == 0) break;  // no family has W_id <= threshold: the front is complete
-    if (pairs + pass_pairs > max_front_pairs || nodes >= max_front_nodes || control.stopped()) {
-      complete = false;
       explored_to = threshold + step;
       break;
     }
-    pairs += pass_pairs;
     next = rank_families(kept, q, control);
     nodes += next.nodes;
     if (!next.complete) explored_to = threshold + step;
@@ -623,9 +672,8 @@ std::vector<family> margin_front(std::span<const scored_pool> pools, const famil
   family_ranking next;
   // An unbounded margin has nothing above it: the front is complete.
   while (!first.pareto.empty() && least && least->tolerance) {
-    std::vector<scored_pool> kept(pools.begin(), pools.end());
     std::uint64_t pass_pairs = 0;
-    for (const scored_pool& p : kept) {
+    for (const scored_pool& p : pools) {
       const std::uint64_t n = p.codes.size();
       if (n >= static_cast<std::uint64_t>(query.ncodes)) pass_pairs += n * (n - 1) / 2;
     }
@@ -634,6 +682,7 @@ std::vector<family> margin_front(std::span<const scored_pool> pools, const famil
       break;
     }
     pairs += pass_pairs;
+    std::vector<scored_pool> kept(pools.begin(), pools.end());
     // "Margin above K = (M, attained)" per pair: identified at tolerance M, and when K is
     // attained, more: identified at M + step settles it for most pairs (then the margin is
     // at least M + step), the exact pairwise margin for the rest. Identification at M is at

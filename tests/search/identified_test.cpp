@@ -162,6 +162,29 @@ TEST_SUITE("identified") {
     CHECK(never > 0);  // and pairs no width identifies (an endless match)
   }
 
+  TEST_CASE("a code is admitted exactly when it is identified alone from W_lo") {
+    // admits() reads the widest gap, burst and gap from the bits; the reference is the
+    // code's own W_id(i | {i}) (identification.hpp, checked against brute force there), at
+    // W_lo on both sides of each code's value.
+    int admitted = 0, refused = 0;
+    for (const symbol_ticks d : {symbol_ticks{1, 1}, symbol_ticks{3, 2}, symbol_ticks{2, 5}}) {
+      for (const scored_code& x : candidates_of(1, 12)) {
+        const std::optional<ticks> w = self_identification_window(to_code(x.bits, x.length, d));
+        std::vector<rational> limits{rational(3), rational(10)};
+        if (w) limits.insert(limits.end(), {rational(*w - 1), rational(*w), rational(2 * *w + 1, 2)});
+        for (const rational& limit : limits) {
+          CAPTURE(to_bits(x.bits, x.length));
+          CAPTURE(limit);
+          const bool alone = w && rational(*w) <= limit;
+          CHECK(identification_constraint(limit, d).admits(x.bits, x.length) == alone);
+          (alone ? admitted : refused) += 1;
+        }
+      }
+    }
+    CHECK(admitted > 1000);
+    CHECK(refused > 1000);
+  }
+
   TEST_CASE("the conflict keys refuse only pairs never identified, under every timing model") {
     // The conflict keys are sound: a pair they refuse is not identified from W_lo, whatever
     // the distortion (the exact pairwise W_id, checked against brute force in the

@@ -36,6 +36,9 @@ class identification_constraint {
 
   /// W_id(i | {i}) <= from: every window of width `from` of the code alone shows a gap.
   bool admits(std::uint64_t bits, int length) const;
+  /// The codes of `pool` it admits, counted in parallel under control's worker limit (once
+  /// stopped, a lower count).
+  std::uint64_t admitted(const scored_pool& pool, const run_control& control = {}) const;
   /// Builds the burst profiles of every code of `pools` once, so that compatible() on
   /// them (those very elements, found by address: the pools must not move or change
   /// after) allocates nothing. Call before the graph is built (not thread-safe; the
