@@ -363,7 +363,8 @@ class conflict_screen {
 /// graph. When every code holds what it shows, the codes of such a clique show pairwise
 /// disjoint keys, and none shows a key another holds. With K the keys shown in the pool and
 /// the codes in order of (count x of keys shown, vertex), a clique's first code has
-/// x <= K / N (a root), and once some codes are taken, the k still to come show at least k
+/// (N - 1) x plus the keys it holds at most K (a root, may_root; so x <= K / N), and once
+/// some codes are taken, the k still to come show at least k
 /// times the least count among them, all within the keys no code taken holds. Those bounds
 /// cut the search from every root. A code's row (its later neighbours in the screen's graph)
 /// is computed when the search first takes the code, by the screen's refused_above as the
@@ -989,6 +990,21 @@ void merge_into(found_class& c, family f, int pool, int level, const big_int& su
   }
 }
 
+/// The codes of the pool's first `levels` worst levels, in candidate order, with those
+/// levels: what order_pool makes of them (a subsequence of a sorted pool is sorted).
+ordered_pool first_levels(const ordered_pool& pool, std::size_t levels) {
+  ordered_pool out;
+  out.length = pool.length;
+  out.levels.assign(pool.levels.begin(),
+                    pool.levels.begin() + static_cast<std::ptrdiff_t>(levels));
+  for (std::size_t k = 0; k < pool.codes.size(); ++k)
+    if (static_cast<std::size_t>(pool.level_of[k]) < levels) {
+      out.codes.push_back(pool.codes[k]);
+      out.level_of.push_back(pool.level_of[k]);
+    }
+  return out;
+}
+
 class clique_ranker {
  public:
   clique_ranker(const std::vector<ordered_pool>& pools, const family_query& query,
@@ -1044,46 +1060,51 @@ class clique_ranker {
     const std::size_t top = static_cast<std::size_t>(query_.top);
     std::optional<exact_real> cap;
     if (ranked_.size() == top) cap = ranked_.back().f.worst;
+    std::vector<const ordered_pool*> shrunk;
     for (std::size_t p : deferred_) {
       const ordered_pool& pool = *graphs_[p].pool;
-      std::vector<const scored_code*> kept;
-      for (std::size_t k = 0; k < pool.codes.size(); ++k)
-        if (!cap || compare(pool.levels[static_cast<std::size_t>(pool.level_of[k])], *cap) <= 0)
-          kept.push_back(pool.codes[k]);
-      if (kept.size() > query_.pruned_graph_vertices)
+      // Levels ascend, so the codes at most the cap are those of its first levels.
+      std::size_t levels = pool.levels.size();
+      while (cap && levels > 0 && compare(pool.levels[levels - 1], *cap) > 0) --levels;
+      const ordered_pool& kept = shrunk_.emplace_back(first_levels(pool, levels));
+      if (kept.codes.size() > query_.pruned_graph_vertices)
         throw input_error(
             cap ? fmt::format("pairwise constraints: length {} has {} candidates with worst at "
                               "most {:.6g} (rank {}'s over the other lengths), more than the {} "
                               "the clique search takes of a length (and weight class) pruned to "
                               "the ranks; narrow the constraints or {}",
-                              pool.length, kept.size(), cap->to_double(), top,
+                              pool.length, kept.codes.size(), cap->to_double(), top,
                               query_.pruned_graph_vertices, param("length_range"))
                 : fmt::format("pairwise constraints: length {} has {} candidates, more than the "
                               "{} the clique search takes per length (and weight class), and the "
                               "other lengths rank fewer than {} classes ({}) to prune it by; "
                               "narrow the constraints or {}",
-                              pool.length, kept.size(), query_.pruned_graph_vertices, top,
+                              pool.length, kept.codes.size(), query_.pruned_graph_vertices, top,
                               param("top"), param("length_range")));
-      if (kept.size() < pool.codes.size()) {
+      if (kept.codes.size() < pool.codes.size()) {
         front_pruned_.above = cap;
         front_pruned_.codes_over = query_.full_graph_vertices;
         if (front_pruned_.lengths.empty() || front_pruned_.lengths.back() != pool.length)
           front_pruned_.lengths.push_back(pool.length);
       }
-      stage_ = fmt::format("compatibility graph of length {} ({} of {} codes)", pool.length,
-                           kept.size(), pool.codes.size());
-      // Candidate order is kept, so families and ties read as from the whole pool.
-      const ordered_pool& shrunk = shrunk_.emplace_back(order_pool(pool.length, std::move(kept)));
-      graphs_[p] = build_graph(shrunk, static_cast<int>(p), query_, control_);
-      if (control_.stopped()) {  // this graph may lack edges: search none of the deferred
-        for (std::size_t q : deferred_) graphs_[q].first_level = -1;
-        state_.stopped = true;
-        state_.reason = fmt::format(
-            "interrupted while building the compatibility graph of length {}: the families "
-            "shown are the best found, not proven optimal",
-            pool.length);
-        return;
-      }
+      shrunk.push_back(&kept);
+    }
+    stage_ = fmt::format("compatibility graphs of the {} lengths over {} codes",
+                         deferred_.size(), query_.full_graph_vertices);
+    // Side by side: each graph is its pool's alone, and one graph's peeling and renaming,
+    // sequential, would otherwise leave a core idle.
+    beams::detail::with_worker_limit(control_, [&] {
+      tbb::parallel_for(std::size_t{0}, deferred_.size(), [&](std::size_t k) {
+        const std::size_t p = deferred_[k];
+        graphs_[p] = build_graph(*shrunk[k], static_cast<int>(p), query_, control_);
+      });
+    });
+    if (control_.stopped()) {  // a graph may lack edges: search none of the deferred
+      for (std::size_t q : deferred_) graphs_[q].first_level = -1;
+      state_.stopped = true;
+      state_.reason =
+          "interrupted while building the compatibility graphs of the longest lengths: the "
+          "families shown are the best found, not proven optimal";
     }
   }
 
