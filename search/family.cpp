@@ -598,9 +598,9 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
 }
 
 big_int families_with_worst(std::span<const scored_pool> pools, const family_query& query,
-                            const exact_real& worst) {
+                            const exact_real& worst, const run_control& control) {
   big_int total = 0;
-  for (const ordered_pool& pool : ordered_pools(pools, query, run_control{})) {
+  for (const ordered_pool& pool : ordered_pools(pools, query, control)) {
     const auto at = std::lower_bound(pool.levels.begin(), pool.levels.end(), worst);
     const int level = static_cast<int>(at - pool.levels.begin());
     const bool present = at != pool.levels.end() && *at == worst;
@@ -614,9 +614,10 @@ big_int families_with_worst(std::span<const scored_pool> pools, const family_que
   return total;
 }
 
-mean_optimum best_mean(std::span<const scored_pool> pools, const family_query& query) {
+mean_optimum best_mean(std::span<const scored_pool> pools, const family_query& query,
+                       const run_control& control) {
   std::optional<mean_optimum> best;
-  for (const ordered_pool& pool : ordered_pools(pools, query, run_control{})) {
+  for (const ordered_pool& pool : ordered_pools(pools, query, control)) {
     const std::size_t n = static_cast<std::size_t>(query.ncodes);
     rational sum;
     for (std::size_t k = 0; k < n; ++k) sum += pool.codes[k]->mean;

@@ -568,7 +568,7 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
                                          const family_query& query, symbol_ticks durations,
                                          const timing_model& timing, const family_ranking& first,
                                          const run_control& control, bool& complete,
-                                         rational& explored_to) {
+                                         rational& explored_to, bool conflict_keys) {
   complete = true;
   explored_to = 0;
   std::vector<family> points;
@@ -597,6 +597,7 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     const rational threshold = widest ? rational(*widest - step) : rational(max_period_ticks);
     if (threshold < 0) break;
     identification_constraint constraint(threshold, durations, timing);
+    constraint.use_conflict_keys(conflict_keys);
     // The pass's pairs, from the codes it admits, before any pool is copied or prepared: a
     // pass over the budget costs only the count.
     std::uint64_t pass_pairs = 0;

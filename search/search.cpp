@@ -357,9 +357,9 @@ search_result run_search(const search_settings& settings, const run_control& con
                      settings.timing, result.families, ranking_control, result.front_complete,
                      result.front_explored_to);
   } else {
-    result.families.pareto = identification_front(pools, front_query, result.durations, timing,
-                                                  result.families, ranking_control,
-                                                  result.front_complete, result.front_explored_to);
+    result.families.pareto = identification_front(
+        pools, front_query, result.durations, timing, result.families, ranking_control,
+        result.front_complete, result.front_explored_to, settings.use_conflict_keys);
   }
   if (settings.identify_from) {  // the ranked families' and the front's, which has its own
     std::vector<family*> families;

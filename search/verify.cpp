@@ -152,8 +152,8 @@ constraint_verdict judge(const verify_result& report, const std::vector<scored_p
   v.best = ranking.ranked.front();
   v.best_worst = v.best->worst;
   if (!query.pairwise()) {
-    v.worst_ties = families_with_worst(pools, query, v.best_worst);
-    const mean_optimum m = best_mean(pools, query);
+    v.worst_ties = families_with_worst(pools, query, v.best_worst, control);
+    const mean_optimum m = best_mean(pools, query, control);
     v.best_mean = m.mean;
     v.mean_ties = m.ties;
   } else {

@@ -58,14 +58,15 @@ struct family_query {
   std::function<bool(const scored_code&, const scored_code&)> compatible;
   /// Conflict keys, a fast certificate for `compatible` (conflict_keys below): two codes
   /// where a `shown` key of one is a `held` key of the other are never compatible. The graph
-  /// refuses those pairs a row at a time with word operations and asks `compatible` only for
-  /// the rest (cliques.cpp). Empty: every pair is asked.
+  /// refuses those pairs a row at a time with word operations and asks `compatible` (or
+  /// `compatible_unrefused`) only for the rest (cliques.cpp). Empty: every pair is asked.
   std::function<conflict_keys(const scored_code&)> conflicts;
   /// Where the conflict keys decide part of `compatible` (identification under the ideal
   /// receiver: a pair no key refuses is identified, docs/design.md section 5, "The keys
   /// decide"), the rest of it, asked in its place for the pairs a screen of the keys leaves;
   /// a pool the keys do not screen still asks `compatible`. Empty: `compatible` everywhere.
-  /// Whoever replaces `compatible` replaces this too.
+  /// It is valid only with the `conflicts` it was set with: whoever replaces `compatible`
+  /// or `conflicts` replaces or clears this too.
   std::function<bool(const scored_code&, const scored_code&)> compatible_unrefused;
   /// Count the families of each shown class exactly (--count-ties). Without a pairwise
   /// constraint ties are always exact (binomials); with one, the branch and bound reports
@@ -181,9 +182,9 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
 
 /// The number of families whose worst is exactly `worst`, over all pools: per pool (and
 /// weight class) C(#codes with worst <= w, N) - C(#codes with worst < w, N). Exact.
-/// REQUIRES: query.min_distance <= 1.
+/// REQUIRES: query.min_distance <= 1. The pools are sorted under control's worker limit.
 big_int families_with_worst(std::span<const scored_pool> pools, const family_query& query,
-                            const exact_real& worst);
+                            const exact_real& worst, const run_control& control = {});
 
 /// The least family mean over all pools, whatever the worst, and how many families reach
 /// it. REQUIRES: query.min_distance <= 1 and some pool has a family.
@@ -191,7 +192,8 @@ struct mean_optimum {
   rational mean;
   big_int ties;
 };
-mean_optimum best_mean(std::span<const scored_pool> pools, const family_query& query);
+mean_optimum best_mean(std::span<const scored_pool> pools, const family_query& query,
+                       const run_control& control = {});
 
 /// C(n, k), exact (0 when k > n or k < 0).
 big_int binomial(long long n, long long k);

@@ -160,12 +160,13 @@ inline constexpr std::uint64_t max_front_nodes = 5'000'000;
 /// `first` is the ranking of the first pass (T = from), already computed by the caller.
 /// W_id values are multiples of the timing model's resolution, so the next pass takes T = M
 /// minus one resolution. Sets `complete` false (and `explored_to`, the least W_id threshold
-/// fully explored) when the pair or node budget, or control, stops it.
+/// fully explored) when the pair or node budget, or control, stops it. `conflict_keys`: the
+/// passes' constraints use their conflict keys (use_conflict_keys), as the first pass did.
 std::vector<family> identification_front(std::span<const scored_pool> pools,
                                          const family_query& query, symbol_ticks durations,
                                          const timing_model& timing, const family_ranking& first,
                                          const run_control& control, bool& complete,
-                                         rational& explored_to);
+                                         rational& explored_to, bool conflict_keys = true);
 
 /// The Pareto front over (worst, mean, margin) of the families of `pools` under `query`
 /// (filtered and `first` ranked under identification from `from` with `timing`, as for

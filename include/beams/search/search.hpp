@@ -84,9 +84,10 @@ struct search_settings {
   /// r^k of a family at a searched length (family_query::repeat_roots_from) is skipped; the
   /// search still covers it, its root family ranks in its place (docs/design.md).
   bool include_repeats = false;
-  /// The identification edges refuse pairs with a common long factor before the exact test
-  /// (identification_constraint::conflict_keys). Off: the exact test on every pair, the
-  /// path before the keys, kept for the benchmark's comparison; results are identical.
+  /// The identification edges refuse pairs by their conflict keys before the exact test, and
+  /// under the ideal receiver the keys decide (identification_constraint::conflicts), in the
+  /// ranking and in the front's passes. Off: the exact test on every pair, the path before
+  /// the keys, kept for the benchmark's comparison; results are identical.
   bool use_conflict_keys = true;
 };
 
