@@ -1012,20 +1012,23 @@ class clique_ranker {
       : query_(query), control_(control), state_(query, control) {
     // A pool over full_graph_vertices waits for the others' ranks, which prune it
     // (build_deferred).
+    graphs_.resize(pools.size());
+    std::vector<std::size_t> whole;
+    std::vector<const ordered_pool*> from;
     for (std::size_t p = 0; p < pools.size(); ++p) {
+      graphs_[p].pool = &pools[p];  // first_level -1: nothing to search yet
+      graphs_[p].index = static_cast<int>(p);
       if (pools[p].codes.size() > query.full_graph_vertices) {
-        pool_graph waiting;
-        waiting.pool = &pools[p];
-        waiting.index = static_cast<int>(p);
-        graphs_.push_back(std::move(waiting));  // first_level -1: nothing to search yet
         deferred_.push_back(p);
         if (const exact_real& least = pools[p].levels.front();
             !deferred_floor_ || compare(least, *deferred_floor_) < 0)
           deferred_floor_ = least;
         continue;
       }
-      graphs_.push_back(build_graph(pools[p], static_cast<int>(p), query, control));
+      whole.push_back(p);
+      from.push_back(&pools[p]);
     }
+    build_graphs(whole, from);
     state_.note = [this] { return note(); };
     if (control.stopped()) {  // a graph may lack edges: search none of them
       state_.stopped = true;
@@ -1049,6 +1052,18 @@ class clique_ranker {
       rank_levels(deferred_);
     }
     if (!state_.stopped) ranks_proven_ = true;
+  }
+
+  /// Builds graph which[k] from pool from[k], side by side under the worker limit: each
+  /// graph is its pool's alone, and one graph's peeling and renaming, sequential, would
+  /// otherwise leave a core idle.
+  void build_graphs(const std::vector<std::size_t>& which,
+                    const std::vector<const ordered_pool*>& from) {
+    beams::detail::with_worker_limit(control_, [&] {
+      tbb::parallel_for(std::size_t{0}, which.size(), [&](std::size_t k) {
+        graphs_[which[k]] = build_graph(*from[k], static_cast<int>(which[k]), query_, control_);
+      });
+    });
   }
 
   /// Builds the graphs of the pools over full_graph_vertices, once the others have ranked.
@@ -1091,14 +1106,7 @@ class clique_ranker {
     }
     stage_ = fmt::format("compatibility graphs of the {} lengths over {} codes",
                          deferred_.size(), query_.full_graph_vertices);
-    // Side by side: each graph is its pool's alone, and one graph's peeling and renaming,
-    // sequential, would otherwise leave a core idle.
-    beams::detail::with_worker_limit(control_, [&] {
-      tbb::parallel_for(std::size_t{0}, deferred_.size(), [&](std::size_t k) {
-        const std::size_t p = deferred_[k];
-        graphs_[p] = build_graph(*shrunk[k], static_cast<int>(p), query_, control_);
-      });
-    });
+    build_graphs(deferred_, shrunk);
     if (control_.stopped()) {  // a graph may lack edges: search none of the deferred
       for (std::size_t q : deferred_) graphs_[q].first_level = -1;
       state_.stopped = true;
