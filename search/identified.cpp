@@ -3,13 +3,11 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
-#include <functional>
 #include <iterator>
 
 #include "beams/error.hpp"
@@ -398,32 +396,28 @@ bool identification_constraint::compatible(const scored_code& a, const scored_co
   return within(fa, fb, a, b) && within(fb, fa, b, a);
 }
 
+std::vector<char> identification_constraint::admitted_codes(const scored_pool& pool,
+                                                           const run_control& control) const {
+  std::vector<char> admitted(pool.codes.size(), 0);
+  beams::detail::with_worker_limit(control, [&] {
+    tbb::parallel_for(std::size_t{0}, pool.codes.size(), [&](std::size_t k) {
+      admitted[k] = !control.stopped() && admits(pool.codes[k].bits, pool.codes[k].length);
+    });
+  });
+  return admitted;
+}
+
 std::uint64_t identification_constraint::admitted(const scored_pool& pool,
                                                   const run_control& control) const {
-  std::uint64_t count = 0;
-  beams::detail::with_worker_limit(control, [&] {
-    count = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, pool.codes.size()), std::uint64_t{0},
-        [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t c) {
-          for (std::size_t k = r.begin(); k != r.end() && !control.stopped(); ++k)
-            c += admits(pool.codes[k].bits, pool.codes[k].length) ? 1 : 0;
-          return c;
-        },
-        std::plus<>());
-  });
-  return count;
+  const std::vector<char> admitted = admitted_codes(pool, control);
+  return static_cast<std::uint64_t>(std::count(admitted.begin(), admitted.end(), 1));
 }
 
 void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query,
                                          const run_control& control) {
   // Stopped part way, a code not yet checked is dropped: what is kept stays admitted.
   for (scored_pool& p : pools) {
-    std::vector<char> admitted(p.codes.size(), 0);
-    beams::detail::with_worker_limit(control, [&] {
-      tbb::parallel_for(std::size_t{0}, p.codes.size(), [&](std::size_t k) {
-        admitted[k] = !control.stopped() && admits(p.codes[k].bits, p.codes[k].length);
-      });
-    });
+    const std::vector<char> admitted = admitted_codes(p, control);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < p.codes.size(); ++k)
       if (admitted[k]) p.codes[kept++] = std::move(p.codes[k]);

@@ -84,6 +84,9 @@ class identification_constraint {
   /// nullopt when a key would exceed 62 bits, when the code alone is not identified from
   /// `from`, or under a timing model that is not ideal: such a code's pairs are all tested.
   std::optional<std::vector<std::uint64_t>> clearing_keys(const scored_code& c) const;
+  /// Whether admits() holds for each code of `pool`, decided in parallel under control's
+  /// worker limit (once stopped, the codes not decided yet are not admitted).
+  std::vector<char> admitted_codes(const scored_pool& pool, const run_control& control) const;
   /// Whether the clearing keys of the pool restrict() prepared show (a, b) identified: then
   /// compatible(a, b) holds without the exact test. False when a or b is not an element of
   /// one such pool, or that pool's keys were not worth building (they clear few pairs).
