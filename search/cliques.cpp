@@ -27,7 +27,9 @@
 // with a clique is rank 1 as soon as its level is exhausted: that is the proof. Equal sums are
 // cut once a class is known, so the family shown (the first found) is the lexicographically
 // first of its class, and its tie count is what the search saw (a lower bound); exact counts
-// are a separate counting pass with the same bounds, on request. The Pareto front takes, per
+// are a separate counting pass with the same bounds, on request. Below a vertex whose row is
+// a list, the search runs on its candidates renumbered (level_search::local_set): the same
+// sets, a few words wide instead of the pool's. The Pareto front takes, per
 // pool and level, the least sum strictly below every point that already dominates it.
 // Everything is sequential after the graph is built, so results never depend on threads.
 #include <fmt/format.h>
@@ -752,6 +754,7 @@ struct search_state {
   const run_control& control;
   progress_meter meter;
   std::uint64_t nodes = 0;
+  std::uint64_t local_sets = 0;  // built by the searches (a count for tests and profiling)
   bool stopped = false;
   std::string reason;
   std::function<std::string()> note;
@@ -882,31 +885,197 @@ class level_search {
       last = here.last();
       if (last == npos) return;
     }
-    const std::size_t width = static_cast<std::size_t>(need_) + 1;
     for (std::size_t v = p.first(); v != npos; v = p.next(v + 1)) {
       if (!has_level && v > last) return;
-      if (done_ || state_.tick()) return;
-      const big_int sum = partial_ + g_.mean[v];
-      if (over(sum + g_.suffix[(v + 1) * width + static_cast<std::size_t>(left - 1)])) return;
-      const bool with_level = has_level || g_.level[v] == level_;
-      chosen_.push_back(static_cast<int>(v));
-      if (left == 1) {
-        if (with_level && !(repeats_ && repeated())) {
-          limit_ = (*on_leaf_)(sum, chosen_);
+      const bool more = node(v, left, has_level, [&](const big_int& sum, bool with_level) {
+        if (g_.above[v].listed() && state_.query.local_sets) {
+          // Fewer than left - 1 candidates: the colouring would find too few colours.
+          std::vector<std::uint32_t> members = later_neighbours(p, v);
+          if (members.size() + 1 >= static_cast<std::size_t>(left))
+            child(sum, left - 1, with_level, local(std::move(members)), std::size_t{0});
+          return;
         }
-      } else {
         const neighbour_row& row = g_.above[v];
         const vertex_set next = row.listed() ? p.and_list(row.list()) : p.and_above(row.bits(), v);
-        const std::optional<big_int> rest =
-            below_floor(sum, next, left - 1) ? std::nullopt : colour_bound(next, left - 1);
-        if (rest && !over(sum + *rest)) {
-          const big_int saved = partial_;
-          partial_ = sum;
-          descend(next, left - 1, with_level);
-          partial_ = saved;
+        child(sum, left - 1, with_level, next);
+      });
+      if (!more) return;
+    }
+  }
+
+  /// One node of the search, branching vertex v: false when the loop over its siblings
+  /// ends here (stopped, or no later sibling can stay within the limit). A leaf is shown to
+  /// on_leaf; otherwise `children(sum, with_level)` searches below it.
+  template <class Children>
+  bool node(std::size_t v, int left, bool has_level, Children&& children) {
+    if (done_ || state_.tick()) return false;
+    const std::size_t width = static_cast<std::size_t>(need_) + 1;
+    const big_int sum = partial_ + g_.mean[v];
+    if (over(sum + g_.suffix[(v + 1) * width + static_cast<std::size_t>(left - 1)])) return false;
+    const bool with_level = has_level || g_.level[v] == level_;
+    chosen_.push_back(static_cast<int>(v));
+    if (left == 1) {
+      if (with_level && !(repeats_ && repeated())) limit_ = (*on_leaf_)(sum, chosen_);
+    } else {
+      children(sum, with_level);
+    }
+    chosen_.pop_back();
+    return true;
+  }
+
+  /// The child of a node (its candidates `set...`: a vertex set, or a local set and a
+  /// depth): searched when the floor and colouring bounds leave it anything.
+  template <class... Set>
+  void child(const big_int& sum, int left, bool with_level, Set&&... set) {
+    const std::optional<big_int> rest =
+        below_floor(sum, set..., left) ? std::nullopt : colour_bound(set..., left);
+    if (!rest || over(sum + *rest)) return;
+    const big_int saved = partial_;
+    partial_ = sum;
+    descend(set..., left, with_level);
+    partial_ = saved;
+  }
+
+  /// A candidate set renumbered 0..m - 1 (ascending), its vertices' neighbours above them
+  /// among it as bit rows of its own width, so that the search below a vertex of a sparse
+  /// graph works on a few words instead of the pool's (a vertex of a 32-bit pool has tens of
+  /// neighbours among tens of thousands). A subset is `words()` words; set(d) is the
+  /// subset at depth d below the set itself (set(0), all of it). The search visits these
+  /// subsets exactly as the vertex sets they stand for: the same nodes, in the same order.
+  class local_set {
+   public:
+    /// `place`: every entry unplaced, and so again on return.
+    void build(const pool_graph& g, int level, std::vector<std::uint32_t> vertices,
+               std::vector<std::uint32_t>& place, int depth) {
+      vertex_ = std::move(vertices);
+      const std::size_t m = vertex_.size();
+      words_ = (m + 63) / 64;
+      above_.assign(m * words_, 0);
+      at_level_.assign(words_, 0);
+      sets_.assign(static_cast<std::size_t>(depth + 1) * words_, 0);
+      scratch_.assign(2 * words_, 0);
+      for (std::size_t i = 0; i < m; ++i) place[vertex_[i]] = static_cast<std::uint32_t>(i);
+      for (std::size_t i = 0; i < m; ++i) {
+        set_bit(sets_.data(), i);
+        if (g.level[vertex_[i]] == level) set_bit(at_level_.data(), i);
+        if (const neighbour_row& row = g.above[vertex_[i]]; row.listed()) {
+          for (std::uint32_t u : row.list())
+            if (const std::uint32_t j = place[u]; j != unplaced) set_bit(&above_[i * words_], j);
+        } else {
+          for (std::size_t j = i + 1; j < m; ++j)
+            if (row.bits().test(vertex_[j])) set_bit(&above_[i * words_], j);
         }
       }
-      chosen_.pop_back();
+      for (std::uint32_t u : vertex_) place[u] = unplaced;
+    }
+    std::size_t words() const { return words_; }
+    std::size_t vertex(std::size_t i) const { return vertex_[i]; }
+    const std::uint64_t* above(std::size_t i) const { return &above_[i * words_]; }
+    const std::uint64_t* at_level() const { return at_level_.data(); }
+    std::uint64_t* set(std::size_t depth) { return &sets_[depth * words_]; }
+    std::uint64_t* scratch(std::size_t k) { return &scratch_[k * words_]; }
+    static void set_bit(std::uint64_t* w, std::size_t i) {
+      w[i / 64] |= std::uint64_t{1} << (i % 64);
+    }
+    static void reset_bit(std::uint64_t* w, std::size_t i) {
+      w[i / 64] &= ~(std::uint64_t{1} << (i % 64));
+    }
+    /// The first element of `w` at or after i, or npos.
+    std::size_t next(const std::uint64_t* w, std::size_t i) const {
+      return next_bit(w, 0, words_, i);
+    }
+
+   private:
+    std::vector<std::uint32_t> vertex_;
+    std::size_t words_ = 0;
+    std::vector<std::uint64_t> above_, at_level_, sets_, scratch_;
+  };
+  static constexpr std::uint32_t unplaced = static_cast<std::uint32_t>(-1);
+
+  /// The local set of `vertices` for the search below the current depth: one per depth,
+  /// their buffers kept between uses.
+  local_set& local(std::vector<std::uint32_t> vertices) {
+    if (place_.size() != g_.n) place_.assign(g_.n, unplaced);
+    const std::size_t depth = chosen_.size();
+    if (locals_.size() < depth + 1) locals_.resize(depth + 1);
+    local_set& s =
+        *(locals_[depth] ? locals_[depth] : (locals_[depth] = std::make_unique<local_set>()));
+    s.build(g_, level_, std::move(vertices), place_, need_);
+    ++state_.local_sets;
+    return s;
+  }
+
+  /// The vertices of P above v adjacent to v, ascending. REQUIRES: v's row is listed.
+  std::vector<std::uint32_t> later_neighbours(const vertex_set& p, std::size_t v) const {
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t u : g_.above[v].list())
+      if (p.test(u)) out.push_back(u);
+    return out;
+  }
+
+  /// colour_bound over the subset set(depth) of a local set: the same greedy colouring.
+  std::optional<big_int> colour_bound(local_set& s, std::size_t depth, int k) const {
+    const std::uint64_t* p = s.set(depth);
+    const std::size_t words = s.words();
+    std::uint64_t* rest = s.scratch(0);
+    std::uint64_t* open = s.scratch(1);
+    std::copy(p, p + words, rest);
+    big_int sum = 0;
+    std::size_t first = 0;
+    for (int c = 0; c < k; ++c) {
+      std::size_t u = s.next(rest, first);
+      if (u == npos) return std::nullopt;
+      first = u;
+      sum += g_.mean[s.vertex(u)];
+      std::copy(rest, rest + words, open);
+      while (u != npos) {
+        local_set::reset_bit(rest, u);
+        local_set::reset_bit(open, u);
+        const std::uint64_t* adjacent = s.above(u);
+        for (std::size_t w = u / 64; w < words; ++w) open[w] &= ~adjacent[w];
+        u = s.next(open, u + 1);
+      }
+    }
+    return sum;
+  }
+
+  /// below_floor over the subset set(depth) of a local set.
+  bool below_floor(const big_int& sum, local_set& s, std::size_t depth, int k) const {
+    if (!floor_) return false;
+    const std::uint64_t* p = s.set(depth);
+    big_int most = sum;
+    int c = 0;
+    for (std::size_t w = s.words(); w-- > 0 && c < k;)
+      for (std::uint64_t bits = p[w]; bits != 0 && c < k; ++c) {
+        const int top = 63 - std::countl_zero(bits);
+        most += g_.mean[s.vertex(w * 64 + static_cast<std::size_t>(top))];
+        bits &= ~(std::uint64_t{1} << top);
+      }
+    return most <= *floor_;
+  }
+
+  /// descend over the subset set(depth) of a local set: the same nodes in the same order.
+  void descend(local_set& s, std::size_t depth, int left, bool has_level) {
+    const std::size_t words = s.words();
+    const std::uint64_t* p = s.set(depth);
+    std::size_t last = npos - 1;  // with a level vertex taken, any vertex may branch
+    if (!has_level) {             // else the branching vertex must be at or before the last one
+      last = npos;
+      for (std::size_t w = words; w-- > 0 && last == npos;)
+        if (const std::uint64_t here = p[w] & s.at_level()[w]; here != 0)
+          last = w * 64 + 63 - static_cast<std::size_t>(std::countl_zero(here));
+      if (last == npos) return;
+    }
+    for (std::size_t i = s.next(p, 0); i != npos; i = s.next(p, i + 1)) {
+      if (i > last) return;
+      const bool more =
+          node(s.vertex(i), left, has_level, [&](const big_int& sum, bool with_level) {
+            std::uint64_t* next = s.set(depth + 1);
+            const std::uint64_t* adjacent = s.above(i);
+            for (std::size_t w = 0; w < words; ++w) next[w] = w < i / 64 ? 0 : p[w] & adjacent[w];
+            child(sum, left - 1, with_level, s, depth + 1);
+          });
+      if (!more) return;
     }
   }
 
@@ -935,6 +1104,8 @@ class level_search {
   big_int partial_ = 0;
   std::vector<int> chosen_;
   bool done_ = false;
+  std::vector<std::uint32_t> place_;                // scratch for local sets
+  std::vector<std::unique_ptr<local_set>> locals_;  // one per depth
 };
 
 /// A class found: its family (ties = families seen), where its shown family lies.
@@ -1279,6 +1450,7 @@ class clique_ranker {
     if (!ranks_proven_) out.worst_bound = worst_bound_;
     out.reason = state_.reason;
     out.nodes = state_.nodes;
+    out.local_sets = state_.local_sets;
     out.front_pruned = front_pruned_;
     for (const pool_graph& g : graphs_) out.settled_by_keys += g.settled_by_keys ? 1 : 0;
     return out;

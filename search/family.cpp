@@ -573,6 +573,7 @@ family_ranking rank_families(std::span<const scored_pool> pools, const family_qu
     result.incomplete_reason = r.reason;
     result.nodes = r.nodes;
     result.pools_settled_by_keys = r.settled_by_keys;
+    result.local_sets = r.local_sets;
     result.ranks_proven = r.ranks_proven;
     result.worst_bound = r.worst_bound;
     result.front_pruned = std::move(r.front_pruned);

@@ -45,6 +45,7 @@ struct clique_ranking {
   std::string reason;
   std::uint64_t nodes = 0;
   std::uint64_t settled_by_keys = 0;  ///< pools the key-count proof settled without a graph
+  std::uint64_t local_sets = 0;       ///< local sets the searches built
   family_ranking::pruned_pools front_pruned;
 };
 

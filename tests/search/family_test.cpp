@@ -701,6 +701,62 @@ TEST_SUITE("family") {
     }
   }
 
+  TEST_CASE("the search's local sets visit what the pool-wide sets visit") {
+    // 3000 codes whose graph is sparse (rows listed) and holds 4-cliques only in a cluster
+    // of 200 codes (a fifth of their pairs, rows still listed, some made bit rows by hubs):
+    // the search branches inside local sets, several levels deep. Ranks, front, exact tie
+    // counts and the node count must equal those of the search on the pool-wide sets.
+    const std::size_t n = 3000;
+    std::vector<scored_code> codes(n);
+    auto mix = [](std::uint64_t x) {
+      x += 0x9e3779b97f4a7c15u;
+      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+      x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+      return x ^ (x >> 31);
+    };
+    const std::vector<exact_real> worsts = {exact_real(rational(1)), exact_real(rational(2)),
+                                            exact_real(rational(3))};
+    scored_pool pool{16, {}};
+    for (std::size_t v = 0; v < n; ++v)
+      pool.codes.push_back({v + 1, 16, worsts[mix(v) % 3], rational(1 + mix(v + n) % 40, 7)});
+    auto edge = [&](std::uint64_t a, std::uint64_t b, std::uint64_t share) {
+      return mix(std::min(a, b) * 8192 + std::max(a, b)) % 10000 < share;
+    };
+    for (const int need : {3, 4, 5}) {
+      family_query q;
+      q.ncodes = need;
+      q.top = 12;
+      q.count_ties = true;
+      q.compatible = [&](const scored_code& a, const scored_code& b) {
+        const bool cluster = a.bits > n - 200 && b.bits > n - 200;
+        const bool hub = a.bits % 101 == 0 || b.bits % 101 == 0;
+        return edge(a.bits, b.bits, cluster ? 2000 : hub ? 400 : 30);
+      };
+      family_query plain = q;
+      plain.local_sets = false;
+      const family_ranking with = rank_families(std::span(&pool, 1), q, run_control{});
+      const family_ranking without = rank_families(std::span(&pool, 1), plain, run_control{});
+      CAPTURE(need);
+      CHECK(with.complete);
+      CHECK(with.local_sets > 100);
+      CHECK(without.local_sets == 0);
+      CHECK(with.nodes == without.nodes);
+      for (const auto& [x, y] :
+           {std::pair(&with.ranked, &without.ranked), std::pair(&with.pareto, &without.pareto)}) {
+        REQUIRE(x->size() == y->size());
+        REQUIRE_FALSE(x->empty());
+        for (std::size_t k = 0; k < x->size(); ++k) {
+          CHECK((*x)[k].worst == (*y)[k].worst);
+          CHECK((*x)[k].mean == (*y)[k].mean);
+          CHECK((*x)[k].ties == (*y)[k].ties);
+          REQUIRE((*x)[k].codes.size() == (*y)[k].codes.size());
+          for (std::size_t i = 0; i < (*x)[k].codes.size(); ++i)
+            CHECK((*x)[k].codes[i].bits == (*y)[k].codes[i].bits);
+        }
+      }
+    }
+  }
+
   TEST_CASE("the default BeAMS pools: ranking and front match brute force") {
     bool complete = false;
     const receiver_limits beams_limits;

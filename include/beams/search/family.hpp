@@ -97,6 +97,11 @@ struct family_query {
   /// that is cheap (cliques.cpp; docs/design.md section 5, "Lengths proven empty by counting
   /// keys"). The results are the same either way; the bench turns it off for comparison.
   bool key_count_proof = true;
+  /// Search below a vertex of a sparse graph on its candidates renumbered, a few words per
+  /// set instead of the pool's (cliques.cpp; docs/design.md section 5, "The search below a
+  /// sparse vertex runs on local sets"). The results and node counts are the same either
+  /// way; the bench and a test turn it off for comparison.
+  bool local_sets = true;
   /// Whether some pairwise constraint is on (min_distance > 1 or `compatible`).
   bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
@@ -144,6 +149,8 @@ struct family_ranking {
   /// Pools the key-count proof (family_query::key_count_proof) showed to hold no family,
   /// without building their graphs; not in any output, a count for tests and profiling.
   std::uint64_t pools_settled_by_keys = 0;
+  /// Local sets the clique search built (family_query::local_sets); likewise only a count.
+  std::uint64_t local_sets = 0;
   /// When stopped early: whether the ranks were already proven (only the front stopped),
   /// and if not, a lower bound on the worst of every family not ranked (the worst level
   /// being searched; all levels below it are exhausted): the gap to the incumbent.
