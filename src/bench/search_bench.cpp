@@ -409,6 +409,30 @@ section search_bench() {
     md += fmt::format("| `{}` | {:.3f} | {:.3f} | {:.1f}x{} |\n", cmd, e.now, e.before,
                       e.before / e.now, e.same ? "" : " (RESULTS DIFFER)");
   }
+  // The search's local sets (docs/design.md section 5, "The search below a sparse vertex
+  // runs on local sets") against the pool-wide vertex sets, in this process; and 7 codes to
+  // 32 bits, where the search is most of the time.
+  md +=
+      "\nThe search's local sets (docs/design.md section 5): the same searches in this "
+      "process, alternately, as they are and with `family_query::local_sets` off (the "
+      "pool's vertex sets at every node, the path before it); medians. The results are "
+      "identical (checked here; a test checks the node counts too).\n\n"
+      "| search | local sets (s) | pool-wide sets (s) | speed-up |\n|---|---|---|---|\n";
+  run seven_long = runs[7];
+  seven_long.args = {"search", "--ncodes",     "7",  "--window-range-deg",
+                     "1:10",   "--turret-rps", "10", "--length-range",
+                     "8:32"};
+  seven_long.settings.lengths = search::length_range{8, 32};
+  seven_long.repeats = 1;
+  for (const run* r : {&runs[4], &runs[7], &runs[runs.size() - 2], &seven_long}) {
+    search::search_settings before = r->settings;
+    before.query.local_sets = false;
+    const path_comparison e = compare_paths(r->settings, before, r->repeats);
+    std::string cmd = "beams-design";
+    for (const std::string& a : r->args) cmd += " " + a;
+    md += fmt::format("| `{}` | {:.3f} | {:.3f} | {:.2f}x{} |\n", cmd, e.now, e.before,
+                      e.before / e.now, e.same ? "" : " (RESULTS DIFFER)");
+  }
   return {"Code-family search", md};
 }
 
