@@ -959,8 +959,10 @@ class level_search {
         set_bit(sets_.data(), i);
         if (g.level[vertex_[i]] == level) set_bit(at_level_.data(), i);
         if (const neighbour_row& row = g.above[vertex_[i]]; row.listed()) {
-          for (std::uint32_t u : row.list())
+          for (std::uint32_t u : row.list()) {
+            if (u > vertex_.back()) break;  // the list ascends
             if (const std::uint32_t j = place[u]; j != unplaced) set_bit(&above_[i * words_], j);
+          }
         } else {
           for (std::size_t j = i + 1; j < m; ++j)
             if (row.bits().test(vertex_[j])) set_bit(&above_[i * words_], j);
