@@ -828,34 +828,47 @@ class level_search {
     std::vector<std::uint64_t> rest(hi - lo), open(hi - lo);
     for (std::size_t w = lo; w < hi; ++w) rest[w - lo] = p.word(w);
     const std::size_t end = hi * 64;
-    auto next = [&](const std::vector<std::uint64_t>& set, std::size_t u) {
-      return next_bit(set.data(), lo, hi, u);
-    };
-    auto reset = [&](std::vector<std::uint64_t>& set, std::size_t u) {
+    return greedy_colouring(
+        rest.data(), open.data(), lo, hi, k,
+        [&](std::size_t u) -> const big_int& { return g_.mean[u]; },
+        [&](std::size_t u, std::uint64_t* from) {
+          if (const neighbour_row& row = g_.above[u]; row.listed()) {
+            for (std::uint32_t w : row.list()) {
+              if (w >= end) break;
+              from[w / 64 - lo] &= ~(std::uint64_t{1} << (w % 64));
+            }
+          } else {
+            const vertex_set& adjacent = row.bits();
+            for (std::size_t w = u / 64; w < hi; ++w) from[w - lo] &= ~adjacent.word(w);
+          }
+        });
+  }
+
+  /// The greedy colouring of colour_bound over a set held in words lo..hi - 1 (`rest`, its
+  /// word w at rest[w - lo]; consumed), `open` scratch of as many words: the sum of `mean`
+  /// of each of the first k classes' least element, nullopt when fewer than k classes cover
+  /// the set. `remove_neighbours(u, set)` takes u's neighbours above u out of `set`.
+  template <class Mean, class Remove>
+  static std::optional<big_int> greedy_colouring(std::uint64_t* rest, std::uint64_t* open,
+                                                 std::size_t lo, std::size_t hi, int k, Mean&& mean,
+                                                 Remove&& remove_neighbours) {
+    auto reset = [&](std::uint64_t* set, std::size_t u) {
       set[u / 64 - lo] &= ~(std::uint64_t{1} << (u % 64));
     };
     big_int sum = 0;
     std::size_t first = lo * 64;
     for (int c = 0; c < k; ++c) {
-      std::size_t u = next(rest, first);
+      std::size_t u = next_bit(rest, lo, hi, first);
       if (u == npos) return std::nullopt;
       first = u;
-      sum += g_.mean[u];  // the class minimum: the first vertex left, means ascending
-      open = rest;
+      sum += mean(u);  // the class minimum: the first vertex left, means ascending
+      std::copy(rest, rest + (hi - lo), open);
       // Each vertex taken is the least of `open`, so only its neighbours above it matter.
       while (u != npos) {
         reset(rest, u);
         reset(open, u);
-        if (const neighbour_row& row = g_.above[u]; row.listed()) {
-          for (std::uint32_t w : row.list()) {
-            if (w >= end) break;
-            reset(open, w);
-          }
-        } else {
-          const vertex_set& adjacent = row.bits();
-          for (std::size_t w = u / 64; w < hi; ++w) open[w - lo] &= ~adjacent.word(w);
-        }
-        u = next(open, u + 1);
+        remove_neighbours(u, open);
+        u = next_bit(open, lo, hi, u + 1);
       }
     }
     return sum;
@@ -1017,28 +1030,17 @@ class level_search {
 
   /// colour_bound over the subset set(depth) of a local set: the same greedy colouring.
   std::optional<big_int> colour_bound(local_set& s, std::size_t depth, int k) const {
-    const std::uint64_t* p = s.set(depth);
     const std::size_t words = s.words();
+    const std::uint64_t* p = s.set(depth);
     std::uint64_t* rest = s.scratch(0);
-    std::uint64_t* open = s.scratch(1);
     std::copy(p, p + words, rest);
-    big_int sum = 0;
-    std::size_t first = 0;
-    for (int c = 0; c < k; ++c) {
-      std::size_t u = s.next(rest, first);
-      if (u == npos) return std::nullopt;
-      first = u;
-      sum += g_.mean[s.vertex(u)];
-      std::copy(rest, rest + words, open);
-      while (u != npos) {
-        local_set::reset_bit(rest, u);
-        local_set::reset_bit(open, u);
-        const std::uint64_t* adjacent = s.above(u);
-        for (std::size_t w = u / 64; w < words; ++w) open[w] &= ~adjacent[w];
-        u = s.next(open, u + 1);
-      }
-    }
-    return sum;
+    return greedy_colouring(
+        rest, s.scratch(1), 0, words, k,
+        [&](std::size_t u) -> const big_int& { return g_.mean[s.vertex(u)]; },
+        [&](std::size_t u, std::uint64_t* from) {
+          const std::uint64_t* adjacent = s.above(u);
+          for (std::size_t w = u / 64; w < words; ++w) from[w] &= ~adjacent[w];
+        });
   }
 
   /// below_floor over the subset set(depth) of a local set.
