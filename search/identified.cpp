@@ -235,6 +235,10 @@ bool identification_constraint::admits(std::uint64_t bits, int length) const {
 
 void identification_constraint::prepare(std::span<const scored_pool> pools,
                                         const run_control& control) {
+  std::size_t more = 0;
+  for (const scored_pool& pool : pools) more += pool.codes.size();
+  profiles_.reserve(profiles_.size() + more);  // moved in once, not again as it grows
+  keys_.reserve(keys_.size() + more);
   for (const scored_pool& pool : pools) {
     if (pool.codes.empty()) continue;
     ranges_.push_back({pool.codes.data(), pool.codes.size(), profiles_.size(), {}});

@@ -5,6 +5,8 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include "beams/error.hpp"
 #include "fast_score.hpp"
 #include "parallel.hpp"
@@ -78,11 +80,12 @@ std::vector<scored_code> score_candidates(const std::vector<std::uint64_t>& cand
   };
   const tbb::blocked_range<std::size_t> all(0, candidates.size(), 16);
   beams::detail::with_worker_limit(control, [&] { tbb::parallel_for(all, body); });
+  complete = std::find(done.begin(), done.end(), 0) == done.end();
+  if (complete) return scored;
   std::vector<scored_code> out;
   out.reserve(scored.size());
   for (std::size_t k = 0; k < scored.size(); ++k)
     if (done[k]) out.push_back(std::move(scored[k]));
-  complete = out.size() == candidates.size();
   return out;
 }
 
