@@ -165,18 +165,22 @@ ordered_pool order_pool(int length, std::vector<const scored_code*> codes) {
   keyed.reserve(codes.size());
   for (const scored_code* c : codes) keyed.push_back({c, enclose(c->mean), enclose(c->worst)});
   std::sort(keyed.begin(), keyed.end(), candidate_less_keyed);
-  // Worst levels: the distinct worst values, ascending.
-  std::vector<std::size_t> by_worst(keyed.size());
-  std::iota(by_worst.begin(), by_worst.end(), std::size_t{0});
-  std::sort(by_worst.begin(), by_worst.end(),
-            [&](std::size_t a, std::size_t b) { return compare_worst(keyed[a], keyed[b]) < 0; });
-  pool.level_of.assign(keyed.size(), 0);
-  for (std::size_t k = 0; k < by_worst.size(); ++k) {
-    const keyed_code& c = keyed[by_worst[k]];
-    if (k == 0 || compare_worst(keyed[by_worst[k - 1]], c) != 0)
-      pool.levels.push_back(c.code->worst);
-    pool.level_of[by_worst[k]] = static_cast<int>(pool.levels.size()) - 1;
+  // Worst levels: the distinct worst values, ascending. Codes share few of them (a worst is
+  // often a multiple of the share of zeros), so each code is looked up among the distinct
+  // values, one exact comparison at the value it equals, rather than sorted among all codes
+  // (most of whose comparisons would be exact ties).
+  auto worst_less = [&](std::size_t a, std::size_t b) {
+    return compare_worst(keyed[a], keyed[b]) < 0;
+  };
+  std::set<std::size_t, decltype(worst_less)> distinct(worst_less);  // one code per value
+  for (std::size_t k = 0; k < keyed.size(); ++k) distinct.insert(k);
+  std::vector<int> level_at(keyed.size(), 0);  // by the code standing for its value
+  for (std::size_t k : distinct) {
+    level_at[k] = static_cast<int>(pool.levels.size());
+    pool.levels.push_back(keyed[k].code->worst);
   }
+  pool.level_of.assign(keyed.size(), 0);
+  for (std::size_t k = 0; k < keyed.size(); ++k) pool.level_of[k] = level_at[*distinct.find(k)];
   for (const keyed_code& c : keyed) pool.codes.push_back(c.code);
   return pool;
 }
