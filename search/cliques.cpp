@@ -256,6 +256,14 @@ class neighbour_row {
   bool dense_ = false;
 };
 
+/// Sorts `keys` and drops repeats, unless they are so already.
+void ascending_distinct(std::vector<std::uint64_t>& keys) {
+  if (std::adjacent_find(keys.begin(), keys.end(), std::greater_equal<>()) == keys.end())
+    return;
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
+
 /// The pairs of a pool refused by their conflict keys (family_query::conflicts), a row at a
 /// time: the OR of the vertices holding a key the row's code shows and of those showing a
 /// key it holds. Off (every pair asked) without keys, or when the vertex sets would take
@@ -267,29 +275,51 @@ class conflict_screen {
   /// Computes the keys of every code in parallel (in the caller's task arena).
   conflict_screen(const ordered_pool& pool, const family_query& query) : n_(pool.codes.size()) {
     if (!query.conflicts) return;
-    std::vector<conflict_keys> keys(n_);
-    tbb::parallel_for(std::size_t{0}, n_,
-                      [&](std::size_t v) { keys[v] = query.conflicts(*pool.codes[v]); });
+    // Each code's keys ascending and distinct (keys combined from constraints may not be),
+    // so the keys shown in the pool are a union of sorted sets, and each code's indices come
+    // from one walk along them. The held keys (a few hundred a code) are not kept: they are
+    // computed again once the shown keys are known, and indexed at once.
+    using key_list = std::vector<std::uint64_t>;
+    std::vector<key_list> shown_by_code(n_);
+    tbb::parallel_for(std::size_t{0}, n_, [&](std::size_t v) {
+      shown_by_code[v] = query.conflicts(*pool.codes[v]).shown;
+      ascending_distinct(shown_by_code[v]);
+    });
     // The keys some code shows, once: only they refuse anything.
-    std::vector<std::uint64_t> every;
-    for (const conflict_keys& k : keys) every.insert(every.end(), k.shown.begin(), k.shown.end());
-    const std::vector<std::uint64_t> shown = beams::detail::sorted_distinct(std::move(every));
+    auto united = [](const key_list& a, const key_list& b) {
+      key_list out;
+      out.reserve(a.size() + b.size());
+      std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+      return out;
+    };
+    const key_list shown = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n_), key_list{},
+        [&](const tbb::blocked_range<std::size_t>& r, key_list acc) {
+          for (std::size_t v = r.begin(); v != r.end(); ++v)
+            if (const key_list& more = shown_by_code[v];
+                !std::includes(acc.begin(), acc.end(), more.begin(), more.end()))
+              acc = united(acc, more);
+          return acc;
+        },
+        united);
     if (2 * shown.size() * ((n_ + 63) / 64) * sizeof(std::uint64_t) > max_bytes) return;
     shows_.resize(n_);
     holds_.resize(n_);
-    auto index = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint32_t>& to) {
+    auto index = [&](const key_list& from, std::vector<std::uint32_t>& to) {
+      to.reserve(std::min(from.size(), shown.size()));
+      auto at = shown.begin();
       for (std::uint64_t key : from) {
-        const auto at = std::lower_bound(shown.begin(), shown.end(), key);
-        if (at != shown.end() && *at == key)
-          to.push_back(static_cast<std::uint32_t>(at - shown.begin()));
+        at = std::lower_bound(at, shown.end(), key);
+        if (at == shown.end()) break;
+        if (*at == key) to.push_back(static_cast<std::uint32_t>(at - shown.begin()));
       }
-      // Ascending and distinct, whatever the order keys combined from constraints come in.
-      std::sort(to.begin(), to.end());
-      to.erase(std::unique(to.begin(), to.end()), to.end());
     };
     tbb::parallel_for(std::size_t{0}, n_, [&](std::size_t v) {
-      index(keys[v].shown, shows_[v]);
-      index(keys[v].held, holds_[v]);
+      index(shown_by_code[v], shows_[v]);
+      key_list().swap(shown_by_code[v]);
+      key_list held = query.conflicts(*pool.codes[v]).held;
+      ascending_distinct(held);
+      index(held, holds_[v]);
     });
     index_vertices(shown.size());
     on_ = true;
