@@ -166,9 +166,9 @@ std::string default_lengths_reason(const family_query& /*query*/, const run_limi
                        lengths.to);
   return fmt::format("length {} has more than {} codes identified alone (of {} candidates), "
                      "the most the default lengths take; longer lengths are searched when asked "
-                     "for ({}), those past {} codes pruned to the ranks",
+                     "for ({}), pruned to the ranks",
                      lengths.to + 1, max_default_vertices, count_candidates(lengths.to + 1, runs),
-                     param("length_range"), max_clique_vertices);
+                     param("length_range"));
 }
 
 std::vector<scored_pool> score_pools(length_range lengths, const run_limits& runs,

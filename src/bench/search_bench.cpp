@@ -281,8 +281,8 @@ section search_bench() {
       "below 10 s, the 32-code search below 10 s, 8 codes from 11 bits over 8..24 below 1 s, "
       "with lengths to 32 proven. Under a window range the default lengths run to the last "
       "length with at most 8000 codes identified alone (26 bits from 1 degree, 25 from 2); "
-      "`--length-range 8:32` reaches 32 bits: a length past 20,000 codes waits for the other "
-      "lengths' ranks, which prune it to its codes that can still enter a rank (up to 120,000 "
+      "`--length-range 8:32` reaches 32 bits: a length past those 8000 codes waits for the "
+      "other lengths' ranks, which prune it to its codes that can still enter a rank (up to 120,000 "
       "per length; docs/design.md section 5). The "
       "times include the (worst, mean, W_id) front's threshold passes, capped at 10^6 pairs and "
       "5 x 10^6 nodes.\n\n"
@@ -359,7 +359,7 @@ section search_bench() {
   runs[eight_codes].settings.query.ncodes = 8;
   runs[eight_codes].repeats = 3;
   // The reach: to 32 bits from 1 degree (109,304 codes identified alone at 32; the lengths
-  // past 28 are pruned to the ranks for 5 codes; for 8, which rank none, the key-count
+  // past 26 are pruned to the ranks for 5 codes; for 8, which rank none, the key-count
   // proof settles them without their graphs).
   // One run each, and no in-process comparison: every pair exact would take many minutes.
   for (int ncodes : {5, 8}) {

@@ -34,12 +34,18 @@ struct conflict_keys {
   std::vector<std::uint64_t> shown, held;
 };
 
-/// Most candidates per pool (one length, one weight class under constant weight) whose
-/// compatibility graph the clique search builds before ranking: at most an n x n bit matrix
-/// (50 MB; a sparse graph takes its edges). Larger pools wait for the others' ranks to prune
-/// them (family_query::full_graph_vertices). run_search refuses them before scoring in a
-/// search without identification, where no pool is pruned.
+/// Most candidates per pool (one length, one weight class under constant weight) of a
+/// search without identification: at most an n x n bit matrix (50 MB; a sparse graph takes
+/// its edges). run_search refuses larger pools before scoring.
 inline constexpr std::uint64_t max_clique_vertices = 20'000;
+
+/// Most codes per length the default lengths of an identified search take (search.hpp's
+/// default_lengths): a graph that size costs about a second. It is also the most codes of a
+/// pool whose graph the clique search builds before ranking: a larger pool (a length past
+/// the default ones, asked for with --length-range) waits for the others' ranks to prune it
+/// (family_query::full_graph_vertices), so the default lengths are searched whole and every
+/// longer one only among its codes that can still enter a rank.
+inline constexpr std::uint64_t max_default_vertices = 8000;
 
 /// Most vertices of the graph of a pool searched after the others (pruned to the ranks, or
 /// whole when they rank fewer than `top` classes): at most a bit matrix of 1.8 GB.
@@ -90,7 +96,7 @@ struct family_query {
   /// enter a rank), and the front leaves out its families above that worst
   /// (family_ranking::front_pruned); otherwise all its codes. At most max_pruned_vertices
   /// either way, else the ranking refuses it. Tests lower it to prune small pools.
-  std::uint64_t full_graph_vertices = max_clique_vertices;
+  std::uint64_t full_graph_vertices = max_default_vertices;
   /// The most vertices of such a pool's graph (max_pruned_vertices); tests lower it.
   std::uint64_t pruned_graph_vertices = max_pruned_vertices;
   /// Prove a pool free of N-cliques from its conflict keys' counts, without its graph, where
@@ -106,11 +112,6 @@ struct family_query {
   bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
 
-
-/// Most codes per length the default lengths of an identified search take (search.hpp's
-/// default_lengths): a graph that size costs about a second. Longer lengths, up to
-/// max_clique_vertices codes each, are searched when asked for (--length-range).
-inline constexpr std::uint64_t max_default_vertices = 8000;
 
 /// One rank: a score class (worst, mean, length) and one family of it.
 /// worst = max of the codes' worst, mean = average of the codes' means, exact, ticks^2.
