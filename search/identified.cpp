@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -234,28 +235,40 @@ bool identification_constraint::admits(std::uint64_t bits, int length) const {
 }
 
 void identification_constraint::prepare(std::span<const scored_pool> pools,
-                                        const run_control& control) {
-  std::size_t more = 0;
-  for (const scored_pool& pool : pools) more += pool.codes.size();
-  profiles_.reserve(profiles_.size() + more);  // moved in once, not again as it grows
-  keys_.reserve(keys_.size() + more);
+                                        const run_control& /*control*/) {
   for (const scored_pool& pool : pools) {
     if (pool.codes.empty()) continue;
-    ranges_.push_back({pool.codes.data(), pool.codes.size(), profiles_.size(), {}});
-    std::vector<std::optional<burst_profile>> profiled(pool.codes.size());
-    beams::detail::with_worker_limit(control, [&] {
-      tbb::parallel_for(std::size_t{0}, pool.codes.size(),
-                        [&](std::size_t k) { profiled[k].emplace(profile_of(pool.codes[k])); });
-    });
-    for (std::size_t k = 0; k < pool.codes.size(); ++k) {
-      profiles_.push_back(std::move(*profiled[k]));
-      keys_.emplace_back(pool.codes[k].length, pool.codes[k].bits);
-    }
+    ranges_.push_back({pool.codes.data(), pool.codes.size(), keys_.size(),
+                       std::make_shared<lazy_profiles>(), {}});
+    for (const scored_code& c : pool.codes) keys_.emplace_back(c.length, c.bits);
   }
   // By address, for the binary search of place_of (the graph asks n^2 times).
   std::sort(ranges_.begin(), ranges_.end(), [](const prepared_range& a, const prepared_range& b) {
     return reinterpret_cast<std::uintptr_t>(a.first) < reinterpret_cast<std::uintptr_t>(b.first);
   });
+}
+
+const burst_profile& identification_constraint::profile_at(const prepared_place& at) const {
+  const prepared_range& r = *at.range;
+  lazy_profiles& lazy = *r.profiles;
+  std::call_once(lazy.once, [&] {
+    std::vector<std::optional<burst_profile>> made(r.size);
+    // Isolated: a thread waiting in its own parallel_for must not take up another task
+    // that asks for this range's profiles (it would wait on the once it is running).
+    tbb::this_task_arena::isolate([&] {
+      tbb::parallel_for(std::size_t{0}, r.size,
+                        [&](std::size_t k) { made[k].emplace(profile_of(r.first[k])); });
+    });
+    lazy.of.reserve(r.size);
+    for (std::optional<burst_profile>& p : made) lazy.of.push_back(std::move(*p));
+  });
+  return lazy.of[at.index];
+}
+
+std::size_t identification_constraint::profiled_codes() const {
+  std::size_t n = 0;
+  for (const prepared_range& r : ranges_) n += r.profiles->of.size();
+  return n;
 }
 
 burst_profile identification_constraint::profile_of(const scored_code& c) const {
@@ -379,7 +392,7 @@ bool identification_constraint::compatible(const scored_code& a, const scored_co
   const std::optional<prepared_place> at_a = place_of(a), at_b = place_of(b);
   if (cleared_at(at_a, at_b)) return true;
   auto profile = [&](const std::optional<prepared_place>& at) -> const burst_profile* {
-    return at ? &profiles_[at->range->offset + at->index] : nullptr;
+    return at ? &profile_at(*at) : nullptr;
   };
   const burst_profile* pa = profile(at_a);
   const burst_profile* pb = profile(at_b);

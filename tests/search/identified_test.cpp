@@ -649,6 +649,43 @@ TEST_SUITE("identified") {
     CHECK(settled.nodes <= built.nodes);
   }
 
+  TEST_CASE("burst profiles are built only for the pools whose pairs an exact test asks") {
+    // From 1 degree under the ideal receiver the conflict keys decide every pair (the keys
+    // decide, docs/design.md section 5), so a search builds no burst profile; with the keys
+    // off every pair is asked exactly and each pool is profiled, once. Both rank alike.
+    const receiver_limits limits;
+    bool complete = false;
+    const std::vector<scored_pool> scored = score_pools(
+        {8, 20}, to_run_limits(limits), to_ticks(limits), std::nullopt, run_control{}, complete);
+    REQUIRE(complete);
+    std::vector<family_ranking> rankings;
+    for (bool keys : {true, false}) {
+      CAPTURE(keys);
+      std::vector<scored_pool> pools = scored;
+      identification_constraint constraint(rational(25000, 9), to_ticks(limits));
+      constraint.use_conflict_keys(keys);
+      family_query query;
+      query.ncodes = 4;
+      constraint.restrict(pools, query);
+      CHECK(constraint.profiled_codes() == 0);
+      rankings.push_back(rank_families(pools, query, run_control{}));
+      std::size_t admitted = 0;
+      for (const scored_pool& p : pools) admitted += p.codes.size();
+      if (keys) {
+        CHECK(constraint.profiled_codes() == 0);
+      } else {
+        // Every pool of at least 4 codes asks some pair; those below 4 are never ranked.
+        std::size_t asked = 0;
+        for (const scored_pool& p : pools) asked += p.codes.size() >= 4 ? p.codes.size() : 0;
+        CHECK(constraint.profiled_codes() >= asked);
+        CHECK(constraint.profiled_codes() <= admitted);
+      }
+    }
+    REQUIRE(rankings[0].complete);
+    REQUIRE(rankings[1].complete);
+    check_same_families(rankings[0].ranked, rankings[1].ranked);
+  }
+
   TEST_CASE("the key-count proof settles real pools as brute force over their keys does") {
     // The report's limits, identified from 2500 ticks and from 1 degree at 10 rev/s: each
     // length's codes identified alone, with their conflict keys. Whether some `need` codes

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <utility>
@@ -39,11 +41,14 @@ class identification_constraint {
   /// The codes of `pool` it admits, counted in parallel under control's worker limit (once
   /// stopped, a lower count).
   std::uint64_t admitted(const scored_pool& pool, const run_control& control = {}) const;
-  /// Builds the burst profiles of every code of `pools` once, so that compatible() on
-  /// them (those very elements, found by address: the pools must not move or change
-  /// after) allocates nothing. Call before the graph is built (not thread-safe; the
-  /// profiles are built in parallel under control's worker limit).
+  /// Registers the codes of `pools` so that compatible() on them (those very elements, found
+  /// by address: the pools must not move or change after) allocates nothing: each pool's
+  /// burst profiles are built once, in parallel, by the first compatible() that needs one
+  /// of them. A pool whose pairs the conflict keys decide never needs them (at 32 bits from
+  /// 1 degree, 109,304 profiles). Call before the graph is built (not thread-safe).
   void prepare(std::span<const scored_pool> pools, const run_control& control = {});
+  /// Codes whose burst profiles have been built so far (for tests).
+  std::size_t profiled_codes() const;
   /// Applies the constraint to a ranking's input: drops the codes it does not admit,
   /// prepares the rest, ANDs compatible() into query.compatible and adds conflicts() to
   /// query.conflicts (unless use_conflict_keys(false)); under the ideal receiver, with the
@@ -105,12 +110,18 @@ class identification_constraint {
   symbol_ticks durations_;
   int factor_bits_ = 0;
   bool conflict_keys_on_ = true;
-  /// Prepared profiles, indexed by position in the pools prepare() saw: a code's profile is
-  /// found from its address, with no hashing (the graph asks for it n^2 times).
+  /// A prepared pool's burst profiles, built by the first compatible() that needs one.
+  struct lazy_profiles {
+    std::once_flag once;
+    std::vector<burst_profile> of;
+  };
+  /// Prepared pools: a code's profile is found from its address, with no hashing (the graph
+  /// asks for it n^2 times).
   struct prepared_range {
     const scored_code* first = nullptr;
     std::size_t size = 0;
-    std::size_t offset = 0;  ///< index of first's profile in profiles_
+    std::size_t offset = 0;  ///< index of first's (length, bits) in keys_
+    std::shared_ptr<lazy_profiles> profiles;
     /// Pairs the clearing keys leave to the exact test: `size` rows of (size + 63) / 64
     /// words, bit j of row i set when i and j may not be identified; empty when not built.
     std::vector<std::uint64_t> risky;
@@ -128,10 +139,11 @@ class identification_constraint {
                          const std::optional<prepared_place>& b);
   /// Builds each prepared range's `risky` rows from the clearing keys (in parallel).
   void build_clearing(const run_control& control);
+  /// The profile of the code at `at`, its range's profiles built first if they are not yet.
+  const burst_profile& profile_at(const prepared_place& at) const;
 
   std::vector<prepared_range> ranges_;
-  std::vector<burst_profile> profiles_;
-  std::vector<std::pair<int, std::uint64_t>> keys_;  ///< (length, bits) of each profile
+  std::vector<std::pair<int, std::uint64_t>> keys_;  ///< (length, bits) of each prepared code
 };
 
 /// The family's W_id in ticks (max over its codes of W_id(i | F)) under `timing`, exactly;
