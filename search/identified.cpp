@@ -48,8 +48,10 @@ template <class Visit>
 void for_each_cyclic_factor(const scored_code& c, int bits, const Visit& visit) {
   const std::uint64_t mask = (std::uint64_t{1} << bits) - 1, tag = std::uint64_t{1} << bits;
   std::uint64_t window = 0;
-  for (long p = 0; p < c.length + bits - 1; ++p) {
-    window = ((window << 1) | ((c.bits >> (c.length - 1 - p % c.length)) & 1)) & mask;
+  // q = p mod length, kept by a wrap rather than a division per bit (this loop is most of
+  // a long pool's conflict keys).
+  for (long p = 0, q = 0; p < c.length + bits - 1; ++p, q = q + 1 == c.length ? 0 : q + 1) {
+    window = ((window << 1) | ((c.bits >> (c.length - 1 - q)) & 1)) & mask;
     if (p >= bits - 1) visit(tag | window);
   }
 }
@@ -424,10 +426,14 @@ std::vector<char> identification_constraint::admitted_codes(const scored_pool& p
   return admitted;
 }
 
-std::uint64_t identification_constraint::admitted(const scored_pool& pool,
-                                                  const run_control& control) const {
+scored_pool identification_constraint::admitted_pool(const scored_pool& pool,
+                                                     const run_control& control) const {
   const std::vector<char> admitted = admitted_codes(pool, control);
-  return static_cast<std::uint64_t>(std::count(admitted.begin(), admitted.end(), 1));
+  scored_pool out{pool.length, {}, pool.filtered_out};
+  out.codes.reserve(static_cast<std::size_t>(std::count(admitted.begin(), admitted.end(), 1)));
+  for (std::size_t k = 0; k < pool.codes.size(); ++k)
+    if (admitted[k]) out.codes.push_back(pool.codes[k]);
+  return out;
 }
 
 void identification_constraint::restrict(std::vector<scored_pool>& pools, family_query& query,
@@ -440,6 +446,11 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
       if (admitted[k]) p.codes[kept++] = std::move(p.codes[k]);
     p.codes.resize(kept);
   }
+  constrain(pools, query, control);
+}
+
+void identification_constraint::constrain(std::span<const scored_pool> pools,
+                                          family_query& query, const run_control& control) {
   prepare(pools, control);
   if (conflict_keys_on_ && timing_.ideal())
     beams::detail::with_worker_limit(control, [&] { build_clearing(control); });
@@ -609,11 +620,13 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     if (threshold < 0) break;
     identification_constraint constraint(threshold, durations, timing);
     constraint.use_conflict_keys(conflict_keys);
-    // The pass's pairs, from the codes it admits, before any pool is copied or prepared: a
-    // pass over the budget costs only the count.
+    // The pass's pools, each code admitted once, and their pairs before any is prepared: a
+    // pass over the budget costs only the admission.
+    std::vector<scored_pool> kept;
     std::uint64_t pass_pairs = 0;
     for (const scored_pool& p : pools) {
-      const std::uint64_t n = constraint.admitted(p, control);
+      kept.push_back(constraint.admitted_pool(p, control));
+      const std::uint64_t n = kept.back().codes.size();
       if (n >= static_cast<std::uint64_t>(query.ncodes)) pass_pairs += n * (n - 1) / 2;
     }
     if (control.stopped()) {  // a count may lack codes it did not check
@@ -628,17 +641,11 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
       break;
     }
     pairs += pass_pairs;
-    std::vector<scored_pool> kept(pools.begin(), pools.end());
     family_query q = query;
     q.top = 1;
     q.count_ties = false;
     q.clique_budget = max_front_nodes - nodes;
-    constraint.restrict(kept, q, control);
-    if (control.stopped()) {  // the pools may lack codes it did not check
-      complete = false;
-      explored_to = threshold + step;
-      break;
-    }
+    constraint.constrain(kept, q, control);
     next = rank_families(kept, q, control);
     nodes += next.nodes;
     if (!next.complete) explored_to = threshold + step;

@@ -315,16 +315,16 @@ search_result run_search(const search_settings& settings, const run_control& con
         "interrupted while scoring: the families are the best among the candidates scored";
   }
   // After a stop, what was scored is still ranked, within a short grace. The pools hold only
-  // admitted codes already (filtered before scoring): restrict prepares them, adds the edges.
+  // admitted codes already (filtered before scoring): constrain prepares them, adds the edges.
   std::optional<detail::finishing_control> grace;
   if (control.stopped()) grace.emplace(control);
-  if (identified) identified->restrict(pools, query, grace ? grace->control() : control);
+  if (identified) identified->constrain(pools, query, grace ? grace->control() : control);
   if (!grace && control.stopped()) {
     grace.emplace(control);
     if (identified && !result.partial) {
       result.partial = true;
       result.partial_reason = "interrupted while applying the identification requirement: the "
-                              "families are the best among the codes it had checked";
+                              "families are those ranked in the grace after the stop";
     }
   }
   const run_control& ranking_control = grace ? grace->control() : control;

@@ -38,9 +38,6 @@ class identification_constraint {
 
   /// W_id(i | {i}) <= from: every window of width `from` of the code alone shows a gap.
   bool admits(std::uint64_t bits, int length) const;
-  /// The codes of `pool` it admits, counted in parallel under control's worker limit (once
-  /// stopped, a lower count).
-  std::uint64_t admitted(const scored_pool& pool, const run_control& control = {}) const;
   /// Registers the codes of `pools` so that compatible() on them (those very elements, found
   /// by address: the pools must not move or change after) allocates nothing: each pool's
   /// burst profiles are built once, in parallel, by the first compatible() that needs one
@@ -49,14 +46,21 @@ class identification_constraint {
   void prepare(std::span<const scored_pool> pools, const run_control& control = {});
   /// Codes whose burst profiles have been built so far (for tests).
   std::size_t profiled_codes() const;
-  /// Applies the constraint to a ranking's input: drops the codes it does not admit,
-  /// prepares the rest, ANDs compatible() into query.compatible and adds conflicts() to
-  /// query.conflicts (unless use_conflict_keys(false)); under the ideal receiver, with the
-  /// keys, query.compatible_unrefused is the outer constraint alone. The query then refers
-  /// to this object, which must outlive its use. Once `control` is stopped the codes not
-  /// checked yet are dropped (the pools keep only admitted codes: a partial, sound input).
+  /// Applies the constraint to a ranking's input: drops the codes it does not admit, then
+  /// constrain()s the rest. Once `control` is stopped the codes not checked yet are dropped
+  /// (the pools keep only admitted codes: a partial, sound input).
   void restrict(std::vector<scored_pool>& pools, family_query& query,
                 const run_control& control = {});
+  /// restrict() on pools whose every code it admits (filtered before scoring, as a search
+  /// does): prepares them, ANDs compatible() into query.compatible and adds conflicts() to
+  /// query.conflicts (unless use_conflict_keys(false)); under the ideal receiver, with the
+  /// keys, query.compatible_unrefused is the outer constraint alone. The query then refers
+  /// to this object, which must outlive its use. REQUIRES: admits() every code of `pools`.
+  void constrain(std::span<const scored_pool> pools, family_query& query,
+                 const run_control& control = {});
+  /// The codes of `pool` it admits, checked in parallel under control's worker limit (once
+  /// stopped, those checked), in order.
+  scored_pool admitted_pool(const scored_pool& pool, const run_control& control = {}) const;
   /// W_id(a | {a, b}) <= from and W_id(b | {a, b}) <= from. Symmetric; thread-safe after
   /// prepare() (codes not prepared are profiled on the fly).
   bool compatible(const scored_code& a, const scored_code& b) const;
@@ -78,7 +82,7 @@ class identification_constraint {
   /// - every cyclic factor of 1..k bits is held.
   /// Under the ideal receiver the keys are also complete: for two codes identified alone
   /// from `from`, no key of one held by the other means the pair is identified
-  /// (docs/design.md section 5, "The keys decide"), and restrict() then leaves the exact test
+  /// (docs/design.md section 5, "The keys decide"), and constrain() then leaves the exact test
   /// to the pairs no screen of the keys reaches (family_query::compatible_unrefused).
   /// Empty when factor_bits() is 0.
   conflict_keys conflicts(const scored_code& c) const;
@@ -92,11 +96,11 @@ class identification_constraint {
   /// Whether admits() holds for each code of `pool`, decided in parallel under control's
   /// worker limit (once stopped, the codes not decided yet are not admitted).
   std::vector<char> admitted_codes(const scored_pool& pool, const run_control& control) const;
-  /// Whether the clearing keys of the pool restrict() prepared show (a, b) identified: then
+  /// Whether the clearing keys of the pool constrain() prepared show (a, b) identified: then
   /// compatible(a, b) holds without the exact test. False when a or b is not an element of
   /// one such pool, or that pool's keys were not worth building (they clear few pairs).
   bool cleared(const scored_code& a, const scored_code& b) const;
-  /// Whether restrict() also installs conflicts() and builds the clearing keys (default on;
+  /// Whether constrain() also installs conflicts() and builds the clearing keys (default on;
   /// off: the exact test on every pair, the path before the keys, kept for the benchmark's
   /// comparison and the tests).
   void use_conflict_keys(bool on) { conflict_keys_on_ = on; }
