@@ -33,6 +33,7 @@
 // pool and level, the least sum strictly below every point that already dominates it.
 // Everything is sequential after the graph is built, so results never depend on threads.
 #include <fmt/format.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_reduce.h>
 
@@ -610,6 +611,25 @@ bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& 
 namespace {
 
 /// One pool's compatibility graph after peeling, vertices in candidate order.
+/// What a root of a level's search (a vertex branched on first) leaves its child, whatever
+/// the search's limit and floor: whether a child is searched at all (a local set needs
+/// enough candidates), the k largest means of its candidates (the floor bound) and their
+/// colouring bound. level_search::root_child.
+struct root_bound {
+  bool local = false;     // the child is a local set
+  bool searched = false;  // a child is searched (not a local set with too few candidates)
+  big_int top;            // the sum of the k largest means of the child's candidates
+  std::optional<big_int> colour;
+};
+
+/// A level's roots in branching order and the bounds of the first bound.size() of them,
+/// computed in parallel as the searches of the level reach them, and read by every search
+/// of it after (each class of a pass, the front, the tie counts).
+struct level_roots {
+  std::vector<std::size_t> vertex;
+  std::vector<root_bound> bound;
+};
+
 struct pool_graph {
   const ordered_pool* pool = nullptr;
   int index = 0;
@@ -626,6 +646,9 @@ struct pool_graph {
   std::vector<big_int> suffix;  // suffix[v * (N + 1) + k]: k smallest means among v..n-1
   int first_level = -1;         // the first level with N vertices at or below it
   bool settled_by_keys = false;  // the key-count proof showed it holds no N-clique
+  /// Per level, its roots' bounds so far (family_query::root_bounds); filled by the
+  /// searches, which run one at a time.
+  mutable std::vector<std::unique_ptr<level_roots>> roots;
 };
 
 pool_graph build_graph(const ordered_pool& pool, int index, const family_query& query,
@@ -695,6 +718,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) kept.push_back(i);
   g.n = kept.size();
   g.at_level.assign(pool.levels.size(), vertex_set(g.n));
+  g.roots.resize(pool.levels.size());
   const std::size_t words = (g.n + 63) / 64;
   g.above.assign(g.n, neighbour_row(g.n, words == 0 ? 0 : words - 1));
   std::vector<std::size_t> renamed(n, npos);  // candidate position -> vertex, when kept
@@ -906,17 +930,22 @@ class level_search {
 
   bool over(const big_int& bound) const { return limit_ && bound > *limit_; }
 
-  /// Whether every k-clique inside P, added to `sum`, stays at or below the floor: the k
-  /// largest means of P bound any k of its vertices from above.
-  bool below_floor(const big_int& sum, const vertex_set& p, int k) const {
-    if (!floor_) return false;
-    big_int most = sum;
+  /// Whether every k-clique inside the set, added to `sum`, stays at or below the floor: the
+  /// k largest means of the set bound any k of its vertices from above.
+  template <class... Set>
+  bool below_floor(const big_int& sum, Set&&... set) const {
+    return floor_ && sum + top_means(set...) <= *floor_;
+  }
+
+  /// The sum of the k largest means of P (of all of P when it is smaller).
+  big_int top_means(const vertex_set& p, int k) const {
+    big_int most = 0;
     std::size_t u = p.last();
     for (int c = 0; c < k && u != npos; ++c) {
       most += g_.mean[u];
       u = u == 0 ? npos : p.prev(u - 1);
     }
-    return most <= *floor_;
+    return most;
   }
 
   void descend(const vertex_set& p, int left, bool has_level) {
@@ -928,9 +957,12 @@ class level_search {
       last = here.last();
       if (last == npos) return;
     }
-    for (std::size_t v = p.first(); v != npos; v = p.next(v + 1)) {
+    const bool roots = chosen_.empty() && state_.query.root_bounds;
+    std::size_t root = 0;  // v is the level's root `root`
+    for (std::size_t v = p.first(); v != npos; v = p.next(v + 1), ++root) {
       if (!has_level && v > last) return;
       const bool more = node(v, left, has_level, [&](const big_int& sum, bool with_level) {
+        if (roots && root_child_cut(root, v, p, sum, left)) return;
         if (g_.above[v].listed() && state_.query.local_sets) {
           // Fewer than left - 1 candidates: the colouring would find too few colours.
           std::vector<std::uint32_t> members = later_neighbours(p, v);
@@ -1073,11 +1105,10 @@ class level_search {
         });
   }
 
-  /// below_floor over the subset set(depth) of a local set.
-  bool below_floor(const big_int& sum, local_set& s, std::size_t depth, int k) const {
-    if (!floor_) return false;
+  /// top_means over the subset set(depth) of a local set.
+  big_int top_means(local_set& s, std::size_t depth, int k) const {
     const std::uint64_t* p = s.set(depth);
-    big_int most = sum;
+    big_int most = 0;
     int c = 0;
     for (std::size_t w = s.words(); w-- > 0 && c < k;)
       for (std::uint64_t bits = p[w]; bits != 0 && c < k; ++c) {
@@ -1085,7 +1116,7 @@ class level_search {
         most += g_.mean[s.vertex(w * 64 + static_cast<std::size_t>(top))];
         bits &= ~(std::uint64_t{1} << top);
       }
-    return most <= *floor_;
+    return most;
   }
 
   /// descend over the subset set(depth) of a local set: the same nodes in the same order.
@@ -1111,6 +1142,77 @@ class level_search {
           });
       if (!more) return;
     }
+  }
+
+  /// Whether the child of root v (the level's root `root`; P holds every vertex of the
+  /// level's search) is cut, decided from its bounds alone, as child() would decide it.
+  /// Counts the local set that child() would have built.
+  bool root_child_cut(std::size_t root, std::size_t v, const vertex_set& p, const big_int& sum,
+                      int left) {
+    const root_bound& b = root_bound_of(root, v, p, left);
+    const bool cut =
+        !b.searched || below_floor_sum(sum + b.top) || !b.colour || over(sum + *b.colour);
+    if (cut && b.local && b.searched) ++state_.local_sets;
+    return cut;
+  }
+
+  bool below_floor_sum(const big_int& most) const { return floor_ && most <= *floor_; }
+
+  /// The bounds of root `root` (vertex v), its level's roots' bounds computed up to it, in
+  /// parallel, in runs that double as the searches go further.
+  const root_bound& root_bound_of(std::size_t root, std::size_t v, const vertex_set& p,
+                                  int left) {
+    std::unique_ptr<level_roots>& slot = g_.roots[static_cast<std::size_t>(level_)];
+    if (!slot) {
+      slot = std::make_unique<level_roots>();
+      vertex_set here = p;
+      here &= g_.at_level[static_cast<std::size_t>(level_)];
+      const std::size_t last = here.last();
+      for (std::size_t u = p.first(); u != npos && u <= last; u = p.next(u + 1))
+        slot->vertex.push_back(u);
+    }
+    level_roots& r = *slot;
+    if (root >= r.vertex.size() || r.vertex[root] != v)
+      throw std::logic_error("level_search: a root out of the level's order");
+    if (root >= r.bound.size()) {
+      const std::size_t from = r.bound.size();
+      const std::size_t to = std::min(r.vertex.size(), std::max(root + 1, 2 * from + 256));
+      r.bound.resize(to);
+      struct scratch {
+        local_set set;
+        std::vector<std::uint32_t> place;
+      };
+      tbb::enumerable_thread_specific<scratch> scratches;
+      beams::detail::with_worker_limit(state_.control, [&] {
+        tbb::parallel_for(from, to, [&](std::size_t k) {
+          scratch& s = scratches.local();
+          if (s.place.size() != g_.n) s.place.assign(g_.n, unplaced);
+          r.bound[k] = bound_below(r.vertex[k], p, left, s.set, s.place);
+        });
+      });
+    }
+    return r.bound[root];
+  }
+
+  /// root_bound of root v's child, P the level's vertices, `set` and `place` scratch.
+  root_bound bound_below(std::size_t v, const vertex_set& p, int left, local_set& set,
+                         std::vector<std::uint32_t>& place) const {
+    root_bound b;
+    if (g_.above[v].listed() && state_.query.local_sets) {
+      b.local = true;
+      std::vector<std::uint32_t> members = later_neighbours(p, v);
+      if (members.size() + 1 < static_cast<std::size_t>(left)) return b;
+      set.build(g_, level_, std::move(members), place, need_);
+      b.top = top_means(set, 0, left - 1);
+      b.colour = colour_bound(set, 0, left - 1);
+    } else {
+      const neighbour_row& row = g_.above[v];
+      const vertex_set next = row.listed() ? p.and_list(row.list()) : p.and_above(row.bits(), v);
+      b.top = top_means(next, left - 1);
+      b.colour = colour_bound(next, left - 1);
+    }
+    b.searched = true;
+    return b;
   }
 
   /// Whether the chosen clique is a repeated family, skipped (family_query::repeat_roots_from).

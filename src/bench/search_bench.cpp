@@ -392,47 +392,51 @@ section search_bench() {
                       static_cast<double>(m.peak_kb) / 1024.0,
                       m.spawned ? "" : " (in process: peak of the whole bench)", compared);
   }
-  // The key-count proof (docs/design.md section 5, "Lengths proven empty by counting
-  // keys") against the same searches building every graph, in this process.
-  md +=
-      "\nLengths proven empty by counting keys (docs/design.md section 5): the same searches "
-      "in this process, alternately, as they are and with `family_query::key_count_proof` off "
-      "(every length's graph built, the path before it); medians. The results are identical "
-      "(checked here).\n\n"
-      "| search | with the proof (s) | every graph built (s) | speed-up |\n|---|---|---|---|\n";
-  for (const std::size_t i : {eight_codes, runs.size() - 1}) {
-    search::search_settings before = runs[i].settings;
-    before.query.key_count_proof = false;
-    const path_comparison e = compare_paths(runs[i].settings, before, runs[i].repeats);
-    std::string cmd = "beams-design";
-    for (const std::string& a : runs[i].args) cmd += " " + a;
-    md += fmt::format("| `{}` | {:.3f} | {:.3f} | {:.1f}x{} |\n", cmd, e.now, e.before,
-                      e.before / e.now, e.same ? "" : " (RESULTS DIFFER)");
-  }
+  // A mechanism against the same searches without it (the path before it), in this
+  // process, alternately: one table each.
+  auto without = [&](const std::string& intro, const std::string& columns,
+                     const std::vector<const run*>& which, auto&& turn_off) {
+    md += intro + "\n\n| search | " + columns + " | speed-up |\n|---|---|---|---|\n";
+    for (const run* r : which) {
+      search::search_settings before = r->settings;
+      turn_off(before.query);
+      const path_comparison e = compare_paths(r->settings, before, r->repeats);
+      std::string cmd = "beams-design";
+      for (const std::string& a : r->args) cmd += " " + a;
+      md += fmt::format("| `{}` | {:.3f} | {:.3f} | {:.2f}x{} |\n", cmd, e.now, e.before,
+                        e.before / e.now, e.same ? "" : " (RESULTS DIFFER)");
+    }
+  };
+  // The key-count proof (docs/design.md section 5, "Lengths proven empty by counting keys").
+  without("\nLengths proven empty by counting keys (docs/design.md section 5): the same searches "
+          "in this process, alternately, as they are and with `family_query::key_count_proof` "
+          "off (every length's graph built, the path before it); medians. The results are "
+          "identical (checked here).",
+          "with the proof (s) | every graph built (s)", {&runs[eight_codes], &runs.back()},
+          [](search::family_query& q) { q.key_count_proof = false; });
   // The search's local sets (docs/design.md section 5, "The search below a sparse vertex
-  // runs on local sets") against the pool-wide vertex sets, in this process; and 7 codes to
-  // 32 bits, where the search is most of the time.
-  md +=
-      "\nThe search's local sets (docs/design.md section 5): the same searches in this "
-      "process, alternately, as they are and with `family_query::local_sets` off (the "
-      "pool's vertex sets at every node, the path before it); medians. The results are "
-      "identical (checked here; a test checks the node counts too).\n\n"
-      "| search | local sets (s) | pool-wide sets (s) | speed-up |\n|---|---|---|---|\n";
+  // runs on local sets") and the roots' bounds ("The roots' bounds are computed once, side
+  // by side"); and 7 codes to 32 bits, where the search is most of the time.
   run seven_long = runs[7];
   seven_long.args = {"search", "--ncodes",     "7",  "--window-range-deg",
                      "1:10",   "--turret-rps", "10", "--length-range",
                      "8:32"};
   seven_long.settings.lengths = search::length_range{8, 32};
   seven_long.repeats = 1;
-  for (const run* r : {&runs[4], &runs[7], &runs[runs.size() - 2], &seven_long}) {
-    search::search_settings before = r->settings;
-    before.query.local_sets = false;
-    const path_comparison e = compare_paths(r->settings, before, r->repeats);
-    std::string cmd = "beams-design";
-    for (const std::string& a : r->args) cmd += " " + a;
-    md += fmt::format("| `{}` | {:.3f} | {:.3f} | {:.2f}x{} |\n", cmd, e.now, e.before,
-                      e.before / e.now, e.same ? "" : " (RESULTS DIFFER)");
-  }
+  const std::vector<const run*> searched = {&runs[4], &runs[7], &runs[runs.size() - 2],
+                                            &seven_long};
+  without("\nThe search's local sets (docs/design.md section 5): the same searches in this "
+          "process, alternately, as they are and with `family_query::local_sets` off (the "
+          "pool's vertex sets at every node, the path before it); medians. The results are "
+          "identical (checked here; a test checks the node counts too).",
+          "local sets (s) | pool-wide sets (s)", searched,
+          [](search::family_query& q) { q.local_sets = false; });
+  without("\nThe roots' bounds (docs/design.md section 5): the same searches in this process, "
+          "alternately, as they are and with `family_query::root_bounds` off (each root's "
+          "child bounded by the search itself, at each pass, the path before it); medians. The "
+          "results are identical (checked here; a test checks the node counts too).",
+          "roots' bounds once (s) | at each root (s)", searched,
+          [](search::family_query& q) { q.root_bounds = false; });
   return {"Code-family search", md};
 }
 

@@ -701,7 +701,7 @@ TEST_SUITE("family") {
     }
   }
 
-  TEST_CASE("the search's local sets visit what the pool-wide sets visit") {
+  TEST_CASE("the search's local sets and its roots' bounds visit what the plain search visits") {
     // 3000 codes whose graph is sparse (rows listed) and holds 4-cliques only in a cluster
     // of 200 codes (a fifth of their pairs, rows still listed, some made bit rows by hubs):
     // the search branches inside local sets, several levels deep. Ranks, front, exact tie
@@ -734,15 +734,26 @@ TEST_SUITE("family") {
       };
       family_query plain = q;
       plain.local_sets = false;
+      // The roots' bounds read from their level's cache or computed at each root: the same
+      // decisions, so the same nodes and local sets (a cut on >= for >, a floor bound
+      // without the root's own mean, or a local set left uncounted each fails below).
+      family_query each_root = q;
+      each_root.root_bounds = false;
       const family_ranking with = rank_families(std::span(&pool, 1), q, run_control{});
       const family_ranking without = rank_families(std::span(&pool, 1), plain, run_control{});
+      run_control one_thread;
+      one_thread.threads = 1;
+      const family_ranking at_roots = rank_families(std::span(&pool, 1), each_root, one_thread);
       CAPTURE(need);
       CHECK(with.complete);
       CHECK(with.local_sets > 100);
       CHECK(without.local_sets == 0);
       CHECK(with.nodes == without.nodes);
+      CHECK(at_roots.nodes == with.nodes);
+      CHECK(at_roots.local_sets == with.local_sets);
       for (const auto& [x, y] :
-           {std::pair(&with.ranked, &without.ranked), std::pair(&with.pareto, &without.pareto)}) {
+           {std::pair(&with.ranked, &without.ranked), std::pair(&with.pareto, &without.pareto),
+            std::pair(&with.ranked, &at_roots.ranked), std::pair(&with.pareto, &at_roots.pareto)}) {
         REQUIRE(x->size() == y->size());
         REQUIRE_FALSE(x->empty());
         for (std::size_t k = 0; k < x->size(); ++k) {

@@ -601,6 +601,34 @@ TEST_SUITE("identified") {
     }
   }
 
+  TEST_CASE("the roots' bounds read from their level decide as each root's own bounds do") {
+    // 5 and 7 codes from 1 degree, the report's limits, exact ties counted: the ranking's
+    // passes cut below a floor and a limit, the tie counts at a target, the front under its
+    // own limits, all reading the bounds computed once per level. Nodes, local sets, ranks
+    // and front must be those of the search bounding each root itself, on 1 thread.
+    for (const int ncodes : {5, 7}) {
+      CAPTURE(ncodes);
+      search_settings s;
+      s.query.ncodes = ncodes;
+      s.query.count_ties = true;
+      s.lengths = length_range{8, 20};
+      s.window = window_range{rational(25000, 9), rational(250000, 9)};
+      s.identify_from = rational(25000, 9);
+      search_settings each = s;
+      each.query.root_bounds = false;
+      run_control one;
+      one.threads = 1;
+      const search_result cached = run_search(s, run_control{});
+      const search_result plain = run_search(each, one);
+      REQUIRE(cached.families.complete);
+      REQUIRE(cached.families.ranked.size() == 10);
+      CHECK(cached.families.nodes == plain.families.nodes);
+      CHECK(cached.families.local_sets == plain.families.local_sets);
+      check_same_families(cached.families.ranked, plain.families.ranked);
+      check_same_families(cached.families.pareto, plain.families.pareto);
+    }
+  }
+
   TEST_CASE("lengths the key count proves empty change no result of a search") {
     // 4 codes identified from 2500 ticks over 6..18 bits, the report's limits: the front's
     // narrower passes meet pools where few codes show few keys, which the key-count proof

@@ -108,6 +108,11 @@ struct family_query {
   /// sparse vertex runs on local sets"). The results and node counts are the same either
   /// way; the bench and a test turn it off for comparison.
   bool local_sets = true;
+  /// Bound each root's child once per level, the roots side by side, and let every search of
+  /// the level read those bounds (cliques.cpp; docs/design.md section 5, "The roots' bounds
+  /// are computed once, side by side"). The results and node counts are the same either
+  /// way; the bench and a test turn it off for comparison.
+  bool root_bounds = true;
   /// Whether some pairwise constraint is on (min_distance > 1 or `compatible`).
   bool pairwise() const { return min_distance > 1 || static_cast<bool>(compatible); }
 };
