@@ -110,7 +110,6 @@ add_executable(beams-design
   src/cli/decode_command.cpp
   src/cli/identification_options.cpp
   src/cli/identify_command.cpp
-  src/cli/flag_names.cpp
   src/cli/plot_command.cpp
   src/cli/search_command.cpp
   src/cli/search_options.cpp

@@ -31,7 +31,9 @@
 // a list, the search runs on its candidates renumbered (level_search::local_set): the same
 // sets, a few words wide instead of the pool's. The Pareto front takes, per
 // pool and level, the least sum strictly below every point that already dominates it.
-// Everything is sequential after the graph is built, so results never depend on threads.
+// The search is sequential after the graph is built, but for the bounds of each level's
+// roots' children (level_roots), computed side by side once per level, each from its root
+// alone, and read by every search of the level: so results never depend on threads.
 #include <fmt/format.h>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -610,11 +612,10 @@ bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& 
 
 namespace {
 
-/// One pool's compatibility graph after peeling, vertices in candidate order.
 /// What a root of a level's search (a vertex branched on first) leaves its child, whatever
 /// the search's limit and floor: whether a child is searched at all (a local set needs
 /// enough candidates), the k largest means of its candidates (the floor bound) and their
-/// colouring bound. level_search::root_child.
+/// colouring bound (level_search::root_child_cut).
 struct root_bound {
   bool local = false;     // the child is a local set
   bool searched = false;  // a child is searched (not a local set with too few candidates)
@@ -630,6 +631,7 @@ struct level_roots {
   std::vector<root_bound> bound;
 };
 
+/// One pool's compatibility graph after peeling, vertices in candidate order.
 struct pool_graph {
   const ordered_pool* pool = nullptr;
   int index = 0;

@@ -32,8 +32,10 @@ void for_each_piece(std::string_view text, Literal&& literal, Key&& key) {
   }
 }
 
-std::string render(std::string_view text,
-                   const std::function<std::string(std::string_view)>& name) {
+}  // namespace
+
+std::string with_parameter_names(std::string_view text,
+                                 const std::function<std::string(std::string_view)>& name) {
   std::string out;
   for_each_piece(
       text, [&](std::string_view piece) { out += piece; },
@@ -41,14 +43,12 @@ std::string render(std::string_view text,
   return out;
 }
 
-}  // namespace
-
 std::string param(std::string_view key) {
   return std::string(1, open_mark) + std::string(key) + close_mark;
 }
 
 input_error::input_error(const std::string& message)
-    : std::runtime_error(render(message, [](std::string_view key) { return std::string(key); })),
+    : std::runtime_error(with_parameter_names(message, [](std::string_view key) { return std::string(key); })),
       template_(message) {
   for_each_piece(
       template_, [](std::string_view) {},
@@ -60,7 +60,7 @@ input_error::input_error(const std::string& message)
 
 std::string input_error::message(
     const std::function<std::string(std::string_view key)>& name) const {
-  return render(template_, name);
+  return with_parameter_names(template_, name);
 }
 
 }  // namespace beams

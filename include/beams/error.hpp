@@ -17,6 +17,11 @@ namespace beams {
 /// input_error::message(). Keys are lower case letters, digits and '_'.
 std::string param(std::string_view key);
 
+/// `text` with each parameter param() names in it spelt `name(key)`: how a front end names
+/// the parameters of a library text that is not an error (input_error::message for one).
+std::string with_parameter_names(std::string_view text,
+                                 const std::function<std::string(std::string_view key)>& name);
+
 /// A bad input from the user (option, value, code, window). The message quotes the input
 /// and names the parameters it is about (see param()). The command line prints it on one
 /// line and exits with status 2.

@@ -11,7 +11,7 @@
 
 #include "beams/error.hpp"
 #include "cli/commands.hpp"
-#include "cli/flag_names.hpp"
+#include "output/flag_names.hpp"
 #include "output/printable.hpp"
 
 #ifndef BEAMS_VERSION
@@ -118,10 +118,10 @@ int main(int argc, char** argv) {
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const beams::cli::hinted_error& e) {
-    report(beams::cli::error_text(e), e.hint());
+    report(beams::output::error_text(e), e.hint());
     return 2;
   } catch (const beams::input_error& e) {
-    report(beams::cli::error_text(e));
+    report(beams::output::error_text(e));
     return 2;
   } catch (const std::bad_alloc&) {
     report("out of memory: the input asks for more memory than this machine has");

@@ -12,6 +12,7 @@ add_library(beams_output
   decoder_output.cpp
   family_output.cpp
   field_output.cpp
+  flag_names.cpp
   identification_output.cpp
   printable.cpp
   search_output.cpp

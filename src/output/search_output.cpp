@@ -9,6 +9,7 @@
 #include "beams/family_file.hpp"
 #include "beams/search/identified.hpp"
 #include "output/c_header.hpp"
+#include "output/flag_names.hpp"
 #include "output/text.hpp"
 #include "output/units_output.hpp"
 
@@ -531,7 +532,7 @@ std::string search_text(const search_result& r, const text_style& style) {
       "proof reach: {} lengths {}..{} only; nothing is claimed for longer codes (the lengths "
       "stop there: {}; no bound on a longer family's worst is derived)\n",
       r.ranks_proven() ? "covers" : "would cover (once finished)", r.lengths.from, r.lengths.to,
-      r.reach_reason);
+      with_flags(r.reach_reason));
   out += fmt::format("\nPareto front over (worst, mean, {}), length a column (ties not counted):\n",
                      front_axis_text(s.front));
   if (!r.front_complete) out += fmt::format("({})\n", front_incomplete_text(r));
@@ -583,7 +584,7 @@ json search_json(const search_result& r) {
   if (r.partial) out.set("partial_reason", r.partial_reason);
   out.set("proven_optimal", r.ranks_proven());
   out.set("proof_lengths", json::make_array().push(r.lengths.from).push(r.lengths.to));
-  out.set("proof_lengths_stop", r.reach_reason);
+  out.set("proof_lengths_stop", with_flags(r.reach_reason));
   if (!r.ranks_proven() && r.scored_all && r.families.worst_bound)
     out.set("worst_lower_bound", exact(*r.families.worst_bound))
         .set("worst_lower_bound_approx", approx(*r.families.worst_bound));

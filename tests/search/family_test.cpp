@@ -901,6 +901,21 @@ TEST_SUITE("family") {
     CHECK(j.at("proof_lengths").at(0).number_text() == "6");
     CHECK(j.at("proof_lengths").at(1).number_text() == "9");
     CHECK(j.at("proof_lengths_stop").as_string() == res.reach_reason);
+    // Identified, the default lengths' reason names --length-range, spelt as a flag in the
+    // text and the JSON (not the library's marked key).
+    search_settings identified = beams::search::testing::small_symbol_settings();
+    identified.query.ncodes = 3;
+    identified.window = window_range{rational(13), rational(25)};
+    identified.identify_from = rational(13);
+    const search_result by_default = run_search(identified, run_control{});
+    CHECK(by_default.reach_reason.find(param("length_range")) != std::string::npos);
+    for (const std::string& out :
+         {search_text(by_default), search_json(by_default).at("proof_lengths_stop").as_string()}) {
+      CHECK(out.find("longer lengths are searched when asked for (--length-range)") !=
+            std::string::npos);
+      CHECK(out.find('\x1e') == std::string::npos);
+      CHECK(out.find('\x1f') == std::string::npos);
+    }
   }
 
   TEST_CASE("a stop request or an exhausted clique budget gives a partial result, said so") {

@@ -8,7 +8,7 @@
 
 #include "beams/error.hpp"
 
-namespace beams::cli {
+namespace beams::output {
 
 /// The flag of a library parameter key: "--" + the key with '_' as '-' ("min_distance" is
 /// --min-distance), unless the running subcommand spells it otherwise (spell_parameters).
@@ -21,4 +21,8 @@ void spell_parameters(std::initializer_list<std::pair<std::string_view, std::str
 /// The one line main prints for `e`: its message with every parameter named by its flag.
 std::string error_text(const input_error& e);
 
-}  // namespace beams::cli
+/// A library text that names parameters by key (beams::param; a search's proof-reach
+/// reason), every parameter named by its flag: the command line's spelling in its outputs.
+std::string with_flags(std::string_view text);
+
+}  // namespace beams::output

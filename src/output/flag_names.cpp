@@ -1,9 +1,9 @@
 // The library names parameters by key (beams::param); the command line names them by flag.
-#include "cli/flag_names.hpp"
+#include "output/flag_names.hpp"
 
 #include <vector>
 
-namespace beams::cli {
+namespace beams::output {
 
 namespace {
 std::vector<std::pair<std::string, std::string>>& spellings() {
@@ -29,4 +29,6 @@ std::string error_text(const input_error& e) {
   return e.message(flag_name);
 }
 
-}  // namespace beams::cli
+std::string with_flags(std::string_view text) { return with_parameter_names(text, flag_name); }
+
+}  // namespace beams::output
