@@ -936,8 +936,11 @@ class level_search {
   /// k largest means of the set bound any k of its vertices from above.
   template <class... Set>
   bool below_floor(const big_int& sum, Set&&... set) const {
-    return floor_ && sum + top_means(set...) <= *floor_;
+    return floor_ && below_floor_sum(sum + top_means(set...));
   }
+
+  /// Whether a clique summing to at most `most` stays at or below the floor.
+  bool below_floor_sum(const big_int& most) const { return floor_ && most <= *floor_; }
 
   /// The sum of the k largest means of P (of all of P when it is smaller).
   big_int top_means(const vertex_set& p, int k) const {
@@ -1070,6 +1073,8 @@ class level_search {
     std::vector<std::uint64_t> above_, at_level_, sets_, scratch_;
   };
   static constexpr std::uint32_t unplaced = static_cast<std::uint32_t>(-1);
+  /// The most roots bounded in one parallel run (root_bound_of).
+  static constexpr std::size_t max_root_run = 16384;
 
   /// The local set of `vertices` for the search below the current depth: one per depth,
   /// their buffers kept between uses.
@@ -1158,8 +1163,6 @@ class level_search {
     return cut;
   }
 
-  bool below_floor_sum(const big_int& most) const { return floor_ && most <= *floor_; }
-
   /// The bounds of root `root` (vertex v), its level's roots' bounds computed up to it, in
   /// parallel, in runs that double as the searches go further.
   const root_bound& root_bound_of(std::size_t root, std::size_t v, const vertex_set& p,
@@ -1177,21 +1180,25 @@ class level_search {
     if (root >= r.vertex.size() || r.vertex[root] != v)
       throw std::logic_error("level_search: a root out of the level's order");
     if (root >= r.bound.size()) {
+      // Runs double, up to max_root_run roots: a stop waits for one run at most.
       const std::size_t from = r.bound.size();
-      const std::size_t to = std::min(r.vertex.size(), std::max(root + 1, 2 * from + 256));
-      r.bound.resize(to);
+      const std::size_t to = std::min(
+          r.vertex.size(), std::max(root + 1, from + std::min(from + 256, max_root_run)));
       struct scratch {
         local_set set;
         std::vector<std::uint32_t> place;
       };
       tbb::enumerable_thread_specific<scratch> scratches;
+      std::vector<root_bound> run(to - from);  // appended whole: a throw leaves no entry
       beams::detail::with_worker_limit(state_.control, [&] {
         tbb::parallel_for(from, to, [&](std::size_t k) {
           scratch& s = scratches.local();
           if (s.place.size() != g_.n) s.place.assign(g_.n, unplaced);
-          r.bound[k] = bound_below(r.vertex[k], p, left, s.set, s.place);
+          run[k - from] = bound_below(r.vertex[k], p, left, s.set, s.place);
         });
       });
+      r.bound.insert(r.bound.end(), std::make_move_iterator(run.begin()),
+                     std::make_move_iterator(run.end()));
     }
     return r.bound[root];
   }

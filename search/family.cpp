@@ -173,14 +173,15 @@ ordered_pool order_pool(int length, std::vector<const scored_code*> codes) {
     return compare_worst(keyed[a], keyed[b]) < 0;
   };
   std::set<std::size_t, decltype(worst_less)> distinct(worst_less);  // one code per value
-  for (std::size_t k = 0; k < keyed.size(); ++k) distinct.insert(k);
+  std::vector<std::size_t> stands_for(keyed.size());  // the code standing for each's value
+  for (std::size_t k = 0; k < keyed.size(); ++k) stands_for[k] = *distinct.insert(k).first;
   std::vector<int> level_at(keyed.size(), 0);  // by the code standing for its value
   for (std::size_t k : distinct) {
     level_at[k] = static_cast<int>(pool.levels.size());
     pool.levels.push_back(keyed[k].code->worst);
   }
   pool.level_of.assign(keyed.size(), 0);
-  for (std::size_t k = 0; k < keyed.size(); ++k) pool.level_of[k] = level_at[*distinct.find(k)];
+  for (std::size_t k = 0; k < keyed.size(); ++k) pool.level_of[k] = level_at[stands_for[k]];
   for (const keyed_code& c : keyed) pool.codes.push_back(c.code);
   return pool;
 }

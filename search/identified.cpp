@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <tbb/collaborative_call_once.h>
 
 #include <algorithm>
 #include <array>
@@ -236,8 +236,12 @@ bool identification_constraint::admits(std::uint64_t bits, int length) const {
   return rational(widest) <= from_;
 }
 
-void identification_constraint::prepare(std::span<const scored_pool> pools,
-                                        const run_control& /*control*/) {
+struct identification_constraint::lazy_profiles {
+  tbb::collaborative_once_flag once;
+  std::vector<burst_profile> of;
+};
+
+void identification_constraint::prepare(std::span<const scored_pool> pools) {
   for (const scored_pool& pool : pools) {
     if (pool.codes.empty()) continue;
     ranges_.push_back({pool.codes.data(), pool.codes.size(), keys_.size(),
@@ -253,16 +257,16 @@ void identification_constraint::prepare(std::span<const scored_pool> pools,
 const burst_profile& identification_constraint::profile_at(const prepared_place& at) const {
   const prepared_range& r = *at.range;
   lazy_profiles& lazy = *r.profiles;
-  std::call_once(lazy.once, [&] {
+  // Collaborative: the threads that ask meanwhile help build the profiles instead of
+  // waiting. Built aside and moved in whole, so a throw leaves them unbuilt.
+  tbb::collaborative_call_once(lazy.once, [&] {
     std::vector<std::optional<burst_profile>> made(r.size);
-    // Isolated: a thread waiting in its own parallel_for must not take up another task
-    // that asks for this range's profiles (it would wait on the once it is running).
-    tbb::this_task_arena::isolate([&] {
-      tbb::parallel_for(std::size_t{0}, r.size,
-                        [&](std::size_t k) { made[k].emplace(profile_of(r.first[k])); });
-    });
-    lazy.of.reserve(r.size);
-    for (std::optional<burst_profile>& p : made) lazy.of.push_back(std::move(*p));
+    tbb::parallel_for(std::size_t{0}, r.size,
+                      [&](std::size_t k) { made[k].emplace(profile_of(r.first[k])); });
+    std::vector<burst_profile> of;
+    of.reserve(r.size);
+    for (std::optional<burst_profile>& p : made) of.push_back(std::move(*p));
+    lazy.of = std::move(of);
   });
   return lazy.of[at.index];
 }
@@ -451,7 +455,7 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
 
 void identification_constraint::constrain(std::span<const scored_pool> pools,
                                           family_query& query, const run_control& control) {
-  prepare(pools, control);
+  prepare(pools);
   if (conflict_keys_on_ && timing_.ideal())
     beams::detail::with_worker_limit(control, [&] { build_clearing(control); });
   // Under the ideal receiver the keys decide identification: a pair they leave needs only
@@ -646,6 +650,11 @@ std::vector<family> identification_front(std::span<const scored_pool> pools,
     q.count_ties = false;
     q.clique_budget = max_front_nodes - nodes;
     constraint.constrain(kept, q, control);
+    if (control.stopped()) {  // no pass is ranked after a stop
+      complete = false;
+      explored_to = threshold + step;
+      break;
+    }
     next = rank_families(kept, q, control);
     nodes += next.nodes;
     if (!next.complete) explored_to = threshold + step;

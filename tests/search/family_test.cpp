@@ -735,8 +735,8 @@ TEST_SUITE("family") {
       family_query plain = q;
       plain.local_sets = false;
       // The roots' bounds read from their level's cache or computed at each root: the same
-      // decisions, so the same nodes and local sets (a cut on >= for >, a floor bound
-      // without the root's own mean, or a local set left uncounted each fails below).
+      // decisions, so the same nodes and local sets (a cut on >= for > or a local set left
+      // uncounted fails below; identified_test.cpp checks the floor bound on real pools).
       family_query each_root = q;
       each_root.root_bounds = false;
       const family_ranking with = rank_families(std::span(&pool, 1), q, run_control{});

@@ -41,10 +41,11 @@ inline constexpr std::uint64_t max_clique_vertices = 20'000;
 
 /// Most codes per length the default lengths of an identified search take (search.hpp's
 /// default_lengths): a graph that size costs about a second. It is also the most codes of a
-/// pool whose graph the clique search builds before ranking: a larger pool (a length past
-/// the default ones, asked for with --length-range) waits for the others' ranks to prune it
-/// (family_query::full_graph_vertices), so the default lengths are searched whole and every
-/// longer one only among its codes that can still enter a rank.
+/// pool whose graph an identified search builds before ranking: a larger pool (a length
+/// past the default ones, asked for with --length-range) waits for the others' ranks to
+/// prune it (family_query::full_graph_vertices), so the default lengths are searched whole
+/// and every longer one only among its codes that can still enter a rank. A search without
+/// identification raises the threshold to max_clique_vertices: none of its pools waits.
 inline constexpr std::uint64_t max_default_vertices = 8000;
 
 /// Most vertices of the graph of a pool searched after the others (pruned to the ranks, or

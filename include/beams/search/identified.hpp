@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <span>
 #include <utility>
@@ -43,8 +42,9 @@ class identification_constraint {
   /// burst profiles are built once, in parallel, by the first compatible() that needs one
   /// of them. A pool whose pairs the conflict keys decide never needs them (at 32 bits from
   /// 1 degree, 109,304 profiles). Call before the graph is built (not thread-safe).
-  void prepare(std::span<const scored_pool> pools, const run_control& control = {});
-  /// Codes whose burst profiles have been built so far (for tests).
+  void prepare(std::span<const scored_pool> pools);
+  /// Codes whose burst profiles have been built so far. For tests, between searches (it
+  /// reads the profiles unsynchronised).
   std::size_t profiled_codes() const;
   /// Applies the constraint to a ranking's input: drops the codes it does not admit, then
   /// constrain()s the rest. Once `control` is stopped the codes not checked yet are dropped
@@ -114,11 +114,9 @@ class identification_constraint {
   symbol_ticks durations_;
   int factor_bits_ = 0;
   bool conflict_keys_on_ = true;
-  /// A prepared pool's burst profiles, built by the first compatible() that needs one.
-  struct lazy_profiles {
-    std::once_flag once;
-    std::vector<burst_profile> of;
-  };
+  /// A prepared pool's burst profiles, built by the first compatible() that needs one
+  /// (identified.cpp).
+  struct lazy_profiles;
   /// Prepared pools: a code's profile is found from its address, with no hashing (the graph
   /// asks for it n^2 times).
   struct prepared_range {
