@@ -818,17 +818,23 @@ struct search_state {
   search_state(const family_query& q, const run_control& c)
       : query(q), control(c), meter(c, "clique branch and bound (nodes)", 0) {}
 
+  /// Whether the run is stopped (Ctrl-C, --time-limit): then the search stops, said so.
+  bool interrupted() {
+    if (!stopped && control.stopped()) {
+      stopped = true;
+      reason =
+          "interrupted during the clique search: the families shown are the best found, not "
+          "proven optimal";
+    }
+    return stopped;
+  }
+
   /// Counts one node; true when the search must stop.
   bool tick() {
     if (stopped) return true;
     if (++nodes % 1024 == 0) {
       meter.add(1024, note);
-      if (control.stopped()) {
-        stopped = true;
-        reason =
-            "interrupted during the clique search: the families shown are the best found, not "
-            "proven optimal";
-      }
+      interrupted();
     }
     if (nodes > query.clique_budget) {
       stopped = true;
@@ -1180,7 +1186,7 @@ class level_search {
     if (root >= r.vertex.size() || r.vertex[root] != v)
       throw std::logic_error("level_search: a root out of the level's order");
     if (root >= r.bound.size()) {
-      // Runs double, up to max_root_run roots: a stop waits for one run at most.
+      // Runs double, up to max_root_run roots; each root of a run reads the stop.
       const std::size_t from = r.bound.size();
       const std::size_t to = std::min(
           r.vertex.size(), std::max(root + 1, from + std::min(from + 256, max_root_run)));
@@ -1192,11 +1198,17 @@ class level_search {
       std::vector<root_bound> run(to - from);  // appended whole: a throw leaves no entry
       beams::detail::with_worker_limit(state_.control, [&] {
         tbb::parallel_for(from, to, [&](std::size_t k) {
+          if (state_.control.stopped()) return;
           scratch& s = scratches.local();
           if (s.place.size() != g_.n) s.place.assign(g_.n, unplaced);
           run[k - from] = bound_below(r.vertex[k], p, left, s.set, s.place);
         });
       });
+      // Stopped part way, the run is dropped and the search ends here (its root cut).
+      if (state_.interrupted()) {
+        static const root_bound stopped_here;  // searched false: cut
+        return stopped_here;
+      }
       r.bound.insert(r.bound.end(), std::make_move_iterator(run.begin()),
                      std::make_move_iterator(run.end()));
     }
