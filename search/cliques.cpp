@@ -275,19 +275,23 @@ class conflict_screen {
  public:
   static constexpr std::size_t max_bytes = std::size_t{16} << 20;
 
-  /// Computes the keys of every code in parallel (in the caller's task arena).
-  conflict_screen(const ordered_pool& pool, const family_query& query) : n_(pool.codes.size()) {
+  /// Computes the keys of every code in parallel (in the caller's task arena). Stopped part
+  /// way (control), the screen is off: its graph is not kept (build_graph).
+  conflict_screen(const ordered_pool& pool, const family_query& query, const run_control& control)
+      : n_(pool.codes.size()) {
     if (!query.conflicts) return;
     // Each code's keys ascending and distinct (keys combined from constraints may not be),
-    // so the keys shown in the pool are a union of sorted sets, and each code's indices come
-    // from one walk along them. The held keys (a few hundred a code) are not kept: they are
-    // computed again once the shown keys are known, and indexed at once.
+    // so each code's indices come from one walk along the keys shown in the pool. The held
+    // keys (a few hundred a code) are not kept: they are computed again once the shown keys
+    // are known, and indexed at once.
     using key_list = std::vector<std::uint64_t>;
     std::vector<key_list> shown_by_code(n_);
     tbb::parallel_for(std::size_t{0}, n_, [&](std::size_t v) {
+      if (control.stopped()) return;
       shown_by_code[v] = query.conflicts(*pool.codes[v]).shown;
       ascending_distinct(shown_by_code[v]);
     });
+    if (control.stopped()) return;
     // The keys some code shows, once: only they refuse anything.
     auto united = [](const key_list& a, const key_list& b) {
       key_list out;
@@ -298,13 +302,14 @@ class conflict_screen {
     const key_list shown = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, n_), key_list{},
         [&](const tbb::blocked_range<std::size_t>& r, key_list acc) {
-          for (std::size_t v = r.begin(); v != r.end(); ++v)
+          for (std::size_t v = r.begin(); v != r.end() && !control.stopped(); ++v)
             if (const key_list& more = shown_by_code[v];
                 !std::includes(acc.begin(), acc.end(), more.begin(), more.end()))
               acc = united(acc, more);
           return acc;
         },
         united);
+    if (control.stopped()) return;
     if (2 * shown.size() * ((n_ + 63) / 64) * sizeof(std::uint64_t) > max_bytes) return;
     shows_.resize(n_);
     holds_.resize(n_);
@@ -318,12 +323,18 @@ class conflict_screen {
       }
     };
     tbb::parallel_for(std::size_t{0}, n_, [&](std::size_t v) {
+      if (control.stopped()) return;
       index(shown_by_code[v], shows_[v]);
       key_list().swap(shown_by_code[v]);
       key_list held = query.conflicts(*pool.codes[v]).held;
       ascending_distinct(held);
       index(held, holds_[v]);
     });
+    if (control.stopped()) {
+      shows_.clear();
+      holds_.clear();
+      return;
+    }
     index_vertices(shown.size());
     on_ = true;
     disjoint_shown_ = true;
@@ -605,9 +616,10 @@ class key_count_proof {
 
 bool key_count_proves_clique_free(const ordered_pool& pool, const family_query& query,
                                   std::size_t need) {
-  const conflict_screen screen(pool, query);
+  const run_control unstopped;
+  const conflict_screen screen(pool, query, unstopped);
   return key_count_proof::counts(screen, need) &&
-         key_count_proof::clique_free(screen, need, run_control{});
+         key_count_proof::clique_free(screen, need, unstopped);
 }
 
 namespace {
@@ -673,7 +685,7 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
   std::optional<conflict_screen> screen;
   bool settled = false;
   auto fill = [&] {
-    screen.emplace(pool, query);
+    screen.emplace(pool, query, control);
     // A pool whose keys prove it holds no N-clique needs no graph: every vertex is peeled.
     settled = query.key_count_proof && key_count_proof::worth_trying(*screen, need) &&
               key_count_proof::clique_free(*screen, need, control);

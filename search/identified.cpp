@@ -314,15 +314,20 @@ bool identification_constraint::cleared(const scored_code& a, const scored_code&
 }
 
 void identification_constraint::build_clearing(const run_control& control) {
+  // Stopped, a range keeps no certificate (risky stays empty): every pair is tested.
   for (prepared_range& r : ranges_) {
     const std::size_t n = r.size;
+    if (control.stopped()) return;
     if (n < 2 || n > max_clique_vertices) continue;
     const double budget = max_clearing_marks_per_pair * static_cast<double>(n) *
                           static_cast<double>(n);
     // Each code's clearing keys; a code without keys has every pair of its own tested.
     std::vector<std::optional<std::vector<std::uint64_t>>> keys(n);
     tbb::parallel_for(std::size_t{0}, n,
-                      [&](std::size_t x) { keys[x] = clearing_keys(r.first[x]); });
+                      [&](std::size_t x) {
+                        if (!control.stopped()) keys[x] = clearing_keys(r.first[x]);
+                      });
+    if (control.stopped()) return;
     // The distinct keys (sorted), each code's keys as indices into them, each key's owners.
     std::vector<std::uint64_t> every;
     for (const auto& k : keys)
@@ -371,7 +376,7 @@ void identification_constraint::build_clearing(const run_control& control) {
       contained[y].erase(std::unique(contained[y].begin(), contained[y].end()),
                          contained[y].end());
     });
-    if (control.stopped()) return;  // no certificate: every pair is tested
+    if (control.stopped()) return;
     for (std::size_t y = 0; y < n; ++y)
       for (const std::uint32_t k : contained[y]) holders[k].push_back(static_cast<std::uint32_t>(y));
     if (marks(holders) > budget) continue;
