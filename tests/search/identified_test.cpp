@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <random>
 #include <string>
@@ -45,6 +46,20 @@ std::vector<scored_code> candidates_of(int from, int to) {
       return true;
     });
   return codes;
+}
+
+/// The pools of lengths from..to, each holding its candidates identified alone from `w_lo`
+/// (1-tick symbols): what constrain() takes.
+std::vector<scored_pool> admitted_pools(const rational& w_lo, int from, int to) {
+  const identification_constraint alone(w_lo, symbol_ticks{1, 1});
+  std::vector<scored_pool> pools;
+  for (int length = from; length <= to; ++length) {
+    scored_pool p{length, {}, 0};
+    for (const scored_code& c : candidates_of(length, length))
+      if (alone.admits(c.bits, c.length)) p.codes.push_back(c);
+    pools.push_back(std::move(p));
+  }
+  return pools;
 }
 
 /// Whether every code of the family is identified at width w (whole ticks) from every
@@ -675,6 +690,40 @@ TEST_SUITE("identified") {
     CHECK(settled.pools_settled_by_keys >= 4);
     CHECK(built.pools_settled_by_keys == 0);
     CHECK(settled.nodes <= built.nodes);
+  }
+
+  TEST_CASE("a stop leaves no clearing certificate and asks no conflict key") {
+    // Stopped, the clearing certificates are not built (every pair is then tested) and a
+    // graph's conflict screen asks no code's keys: the ranker drops a stopped graph anyway.
+    const std::vector<scored_pool> pools = admitted_pools(rational(12), 4, 12);
+    const std::atomic<bool> stop{true};
+    run_control stopped;
+    stopped.stop = &stop;
+    int cleared_running = 0, cleared_stopped = 0;
+    for (const bool is_stopped : {false, true}) {
+      identification_constraint c(rational(12), symbol_ticks{1, 1});
+      family_query q;
+      q.ncodes = 3;
+      c.constrain(pools, q, is_stopped ? stopped : run_control{});
+      for (const scored_pool& pool : pools)
+        for (std::size_t i = 0; i < pool.codes.size(); ++i)
+          for (std::size_t j = i + 1; j < pool.codes.size(); ++j)
+            (is_stopped ? cleared_stopped : cleared_running) +=
+                c.cleared(pool.codes[i], pool.codes[j]);
+      REQUIRE(q.conflicts);
+      std::atomic<int> asked{0};
+      family_query counted = q;
+      counted.conflicts = [&, keys = q.conflicts](const scored_code& code) {
+        ++asked;
+        return keys(code);
+      };
+      const family_ranking r = rank_families(pools, counted, is_stopped ? stopped : run_control{});
+      CAPTURE(is_stopped);
+      CHECK(r.complete == !is_stopped);
+      CHECK((asked.load() == 0) == is_stopped);
+    }
+    CHECK(cleared_running > 0);
+    CHECK(cleared_stopped == 0);
   }
 
   TEST_CASE("burst profiles are built only for the pools whose pairs an exact test asks") {
