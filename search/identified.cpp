@@ -460,6 +460,8 @@ void identification_constraint::restrict(std::vector<scored_pool>& pools, family
 
 void identification_constraint::constrain(std::span<const scored_pool> pools,
                                           family_query& query, const run_control& control) {
+  // Identified lengths past the default ones wait for the others' ranks (max_default_vertices).
+  query.full_graph_vertices = std::min(query.full_graph_vertices, max_default_vertices);
   prepare(pools);
   if (conflict_keys_on_ && timing_.ideal())
     beams::detail::with_worker_limit(control, [&] { build_clearing(control); });

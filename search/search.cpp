@@ -250,10 +250,6 @@ search_result run_search(const search_settings& settings, const run_control& con
                             ? std::string("the lengths asked for")
                             : default_lengths_reason(query, result.runs, keep, result.lengths);
   if (!settings.include_repeats) query.repeat_roots_from = result.lengths.from;
-  // Without identification no pool is past max_clique_vertices (refused below), and none
-  // waits for the ranks: the front stays whole.
-  if (!identified)
-    query.full_graph_vertices = std::max(query.full_graph_vertices, max_clique_vertices);
   check_margin_requirement(settings.min_margin, settings.identify_from.has_value());
   if (settings.front == front_axis::margin && !settings.identify_from)
     throw input_error(fmt::format("{} margin needs identification (the margin is about "

@@ -726,6 +726,23 @@ TEST_SUITE("identified") {
     CHECK(cleared_stopped == 0);
   }
 
+  TEST_CASE("identification defers the lengths past the default ones; nothing else does") {
+    // family_query::full_graph_vertices: a pool over it waits for the others' ranks. Only
+    // an identified search lowers it (to the default lengths' limit); tests may lower it more.
+    const std::vector<scored_pool> pools = admitted_pools(rational(12), 6, 6);
+    family_query plain;
+    CHECK(plain.full_graph_vertices == max_clique_vertices);
+    identification_constraint c(rational(12), symbol_ticks{1, 1});
+    family_query identified;
+    c.constrain(pools, identified);
+    CHECK(identified.full_graph_vertices == max_default_vertices);
+    family_query lowered;
+    lowered.full_graph_vertices = 130;
+    identification_constraint d(rational(12), symbol_ticks{1, 1});
+    d.constrain(pools, lowered);
+    CHECK(lowered.full_graph_vertices == 130);
+  }
+
   TEST_CASE("burst profiles are built only for the pools whose pairs an exact test asks") {
     // From 1 degree under the ideal receiver the conflict keys decide every pair (the keys
     // decide, docs/design.md section 5), so a search builds no burst profile; with the keys

@@ -43,9 +43,9 @@ inline constexpr std::uint64_t max_clique_vertices = 20'000;
 /// default_lengths): a graph that size costs about a second. It is also the most codes of a
 /// pool whose graph an identified search builds before ranking: a larger pool (a length
 /// past the default ones, asked for with --length-range) waits for the others' ranks to
-/// prune it (family_query::full_graph_vertices), so the default lengths are searched whole
-/// and every longer one only among its codes that can still enter a rank. A search without
-/// identification raises the threshold to max_clique_vertices: none of its pools waits.
+/// prune it (family_query::full_graph_vertices, which identification_constraint::constrain
+/// lowers to this), so the default lengths are searched whole and every longer one only
+/// among its codes that can still enter a rank. Without identification no pool waits.
 inline constexpr std::uint64_t max_default_vertices = 8000;
 
 /// Most vertices of the graph of a pool searched after the others (pruned to the ranks, or
@@ -97,7 +97,7 @@ struct family_query {
   /// enter a rank), and the front leaves out its families above that worst
   /// (family_ranking::front_pruned); otherwise all its codes. At most max_pruned_vertices
   /// either way, else the ranking refuses it. Tests lower it to prune small pools.
-  std::uint64_t full_graph_vertices = max_default_vertices;
+  std::uint64_t full_graph_vertices = max_clique_vertices;
   /// The most vertices of such a pool's graph (max_pruned_vertices); tests lower it.
   std::uint64_t pruned_graph_vertices = max_pruned_vertices;
   /// Prove a pool free of N-cliques from its conflict keys' counts, without its graph, where

@@ -54,8 +54,10 @@ class identification_constraint {
   /// restrict() on pools whose every code it admits (filtered before scoring, as a search
   /// does): prepares them, ANDs compatible() into query.compatible and adds conflicts() to
   /// query.conflicts (unless use_conflict_keys(false)); under the ideal receiver, with the
-  /// keys, query.compatible_unrefused is the outer constraint alone. The query then refers
-  /// to this object, which must outlive its use. REQUIRES: admits() every code of `pools`.
+  /// keys, query.compatible_unrefused is the outer constraint alone; it lowers
+  /// query.full_graph_vertices to max_default_vertices (family.hpp: lengths past the default
+  /// ones wait for the ranks). The query then refers to this object, which must outlive its
+  /// use. REQUIRES: admits() every code of `pools`.
   void constrain(std::span<const scored_pool> pools, family_query& query,
                  const run_control& control = {});
   /// The codes of `pool` it admits, checked in parallel under control's worker limit (once
