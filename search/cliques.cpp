@@ -1200,8 +1200,8 @@ class level_search {
     if (root >= r.bound.size()) {
       // Runs double, up to max_root_run roots; each root of a run reads the stop.
       const std::size_t from = r.bound.size();
-      const std::size_t to = std::min(
-          r.vertex.size(), std::max(root + 1, from + std::min(from + 256, max_root_run)));
+      const std::size_t to =
+          std::min(r.vertex.size(), std::max(root + 1, from + std::min(from + 256, max_root_run)));
       struct scratch {
         local_set set;
         std::vector<std::uint32_t> place;

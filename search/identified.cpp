@@ -2,8 +2,8 @@
 #include "beams/search/identified.hpp"
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 #include <tbb/collaborative_call_once.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -323,10 +323,9 @@ void identification_constraint::build_clearing(const run_control& control) {
                           static_cast<double>(n);
     // Each code's clearing keys; a code without keys has every pair of its own tested.
     std::vector<std::optional<std::vector<std::uint64_t>>> keys(n);
-    tbb::parallel_for(std::size_t{0}, n,
-                      [&](std::size_t x) {
-                        if (!control.stopped()) keys[x] = clearing_keys(r.first[x]);
-                      });
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t x) {
+      if (!control.stopped()) keys[x] = clearing_keys(r.first[x]);
+    });
     if (control.stopped()) return;
     // The distinct keys (sorted), each code's keys as indices into them, each key's owners.
     std::vector<std::uint64_t> every;

@@ -48,7 +48,8 @@ std::string param(std::string_view key) {
 }
 
 input_error::input_error(const std::string& message)
-    : std::runtime_error(with_parameter_names(message, [](std::string_view key) { return std::string(key); })),
+    : std::runtime_error(
+          with_parameter_names(message, [](std::string_view key) { return std::string(key); })),
       template_(message) {
   for_each_piece(
       template_, [](std::string_view) {},

@@ -8,8 +8,8 @@
 #include "beams/turret.hpp"
 #include "cli/commands.hpp"
 #include "cli/family_options.hpp"
-#include "output/flag_names.hpp"
 #include "cli/search_options.hpp"
+#include "output/flag_names.hpp"
 #include "output/turret_output.hpp"
 
 namespace beams::cli {
@@ -93,7 +93,8 @@ int run_turret(arguments args) {
     throw input_error("turret needs --period-from A --period-to B, or --periods T...");
   }
 
-  output::spell_parameters({{"from", "--window-from"}, {"to", "--window-to"}, {"step", "--window-step"}});
+  output::spell_parameters(
+      {{"from", "--window-from"}, {"to", "--window-to"}, {"step", "--window-step"}});
   if (has_quantity(values, "window-from") || has_quantity(values, "window-to") ||
       has_quantity(values, "window-step")) {
     if (!has_quantity(values, "window-from") || !has_quantity(values, "window-to"))

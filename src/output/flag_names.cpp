@@ -29,6 +29,8 @@ std::string error_text(const input_error& e) {
   return e.message(flag_name);
 }
 
-std::string with_flags(std::string_view text) { return with_parameter_names(text, flag_name); }
+std::string with_flags(std::string_view text) {
+  return with_parameter_names(text, flag_name);
+}
 
 }  // namespace beams::output

@@ -13,12 +13,12 @@
 #include <tuple>
 #include <vector>
 
+#include "../../search/family_internal.hpp"  // the key-count proof (internal)
 #include "beams/identification.hpp"
 #include "beams/search/check.hpp"
 #include "beams/search/search.hpp"
 #include "output/search_output.hpp"
 #include "reference/identification_brute.hpp"
-#include "../../search/family_internal.hpp"  // the key-count proof (internal)
 #include "search/search_test_util.hpp"
 
 namespace {
