@@ -235,6 +235,9 @@ family_file parse_family(const json& doc, std::string_view source) {
   const long long t0 = r.integer(r.member(timing, "t0_ticks", "timing"), "timing.t0_ticks");
   try {
     f.timing = timing_in_ticks(t1, t0, tick_us);
+    // The file written from it gives t1_us and t0_us too (family_json): each must read back.
+    for (const rational& us : {f.timing.t1_us(), f.timing.t0_us()})
+      (void)parse_rational(to_string(us), "t1_ticks or t0_ticks times tick_us");
   } catch (const input_error& e) {
     r.fail("timing", e.what());
   }

@@ -140,6 +140,19 @@ TEST_SUITE("family_file") {
                         "x.json");
     });
     CHECK(missing.find("beacons") != std::string::npos);
+    // A tick whose t1_us and t0_us (written beside it) would take more digits than a number
+    // read back may (60 characters, "1/" and 58 digits here; 308 ticks of it need 62): found by
+    // fuzz_family as a file accepted and written as one it refuses.
+    const std::string long_tick = error_of([] {
+      parse_family_text(
+          R"({"format": "beams-family", "version": 1, "timing": {"tick_us":
+          "1/3333333333333333333333333333333333333333333333333333333310", "t1_ticks": 308,
+          "t0_ticks": 616}, "beacons": [{"id": 1, "bits": "1110"}]})",
+          "long.json");
+    });
+    CHECK(long_tick.find("long.json") != std::string::npos);
+    CHECK(long_tick.find("timing") != std::string::npos);
+    CHECK(long_tick.find("too many digits") != std::string::npos);
     // A hand-written minimal file: IDs and bits only.
     const family_file minimal = parse_family_text(
         R"({"format": "beams-family", "version": 1, "timing": {"tick_us": "0.1", "t1_ticks": 308,
