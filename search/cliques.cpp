@@ -160,6 +160,8 @@ class vertex_set {
   }
   std::size_t word_count() const { return words_.size(); }
   std::uint64_t word(std::size_t w) const { return words_[w]; }
+  const std::uint64_t* words() const { return words_.data(); }
+  std::uint64_t* words() { return words_.data(); }
   /// Removes the elements above `after`; those at or below it may stay.
   void clear_above(std::size_t after) {
     std::fill(
@@ -366,10 +368,30 @@ class conflict_screen {
   /// screen is off. Only the words from v + 1's on are touched: a row needs no more, and the
   /// rows' ORs are the graph's largest cost.
   void refused_above(std::size_t v, vertex_set& out) const {
-    out.clear_above(v);
-    if (!on_) return;
-    for (std::uint32_t k : shows_[v]) out.unite_above(holding_[k], v);
-    for (std::uint32_t k : holds_[v]) out.unite_above(showing_[k], v);
+    if (!on_) return out.clear_above(v);
+    std::vector<const std::uint64_t*> sets;
+    sets.reserve(shows_[v].size() + holds_[v].size());
+    for (std::uint32_t k : shows_[v]) sets.push_back(holding_[k].words());
+    for (std::uint32_t k : holds_[v]) sets.push_back(showing_[k].words());
+    // A block of words at a time, left as soon as every pair in it is refused: the keys
+    // refuse nearly every pair of a long pool (under the ideal receiver they decide, and a
+    // row keeps a few dozen neighbours among tens of thousands), so most blocks are full
+    // long before the row's last key (docs/design.md section 5, "Pairs refused by their
+    // factors").
+    constexpr std::size_t block = 16;
+    constexpr std::uint64_t all = ~std::uint64_t{0};
+    std::uint64_t* row = out.words();
+    const std::size_t words = out.word_count();
+    for (std::size_t b = (v + 1) / 64; b < words; b += block) {
+      const std::size_t width = std::min(block, words - b);
+      std::array<std::uint64_t, block> acc{};
+      for (const std::uint64_t* set : sets) {
+        std::uint64_t full = all;
+        for (std::size_t w = 0; w < width; ++w) full &= acc[w] |= set[b + w];
+        if (full == all) break;
+      }
+      std::copy_n(acc.begin(), width, row + b);
+    }
   }
 
  private:

@@ -622,9 +622,11 @@ TEST_SUITE("family") {
     };
     // The clique's codes show a key of their own and hold it and every other code's: the
     // screen refuses them with every code outside the clique, whose rows then start as lists.
+    // The others hold keys unevenly (2 id + key), so that a pair is refused by a's shown key
+    // alone, by b's alone, or by both: a screen that ORs only some of a row's key sets fails.
     auto key_of = [](std::uint64_t id) { return id > 2900 ? id : id % 61; };
     auto holds = [](std::uint64_t id, std::uint64_t key) {
-      return id > 2900 ? key == id || key < 61 : key < 61 && (id + key) % 61 > 8;
+      return id > 2900 ? key == id || key < 61 : key < 61 && (2 * id + key) % 61 > 8;
     };
     auto clash = [&](std::uint64_t a, std::uint64_t b) {
       return key_of(a) == key_of(b) || holds(b, key_of(a)) || holds(a, key_of(b));
@@ -637,14 +639,20 @@ TEST_SUITE("family") {
         family_query q;
         q.ncodes = static_cast<int>(need);
         q.key_count_proof = false;
-        q.compatible = [&](const scored_code& a, const scored_code& b) {
-          if (screened && clash(a.bits, b.bits)) return false;  // the keys are a certificate
+        auto unrefused = [&](const scored_code& a, const scored_code& b) {
           if (std::max(a.bits, b.bits) > 2900) return std::min(a.bits, b.bits) > 2900;  // clique
           if (a.bits % 13 == 0 || b.bits % 13 == 0) return edge(a.bits, b.bits, 1);  // peeled
           if (std::min(a.bits, b.bits) > 2700) return edge(a.bits, b.bits, 600);    // cluster
           const bool hub = a.bits % 97 == 0 || b.bits % 97 == 0 || std::max(a.bits, b.bits) > 2700;
           return edge(a.bits, b.bits, hub ? 6 * share : share);
         };
+        q.compatible = [&](const scored_code& a, const scored_code& b) {
+          // The keys are a certificate: screened, they refuse exactly the clashes.
+          return !(screened && clash(a.bits, b.bits)) && unrefused(a, b);
+        };
+        // Screened, the keys decide: a pair they leave is asked only the rest, so a pair the
+        // screen fails to refuse becomes an edge, and one it refuses wrongly is lost.
+        if (screened) q.compatible_unrefused = unrefused;
         if (screened)
           q.conflicts = [&](const scored_code& c) {
             conflict_keys k;
