@@ -972,6 +972,21 @@ class level_search {
 
   bool over(const big_int& bound) const { return limit_ && bound > *limit_; }
 
+  /// Whether a candidate set holds a vertex of the level. A child without one, below a
+  /// node without one, holds no clique of the level: it is cut before its bounds, which
+  /// are most of a root's cost (its descend would return at once, counting no node).
+  bool holds_level(const std::vector<std::uint32_t>& members) const {
+    return std::any_of(members.begin(), members.end(), [&](std::uint32_t u) {
+      return g_.level[u] == level_;
+    });
+  }
+  bool holds_level(const vertex_set& p) const {
+    const vertex_set& here = g_.at_level[static_cast<std::size_t>(level_)];
+    for (std::size_t w = 0; w < p.word_count(); ++w)
+      if ((p.word(w) & here.word(w)) != 0) return true;
+    return false;
+  }
+
   /// Whether every k-clique inside the set, added to `sum`, stays at or below the floor: the
   /// k largest means of the set bound any k of its vertices from above.
   template <class... Set>
@@ -1011,7 +1026,8 @@ class level_search {
         if (g_.above[v].listed() && state_.query.local_sets) {
           // Fewer than left - 1 candidates: the colouring would find too few colours.
           std::vector<std::uint32_t> members = later_neighbours(p, v);
-          if (members.size() + 1 >= static_cast<std::size_t>(left))
+          if (members.size() + 1 >= static_cast<std::size_t>(left) &&
+              (with_level || holds_level(members)))
             child(sum, left - 1, with_level, local(std::move(members)), std::size_t{0});
           return;
         }
@@ -1047,6 +1063,7 @@ class level_search {
   /// depth): searched when the floor and colouring bounds leave it anything.
   template <class... Set>
   void child(const big_int& sum, int left, bool with_level, Set&&... set) {
+    if (!with_level && !holds_level(set...)) return;  // no clique of this level below
     const std::optional<big_int> rest =
         below_floor(sum, set..., left) ? std::nullopt : colour_bound(set..., left);
     if (!rest || over(sum + *rest)) return;
@@ -1150,6 +1167,14 @@ class level_search {
           const std::uint64_t* adjacent = s.above(u);
           for (std::size_t w = u / 64; w < words; ++w) from[w] &= ~adjacent[w];
         });
+  }
+
+  /// holds_level over the subset set(depth) of a local set.
+  bool holds_level(local_set& s, std::size_t depth) const {
+    const std::uint64_t* p = s.set(depth);
+    for (std::size_t w = 0; w < s.words(); ++w)
+      if ((p[w] & s.at_level()[w]) != 0) return true;
+    return false;
   }
 
   /// top_means over the subset set(depth) of a local set.
@@ -1257,12 +1282,14 @@ class level_search {
       b.local = true;
       std::vector<std::uint32_t> members = later_neighbours(p, v);
       if (members.size() + 1 < static_cast<std::size_t>(left)) return b;
+      if (g_.level[v] != level_ && !holds_level(members)) return b;
       set.build(g_, level_, std::move(members), place, need_);
       b.top = top_means(set, 0, left - 1);
       b.colour = colour_bound(set, 0, left - 1);
     } else {
       const neighbour_row& row = g_.above[v];
       const vertex_set next = row.listed() ? p.and_list(row.list()) : p.and_above(row.bits(), v);
+      if (g_.level[v] != level_ && !holds_level(next)) return b;
       b.top = top_means(next, left - 1);
       b.colour = colour_bound(next, left - 1);
     }
