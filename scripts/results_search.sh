@@ -54,8 +54,8 @@ tables range_robust_5_beacons_1.5_8deg_10_12rps_3us_mark_20us --ncodes 5 --windo
   >"$out/range_robust_5_beacons_margin_front_8_18.md"
 
 # Rank 1 as the length range widens: the default lengths end at 26 bits (the last length with at
-# most 8000 codes identified alone); past 28 bits (20,000 per length) the lengths are pruned to
-# the ranks, up to 32 here.
+# most 8000 codes identified alone); the longer ones wait for the other lengths' ranks and are
+# pruned to them, up to 32 here.
 widening="$out/range_widening.md"
 {
   echo "# Rank 1 of an operating-range search as the length range widens"
@@ -64,9 +64,10 @@ widening="$out/range_widening.md"
   echo "--turret-rps 10 --length-range A:B --top 1 --format csv\`, every code identified from 1 degree on,"
   echo "the report's symbols and limits. Each row is proven optimal over its lengths, and only over"
   echo "them: the default lengths end at 26 bits (27 bits has more than 8000 codes identified alone);"
-  echo "from 29 bits (more than 20,000) each length's graph holds only its codes that can still enter"
-  echo "rank 1, those with worst at most rank 1's over the shorter lengths (docs/design.md section 5,"
-  echo "\"Long lengths pruned to the ranks\"); nothing is claimed beyond 32 bits."
+  echo "from 27 bits each length waits until the lengths up to 26 are ranked, and its graph holds only"
+  echo "its codes that can still enter rank 1, those with worst at most rank 1's over them"
+  echo "(docs/design.md section 5, \"Long lengths pruned to the ranks\"); nothing is claimed beyond"
+  echo "32 bits."
   echo
   echo "| N | lengths | rank 1 length | worst (ticks^2) | mean (ticks^2) | codes |"
   echo "|---|---|---|---|---|---|"
