@@ -976,9 +976,8 @@ class level_search {
   /// node without one, holds no clique of the level: it is cut before its bounds, which
   /// are most of a root's cost (its descend would return at once, counting no node).
   bool holds_level(const std::vector<std::uint32_t>& members) const {
-    return std::any_of(members.begin(), members.end(), [&](std::uint32_t u) {
-      return g_.level[u] == level_;
-    });
+    return std::any_of(members.begin(), members.end(),
+                       [&](std::uint32_t u) { return g_.level[u] == level_; });
   }
   bool holds_level(const vertex_set& p) const {
     const vertex_set& here = g_.at_level[static_cast<std::size_t>(level_)];
