@@ -168,10 +168,6 @@ class vertex_set {
         words_.begin() + static_cast<std::ptrdiff_t>(std::min((after + 1) / 64, words_.size())),
         words_.end(), 0);
   }
-  /// Adds other's elements above `after` (and possibly some at or below it in after's word).
-  void unite_above(const vertex_set& other, std::size_t after) {
-    for (std::size_t w = (after + 1) / 64; w < words_.size(); ++w) words_[w] |= other.words_[w];
-  }
   /// this & the elements of `list`.
   vertex_set and_list(const std::vector<std::uint32_t>& list) const {
     vertex_set out(size_);
