@@ -8,8 +8,10 @@
 // vertex's neighbours are a list while they and its screened candidates are few (a sparse
 // graph, such as long identified codes', costs its edges), else a bit row, so no pool takes
 // more than a bit matrix; rows are computed in parallel (deterministically);
-// vertices of core number below N - 1 are peeled off (they lie in no N-clique), and the
-// search keeps each vertex's neighbours above it.
+// vertices of core number below N - 1 are peeled off (they lie in no N-clique), then, where
+// the graph is sparse, the edges in fewer than N - 2 triangles (an N-clique's edges lie in
+// N - 2 of its own: the N-truss; ranked_edges), and the search keeps each vertex's
+// neighbours above it.
 //
 // Ranking by (worst, mean, length) goes level by level: the worst levels (distinct code
 // worsts) ascending, and at level w the cliques of G[worst <= w] that hold a level-w vertex,
@@ -46,6 +48,7 @@
 #include <deque>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <numeric>
@@ -683,6 +686,176 @@ struct pool_graph {
   mutable std::vector<std::unique_ptr<level_roots>> roots;
 };
 
+/// The edges of a sparse graph, each held once by its end of lower rank (degree, then
+/// index), so that a vertex holds at most about sqrt(2E) of them and each triangle is met
+/// once, from its vertex of least rank. It peels the edges that lie in too few triangles to
+/// be in an N-clique (docs/design.md section 5, "Edges in too few triangles are peeled").
+class ranked_edges {
+ public:
+  /// The most edges held: their indices are 32-bit, and this one means none.
+  static constexpr std::size_t most = std::numeric_limits<std::uint32_t>::max();
+
+  /// The edges among `alive` of `rows` (`degree`: each alive vertex's alive neighbours);
+  /// each row is released once read.
+  ranked_edges(std::vector<neighbour_row>& rows, const vertex_set& alive,
+               const std::vector<std::size_t>& degree)
+      : n_(rows.size()), offset_(rows.size() + 1, 0) {
+    auto before = [&](std::size_t a, std::size_t b) {
+      return degree[a] != degree[b] ? degree[a] < degree[b] : a < b;
+    };
+    for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1))
+      rows[i].for_each([&](std::size_t j) { offset_[i + 1] += alive.test(j) && before(i, j); });
+    std::partial_sum(offset_.begin(), offset_.end(), offset_.begin());
+    target_.resize(offset_.back());
+    for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) {
+      std::size_t at = offset_[i];
+      rows[i].for_each([&](std::size_t j) {
+        if (alive.test(j) && before(i, j)) target_[at++] = static_cast<std::uint32_t>(j);
+      });
+      rows[i] = neighbour_row();
+    }
+  }
+
+  /// Peels the graph to its truss: the largest subgraph each of whose edges lies in at
+  /// least `least` of its triangles (an N-clique's edges lie in N - 2 of its own). One count
+  /// over every edge removes most of a sparse graph's, with bytes for counts; the rest are
+  /// then peeled one at a time, each removal taking its triangles from the counts of their
+  /// other two edges. Returns false when stopped, the edges then a subgraph still holding
+  /// the truss.
+  bool peel(std::size_t least, const run_control& control) {
+    if (least == 0) return true;
+    {
+      const std::vector<std::uint8_t> count = triangles<std::uint8_t>(control);
+      if (control.stopped()) return false;
+      keep([&](std::size_t e) { return count[e] >= std::min<std::size_t>(least, 255); });
+    }
+    std::vector<std::uint32_t> count = triangles<std::uint32_t>(control);
+    if (control.stopped()) return false;
+    // Each vertex's edges, either end, as (other end, edge).
+    std::vector<std::size_t> at(n_ + 1, 0);
+    std::vector<std::uint32_t> source(target_.size());
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e = offset_[i]; e < offset_[i + 1]; ++e)
+        ++at[i + 1], ++at[target_[e] + 1], source[e] = static_cast<std::uint32_t>(i);
+    std::partial_sum(at.begin(), at.end(), at.begin());
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> incident(2 * target_.size());
+    {
+      std::vector<std::size_t> next(at.begin(), at.end() - 1);
+      for (std::size_t e = 0; e < target_.size(); ++e) {
+        incident[next[source[e]]++] = {target_[e], static_cast<std::uint32_t>(e)};
+        incident[next[target_[e]]++] = {source[e], static_cast<std::uint32_t>(e)};
+      }
+    }
+    std::vector<bool> doomed(target_.size(), false), gone(target_.size(), false);
+    std::vector<std::uint32_t> queue;
+    for (std::size_t e = 0; e < count.size(); ++e)
+      if (count[e] < least) doomed[e] = true, queue.push_back(static_cast<std::uint32_t>(e));
+    std::vector<std::uint32_t> edge_to(n_, none);
+    while (!queue.empty()) {
+      if (control.stopped()) return false;
+      const std::uint32_t e = queue.back();
+      queue.pop_back();
+      const std::size_t u = source[e], v = target_[e];
+      for (std::size_t k = at[u]; k < at[u + 1]; ++k)
+        if (!gone[incident[k].second]) edge_to[incident[k].first] = incident[k].second;
+      for (std::size_t k = at[v]; k < at[v + 1]; ++k) {
+        const auto [w, f] = incident[k];
+        if (gone[f] || edge_to[w] == none) continue;
+        for (const std::uint32_t x : {f, edge_to[w]})  // the triangle (u, v, w) goes
+          if (!doomed[x] && --count[x] < least) doomed[x] = true, queue.push_back(x);
+      }
+      for (std::size_t k = at[u]; k < at[u + 1]; ++k) edge_to[incident[k].first] = none;
+      gone[e] = true;
+    }
+    keep([&](std::size_t e) { return !doomed[e]; });
+    return true;
+  }
+
+  /// Each vertex's neighbours above it (in index order, ascending) as lists: offsets into
+  /// the targets, as offset_ and target_.
+  std::pair<std::vector<std::size_t>, std::vector<std::uint32_t>> above() const {
+    std::vector<std::size_t> offset(n_ + 1, 0);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e = offset_[i]; e < offset_[i + 1]; ++e)
+        ++offset[std::min<std::size_t>(i, target_[e]) + 1];
+    std::partial_sum(offset.begin(), offset.end(), offset.begin());
+    std::vector<std::uint32_t> target(target_.size());
+    std::vector<std::size_t> at(offset.begin(), offset.end() - 1);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e = offset_[i]; e < offset_[i + 1]; ++e) {
+        const std::size_t j = target_[e];
+        target[at[std::min(i, j)]++] = static_cast<std::uint32_t>(std::max(i, j));
+      }
+    for (std::size_t i = 0; i < n_; ++i)
+      std::sort(target.begin() + static_cast<std::ptrdiff_t>(offset[i]),
+                target.begin() + static_cast<std::ptrdiff_t>(offset[i + 1]));
+    return {std::move(offset), std::move(target)};
+  }
+
+ private:
+  /// Each edge's triangles among the edges held, up to Count's largest, in parallel:
+  /// vertex u marks its edges' other ends, and each edge (u, v) meets the triangles
+  /// (u, v, w) through v's edges. Each worker counts into its own array (no atomics, no
+  /// cache lines shared), summed after.
+  template <class Count>
+  std::vector<Count> triangles(const run_control& control) const {
+    struct worker {
+      std::vector<std::uint32_t> edge_to;
+      std::vector<Count> count;
+    };
+    tbb::enumerable_thread_specific<worker> workers;
+    beams::detail::with_worker_limit(control, [&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_), [&](const auto& range) {
+        worker& w = workers.local();
+        if (w.edge_to.empty()) w.edge_to.assign(n_, none), w.count.assign(target_.size(), 0);
+        auto add = [](Count& c) {
+          c = static_cast<Count>(c + (c != std::numeric_limits<Count>::max()));
+        };
+        for (std::size_t u = range.begin(); u != range.end(); ++u) {
+          if (control.stopped()) return;
+          for (std::size_t e = offset_[u]; e < offset_[u + 1]; ++e)
+            w.edge_to[target_[e]] = static_cast<std::uint32_t>(e);
+          for (std::size_t e = offset_[u]; e < offset_[u + 1]; ++e) {
+            const std::size_t v = target_[e];
+            for (std::size_t f = offset_[v]; f < offset_[v + 1]; ++f)
+              if (const std::uint32_t h = w.edge_to[target_[f]]; h != none) {
+                add(w.count[e]);
+                add(w.count[f]);
+                add(w.count[h]);
+              }
+          }
+          for (std::size_t e = offset_[u]; e < offset_[u + 1]; ++e) w.edge_to[target_[e]] = none;
+        }
+      });
+    });
+    std::vector<Count> count(target_.size(), 0);
+    for (const worker& w : workers)
+      for (std::size_t e = 0; e < w.count.size(); ++e)
+        count[e] = static_cast<Count>(
+            std::min<std::uint64_t>(std::numeric_limits<Count>::max(), count[e] + w.count[e]));
+    return count;
+  }
+
+  /// Keeps the edges e with keep(e), in their order.
+  template <class Keep>
+  void keep(Keep&& keep) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const std::size_t from = offset_[i];
+      offset_[i] = kept;
+      for (std::size_t e = from; e < offset_[i + 1]; ++e)
+        if (keep(e)) target_[kept++] = target_[e];
+    }
+    offset_[n_] = kept;
+    target_.resize(kept);
+  }
+  static constexpr std::uint32_t none = most;
+
+  std::size_t n_;
+  std::vector<std::size_t> offset_;  // vertex i's edges: offset_[i] .. offset_[i + 1] - 1
+  std::vector<std::uint32_t> target_;
+};
+
 pool_graph build_graph(const ordered_pool& pool, int index, const family_query& query,
                        const run_control& control) {
   const std::size_t n = pool.codes.size();
@@ -742,6 +915,33 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
     });
     rows[v] = neighbour_row();
   }
+  // Where the core is sparse (its edges as 32-bit lists take no more than its bit matrix)
+  // and N >= 3, peel the edges in fewer than N - 2 triangles: a 32-bit identified pool's
+  // N-cliques lie in a small part of it. The rows are then the edges kept, and a vertex is
+  // kept with N - 1 of them.
+  std::vector<std::size_t> above_offset;  // when peeled: the edges kept, as ranked_edges::above
+  std::vector<std::uint32_t> above_target;
+  const std::size_t core = alive.count();
+  std::size_t edges = 0;
+  for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1)) edges += degree[i];
+  edges /= 2;
+  if (query.truss_peeling && need >= 3 && 32 * edges <= core * core && edges < ranked_edges::most) {
+    ranked_edges kept_edges(rows, alive, degree);
+    kept_edges.peel(need - 2, control);  // stopped, the ranker keeps nothing of the graph
+    std::tie(above_offset, above_target) = kept_edges.above();
+    std::fill(degree.begin(), degree.end(), 0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t e = above_offset[i]; e < above_offset[i + 1]; ++e)
+        ++degree[i], ++degree[above_target[e]];
+    for (std::size_t i = alive.first(); i != npos; i = alive.next(i + 1))
+      if (degree[i] + 1 < need) alive.reset(i);
+  }
+  const bool peeled = !above_offset.empty();
+  // Calls f(j) for each neighbour j above i that may be kept, ascending.
+  auto above = [&](std::size_t i, auto&& f) {
+    if (!peeled) return rows[i].for_each_above(i, f);
+    for (std::size_t e = above_offset[i]; e < above_offset[i + 1]; ++e) f(above_target[e]);
+  };
   pool_graph g;
   g.pool = &pool;
   g.index = index;
@@ -765,9 +965,9 @@ pool_graph build_graph(const ordered_pool& pool, int index, const family_query& 
     // Counted first, so each list is allocated once at its size, in vertex order: the
     // search walks the lists of ascending vertices, and they lie in ascending memory.
     std::size_t count = 0;
-    rows[kept[a]].for_each_above(kept[a], [&](std::size_t j) { count += renamed[j] != npos; });
+    above(kept[a], [&](std::size_t j) { count += renamed[j] != npos; });
     g.above[a].reserve(count);
-    rows[kept[a]].for_each_above(kept[a], [&](std::size_t j) {
+    above(kept[a], [&](std::size_t j) {
       if (const std::size_t b = renamed[j]; b != npos) g.above[a].add(b);
     });
     rows[kept[a]] = neighbour_row();

@@ -437,6 +437,15 @@ section search_bench() {
           "results are identical (checked here; a test checks the node counts too).",
           "roots' bounds once (s) | at each root (s)", searched,
           [](search::family_query& q) { q.root_bounds = false; });
+  // The truss (docs/design.md section 5, "Edges in too few triangles are peeled"): the
+  // searches to 32 bits, whose long lengths' graphs are sparse.
+  without(
+      "\nThe truss (docs/design.md section 5): the searches to 32 bits in this process, "
+      "alternately, as they are and with `family_query::truss_peeling` off (each graph "
+      "peeled to its core only, the path before it); one run each. The results are "
+      "identical (checked here; a test checks the ranks, front and exact tie counts too).",
+      "truss (s) | core only (s)", {&runs[runs.size() - 2], &seven_long, &runs.back()},
+      [](search::family_query& q) { q.truss_peeling = false; });
   return {"Code-family search", md};
 }
 

@@ -595,7 +595,7 @@ TEST_SUITE("family") {
     CHECK(empty > 100);
   }
 
-  TEST_CASE("the graph's core and rows match a brute-force core, sparse rows and dense") {
+  TEST_CASE("the graph's core, truss and rows match brute force, sparse rows and dense") {
     // 3000 codes (n / 32 = 93: rows of fewer neighbours are lists, the others bit rows).
     // Conflict keys, when on, refuse most pairs (a sparse screen: lists); the edge predicate
     // keeps a pseudo-random share of what is left: larger for hubs and for the last codes
@@ -684,36 +684,78 @@ TEST_SUITE("family") {
             if (static_cast<std::size_t>(live) + 1 < need) alive[v] = false, changed = true;
           }
         }
-        std::vector<std::pair<int, std::vector<int>>> expected;
-        std::size_t short_rows = 0, long_rows = 0;
-        for (std::size_t v = 0; v < n; ++v) {
-          (adjacent[v].size() <= n / 32 ? short_rows : long_rows) += 1;
-          if (!alive[v]) continue;
-          std::vector<int> after;
-          for (std::size_t u : adjacent[v])
-            if (u > v && alive[u]) after.push_back(static_cast<int>(u));
-          std::sort(after.begin(), after.end());
-          expected.emplace_back(static_cast<int>(v), std::move(after));
+        // The truss: an edge of the core in fewer than need - 2 triangles of the edges left
+        // goes, until none does; then a vertex with fewer than need - 1 edges left.
+        std::vector<std::vector<char>> kept_edge(n, std::vector<char>(n, 0));
+        std::size_t core_edges = 0;
+        for (std::size_t a = 0; a < n; ++a)
+          for (std::size_t b : adjacent[a])
+            if (alive[a] && alive[b]) kept_edge[a][b] = 1, core_edges += a < b;
+        for (bool changed = true; changed;) {
+          changed = false;
+          for (std::size_t a = 0; a < n; ++a)
+            for (std::size_t b : adjacent[a]) {
+              if (b < a || !kept_edge[a][b]) continue;
+              std::size_t triangles = 0;
+              for (std::size_t w : adjacent[a]) triangles += kept_edge[a][w] && kept_edge[b][w];
+              if (triangles + 2 < need) kept_edge[a][b] = kept_edge[b][a] = 0, changed = true;
+            }
         }
+        auto rows_of = [&](auto&& edge_kept) {
+          std::vector<std::pair<int, std::vector<int>>> out;
+          for (std::size_t v = 0; v < n; ++v) {
+            std::vector<int> after;
+            std::size_t degree = 0;
+            for (std::size_t u : adjacent[v])
+              if (edge_kept(v, u)) {
+                ++degree;
+                if (u > v) after.push_back(static_cast<int>(u));
+              }
+            if (degree + 1 < need) continue;
+            std::sort(after.begin(), after.end());
+            out.emplace_back(static_cast<int>(v), std::move(after));
+          }
+          return out;
+        };
+        const auto expected =
+            rows_of([&](std::size_t a, std::size_t b) { return alive[a] && alive[b]; });
+        const auto truss =
+            rows_of([&](std::size_t a, std::size_t b) { return kept_edge[a][b] != 0; });
+        std::size_t truss_edges = 0;
+        for (const auto& row : truss) truss_edges += row.second.size();
+        std::size_t short_rows = 0, long_rows = 0;
+        for (std::size_t v = 0; v < n; ++v)
+          (adjacent[v].size() <= n / 32 ? short_rows : long_rows) += 1;
         CAPTURE(screened);
         CAPTURE(need);
         CAPTURE(edges);
         // Vertices of both kinds (at most n / 32 neighbours: a list unless its screened
-        // candidates were more), and a core that peeling shrank but did not empty.
+        // candidates were more), and a core that peeling shrank but did not empty. The
+        // graphs are sparse enough to be peeled to their truss (their edges as lists take no
+        // more than a bit matrix), and the truss is checked with that peeling off too.
         CHECK(short_rows > 100);
         CHECK(long_rows > 100);
         CHECK(expected.size() > 20);
         CHECK(expected.size() < n);
-        CHECK(beams::search::detail::compatibility_core(pool, q, need) == expected);
+        CAPTURE(core_edges);
+        CAPTURE(truss_edges);
+        // Peeling removes edges but for the clique alone, whose edges lie in exactly need - 2
+        // triangles each (the least the truss keeps).
+        if (need < 100) CHECK(truss_edges < core_edges);
+        CHECK(beams::search::detail::compatibility_core(pool, q, need) == truss);
+        family_query core_only = q;
+        core_only.truss_peeling = false;
+        CHECK(beams::search::detail::compatibility_core(pool, core_only, need) == expected);
       }
     }
   }
 
-  TEST_CASE("the search's local sets and its roots' bounds visit what the plain search visits") {
+  TEST_CASE("local sets and roots' bounds visit what the plain search visits; the truss agrees") {
     // 3000 codes whose graph is sparse (rows listed) and holds 4-cliques only in a cluster
     // of 200 codes (a fifth of their pairs, rows still listed, some made bit rows by hubs):
     // the search branches inside local sets, several levels deep. Ranks, front, exact tie
-    // counts and the node count must equal those of the search on the pool-wide sets.
+    // counts and the node count must equal those of the search on the pool-wide sets; the
+    // search on the graph peeled to its truss must find the same from fewer nodes.
     const std::size_t n = 3000;
     std::vector<scored_code> codes(n);
     auto mix = [](std::uint64_t x) {
@@ -740,6 +782,11 @@ TEST_SUITE("family") {
         const bool hub = a.bits % 101 == 0 || b.bits % 101 == 0;
         return edge(a.bits, b.bits, cluster ? 2000 : hub ? 400 : 30);
       };
+      // Unpeeled: the truss leaves too little to branch on in local sets. Peeled, the same
+      // results from fewer nodes (most edges go, the cluster's stay).
+      q.truss_peeling = false;
+      family_query peeled = q;
+      peeled.truss_peeling = true;
       family_query plain = q;
       plain.local_sets = false;
       // The roots' bounds read from their level's cache or computed at each root: the same
@@ -752,6 +799,7 @@ TEST_SUITE("family") {
       run_control one_thread;
       one_thread.threads = 1;
       const family_ranking at_roots = rank_families(std::span(&pool, 1), each_root, one_thread);
+      const family_ranking truss = rank_families(std::span(&pool, 1), peeled, run_control{});
       CAPTURE(need);
       CHECK(with.complete);
       CHECK(with.local_sets > 100);
@@ -759,9 +807,11 @@ TEST_SUITE("family") {
       CHECK(with.nodes == without.nodes);
       CHECK(at_roots.nodes == with.nodes);
       CHECK(at_roots.local_sets == with.local_sets);
+      CHECK(truss.nodes < with.nodes);
       for (const auto& [x, y] :
            {std::pair(&with.ranked, &without.ranked), std::pair(&with.pareto, &without.pareto),
-            std::pair(&with.ranked, &at_roots.ranked), std::pair(&with.pareto, &at_roots.pareto)}) {
+            std::pair(&with.ranked, &at_roots.ranked), std::pair(&with.pareto, &at_roots.pareto),
+            std::pair(&with.ranked, &truss.ranked), std::pair(&with.pareto, &truss.pareto)}) {
         REQUIRE(x->size() == y->size());
         REQUIRE_FALSE(x->empty());
         for (std::size_t k = 0; k < x->size(); ++k) {

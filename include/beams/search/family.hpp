@@ -109,6 +109,10 @@ struct family_query {
   /// sparse vertex runs on local sets"). The results and node counts are the same either
   /// way; the bench and a test turn it off for comparison.
   bool local_sets = true;
+  /// Peel a sparse graph's edges that lie in fewer than N - 2 triangles before the search
+  /// (cliques.cpp; docs/design.md section 5, "Edges in too few triangles are peeled"). The
+  /// results are the same either way; the bench and a test turn it off for comparison.
+  bool truss_peeling = true;
   /// Bound each root's child once per level, the roots side by side, and let every search of
   /// the level read those bounds (cliques.cpp; docs/design.md section 5, "The roots' bounds
   /// are computed once, side by side"). The results and node counts are the same either
