@@ -746,26 +746,35 @@ class ranked_edges {
         incident[next[target_[e]]++] = {source[e], static_cast<std::uint32_t>(e)};
       }
     }
-    std::vector<bool> doomed(target_.size(), false), gone(target_.size(), false);
+    std::vector<std::uint8_t> doomed(target_.size(), 0), gone(target_.size(), 0);
     std::vector<std::uint32_t> queue;
     for (std::size_t e = 0; e < count.size(); ++e)
-      if (count[e] < least) doomed[e] = true, queue.push_back(static_cast<std::uint32_t>(e));
+      if (count[e] < least) doomed[e] = 1, queue.push_back(static_cast<std::uint32_t>(e));
+    // Vertex x's edges not gone: at[x] .. end[x] - 1, each list compacted as it is read.
+    std::vector<std::size_t> end(at.begin() + 1, at.end());
+    auto live = [&](std::size_t x) {
+      std::size_t kept = at[x];
+      for (std::size_t k = at[x]; k < end[x]; ++k)
+        if (!gone[incident[k].second]) incident[kept++] = incident[k];
+      end[x] = kept;
+    };
     std::vector<std::uint32_t> edge_to(n_, none);
     while (!queue.empty()) {
       if (control.stopped()) return false;
       const std::uint32_t e = queue.back();
       queue.pop_back();
       const std::size_t u = source[e], v = target_[e];
-      for (std::size_t k = at[u]; k < at[u + 1]; ++k)
-        if (!gone[incident[k].second]) edge_to[incident[k].first] = incident[k].second;
-      for (std::size_t k = at[v]; k < at[v + 1]; ++k) {
+      live(u);
+      live(v);
+      for (std::size_t k = at[u]; k < end[u]; ++k) edge_to[incident[k].first] = incident[k].second;
+      for (std::size_t k = at[v]; k < end[v]; ++k) {
         const auto [w, f] = incident[k];
-        if (gone[f] || edge_to[w] == none) continue;
+        if (edge_to[w] == none) continue;
         for (const std::uint32_t x : {f, edge_to[w]})  // the triangle (u, v, w) goes
-          if (!doomed[x] && --count[x] < least) doomed[x] = true, queue.push_back(x);
+          if (!doomed[x] && --count[x] < least) doomed[x] = 1, queue.push_back(x);
       }
-      for (std::size_t k = at[u]; k < at[u + 1]; ++k) edge_to[incident[k].first] = none;
-      gone[e] = true;
+      for (std::size_t k = at[u]; k < end[u]; ++k) edge_to[incident[k].first] = none;
+      gone[e] = 1;
     }
     keep([&](std::size_t e) { return !doomed[e]; });
     return true;
