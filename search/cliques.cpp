@@ -720,17 +720,16 @@ class ranked_edges {
   /// least `least` of its triangles (an N-clique's edges lie in N - 2 of its own). One count
   /// over every edge removes most of a sparse graph's, with bytes for counts; the rest are
   /// then peeled one at a time, each removal taking its triangles from the counts of their
-  /// other two edges. Returns false when stopped, the edges then a subgraph still holding
-  /// the truss.
-  bool peel(std::size_t least, const run_control& control) {
-    if (least == 0) return true;
+  /// other two edges. Stopped, it returns with a subgraph that still holds the truss.
+  void peel(std::size_t least, const run_control& control) {
+    if (least == 0) return;
     {
       const std::vector<std::uint8_t> count = triangles<std::uint8_t>(control);
-      if (control.stopped()) return false;
+      if (control.stopped()) return;
       keep([&](std::size_t e) { return count[e] >= std::min<std::size_t>(least, 255); });
     }
     std::vector<std::uint32_t> count = triangles<std::uint32_t>(control);
-    if (control.stopped()) return false;
+    if (control.stopped()) return;
     // Each vertex's edges, either end, as (other end, edge).
     std::vector<std::size_t> at(n_ + 1, 0);
     std::vector<std::uint32_t> source(target_.size());
@@ -760,7 +759,7 @@ class ranked_edges {
     };
     std::vector<std::uint32_t> edge_to(n_, none);
     while (!queue.empty()) {
-      if (control.stopped()) return false;
+      if (control.stopped()) return;
       const std::uint32_t e = queue.back();
       queue.pop_back();
       const std::size_t u = source[e], v = target_[e];
@@ -777,7 +776,6 @@ class ranked_edges {
       gone[e] = 1;
     }
     keep([&](std::size_t e) { return !doomed[e]; });
-    return true;
   }
 
   /// Each vertex's neighbours above it (in index order, ascending) as lists: offsets into
